@@ -1,0 +1,132 @@
+package io.aerkit.cli;
+
+import io.aerkit.event.Batch;
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.io.Formats;
+import io.aerkit.io.ReadOptions;
+import io.aerkit.io.RecordingReader;
+import io.aerkit.pipeline.EventFilter;
+import io.aerkit.pipeline.FilterChain;
+import io.aerkit.pipeline.FilterRegistry;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.Callable;
+
+/** {@code aerkit bench}: throughput of filters and readers (median of repetitions after warm-up). */
+@Command(name = "bench", mixinStandardHelpOptions = true, description = "Measure throughput of a filter or a reader.",
+        subcommands = {BenchCommand.FilterBench.class})
+final class BenchCommand implements Runnable {
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public void run() {
+        spec.commandLine().usage(spec.commandLine().getOut());
+    }
+
+    /** Median of an array of seconds. */
+    static double median(double[] v) {
+        double[] c = v.clone();
+        Arrays.sort(c);
+        int n = c.length;
+        return n % 2 == 1 ? c[n / 2] : (c[n / 2 - 1] + c[n / 2]) / 2;
+    }
+
+    /** Prints a bench result as one JSON line or a readable line. */
+    static void report(PrintWriter o, boolean json, Map<String, Object> r, String what) {
+        if (json) {
+            o.println(Json.writeLine(r));
+        } else {
+            o.printf(Locale.ROOT, "%s: %,d events in %.4f s (median of %s runs) = %.2f M events/s%n", what,
+                    (Long) r.get("events"), (Double) r.get("seconds"), r.get("runs"), (Double) r.get("mev_per_s"));
+        }
+    }
+
+    @Command(name = "filter", mixinStandardHelpOptions = true, description = "Events per second of one filter over a recording held in memory.")
+    static final class FilterBench implements Callable<Integer> {
+        @Parameters(index = "0", description = "Filter name.")
+        String name;
+
+        @Option(names = {"-i", "--input"}, description = "Recording (default: the bundled default recording).")
+        Path input;
+
+        @Option(names = "--set", description = "Set a parameter: filter.param=value (repeatable).")
+        List<String> settings = new ArrayList<>();
+
+        @Option(names = "--packet-events", defaultValue = "65536", description = "Events per packet (default: ${DEFAULT-VALUE}).")
+        int packetEvents;
+
+        @Option(names = "--warmup", defaultValue = "5", description = "Warm-up runs (default: ${DEFAULT-VALUE}).")
+        int warmup;
+
+        @Option(names = "--runs", defaultValue = "7", description = "Measured runs (default: ${DEFAULT-VALUE}).")
+        int runs;
+
+        @Option(names = "--min-events", defaultValue = "20000000", description = "Repeat the recording until a run covers at least this many events (default: ${DEFAULT-VALUE}).")
+        long minEvents;
+
+        @Option(names = "--json", description = "Print one JSON object.")
+        boolean json;
+
+        @CommandLine.Spec
+        CommandLine.Model.CommandSpec spec;
+
+        @Override
+        public Integer call() throws Exception {
+            Path in = input != null ? input : RunCommand.defaultRecording();
+            FilterRegistry registry = FilterRegistry.discover();
+            EventFilter filter = registry.create(name);
+            FilterChain chain = new FilterChain(List.of(filter));
+            for (String s : settings) FilterRegistry.applySetting(chain, s);
+            EventPacket all = new EventPacket(1 << 16);
+            SensorGeometry g;
+            try (RecordingReader r = Formats.open(in, ReadOptions.byCount(1 << 16))) {
+                g = r.geometry();
+                Batch b = new Batch();
+                while (r.read(b)) all.addAll(b.events());
+            }
+            if (all.isEmpty()) throw new IllegalArgumentException(in + ": no events to benchmark on");
+            List<EventPacket> packets = new ArrayList<>();
+            for (int i = 0; i < all.size(); i += packetEvents) packets.add(all.slice(i, Math.min(all.size(), i + packetEvents)));
+            int loops = (int) Math.max(1, (minEvents + all.size() - 1) / all.size());
+            filter.initialize(g);
+            long sink = 0;
+            double[] secs = new double[runs];
+            for (int rep = -warmup; rep < runs; rep++) {
+                filter.reset();
+                long t0 = System.nanoTime();
+                for (int l = 0; l < loops; l++) {
+                    for (EventPacket p : packets) sink += filter.filterPacket(p).size();
+                    // successive loops restart time: reset so that time never runs backwards
+                    if (l + 1 < loops) filter.reset();
+                }
+                double s = (System.nanoTime() - t0) / 1e9;
+                if (rep >= 0) secs[rep] = s;
+            }
+            double med = median(secs);
+            long events = (long) all.size() * loops;
+            Map<String, Object> r = new LinkedHashMap<>();
+            r.put("filter", name);
+            r.put("input", in.toString());
+            r.put("events", events);
+            r.put("seconds", med);
+            r.put("mev_per_s", events / med / 1e6);
+            r.put("runs", runs);
+            r.put("passed_fraction", (double) sink / ((double) events * (runs + warmup)));
+            report(spec.commandLine().getOut(), json, r, "filter " + name);
+            return 0;
+        }
+    }
+}

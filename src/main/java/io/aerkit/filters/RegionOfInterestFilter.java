@@ -1,0 +1,63 @@
+package io.aerkit.filters;
+
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.pipeline.AbstractEventFilter;
+import io.aerkit.pipeline.Parameter.BoolParam;
+import io.aerkit.pipeline.Parameter.IntParam;
+
+/**
+ * Region of interest: passes events inside the rectangle [x, x+width) × [y, y+height), or outside
+ * it when {@code invert} is set. A width or height of 0 extends the region to the sensor's edge.
+ */
+public final class RegionOfInterestFilter extends AbstractEventFilter {
+    private final IntParam x0 = params.intParam("x", 0, 0, 32767, "px", "Left edge of the region");
+    private final IntParam y0 = params.intParam("y", 0, 0, 32767, "px", "Top edge of the region");
+    private final IntParam roiWidth = params.intParam("width", 0, 0, 32767, "px", "Width of the region (0: to the right edge)");
+    private final IntParam roiHeight = params.intParam("height", 0, 0, 32767, "px", "Height of the region (0: to the bottom edge)");
+    private final BoolParam invert = params.boolParam("invert", false, "Pass the events outside the region instead");
+
+    public RegionOfInterestFilter() {
+        super("roi", "Passes events inside (or outside) a rectangular region of interest");
+    }
+
+    @Override
+    protected void onInitialize(SensorGeometry g) { }
+
+    @Override
+    public void reset() { }
+
+    @Override
+    public EventPacket filterPacket(EventPacket in) {
+        int n = in.size();
+        EventPacket out = output(n);
+        int xa = x0.get();
+        int ya = y0.get();
+        int xb = roiWidth.get() == 0 ? Integer.MAX_VALUE : xa + roiWidth.get();
+        int yb = roiHeight.get() == 0 ? Integer.MAX_VALUE : ya + roiHeight.get();
+        boolean inv = invert.get();
+        long[] t = in.timestamps();
+        short[] xs = in.xs();
+        short[] ys = in.ys();
+        byte[] ps = in.polarities();
+        long[] ot = out.timestamps();
+        short[] ox = out.xs();
+        short[] oy = out.ys();
+        byte[] op = out.polarities();
+        int k = 0;
+        for (int i = in.offset(), end = i + n; i < end; i++) {
+            int x = xs[i];
+            int y = ys[i];
+            boolean inside = x >= xa && x < xb && y >= ya && y < yb;
+            if (inside != inv) {
+                ot[k] = t[i];
+                ox[k] = xs[i];
+                oy[k] = ys[i];
+                op[k] = ps[i];
+                k++;
+            }
+        }
+        out.setSize(k);
+        return out;
+    }
+}

@@ -1,0 +1,60 @@
+package io.aerkit.pipeline;
+
+import io.aerkit.event.DropCounts;
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.SensorGeometry;
+
+/**
+ * Base for filters: name, description, parameters, results, the sensor geometry and a reused
+ * output packet. Subclasses declare parameters as fields via {@link #params}, implement
+ * {@link #onInitialize}, {@link #filterPacket} and {@link #reset}.
+ */
+public abstract class AbstractEventFilter implements EventFilter {
+    private final String name;
+    private final String description;
+    protected final Parameters params;
+    protected final Results results = new Results();
+    private final EventPacket out = new EventPacket(1024);
+    private SensorGeometry geometry;
+    /** Discards other than by the filter's purpose, by reason (see {@link #dropped()}). */
+    protected final DropCounts drops = new DropCounts();
+
+    protected AbstractEventFilter(String name, String description) {
+        this.name = name;
+        this.description = description;
+        this.params = new Parameters(name);
+    }
+
+    @Override public final String name() { return name; }
+    @Override public final String description() { return description; }
+    @Override public final Parameters parameters() { return params; }
+    @Override public final Results results() { return results; }
+    @Override public DropCounts dropped() { return drops; }
+
+    /** The sensor this filter was initialised for. */
+    public final SensorGeometry geometry() {
+        if (geometry == null) throw new IllegalStateException(name + " was not initialised with a sensor geometry");
+        return geometry;
+    }
+
+    protected final boolean isInitialized() { return geometry != null; }
+
+    @Override
+    public final void initialize(SensorGeometry g) {
+        geometry = g;
+        onInitialize(g);
+    }
+
+    /** Allocates per-sensor state; also the place to size maps. */
+    protected abstract void onInitialize(SensorGeometry g);
+
+    /** The reused output packet, cleared and with room for {@code capacity} events. */
+    protected final EventPacket output(int capacity) {
+        out.clear();
+        out.ensureCapacity(capacity);
+        return out;
+    }
+
+    @Override
+    public String toString() { return name; }
+}
