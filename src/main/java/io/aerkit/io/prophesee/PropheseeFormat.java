@@ -1,0 +1,115 @@
+package io.aerkit.io.prophesee;
+
+import io.aerkit.io.FormatProvider;
+import io.aerkit.io.ReadOptions;
+import io.aerkit.io.RecordingFormatException;
+import io.aerkit.io.RecordingReader;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+
+/**
+ * Common part of the three Prophesee providers: all start with a {@code %} header and are
+ * recognised from it (and, for DAT, from the type and size bytes after it).
+ */
+abstract class PropheseeFormat implements FormatProvider {
+    /** DAT event types holding CD records (Event2d in old files, EventCD in new ones). */
+    static final int DAT_EVENT2D = 0;
+    static final int DAT_EVENT_CD = 12;
+
+    static PropheseeHeader header(byte[] head) { return PropheseeHeader.parse(head, head.length); }
+
+    /** True when the bytes after a DAT header are a plausible type/size pair. */
+    static boolean datTypeAndSize(byte[] head, PropheseeHeader h) {
+        int at = h.length();
+        if (h.lines() == 0 || at + 2 > head.length) return false;
+        int type = head[at] & 0xFF;
+        int size = head[at + 1] & 0xFF;
+        return (type == DAT_EVENT2D || type == DAT_EVENT_CD) && size == 8;
+    }
+
+    static byte[] readHead(Path path) throws IOException {
+        try (InputStream in = Files.newInputStream(path)) {
+            return in.readNBytes(PropheseeHeader.MAX_HEADER_BYTES + 2);
+        }
+    }
+
+    @Override
+    public List<String> extensions() { return List.of(); }
+
+    /** EVT 2.0 RAW files. */
+    public static final class Evt2 extends PropheseeFormat {
+        @Override public String name() { return "EVT2"; }
+        @Override public List<String> extensions() { return List.of("raw"); }
+
+        @Override
+        public int probe(Path path, byte[] head) {
+            PropheseeHeader h = header(head);
+            String v = h.evtVersion();
+            if ("2.0".equals(v)) return 100;
+            if (v == null && h.lines() > 0 && h.camera().toLowerCase().contains("gen3") && !datTypeAndSize(head, h)) return 50;
+            return 0;
+        }
+
+        @Override
+        public RecordingReader openReader(Path path, ReadOptions options) throws IOException {
+            PropheseeHeader h = header(readHead(path));
+            return new PropheseeReader(path, options, name(), new Evt2Decoder(), h, h.length());
+        }
+    }
+
+    /** EVT 3.0 RAW files. */
+    public static final class Evt3 extends PropheseeFormat {
+        @Override public String name() { return "EVT3"; }
+
+        @Override
+        public int probe(Path path, byte[] head) {
+            PropheseeHeader h = header(head);
+            String v = h.evtVersion();
+            if ("3.0".equals(v)) return 100;
+            if (v == null && h.lines() > 0 && h.camera().toLowerCase().contains("gen4") && !datTypeAndSize(head, h)) return 50;
+            return 0;
+        }
+
+        @Override
+        public RecordingReader openReader(Path path, ReadOptions options) throws IOException {
+            PropheseeHeader h = header(readHead(path));
+            return new PropheseeReader(path, options, name(), new Evt3Decoder(), h, h.length());
+        }
+    }
+
+    /** DAT files: header, one type byte, one size byte, then 8-byte records. */
+    public static final class Dat extends PropheseeFormat {
+        @Override public String name() { return "DAT"; }
+
+        @Override
+        public int probe(Path path, byte[] head) {
+            PropheseeHeader h = header(head);
+            if (h.evtVersion() != null || !datTypeAndSize(head, h)) return 0;
+            return h.fields().containsKey("version") || h.fields().containsKey("data") ? 90 : 60;
+        }
+
+        @Override
+        public RecordingReader openReader(Path path, ReadOptions options) throws IOException {
+            byte[] head = readHead(path);
+            PropheseeHeader h = header(head);
+            int at = h.length();
+            if (at + 2 > head.length) {
+                throw new RecordingFormatException(path, at, "truncated: expected the DAT event type and size bytes after the header");
+            }
+            int type = head[at] & 0xFF;
+            int size = head[at + 1] & 0xFF;
+            if (type != DAT_EVENT2D && type != DAT_EVENT_CD) {
+                throw new RecordingFormatException(path, at, "DAT event type " + type
+                        + " is not one aerkit reads (expected 0 = Event2d or 12 = EventCD)");
+            }
+            if (size != 8) {
+                throw new RecordingFormatException(path, at + 1, "impossible DAT record size " + size + " for CD events (expected 8)");
+            }
+            return new PropheseeReader(path, options, name(), new DatDecoder(), h, at + 2);
+        }
+    }
+}
