@@ -64,8 +64,7 @@ final class Evt2Decoder extends WordDecoder {
                 base = timeHigh(word & 0x0FFFFFFF);
             } else if (type == 0xA) {
                 if (base >= 0) {
-                    last = Math.max(last, base | ((word >>> 22) & 0x3F));
-                    triggers.add(last, (word & 1) != 0
+                    triggers.add(base | ((word >>> 22) & 0x3F), (word & 1) != 0
                             ? TriggerPacket.EXTERNAL_SIGNAL_RISING_EDGE : TriggerPacket.EXTERNAL_SIGNAL_FALLING_EDGE);
                 } else {
                     beforeTimeHigh++;

@@ -146,7 +146,7 @@ public final class PropheseeReader extends AbstractRecordingReader {
         long m = maxTime;
         for (int i = before, n = ev.size(); i < n; i++) m = Math.max(m, ts[i]);
         TriggerPacket tr = chunk.triggers();
-        if (!tr.isEmpty()) m = Math.max(m, tr.t(tr.size() - 1));
+        for (int i = 0; i < tr.size(); i++) m = Math.max(m, tr.t(i));
         maxTime = m;
         return true;
     }

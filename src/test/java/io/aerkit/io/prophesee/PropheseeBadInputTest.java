@@ -1,0 +1,170 @@
+package io.aerkit.io.prophesee;
+
+import io.aerkit.event.Batch;
+import io.aerkit.event.EventPacket;
+import io.aerkit.io.Formats;
+import io.aerkit.io.RecordingFormatException;
+import io.aerkit.io.RecordingReader;
+import io.aerkit.io.TestData;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+
+import java.io.ByteArrayOutputStream;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+/** Truncated files, corrupt headers, impossible values. */
+class PropheseeBadInputTest {
+    @TempDir Path dir;
+
+    /** Cutting a file inside a word returns the events of every whole word, then a truncation error at that word. */
+    @ParameterizedTest
+    @CsvSource({"real/faery_evt2.raw, 166, 4, 1000003", "real/expelliarmus_evt3_sample.raw, 166, 2, 300001",
+            "conformance/faery_davis346_20k.dat, 61, 8, 80004"})
+    void truncatedFileYieldsEveryCompleteEventThenAnError(String file, int headerBytes, int word, int cut) throws Exception {
+        byte[] all = Files.readAllBytes(TestData.file(file));
+        int whole = headerBytes + (cut - headerBytes) / word * word;
+        Path aligned = dir.resolve("aligned" + file.substring(file.lastIndexOf('.')));
+        Path broken = dir.resolve("broken" + file.substring(file.lastIndexOf('.')));
+        Files.write(aligned, Arrays.copyOf(all, whole));
+        Files.write(broken, Arrays.copyOf(all, cut));
+        EventPacket expected;
+        try (RecordingReader r = Formats.open(aligned)) {
+            expected = TestData.readAll(r);
+        }
+        assertTrue(expected.size() > 1000);
+        EventPacket got = new EventPacket();
+        try (RecordingReader r = Formats.open(broken)) {
+            Batch b = new Batch();
+            RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> {
+                while (r.read(b)) got.addAll(b.events());
+            });
+            assertEquals(whole, e.offset());
+            assertTrue(e.getMessage().contains("truncated") && e.getMessage().contains(broken.toString()), e.getMessage());
+            assertTrue(e.getMessage().contains("byte " + whole), e.getMessage());
+        }
+        assertTrue(expected.contentEquals(got), "events before the damage");
+    }
+
+    @Test
+    void corruptGeometryLineIsNamed() throws Exception {
+        Path f = evt2File("% evt 2.0\n% geometry 64xq\n", words(0x80000001, 0x10000000));
+        RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> Formats.open(f).close());
+        assertTrue(e.getMessage().contains("corrupt header line '% geometry 64xq'"), e.getMessage());
+    }
+
+    @Test
+    void impossibleSensorSizeInHeader() throws Exception {
+        Path f = evt2File("% evt 2.0\n% format EVT2;width=0;height=480\n", words(0x80000001));
+        RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> Formats.open(f).close());
+        assertTrue(e.getMessage().contains("impossible sensor size 0x480"), e.getMessage());
+    }
+
+    @Test
+    void corruptT0() throws Exception {
+        Path f = evt2File("% evt 2.0\n% geometry 64x48\n% t0 12abc\n", words(0x80000001));
+        RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> Formats.open(f).close());
+        assertTrue(e.getMessage().contains("t0 12abc"), e.getMessage());
+    }
+
+    @Test
+    void datWithUnknownTypeOrImpossibleSize() throws Exception {
+        Path typeBad = dir.resolve("t.dat");
+        Files.write(typeBad, concat("% Version 2\n% Width 10\n% Height 10\n".getBytes(StandardCharsets.US_ASCII), new byte[] {7, 8}));
+        RecordingFormatException e = assertThrows(RecordingFormatException.class,
+                () -> Formats.byName("DAT").openReader(typeBad, io.aerkit.io.ReadOptions.DEFAULT).close());
+        assertTrue(e.getMessage().contains("DAT event type 7"), e.getMessage());
+        Path sizeBad = dir.resolve("s.dat");
+        Files.write(sizeBad, concat("% Version 2\n".getBytes(StandardCharsets.US_ASCII), new byte[] {12, 0}));
+        e = assertThrows(RecordingFormatException.class,
+                () -> Formats.byName("DAT").openReader(sizeBad, io.aerkit.io.ReadOptions.DEFAULT).close());
+        assertTrue(e.getMessage().contains("impossible DAT record size 0"), e.getMessage());
+    }
+
+    /**
+     * Out-of-sensor coordinates, events before any TIME_HIGH and OTHERS words are counted, never lost
+     * silently; triggers keep their stored time (only events are clamped).
+     */
+    @Test
+    void evt2DropsAreCountedByReason() throws Exception {
+        int cd = (1 << 28) | (5 << 22) | (10 << 11) | 7;       // ON at x=10 y=7, lsb 5
+        int outside = (1 << 28) | (100 << 11) | 7;              // x=100 on a 64-wide sensor
+        Path f = evt2File("% evt 2.0\n% geometry 64x48\n", words(cd, 0x80000002, cd, outside, 0xE0000000, 0xF0000000,
+                0xA0000001 | (3 << 22), 0x40000000));
+        try (RecordingReader r = Formats.open(f)) {
+            Batch b = new Batch();
+            assertTrue(r.read(b));
+            assertEquals(1, b.events().size());
+            assertEquals((2L << 6) | 5, b.events().t(0));
+            assertEquals(1, b.triggers().size());
+            assertEquals((2L << 6) | 3, b.triggers().t(0));
+            assertEquals(1, r.dropped().get("before_time_high"));
+            assertEquals(1, r.dropped().get("outside_sensor"));
+            assertEquals(2, r.dropped().get("skipped_words"));
+            assertEquals(1, r.dropped().get("unknown_words"));
+        }
+    }
+
+    @Test
+    void datImpossiblePolarityIsCounted() throws Exception {
+        ByteBuffer rec = ByteBuffer.allocate(24).order(ByteOrder.LITTLE_ENDIAN);
+        rec.putInt(5).putInt(3 | (2 << 14) | (1 << 28));
+        rec.putInt(6).putInt(3 | (2 << 14) | (7 << 28));
+        rec.putInt(9).putInt(3 | (2 << 14));
+        Path f = dir.resolve("p.dat");
+        Files.write(f, concat("% Version 2\n% Width 8\n% Height 8\n".getBytes(StandardCharsets.US_ASCII), new byte[] {12, 8}, rec.array()));
+        try (RecordingReader r = Formats.open(f)) {
+            EventPacket e = TestData.readAll(r);
+            assertEquals(2, e.size());
+            assertEquals(1, r.dropped().get("bad_polarity"));
+        }
+    }
+
+    /** A TIME_HIGH that falls by more than half its range is a wrap; TIME_LOW decreases alone are not. */
+    @Test
+    void evt3WrapsOnlyOnTimeHigh() throws Exception {
+        short[] w = {(short) 0x8FFF, 0x6100, 0x0005, 0x2003, // t = 0xFFF<<12 | 0x100, y=5 x=3
+                0x6050, 0x2004,                                     // TIME_LOW decrease alone: clamped, no wrap
+                (short) 0x8001, 0x6002, 0x2006};                    // TIME_HIGH 0xFFF -> 1: a wrap
+        ByteBuffer b = ByteBuffer.allocate(w.length * 2).order(ByteOrder.LITTLE_ENDIAN);
+        for (short s : w) b.putShort(s);
+        Path f = dir.resolve("w.raw");
+        Files.write(f, concat("% evt 3.0\n% geometry 16x16\n".getBytes(StandardCharsets.US_ASCII), b.array()));
+        try (PropheseeReader r = (PropheseeReader) Formats.open(f)) {
+            EventPacket e = TestData.readAll(r);
+            assertEquals(3, e.size());
+            assertEquals((0xFFFL << 12) | 0x100, e.t(0));
+            assertEquals((0xFFFL << 12) | 0x100, e.t(1));
+            assertEquals((1L << 24) + (1 << 12) + 2, e.t(2));
+            assertEquals(1, r.timeClamped());
+        }
+    }
+
+    private Path evt2File(String header, byte[] data) throws Exception {
+        Path f = dir.resolve("f.raw");
+        Files.write(f, concat(header.getBytes(StandardCharsets.US_ASCII), data));
+        return f;
+    }
+
+    private static byte[] words(int... w) {
+        ByteBuffer b = ByteBuffer.allocate(w.length * 4).order(ByteOrder.LITTLE_ENDIAN);
+        for (int v : w) b.putInt(v);
+        return b.array();
+    }
+
+    private static byte[] concat(byte[]... parts) {
+        ByteArrayOutputStream o = new ByteArrayOutputStream();
+        for (byte[] p : parts) o.writeBytes(p);
+        return o.toByteArray();
+    }
+}
