@@ -50,7 +50,7 @@ public final class PropheseeReader extends AbstractRecordingReader {
         this.dataStart = dataStart;
         int wb = decoder.wordBytes();
         // a chunk's events must fit in memory whatever the words say: bound words × events per word
-        int maxWords = Math.max(1, (1 << 18) / decoder.maxEventsPerWord());
+        int maxWords = Math.max(1, (1 << 16) / decoder.maxEventsPerWord());
         this.chunkBytes = Math.min(WINDOW_BYTES / wb, maxWords) * wb;
         this.window = new FileWindow(path, WINDOW_BYTES, ByteOrder.LITTLE_ENDIAN);
         try {
