@@ -60,21 +60,25 @@ public abstract class TextEventReader extends AbstractRecordingReader {
             return;
         }
         geometry = SensorGeometry.of(1 << 14, 1 << 14);
-        Batch scratch = new Batch();
+        EventPacket scratch = new EventPacket();
         int maxX = 0;
         int maxY = 0;
-        try {
-            while (decodeEvents(scratch.events())) {
-                EventPacket e = scratch.events();
-                for (int i = 0; i < e.size(); i++) {
-                    maxX = Math.max(maxX, e.x(i));
-                    maxY = Math.max(maxY, e.y(i));
-                }
-                e.clear();
+        boolean more = true;
+        counting = false;
+        while (more) {
+            try {
+                more = decodeEvents(scratch);
+            } catch (RecordingFormatException e) {
+                // reported again when reading reaches it; the size comes from the lines before it
+                more = false;
             }
-        } catch (RecordingFormatException e) {
-            // reported again when reading reaches it; the size comes from the lines before it
+            for (int i = 0; i < scratch.size(); i++) {
+                maxX = Math.max(maxX, scratch.x(i));
+                maxY = Math.max(maxY, scratch.y(i));
+            }
+            scratch.clear();
         }
+        counting = true;
         geometry = new SensorGeometry(maxX + 1, maxY + 1, camera);
         restart(0);
     }
