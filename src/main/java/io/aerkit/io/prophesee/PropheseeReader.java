@@ -117,8 +117,12 @@ public final class PropheseeReader extends AbstractRecordingReader {
     private boolean decodeChunk(Batch chunk, DropCounts drops) throws IOException {
         long offset = window.position();
         int wb = decoder.wordBytes();
-        window.require(chunkBytes);
         ByteBuffer buf = window.buffer();
+        // refill only when less than a word is left, so the window is not compacted (copied) often
+        if (buf.remaining() < wb) {
+            window.require(chunkBytes);
+            buf = window.buffer();
+        }
         int avail = Math.min(buf.remaining(), chunkBytes);
         avail -= avail % wb;
         if (avail == 0) {
