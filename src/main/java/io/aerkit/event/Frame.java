@@ -49,6 +49,11 @@ public final class Frame {
                 null, Objects.requireNonNull(pixels));
     }
 
+    /** A 16-bit frame with an explicit timestamp (as stored by AEDAT4, which keeps it apart). */
+    public static Frame of16Bit(long timestampUs, long expStartUs, long expEndUs, int w, int h, int channels, int posX, int posY, short[] pixels) {
+        return new Frame(timestampUs, expStartUs, expEndUs, w, h, channels, posX, posY, null, Objects.requireNonNull(pixels));
+    }
+
     public long timestampUs() { return timestampUs; }
     public long exposureStartUs() { return exposureStartUs; }
     public long exposureEndUs() { return exposureEndUs; }

@@ -1,0 +1,173 @@
+package io.aerkit.io.aedat4;
+
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.io.FileWindow;
+import io.aerkit.io.RecordingFormatException;
+import io.aerkit.io.aedat4.Aedat4Schema.FbException;
+
+import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.file.Path;
+import java.util.Map;
+
+import static io.aerkit.io.aedat4.Aedat4Schema.*;
+
+/**
+ * What an AEDAT 4.0 file declares before its packets: compression, streams (infoNode), sensor,
+ * and the data table (read eagerly; a broken or missing table is reported after the packets, so
+ * the data before it is still returned).
+ */
+final class Aedat4Header {
+    /** Largest IOHeader accepted (real ones are a few KiB). */
+    private static final int MAX_HEADER_BYTES = 16 << 20;
+
+    private Compression compression;
+    private Map<Integer, StreamInfo> streams;
+    private SensorGeometry geometry;
+    private long firstPacket;
+    private long packetsEnd;
+    private long tablePosition;
+    private DataTable table;
+    private String tableProblem;
+    private long tableProblemAt;
+
+    Compression compression() { return compression; }
+    Map<Integer, StreamInfo> streams() { return streams; }
+    SensorGeometry geometry() { return geometry; }
+    long firstPacket() { return firstPacket; }
+    long packetsEnd() { return packetsEnd; }
+    boolean hasTable() { return table != null; }
+    DataTable table() { return table; }
+
+    static Aedat4Header read(Path path, FileWindow w) throws IOException {
+        Aedat4Header h = new Aedat4Header();
+        long fileSize = w.size();
+        ByteBuffer magic = w.readAt(0, MAGIC.length);
+        for (int i = 0; i < MAGIC.length; i++) {
+            if (magic.limit() <= i || magic.get(i) != MAGIC[i]) {
+                throw new RecordingFormatException(path, i, "not an AEDAT 4.0 file: it does not start with '#!AER-DAT4.0\\r\\n'");
+            }
+        }
+        if (fileSize < MAGIC.length + 4) throw new RecordingFormatException(path, MAGIC.length, "file ends before the IOHeader length");
+        long len = w.readAt(MAGIC.length, 4).getInt(0) & 0xFFFFFFFFL;
+        long hdrStart = MAGIC.length + 4;
+        if (len > fileSize - hdrStart) {
+            throw new RecordingFormatException(path, MAGIC.length, "IOHeader length " + len + " exceeds the " + (fileSize - hdrStart) + " bytes left in the file");
+        }
+        if (len > MAX_HEADER_BYTES) throw new RecordingFormatException(path, MAGIC.length, "impossible IOHeader length " + len);
+        ByteBuffer hb = w.readAt(hdrStart, (int) len);
+        String xml;
+        long dtp;
+        try {
+            FbTable t = new FbTable().at(root(hb, 0, (int) len, "IOHE"), hb);
+            int code = t.getInt(IOH_COMPRESSION, 0);
+            h.compression = Compression.ofCode(code);
+            if (h.compression == null) throw new FbException(0, "unknown compression code " + code + " (0..4 are defined)");
+            dtp = t.getLong(IOH_DATA_TABLE_POSITION, -1);
+            xml = t.string(IOH_INFO_NODE, (int) len);
+            if (xml == null) throw new FbException(0, "IOHeader has no infoNode (stream declarations)");
+        } catch (FbException e) {
+            throw new RecordingFormatException(path, hdrStart + e.at, "corrupt IOHeader: " + e.getMessage());
+        } catch (IndexOutOfBoundsException | IllegalArgumentException e) {
+            throw new RecordingFormatException(path, hdrStart, "corrupt IOHeader: an offset points outside its " + len + " bytes");
+        }
+        try {
+            h.streams = StreamInfo.parse(xml);
+        } catch (IllegalArgumentException e) {
+            throw new RecordingFormatException(path, hdrStart, "corrupt IOHeader: " + e.getMessage());
+        }
+        h.geometry = geometryOf(h.streams);
+        h.firstPacket = hdrStart + len;
+        h.tablePosition = dtp;
+        h.packetsEnd = fileSize;
+        if (dtp >= 0) h.readTable(path, w, fileSize);
+        return h;
+    }
+
+    private void readTable(Path path, FileWindow w, long fileSize) throws IOException {
+        if (tablePosition < firstPacket) {
+            problem(tablePosition, "IOHeader's dataTablePosition " + tablePosition + " points inside the header");
+            return;
+        }
+        if (tablePosition >= fileSize) {
+            problem(fileSize, "file ends at byte " + fileSize + " before the data table at byte " + tablePosition + " (truncated file?)");
+            return;
+        }
+        packetsEnd = tablePosition;
+        long n = fileSize - tablePosition;
+        if (n > Codec.MAX_PACKET_BYTES) {
+            problem(tablePosition, "impossible data table size " + n);
+            return;
+        }
+        ByteBuffer raw = w.readAt(tablePosition, (int) n);
+        ByteBuffer bb = raw;
+        int len = (int) n;
+        try {
+            if (compression != Compression.NONE) {
+                try (Codec c = new Codec(compression)) {
+                    len = c.decompress(raw.array(), raw.arrayOffset(), (int) n);
+                    bb = ByteBuffer.wrap(c.output().array().clone()).order(raw.order());
+                }
+            }
+            table = DataTable.parse(bb, 0, len);
+        } catch (Codec.DecodeException e) {
+            problem(tablePosition, "undecodable " + compression + " data table: " + e.getMessage());
+        } catch (FbException e) {
+            problem(tablePosition, "corrupt data table: " + e.getMessage());
+        } catch (IndexOutOfBoundsException | IllegalArgumentException e) {
+            problem(tablePosition, "corrupt data table: an offset points outside it");
+        }
+    }
+
+    private void problem(long at, String msg) {
+        tableProblem = msg;
+        tableProblemAt = at;
+    }
+
+    /** Called when the packets are exhausted: a missing or broken table is an error then. */
+    void failIfTableBroken(Path path) throws RecordingFormatException {
+        if (tableProblem != null) throw new RecordingFormatException(path, tableProblemAt, tableProblem);
+    }
+
+    /**
+     * File offset of the packet header to resume from for data at or after {@code timeUs}: the
+     * earliest packet of a decoded stream whose time range ends at or after it. Entries are
+     * checked against the packet headers; DV stores the payload offset, jAER the header offset.
+     */
+    long seekOffset(long timeUs, FileWindow w, int... decodedStreams) throws IOException {
+        if (table == null) return firstPacket;
+        long best = Long.MAX_VALUE;
+        for (int i = 0; i < table.size(); i++) {
+            if (table.timestampEnd(i) < timeUs || !contains(decodedStreams, table.stream(i))) continue;
+            best = Math.min(best, table.byteOffset(i));
+        }
+        if (best == Long.MAX_VALUE) return packetsEnd;
+        for (long cand : new long[]{best - 8, best}) {
+            if (cand < firstPacket || cand + 8 > packetsEnd) continue;
+            ByteBuffer hdr = w.readAt(cand, 8);
+            int sid = hdr.getInt(0);
+            for (int i = 0; i < table.size(); i++) {
+                if (table.byteOffset(i) == best && table.stream(i) == sid && table.packetSize(i) == hdr.getInt(4)) return cand;
+            }
+        }
+        return firstPacket;
+    }
+
+    private static boolean contains(int[] a, int v) {
+        for (int x : a) if (x == v) return true;
+        return false;
+    }
+
+    private static SensorGeometry geometryOf(Map<Integer, StreamInfo> streams) {
+        StreamInfo best = null;
+        for (StreamInfo s : streams.values()) {
+            if (s.sizeX() <= 0 || s.sizeY() <= 0) continue;
+            if (best == null || (s.type().equals("EVTS") && !best.type().equals("EVTS"))) best = s;
+        }
+        String camera = "";
+        for (StreamInfo s : streams.values()) if (!s.source().isEmpty()) { camera = s.source(); break; }
+        if (best != null && !best.source().isEmpty()) camera = best.source();
+        // no stream declares a size: DV's default camera (DAVIS346); documented in docs/formats.md
+        return best == null ? new SensorGeometry(346, 260, camera) : new SensorGeometry(best.sizeX(), best.sizeY(), camera);
+    }
+}

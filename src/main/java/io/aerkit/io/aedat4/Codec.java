@@ -1,0 +1,101 @@
+package io.aerkit.io.aedat4;
+
+import com.github.luben.zstd.Zstd;
+import com.github.luben.zstd.ZstdCompressCtx;
+import com.github.luben.zstd.ZstdDecompressCtx;
+import com.github.luben.zstd.ZstdException;
+
+/**
+ * Packet (de)compression for one file: every AEDAT 4.0 packet, and the data table, is one complete
+ * LZ4 or ZSTD frame. Output goes into a reused buffer. Not thread-safe.
+ */
+final class Codec implements AutoCloseable {
+    /** Largest decompressed packet accepted: bounds memory whatever a corrupt frame claims. */
+    static final int MAX_PACKET_BYTES = 1 << 28;
+
+    /** A packet that does not decompress; the message says why. */
+    static final class DecodeException extends Exception {
+        final int at;
+
+        DecodeException(int at, String msg, Throwable cause) {
+            super(msg, cause);
+            this.at = at;
+        }
+    }
+
+    final Compression compression;
+    private final GrowableBytes out = new GrowableBytes(1 << 16);
+    private final Lz4FrameDecoder lz4Decoder = new Lz4FrameDecoder(out);
+    private Lz4FrameEncoder lz4Encoder;
+    private ZstdDecompressCtx zstdIn;
+    private ZstdCompressCtx zstdOut;
+
+    Codec(Compression compression) { this.compression = compression; }
+
+    /** The buffer holding the last result. */
+    GrowableBytes output() { return out; }
+
+    /** Decompresses one frame; returns the length of the result in {@link #output()}. */
+    int decompress(byte[] src, int off, int len) throws DecodeException {
+        if (compression.isLz4()) {
+            try {
+                return lz4Decoder.decode(src, off, len, MAX_PACKET_BYTES);
+            } catch (Lz4FrameDecoder.Lz4FormatException e) {
+                throw new DecodeException(e.at, e.getMessage(), null);
+            }
+        }
+        if (compression.isZstd()) return unzstd(src, off, len);
+        throw new IllegalStateException("decompress with " + compression);
+    }
+
+    private int unzstd(byte[] src, int off, int len) throws DecodeException {
+        if (zstdIn == null) zstdIn = new ZstdDecompressCtx();
+        long declared = len >= 4 ? Zstd.getFrameContentSize(src, off, len) : -2;
+        if (declared == -2 || declared < -2) throw new DecodeException(0, "not a ZSTD frame (bad magic or frame header)", null);
+        if (declared > MAX_PACKET_BYTES) throw new DecodeException(0, "ZSTD frame declares " + declared + " bytes, over the limit of " + MAX_PACKET_BYTES, null);
+        // the content size is optional in a ZSTD frame: without it, grow the output until it fits
+        int cap = declared >= 0 ? (int) declared : Math.min(MAX_PACKET_BYTES, Math.max(1 << 16, len * 8));
+        while (true) {
+            out.ensure(Math.max(cap, 1));
+            try {
+                int n = zstdIn.decompressByteArray(out.array(), 0, cap, src, off, len);
+                if (declared >= 0 && n != declared) throw new DecodeException(0, "ZSTD frame declares " + declared + " bytes but decodes to " + n, null);
+                return n;
+            } catch (ZstdException e) {
+                zstdIn.reset();
+                boolean tooSmall = e.getErrorCode() == Zstd.errDstSizeTooSmall();
+                if (!tooSmall || declared >= 0 || cap >= MAX_PACKET_BYTES) {
+                    throw new DecodeException(0, "ZSTD frame does not decode: " + e.getMessage(), e);
+                }
+                cap = (int) Math.min(MAX_PACKET_BYTES, cap * 4L);
+            }
+        }
+    }
+
+    /** Compresses {@code src[off, off+len)} into one frame; returns its length in {@link #output()}. */
+    int compress(byte[] src, int off, int len) {
+        switch (compression) {
+            case LZ4, LZ4_HIGH -> {
+                if (lz4Encoder == null) lz4Encoder = new Lz4FrameEncoder(compression == Compression.LZ4_HIGH);
+                return lz4Encoder.encode(src, off, len, out);
+            }
+            case ZSTD, ZSTD_HIGH -> {
+                if (zstdOut == null) {
+                    zstdOut = new ZstdCompressCtx();
+                    zstdOut.setLevel(compression == Compression.ZSTD_HIGH ? 19 : 3);
+                    zstdOut.setContentSize(true);
+                }
+                int bound = (int) Zstd.compressBound(len);
+                out.ensure(bound);
+                return zstdOut.compressByteArray(out.array(), 0, bound, src, off, len);
+            }
+            default -> throw new IllegalStateException("compress with " + compression);
+        }
+    }
+
+    @Override
+    public void close() {
+        if (zstdIn != null) zstdIn.close();
+        if (zstdOut != null) zstdOut.close();
+    }
+}

@@ -1,0 +1,178 @@
+package io.aerkit.io.aedat4;
+
+import io.aerkit.event.DropCounts;
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.Frame;
+import io.aerkit.event.ImuPacket;
+import io.aerkit.event.TriggerPacket;
+import io.aerkit.io.aedat4.Aedat4Schema.FbException;
+
+import java.nio.ByteBuffer;
+import java.util.List;
+
+import static io.aerkit.io.aedat4.Aedat4Schema.*;
+
+/**
+ * Turns decompressed EVTS, FRME, IMUS and TRIG packets into aerkit's packets, applying the
+ * reader's policies: events outside the sensor are dropped ("outside_sensor"); an element older
+ * than the previous one of its stream is dropped ("out_of_order", "imu_out_of_order", ...) so
+ * every stream stays sorted; after a seek, elements before the target are skipped (not counted).
+ * Not thread-safe.
+ */
+final class PacketDecoder {
+    private final FbTable table = new FbTable();
+    private final FbTable frameTable = new FbTable();
+    private final int width;
+    private final int height;
+    private final DropCounts drops;
+    private long lastEventT;
+    private long lastImuT;
+    private long lastTriggerT;
+    private long lastFrameT;
+    private long skipBeforeUs;
+
+    PacketDecoder(int width, int height, DropCounts drops) {
+        this.width = width;
+        this.height = height;
+        this.drops = drops;
+        restart(Long.MIN_VALUE);
+    }
+
+    /** Forgets the ordering state and skips elements before {@code fromUs} (after a seek). */
+    void restart(long fromUs) {
+        skipBeforeUs = fromUs;
+        lastEventT = lastImuT = lastTriggerT = lastFrameT = Long.MIN_VALUE;
+    }
+
+    /** Appends the events of an EVTS FlatBuffer at {@code [start, start+len)} of {@code bb}. */
+    void events(ByteBuffer bb, int start, int len, EventPacket out) throws FbException {
+        int end = start + len;
+        table.at(sizePrefixedRoot(bb, start, len, "EVTS"), bb);
+        int n = table.vectorLength(ELEMENTS);
+        if (n == 0) return;
+        int p = table.vectorStart(ELEMENTS);
+        checkVector(p, n, EVENT_BYTES, end, "event");
+        int k = out.size();
+        out.ensureCapacity(k + n);
+        long[] ts = out.timestamps();
+        short[] xs = out.xs();
+        short[] ys = out.ys();
+        byte[] ps = out.polarities();
+        long last = Math.max(lastEventT, skipBeforeUs);
+        int w = width;
+        int h = height;
+        int outside = 0;
+        int late = 0;
+        for (int i = 0; i < n; i++, p += EVENT_BYTES) {
+            long t = bb.getLong(p);
+            int x = bb.getShort(p + 8);
+            int y = bb.getShort(p + 10);
+            // one unsigned compare per axis also rejects negative coordinates
+            if (Integer.compareUnsigned(x, w) >= 0 || Integer.compareUnsigned(y, h) >= 0 || t < last) {
+                if (t < skipBeforeUs) continue;
+                if (t < last) late++; else outside++;
+                continue;
+            }
+            ts[k] = t;
+            xs[k] = (short) x;
+            ys[k] = (short) y;
+            ps[k] = bb.get(p + 12) != 0 ? (byte) 1 : (byte) 0;
+            last = t;
+            k++;
+        }
+        out.setSize(k);
+        if (k > 0) lastEventT = ts[k - 1];
+        drops.add("outside_sensor", outside);
+        drops.add("out_of_order", late);
+    }
+
+    /** Appends the IMU samples of an IMUS FlatBuffer (a vector of IMU tables). */
+    void imu(ByteBuffer bb, int start, int len, ImuPacket out) throws FbException {
+        int end = start + len;
+        table.at(sizePrefixedRoot(bb, start, len, "IMUS"), bb);
+        int n = table.vectorLength(ELEMENTS);
+        if (n == 0) return;
+        int v = table.vectorStart(ELEMENTS);
+        checkVector(v, n, 4, end, "IMU");
+        FbTable e = frameTable;
+        for (int i = 0; i < n; i++) {
+            e.at(table.tableInVector(v, i), bb);
+            long t = e.getLong(IMU_T, 0);
+            if (t < skipBeforeUs) continue;
+            if (t < lastImuT) {
+                drops.increment("imu_out_of_order");
+                continue;
+            }
+            lastImuT = t;
+            out.add(t, e.getFloat(IMU_AX, 0), e.getFloat(IMU_AX + 1, 0), e.getFloat(IMU_AX + 2, 0),
+                    e.getFloat(IMU_GX, 0), e.getFloat(IMU_GX + 1, 0), e.getFloat(IMU_GX + 2, 0), e.getFloat(IMU_TEMP, 0),
+                    e.getFloat(IMU_MX, 0), e.getFloat(IMU_MX + 1, 0), e.getFloat(IMU_MX + 2, 0));
+        }
+    }
+
+    /** Appends the triggers of a TRIG FlatBuffer (a vector of Trigger tables). */
+    void triggers(ByteBuffer bb, int start, int len, TriggerPacket out) throws FbException {
+        int end = start + len;
+        table.at(sizePrefixedRoot(bb, start, len, "TRIG"), bb);
+        int n = table.vectorLength(ELEMENTS);
+        if (n == 0) return;
+        int v = table.vectorStart(ELEMENTS);
+        checkVector(v, n, 4, end, "trigger");
+        FbTable e = frameTable;
+        for (int i = 0; i < n; i++) {
+            e.at(table.tableInVector(v, i), bb);
+            long t = e.getLong(TRIG_T, 0);
+            if (t < skipBeforeUs) continue;
+            if (t < lastTriggerT) {
+                drops.increment("trigger_out_of_order");
+                continue;
+            }
+            lastTriggerT = t;
+            out.add(t, e.getByte(TRIG_TYPE, (byte) 0));
+        }
+    }
+
+    /** Appends the frame of a FRME FlatBuffer (one frame per packet). */
+    void frame(ByteBuffer bb, int start, int len, List<Frame> out) throws FbException {
+        int end = start + len;
+        FbTable f = frameTable.at(sizePrefixedRoot(bb, start, len, "FRME"), bb);
+        long t = f.getLong(FR_T, 0);
+        if (t < skipBeforeUs) return;
+        if (t < lastFrameT) {
+            drops.increment("frame_out_of_order");
+            return;
+        }
+        int format = f.getByte(FR_FORMAT, (byte) 0);
+        int depth = format & 7;
+        int channels = (format >> 3) + 1;
+        int w = f.getShort(FR_SIZE_X, (short) 0);
+        int h = f.getShort(FR_SIZE_Y, (short) 0);
+        if ((depth != 0 && depth != 2) || (channels != 1 && channels != 3 && channels != 4)) {
+            drops.increment("frame_unsupported_format");
+            return;
+        }
+        if (w < 0 || h < 0) throw new FbException(f.position() - start, "frame size " + w + "x" + h + " is negative");
+        int bytesPerSample = depth == 0 ? 1 : 2;
+        long expect = (long) w * h * channels * bytesPerSample;
+        int n = f.vectorLength(FR_PIXELS);
+        int p = n == 0 ? 0 : f.vectorStart(FR_PIXELS);
+        if (n != expect) throw new FbException(f.position() - start, "frame " + w + "x" + h + "x" + channels + " needs " + expect + " pixel bytes, the packet has " + Integer.toUnsignedString(n));
+        checkVector(p, n, 1, end, "pixel");
+        long es = f.getLong(FR_T_START_EXP, t);
+        long ee = f.getLong(FR_T_END_EXP, t);
+        int px = f.getShort(FR_POS_X, (short) 0);
+        int py = f.getShort(FR_POS_Y, (short) 0);
+        Frame fr;
+        if (depth == 0) {
+            byte[] pix = new byte[n];
+            bb.get(p, pix);
+            fr = Frame.of8Bit(t, es, ee, w, h, channels, px, py, pix);
+        } else {
+            short[] pix = new short[n / 2];
+            for (int i = 0; i < pix.length; i++) pix[i] = bb.getShort(p + 2 * i);
+            fr = Frame.of16Bit(t, es, ee, w, h, channels, px, py, pix);
+        }
+        lastFrameT = t;
+        out.add(fr);
+    }
+}
