@@ -10,8 +10,11 @@ import com.github.luben.zstd.ZstdException;
  * LZ4 or ZSTD frame. Output goes into a reused buffer. Not thread-safe.
  */
 final class Codec implements AutoCloseable {
-    /** Largest decompressed packet accepted: bounds memory whatever a corrupt frame claims. */
-    static final int MAX_PACKET_BYTES = 1 << 28;
+    /**
+     * Largest packet accepted, compressed or not (64 MiB: DV's largest packets, colour frames, are
+     * a few MiB): bounds memory whatever a corrupt size field claims.
+     */
+    static final int MAX_PACKET_BYTES = 64 << 20;
 
     /** A packet that does not decompress; the message says why. */
     static final class DecodeException extends Exception {
@@ -50,11 +53,18 @@ final class Codec implements AutoCloseable {
 
     private int unzstd(byte[] src, int off, int len) throws DecodeException {
         if (zstdIn == null) zstdIn = new ZstdDecompressCtx();
-        long declared = len >= 4 ? Zstd.getFrameContentSize(src, off, len) : -2;
+        long declared;
+        try {
+            declared = len >= 4 ? Zstd.getFrameContentSize(src, off, len) : -2;
+        } catch (ZstdException e) {
+            declared = -2;
+        }
         if (declared == -2 || declared < -2) throw new DecodeException(0, "not a ZSTD frame (bad magic or frame header)", null);
         if (declared > MAX_PACKET_BYTES) throw new DecodeException(0, "ZSTD frame declares " + declared + " bytes, over the limit of " + MAX_PACKET_BYTES, null);
-        // the content size is optional in a ZSTD frame: without it, grow the output until it fits
-        int cap = declared >= 0 ? (int) declared : Math.min(MAX_PACKET_BYTES, Math.max(1 << 16, len * 8));
+        // the content size is optional in a ZSTD frame and may be corrupt: start from a guess tied to
+        // the compressed size and grow only when the data really decodes further
+        long limit = declared >= 0 ? declared : MAX_PACKET_BYTES;
+        int cap = (int) Math.min(limit, Math.max(1 << 16, len * 16L));
         while (true) {
             out.ensure(Math.max(cap, 1));
             try {
@@ -64,10 +74,10 @@ final class Codec implements AutoCloseable {
             } catch (ZstdException e) {
                 zstdIn.reset();
                 boolean tooSmall = e.getErrorCode() == Zstd.errDstSizeTooSmall();
-                if (!tooSmall || declared >= 0 || cap >= MAX_PACKET_BYTES) {
+                if (!tooSmall || cap >= limit) {
                     throw new DecodeException(0, "ZSTD frame does not decode: " + e.getMessage(), e);
                 }
-                cap = (int) Math.min(MAX_PACKET_BYTES, cap * 4L);
+                cap = (int) Math.min(limit, cap * 4L);
             }
         }
     }

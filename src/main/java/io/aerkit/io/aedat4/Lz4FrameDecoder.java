@@ -59,7 +59,8 @@ final class Lz4FrameDecoder {
         if (hc != expectHc) throw new Lz4FormatException(4 + descLen, "LZ4 frame header checksum mismatch");
         if (hasDict) throw new Lz4FormatException(4, "LZ4 frame needs an external dictionary, which AEDAT 4.0 never uses");
         if (contentSize > maxOutput) throw new Lz4FormatException(6, "LZ4 frame declares " + contentSize + " bytes, over the limit of " + maxOutput);
-        out.ensure(contentSize >= 0 ? (int) contentSize : Math.min(maxOutput, Math.max(len * 4, 1 << 16)));
+        // LZ4 expands at most ~255x: never allocate more than that from a declared size
+        out.ensure((int) Math.min(contentSize >= 0 ? contentSize : maxOutput, Math.max(len * 4L, 1 << 16)));
         int sp = off + 4 + descLen + 1;
         int dp = 0;
         while (true) {
