@@ -22,7 +22,7 @@ final class EcdImages {
             }
             case BufferedImage.TYPE_USHORT_GRAY -> {
                 short[] src = ((DataBufferUShort) img.getRaster().getDataBuffer()).getData();
-                return Frame.of16Bit(tUs, tUs, w, h, 1, 0, 0, src.clone());
+                return Frame.of16Bit(tUs, tUs, tUs, w, h, 1, 0, 0, src.clone());
             }
             default -> {
                 // colour or palette PNGs: read the RGB values and store them as BGR
