@@ -50,6 +50,8 @@ abstract class PropheseeFormat implements FormatProvider {
             PropheseeHeader h = header(head);
             String v = h.evtVersion();
             if ("2.0".equals(v)) return 100;
+            // EVT 2.1 is recognised only to say clearly that it is not supported
+            if ("2.1".equals(v)) return 10;
             if (v == null && h.lines() > 0 && h.camera().toLowerCase().contains("gen3") && !datTypeAndSize(head, h)) return 50;
             return 0;
         }
@@ -57,6 +59,9 @@ abstract class PropheseeFormat implements FormatProvider {
         @Override
         public RecordingReader openReader(Path path, ReadOptions options) throws IOException {
             PropheseeHeader h = header(readHead(path));
+            if ("2.1".equals(h.evtVersion())) {
+                throw new RecordingFormatException(path, 0, "EVT 2.1 (64-bit vectorised words) is not supported; only EVT 2.0 and 3.0");
+            }
             return new PropheseeReader(path, options, name(), new Evt2Decoder(), h, h.length());
         }
     }

@@ -64,6 +64,13 @@ class PropheseeBadInputTest {
     }
 
     @Test
+    void evt21IsRefusedByName() throws Exception {
+        Path f = evt2File("% evt 2.1\n% geometry 64x48\n", words(0x80000001, 0x10000000));
+        RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> Formats.open(f).close());
+        assertTrue(e.getMessage().contains("EVT 2.1") && e.getMessage().contains("not supported"), e.getMessage());
+    }
+
+    @Test
     void impossibleSensorSizeInHeader() throws Exception {
         Path f = evt2File("% evt 2.0\n% format EVT2;width=0;height=480\n", words(0x80000001));
         RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> Formats.open(f).close());
