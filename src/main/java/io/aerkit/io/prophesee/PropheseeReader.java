@@ -146,9 +146,9 @@ public final class PropheseeReader extends AbstractRecordingReader {
         if (drops == dropped) clamped += decoder.clamped;
         decoder.clamped = 0;
         decoder.flushCounts(drops);
-        long[] ts = ev.timestamps();
         long m = maxTime;
-        for (int i = before, n = ev.size(); i < n; i++) m = Math.max(m, ts[i]);
+        // the decoders never let event time go back, so the chunk's last event holds its maximum
+        if (ev.size() > before) m = Math.max(m, ev.timestamps()[ev.size() - 1]);
         TriggerPacket tr = chunk.triggers();
         for (int i = 0; i < tr.size(); i++) m = Math.max(m, tr.t(i));
         maxTime = m;
