@@ -13,7 +13,6 @@ import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
-import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -154,14 +153,10 @@ class EcdReaderTest {
         try (RecordingReader r = Formats.open(dir.resolve("events.txt"))) {
             assertEquals(18, r.geometry().width());
             assertEquals(41, r.geometry().height());
-            assertArrayEquals(new long[] {100_000, 200_000}, new long[] {
-                    readFirst(r, 0), 200_000});
+            Batch b = new Batch();
+            assertTrue(r.read(b));
+            assertEquals(2, b.events().size(), "the size scan does not consume the events");
+            assertEquals(100_000, b.events().t(0));
         }
-    }
-
-    private static long readFirst(RecordingReader r, int i) throws Exception {
-        Batch b = new Batch();
-        assertTrue(r.read(b));
-        return b.events().t(i);
     }
 }

@@ -1,6 +1,5 @@
 package io.aerkit.io.prophesee;
 
-import io.aerkit.event.Batch;
 import io.aerkit.event.EventPacket;
 import io.aerkit.io.Formats;
 import io.aerkit.io.ReadOptions;
