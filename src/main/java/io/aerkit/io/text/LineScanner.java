@@ -108,6 +108,12 @@ public final class LineScanner implements Closeable {
         else fill += r;
     }
 
+    /** The first non-blank byte of the current line, or -1 for a blank line. */
+    public int firstChar() {
+        for (int i = lineStart; i < lineEnd; i++) if (buf[i] != ' ' && buf[i] != '\t') return buf[i];
+        return -1;
+    }
+
     /** True when the current line is empty or blank. */
     public boolean isBlank() {
         for (int i = lineStart; i < lineEnd; i++) if (buf[i] != ' ' && buf[i] != '\t') return false;

@@ -133,8 +133,9 @@ public abstract class TextEventReader extends AbstractRecordingReader {
                 idxComplete = true;
                 return n > 0;
             }
-            if (s.isBlank() || s.startsWith('#')) continue;
-            if (!seconds && s.startsWith('t')) continue;
+            int c = s.firstChar();
+            // blank and comment lines; CSV's column header is the only line starting with a letter
+            if (c < 0 || c == '#' || (!seconds && c == 't')) continue;
             long t = seconds ? s.nextSecondsAsMicros(separator, "a time in seconds") : s.nextLong(separator, "a time in µs");
             long x = s.nextLong(separator, "x");
             long y = s.nextLong(separator, "y");
