@@ -12,7 +12,10 @@ import net.jqwik.api.Arbitrary;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.Provide;
+import net.jqwik.api.lifecycle.AddLifecycleHook;
 import net.jqwik.api.lifecycle.AfterProperty;
+import net.jqwik.api.lifecycle.LifecycleContext;
+import net.jqwik.api.lifecycle.SkipExecutionHook;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
@@ -64,12 +67,15 @@ class ReaderFuzzTest {
     Arbitrary<Long> seeds() { return Arbitraries.longs(); }
 
     @Property(tries = 60, seed = "20261213")
+    @AddLifecycleHook(SkipWithoutSharedData.class)
     void evt2(@ForAll("seeds") long s) throws Exception { fuzz(0, s); }
 
     @Property(tries = 60, seed = "20261214")
+    @AddLifecycleHook(SkipWithoutSharedData.class)
     void evt3(@ForAll("seeds") long s) throws Exception { fuzz(1, s); }
 
     @Property(tries = 60, seed = "20261215")
+    @AddLifecycleHook(SkipWithoutSharedData.class)
     void dat(@ForAll("seeds") long s) throws Exception { fuzz(2, s); }
 
     @Property(tries = 60, seed = "20261216")
@@ -106,6 +112,14 @@ class ReaderFuzzTest {
         }
         Files.delete(work);
         work = null;
+    }
+
+    /** Skips a property (not each of its tries, which jqwik would count as rejections) without ../shared/data. */
+    public static final class SkipWithoutSharedData implements SkipExecutionHook {
+        @Override
+        public SkipResult shouldBeSkipped(LifecycleContext context) {
+            return Files.isDirectory(TestData.ROOT) ? SkipResult.doNotSkip() : SkipResult.skip("skipped: ../shared/data is absent");
+        }
     }
 
     /** One to eight mutations of a copy of {@code src}. */
