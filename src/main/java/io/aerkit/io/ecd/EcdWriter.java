@@ -54,6 +54,7 @@ public final class EcdWriter implements RecordingWriter {
     }
 
     /** What the format could not hold, by kind. */
+    @Override
     public DropCounts skipped() { return skipped; }
 
     @Override

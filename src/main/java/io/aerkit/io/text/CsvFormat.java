@@ -124,7 +124,8 @@ public final class CsvFormat implements FormatProvider {
         }
 
         /** Frames, IMU samples and triggers given to the writer, which CSV does not hold. */
-        public DropCounts skipped() { return skipped; }
+        @Override
+    public DropCounts skipped() { return skipped; }
 
         @Override
         public void write(Batch batch) throws IOException {
