@@ -92,6 +92,32 @@ class EcdAedat4RoundTripTest {
     }
 
     @Test
+    void seekInAnEcdFolderMovesEveryStream() throws Exception {
+        Content src = Content.of(TestData.file("real/aestream_davis.aedat4"));
+        Path ecd = dir.resolve("ecd");
+        src.writeTo(Formats.byName("ECD").openWriter(ecd, WriteOptions.of(src.geometry())));
+        long target = src.frames().get(1).timestampUs();
+        try (RecordingReader r = Formats.open(ecd)) {
+            r.seek(target);
+            EventPacket e = new EventPacket();
+            int frames = 0;
+            int imu = 0;
+            Batch b = new Batch();
+            while (r.read(b)) {
+                e.addAll(b.events());
+                frames += b.frames().size();
+                imu += b.imu().size();
+            }
+            int first = src.events().lowerBound(target);
+            assertTrue(src.events().slice(first, src.events().size()).contentEquals(e));
+            assertEquals(src.frames().size() - 1, frames);
+            int imuAfter = 0;
+            for (int i = 0; i < src.imu().size(); i++) if (src.imu().t(i) >= target) imuAfter++;
+            assertEquals(imuAfter, imu);
+        }
+    }
+
+    @Test
     void aedat4ThroughCsvKeepsTheEvents() throws Exception {
         Content src = Content.of(TestData.file("real/aestream_davis.aedat4"));
         Path csv = dir.resolve("e.csv");
