@@ -3,6 +3,8 @@ package io.aerkit.io.prophesee;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.TriggerPacket;
 
+import java.nio.ByteBuffer;
+
 /**
  * DAT CD records of 8 bytes: u32 timestamp, u32 data with x in bits 0–13, y in 14–27 and
  * polarity in 28–31. The 32-bit timestamp wraps after 71.6 minutes: a timestamp that falls by more
@@ -19,7 +21,7 @@ final class DatDecoder extends WordDecoder {
     @Override int maxEventsPerWord() { return 1; }
 
     @Override
-    void decode(byte[] buf, int from, int to, EventPacket out, TriggerPacket triggers) {
+    void decode(ByteBuffer buf, int from, int to, EventPacket out, TriggerPacket triggers) {
         long[] ts = out.timestamps();
         short[] xs = out.xs();
         short[] ys = out.ys();

@@ -3,6 +3,8 @@ package io.aerkit.io.prophesee;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.TriggerPacket;
 
+import java.nio.ByteBuffer;
+
 /**
  * EVT 2.0: little-endian 32-bit words, type in bits 28–31. CD_OFF (0) / CD_ON (1) carry the 6 low
  * timestamp bits (22–27), x (11–21) and y (0–10); TIME_HIGH (8) the upper 28 bits; EXT_TRIGGER
@@ -27,7 +29,7 @@ final class Evt2Decoder extends WordDecoder {
     @Override int maxEventsPerWord() { return 1; }
 
     @Override
-    void decode(byte[] buf, int from, int to, EventPacket out, TriggerPacket triggers) {
+    void decode(ByteBuffer buf, int from, int to, EventPacket out, TriggerPacket triggers) {
         long[] ts = out.timestamps();
         short[] xs = out.xs();
         short[] ys = out.ys();

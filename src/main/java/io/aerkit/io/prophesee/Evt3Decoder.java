@@ -3,6 +3,8 @@ package io.aerkit.io.prophesee;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.TriggerPacket;
 
+import java.nio.ByteBuffer;
+
 /**
  * EVT 3.0: little-endian 16-bit words, type in bits 12–15, decoded as a state machine. ADDR_Y (0)
  * sets the row; ADDR_X (2) emits one event (polarity bit 11); VECT_BASE_X (3) sets the column and
@@ -38,7 +40,7 @@ final class Evt3Decoder extends WordDecoder {
     @Override int maxEventsPerWord() { return 12; }
 
     @Override
-    void decode(byte[] buf, int from, int to, EventPacket out, TriggerPacket triggers) {
+    void decode(ByteBuffer buf, int from, int to, EventPacket out, TriggerPacket triggers) {
         long[] ts = out.timestamps();
         short[] xs = out.xs();
         short[] ys = out.ys();

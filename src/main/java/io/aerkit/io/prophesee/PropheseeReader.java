@@ -6,13 +6,11 @@ import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.event.TriggerPacket;
 import io.aerkit.io.AbstractRecordingReader;
-import io.aerkit.io.FileWindow;
 import io.aerkit.io.ReadOptions;
 import io.aerkit.io.RecordingFormatException;
 
 import java.io.IOException;
 import java.nio.ByteBuffer;
-import java.nio.ByteOrder;
 import java.nio.file.Path;
 
 /**
@@ -26,11 +24,12 @@ import java.nio.file.Path;
  * file ({@link SeekIndex}); seeking past what was indexed decodes forward, discarding, to build it.
  */
 public final class PropheseeReader extends AbstractRecordingReader {
-    private static final int WINDOW_BYTES = 1 << 21;
+    /** Upper bound of one chunk of words (the chunk also bounds the decoded events). */
+    private static final int MAX_CHUNK_BYTES = 1 << 21;
 
     private final String format;
     private final WordDecoder decoder;
-    private final FileWindow window;
+    private final MappedWindow window;
     private final PropheseeHeader header;
     private final long dataStart;
     private final int chunkBytes;
@@ -51,8 +50,8 @@ public final class PropheseeReader extends AbstractRecordingReader {
         int wb = decoder.wordBytes();
         // a chunk's events must fit in memory whatever the words say: bound words × events per word
         int maxWords = Math.max(1, (1 << 16) / decoder.maxEventsPerWord());
-        this.chunkBytes = Math.min(WINDOW_BYTES / wb, maxWords) * wb;
-        this.window = new FileWindow(path, WINDOW_BYTES, ByteOrder.LITTLE_ENDIAN);
+        this.chunkBytes = Math.min(MAX_CHUNK_BYTES / wb, maxWords) * wb;
+        this.window = new MappedWindow(path);
         try {
             this.t0 = header.t0(path);
             this.index = new SeekIndex(decoder.stateSize());
@@ -118,7 +117,7 @@ public final class PropheseeReader extends AbstractRecordingReader {
         long offset = window.position();
         int wb = decoder.wordBytes();
         ByteBuffer buf = window.buffer();
-        // refill only when less than a word is left, so the window is not compacted (copied) often
+        // move the mapping only when less than a word is left in it
         if (buf.remaining() < wb) {
             window.require(chunkBytes);
             buf = window.buffer();
@@ -141,7 +140,7 @@ public final class PropheseeReader extends AbstractRecordingReader {
         int before = ev.size();
         ev.ensureCapacity(before + avail / wb * decoder.maxEventsPerWord());
         int pos = buf.position();
-        decoder.decode(buf.array(), buf.arrayOffset() + pos, buf.arrayOffset() + pos + avail, ev, chunk.triggers());
+        decoder.decode(buf, pos, pos + avail, ev, chunk.triggers());
         buf.position(pos + avail);
         if (drops == dropped) clamped += decoder.clamped;
         decoder.clamped = 0;

@@ -6,10 +6,11 @@ import io.aerkit.event.TriggerPacket;
 
 import java.lang.invoke.MethodHandles;
 import java.lang.invoke.VarHandle;
+import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 
 /**
- * The decode step of a Prophesee reader: turns whole words of a byte array into events written
+ * The decode step of a Prophesee reader: turns whole words of a (mapped) buffer into events written
  * straight into an {@link EventPacket}'s raw arrays. All state that carries across words (time
  * base, current row, ...) lives in fields, so a chunk can end anywhere on a word boundary and the
  * state can be saved into and restored from a seek index.
@@ -18,8 +19,8 @@ import java.nio.ByteOrder;
  * chunk, so the hot loop never touches a map.
  */
 abstract class WordDecoder {
-    static final VarHandle INT_LE = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.LITTLE_ENDIAN);
-    static final VarHandle SHORT_LE = MethodHandles.byteArrayViewVarHandle(short[].class, ByteOrder.LITTLE_ENDIAN);
+    static final VarHandle INT_LE = MethodHandles.byteBufferViewVarHandle(int[].class, ByteOrder.LITTLE_ENDIAN);
+    static final VarHandle SHORT_LE = MethodHandles.byteBufferViewVarHandle(short[].class, ByteOrder.LITTLE_ENDIAN);
 
     /** Sensor bounds; events outside are dropped as "outside_sensor". */
     int width = 1 << 14;
@@ -43,10 +44,10 @@ abstract class WordDecoder {
     abstract int maxEventsPerWord();
 
     /**
-     * Decodes the words in {@code buf[from, to)} ({@code to - from} a multiple of {@link #wordBytes()}),
+     * Decodes the words at absolute indices {@code [from, to)} of {@code buf} ({@code to - from} a multiple of {@link #wordBytes()}),
      * appending events to {@code out} (whose capacity the caller made large enough) and triggers.
      */
-    abstract void decode(byte[] buf, int from, int to, EventPacket out, TriggerPacket triggers);
+    abstract void decode(ByteBuffer buf, int from, int to, EventPacket out, TriggerPacket triggers);
 
     /** Number of longs {@link #save} writes. */
     abstract int stateSize();
