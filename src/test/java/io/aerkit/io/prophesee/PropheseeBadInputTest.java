@@ -64,6 +64,22 @@ class PropheseeBadInputTest {
     }
 
     @Test
+    void headerOnlyFilesHaveNoEvents() throws Exception {
+        Path f = evt2File("% evt 2.0\n% geometry 64x48\n", new byte[0]);
+        try (RecordingReader r = Formats.open(f)) {
+            assertEquals(0, TestData.readAll(r).size());
+            r.seek(100);
+            assertEquals(false, r.read(new Batch()));
+        }
+        Path d = dir.resolve("empty.dat");
+        Files.write(d, concat("% Version 2\n% Width 8\n% Height 8\n".getBytes(StandardCharsets.US_ASCII), new byte[] {12, 8}));
+        try (RecordingReader r = Formats.open(d)) {
+            assertEquals("DAT", r.format());
+            assertEquals(0, TestData.readAll(r).size());
+        }
+    }
+
+    @Test
     void evt21IsRefusedByName() throws Exception {
         Path f = evt2File("% evt 2.1\n% geometry 64x48\n", words(0x80000001, 0x10000000));
         RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> Formats.open(f).close());
