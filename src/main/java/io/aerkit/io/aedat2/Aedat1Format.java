@@ -1,0 +1,26 @@
+package io.aerkit.io.aedat2;
+
+import io.aerkit.io.FormatProvider;
+import io.aerkit.io.ReadOptions;
+import io.aerkit.io.RecordingReader;
+
+import java.io.IOException;
+import java.nio.file.Path;
+
+/**
+ * AEDAT 1.0 (jAER's first format, 16-bit addresses): read only. The reader decides the record size
+ * again from the whole header and the body, so a mislabelled probe still decodes correctly.
+ */
+public class Aedat1Format implements FormatProvider {
+    @Override public String name() { return "AEDAT1.0"; }
+
+    @Override
+    public int probe(Path path, byte[] head) {
+        return Aedat2Format.versionGuess(head) == 6 ? Aedat2Format.score(head) : 0;
+    }
+
+    @Override
+    public RecordingReader openReader(Path path, ReadOptions options) throws IOException {
+        return new Aedat2Reader(path, options, Aedat2Options.fromSystemProperties());
+    }
+}
