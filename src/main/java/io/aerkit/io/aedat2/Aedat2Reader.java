@@ -3,13 +3,13 @@ package io.aerkit.io.aedat2;
 import io.aerkit.event.Batch;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.Frame;
-import io.aerkit.event.ImuPacket;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.event.TriggerPacket;
 import io.aerkit.io.AbstractRecordingReader;
 import io.aerkit.io.FileWindow;
 import io.aerkit.io.ReadOptions;
 import io.aerkit.io.RecordingFormatException;
+import io.aerkit.io.ResumeIndex;
 
 import java.io.IOException;
 import java.lang.invoke.MethodHandles;
@@ -17,7 +17,6 @@ import java.lang.invoke.VarHandle;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.file.Path;
-import java.util.List;
 
 /**
  * Reads jAER AEDAT 1.0 (big-endian int16 address + int32 timestamp) and 2.0 (int32 + int32)
@@ -49,8 +48,6 @@ public final class Aedat2Reader extends AbstractRecordingReader {
     private final int chunkRecords;
     private final ApsFrameAssembler aps;
     private final ImuAssembler imu = new ImuAssembler();
-    private final ImuPacket imuScratch = new ImuPacket();
-    private final TriggerPacket trigScratch = new TriggerPacket();
 
     // decoder state (saved in the index at each chunk start)
     private long wraps;
@@ -60,7 +57,8 @@ public final class Aedat2Reader extends AbstractRecordingReader {
     private long lastFrame = Long.MIN_VALUE;
     private long lastTrig = Long.MIN_VALUE;
 
-    private final ChunkIndex index = new ChunkIndex();
+    /** State words: wraps, lastRaw, lastEv, lastImu, lastFrame, lastTrig. */
+    private final ResumeIndex index = new ResumeIndex(6);
     /** Everything before this offset was decoded once: drops there are not counted again. */
     private long countedUpTo;
     private boolean endCounted;
@@ -91,7 +89,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         onValue = opt.onValue(chip);
         chunkRecords = (WINDOW / 2) / recordBytes;
         aps = chip.davis() ? new ApsFrameAssembler(geometry.width(), geometry.height()) : null;
-        index.reset(header.bytes());
+        index.reset(header.bytes(), 0, -1, Long.MIN_VALUE, Long.MIN_VALUE, Long.MIN_VALUE, Long.MIN_VALUE);
         countedUpTo = header.bytes();
     }
 
@@ -166,7 +164,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         long end = win.position();
         if (fresh) index.setEnd(end);
         countedUpTo = Math.max(countedUpTo, end);
-        if (seekTarget != Long.MIN_VALUE && !dropBefore(chunk, seekTarget)) seekTarget = Long.MIN_VALUE;
+        if (seekTarget != Long.MIN_VALUE && !ResumeIndex.dropBefore(chunk, seekTarget)) seekTarget = Long.MIN_VALUE;
         return true;
     }
 
@@ -299,50 +297,15 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         chunk.frames().add(f);
     }
 
-    /** Removes data before {@code t} from a chunk decoded after a seek; true when it removed any. */
-    private boolean dropBefore(Batch chunk, long t) {
-        boolean any = false;
-        EventPacket ev = chunk.events();
-        int cut = ev.lowerBound(t);
-        if (cut > 0) {
-            int rest = ev.size() - cut;
-            System.arraycopy(ev.timestamps(), cut, ev.timestamps(), 0, rest);
-            System.arraycopy(ev.xs(), cut, ev.xs(), 0, rest);
-            System.arraycopy(ev.ys(), cut, ev.ys(), 0, rest);
-            System.arraycopy(ev.polarities(), cut, ev.polarities(), 0, rest);
-            ev.setSize(rest);
-            any = true;
-        }
-        List<Frame> fr = chunk.frames();
-        any |= fr.removeIf(f -> f.timestampUs() < t);
-        ImuPacket im = chunk.imu();
-        if (im.size() > 0 && im.t(0) < t) {
-            imuScratch.clear();
-            for (int i = 0; i < im.size(); i++) if (im.t(i) >= t) imuScratch.addFrom(im, i);
-            im.clear();
-            im.addAll(imuScratch);
-            any = true;
-        }
-        TriggerPacket tr = chunk.triggers();
-        if (tr.size() > 0 && tr.t(0) < t) {
-            trigScratch.clear();
-            for (int i = 0; i < tr.size(); i++) if (tr.t(i) >= t) trigScratch.add(tr.t(i), tr.type(i));
-            tr.clear();
-            tr.addAll(trigScratch);
-            any = true;
-        }
-        return any || chunk.isEmpty();
-    }
-
     @Override
     public void seek(long timeUs) throws IOException {
         int e = index.entryBefore(timeUs);
-        wraps = index.wraps(e);
-        lastRaw = index.lastRaw(e);
-        lastEv = index.lastEv(e);
-        lastImu = index.lastImu(e);
-        lastFrame = index.lastFrame(e);
-        lastTrig = index.lastTrig(e);
+        wraps = index.state(e, 0);
+        lastRaw = index.state(e, 1);
+        lastEv = index.state(e, 2);
+        lastImu = index.state(e, 3);
+        lastFrame = index.state(e, 4);
+        lastTrig = index.state(e, 5);
         if (aps != null) aps.clear();
         imu.clear();
         win.seek(index.offset(e));
