@@ -63,11 +63,13 @@ public record Aedat2Header(long bytes, String version, String aeChip, int addres
             } else if (line.startsWith(SIZE_KEY)) {
                 String[] wh = line.substring(SIZE_KEY.length()).trim().split("x");
                 if (wh.length != 2) throw new RecordingFormatException(path, lineStart, "corrupt header: expected '" + SIZE_KEY + " WxH', got '" + line + "'");
-                w = (int) parseLong(path, lineStart, wh[0].trim());
-                h = (int) parseLong(path, lineStart, wh[1].trim());
-                if (w <= 0 || h <= 0 || w > 32767 || h > 32767) {
-                    throw new RecordingFormatException(path, lineStart, "corrupt header: impossible sensor size " + w + "x" + h);
+                long lw = parseLong(path, lineStart, wh[0].trim());
+                long lh = parseLong(path, lineStart, wh[1].trim());
+                if (lw <= 0 || lh <= 0 || lw > 32767 || lh > 32767) {
+                    throw new RecordingFormatException(path, lineStart, "corrupt header: impossible sensor size " + lw + "x" + lh);
                 }
+                w = (int) lw;
+                h = (int) lh;
             } else if (line.startsWith("#End Of ASCII Header")) {
                 break;
             }
