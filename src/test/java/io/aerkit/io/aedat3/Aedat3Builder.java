@@ -83,6 +83,61 @@ final class Aedat3Builder {
         return this;
     }
 
+    /** AEDAT4 trigger type → libcaer special event type. */
+    static int specialType(int trigger) {
+        return new int[] {1, 2, 3, 4, 12, 13, 14, 15, 16, 17}[trigger];
+    }
+
+    /**
+     * Encodes a batch as cAER would: for each window of about {@code perWindow} events, one packet per
+     * stream and per overflow epoch (ts = t &amp; 0x7FFFFFFF, tsOverflow = t &gt;&gt;&gt; 31), with a
+     * TIMESTAMP_WRAP special event when the epoch advances. 8-bit frames become 16-bit (v &lt;&lt; 8).
+     */
+    Aedat3Builder fromBatch(io.aerkit.event.Batch b, int perWindow) {
+        io.aerkit.event.EventPacket ev = b.events();
+        long lastEpoch = -1;
+        int ti = 0, ii = 0, fi = 0;
+        for (int start = 0; start < ev.size() || ti < b.triggers().size() || ii < b.imu().size() || fi < b.frames().size(); start += perWindow) {
+            int end = Math.min(ev.size(), start + perWindow);
+            long limit = end < ev.size() ? ev.t(end) : Long.MAX_VALUE;
+            for (int i = start; i < end; ) {
+                long epoch = ev.t(i) >>> 31;
+                if (lastEpoch >= 0 && epoch != lastEpoch) special((int) epoch, new int[][] {{0, 0}});
+                lastEpoch = epoch;
+                int j = i;
+                while (j < end && ev.t(j) >>> 31 == epoch) j++;
+                int[][] e = new int[j - i][];
+                for (int k = i; k < j; k++) e[k - i] = new int[] {ev.x(k), ev.y(k), ev.on(k) ? 1 : 0, (int) (ev.t(k) & 0x7FFFFFFF), 1};
+                polarity((int) epoch, e.length, e);
+                i = j;
+            }
+            while (ti < b.triggers().size() && b.triggers().t(ti) < limit) {
+                long t = b.triggers().t(ti);
+                special((int) (t >>> 31), new int[][] {{specialType(b.triggers().type(ti)), (int) (t & 0x7FFFFFFF)}});
+                ti++;
+            }
+            while (ii < b.imu().size() && b.imu().t(ii) < limit) {
+                io.aerkit.event.ImuPacket m = b.imu();
+                long t = m.t(ii);
+                imu6((int) (t >>> 31), new int[] {(int) (t & 0x7FFFFFFF)},
+                        new float[][] {{m.ax(ii), m.ay(ii), m.az(ii), m.gx(ii), m.gy(ii), m.gz(ii), m.temperature(ii)}});
+                ii++;
+            }
+            while (fi < b.frames().size() && b.frames().get(fi).timestampUs() < limit) {
+                io.aerkit.event.Frame f = b.frames().get(fi++);
+                long es = f.exposureStartUs(), ee = f.exposureEndUs();
+                if (es >>> 31 != ee >>> 31) throw new IllegalArgumentException("exposure across an overflow epoch");
+                short[] px = new short[f.width() * f.height()];
+                for (int y = 0; y < f.height(); y++) for (int x = 0; x < f.width(); x++) {
+                    px[y * f.width() + x] = (short) (f.sample(x, y, 0) << (f.bitsPerSample() == 8 ? 8 : 0));
+                }
+                frames((int) (es >>> 31), f.width(), f.height(), f.width(), f.height(),
+                        new int[][] {{(int) (es & 0x7FFFFFFF), (int) (ee & 0x7FFFFFFF)}}, new short[][] {px});
+            }
+        }
+        return this;
+    }
+
     byte[] bytes() { return out.toByteArray(); }
 
     Path save(Path p) throws IOException { return Files.write(p, bytes()); }
