@@ -168,13 +168,6 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         return true;
     }
 
-    private long time(int t32) {
-        long u = t32 & 0xFFFFFFFFL;
-        if (u < lastRaw && lastRaw - u > HALF) wraps += 1L << 32;
-        lastRaw = u;
-        return wraps + u + header.tsOffsetUs();
-    }
-
     private void decodeDvs128(byte[] a, int p, int n, Batch chunk, boolean count) {
         EventPacket ev = chunk.events();
         int k = ev.size();
@@ -183,13 +176,21 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         short[] xs = swap ? ev.ys() : ev.xs();
         short[] ys = swap ? ev.xs() : ev.ys();
         byte[] ps = ev.polarities();
-        int rb = recordBytes;
-        int special = rb == 6 ? 0x8000 : 0x80008000;
+        final int rb = recordBytes;
+        final boolean wide = rb == 8;
+        final int special = wide ? 0x80008000 : 0x8000;
+        final long offset = header.tsOffsetUs();
+        final int w = rawW, h = rawH, xa = xA, xs1 = xS, ya = yA, ys1 = yS, onv = onValue ^ 1;
+        // the loop keeps the decoder state in locals (C2 does not keep fields in registers across stores)
+        long wr = wraps, last = lastRaw, lastT = lastEv;
         long outOfOrder = 0;
         long outside = 0;
         for (int r = 0; r < n; r++, p += rb) {
-            int addr = rb == 6 ? ((short) SHORT_BE.get(a, p)) & 0xFFFF : (int) INT_BE.get(a, p);
-            long t = time((int) INT_BE.get(a, p + rb - 4));
+            int addr = wide ? (int) INT_BE.get(a, p) : ((short) SHORT_BE.get(a, p)) & 0xFFFF;
+            long u = ((int) INT_BE.get(a, p + rb - 4)) & 0xFFFFFFFFL;
+            if (u < last && last - u > HALF) wr += 1L << 32;
+            last = u;
+            long t = wr + u + offset;
             if ((addr & special) != 0) {
                 int low = addr & 0xFF;
                 trigger(chunk, t, low >= 1 && low <= 10 ? low - 1 : TriggerPacket.EXTERNAL_SIGNAL_PULSE, count);
@@ -197,15 +198,18 @@ public final class Aedat2Reader extends AbstractRecordingReader {
             }
             int rx = (addr >>> 1) & 0x7F;
             int ry = (addr >>> 8) & 0x7F;
-            if (t < lastEv) { outOfOrder++; continue; }
-            if (rx >= rawW || ry >= rawH) { outside++; continue; }
-            lastEv = t;
+            if (t < lastT) { outOfOrder++; continue; }
+            if (rx >= w || ry >= h) { outside++; continue; }
+            lastT = t;
             ts[k] = t;
-            xs[k] = (short) (xA + xS * rx);
-            ys[k] = (short) (yA + yS * ry);
-            ps[k] = (byte) (((addr & 1) ^ onValue) ^ 1);
+            xs[k] = (short) (xa + xs1 * rx);
+            ys[k] = (short) (ya + ys1 * ry);
+            ps[k] = (byte) ((addr & 1) ^ onv);
             k++;
         }
+        wraps = wr;
+        lastRaw = last;
+        lastEv = lastT;
         ev.setSize(k);
         if (count) {
             dropped.add("out_of_order", outOfOrder);
@@ -221,22 +225,28 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         short[] xs = swap ? ev.ys() : ev.xs();
         short[] ys = swap ? ev.xs() : ev.ys();
         byte[] ps = ev.polarities();
+        final long offset = header.tsOffsetUs();
+        final int w = rawW, h = rawH, xa = xA, xs1 = xS, ya = yA, ys1 = yS, onv = onValue ^ 1;
+        long wr = wraps, last = lastRaw, lastT = lastEv;
         long outOfOrder = 0;
         long outside = 0;
         for (int r = 0; r < n; r++, p += 8) {
             int addr = (int) INT_BE.get(a, p);
-            long t = time((int) INT_BE.get(a, p + 4));
+            long u = ((int) INT_BE.get(a, p + 4)) & 0xFFFFFFFFL;
+            if (u < last && last - u > HALF) wr += 1L << 32;
+            last = u;
+            long t = wr + u + offset;
             int rx = (addr >>> 12) & 1023;
             int ry = (addr >>> 22) & 511;
             if (addr >= 0) {
                 if ((addr & 0x400) != 0) { davisSpecial(chunk, addr, t, count); continue; }
-                if (t < lastEv) { outOfOrder++; continue; }
-                if (rx >= rawW || ry >= rawH) { outside++; continue; }
-                lastEv = t;
+                if (t < lastT) { outOfOrder++; continue; }
+                if (rx >= w || ry >= h) { outside++; continue; }
+                lastT = t;
                 ts[k] = t;
-                xs[k] = (short) (xA + xS * rx);
-                ys[k] = (short) (yA + yS * ry);
-                ps[k] = (byte) ((((addr >>> 11) & 1) ^ onValue) ^ 1);
+                xs[k] = (short) (xa + xs1 * rx);
+                ys[k] = (short) (ya + ys1 * ry);
+                ps[k] = (byte) (((addr >>> 11) & 1) ^ onv);
                 k++;
             } else if ((addr & 0xC00) == 0xC00) {
                 if (imu.word(addr, t, chunk.imu(), lastImu, dropped, count)) lastImu = chunk.imu().t(chunk.imu().size() - 1);
@@ -244,6 +254,9 @@ public final class Aedat2Reader extends AbstractRecordingReader {
                 apsSample(chunk, addr, rx, ry, t, count);
             }
         }
+        wraps = wr;
+        lastRaw = last;
+        lastEv = lastT;
         ev.setSize(k);
         if (count) {
             dropped.add("out_of_order", outOfOrder);

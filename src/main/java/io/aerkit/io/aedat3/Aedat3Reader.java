@@ -174,7 +174,10 @@ public final class Aedat3Reader extends AbstractRecordingReader {
     private void polarity(PacketHeader h, int n, long base, Batch chunk, boolean count) throws IOException {
         EventPacket ev = chunk.events();
         long invalid = 0, order = 0, outside = 0, badTime = 0;
-        int w = geometry.width(), hh = geometry.height();
+        final int w = geometry.width(), hh = geometry.height();
+        final long b0 = base + resetBase;
+        // state in locals for the loop (C2 keeps locals, not fields, in registers)
+        long lastT = lastEv, maxT = lastAny;
         for (int done = 0; done < n; ) {
             int m = batchOf(n - done, 8);
             ByteBuffer b = need(m * 8);
@@ -186,14 +189,16 @@ public final class Aedat3Reader extends AbstractRecordingReader {
             byte[] ps = ev.polarities();
             for (int i = 0; i < m; i++, p += 8) {
                 int data = b.getInt(p);
+                int t32 = b.getInt(p + 4);
                 if ((data & 1) == 0) { invalid++; continue; }
-                long t = time(base, b.getInt(p + 4));
-                if (t == Long.MIN_VALUE) { badTime++; continue; }
-                if (t < lastEv) { order++; continue; }
+                if (t32 < 0) { badTime++; continue; }
+                long t = b0 + t32;
+                if (t > maxT) maxT = t;
+                if (t < lastT) { order++; continue; }
                 int y = (data >>> 2) & 0x7FFF;
                 int x = data >>> 17;
                 if (x >= w || y >= hh) { outside++; continue; }
-                lastEv = t;
+                lastT = t;
                 ts[k] = t;
                 xs[k] = (short) x;
                 ys[k] = (short) y;
@@ -204,6 +209,8 @@ public final class Aedat3Reader extends AbstractRecordingReader {
             b.position(p);
             done += m;
         }
+        lastEv = lastT;
+        lastAny = maxT;
         if (count) {
             dropped.add("invalid", invalid);
             dropped.add("out_of_order", order);
