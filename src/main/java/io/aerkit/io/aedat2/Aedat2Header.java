@@ -21,13 +21,15 @@ import java.nio.file.Path;
  * @param tsOffsetUs    aerkit's {@code # aerkit-TimestampOffsetUs:} (added to every timestamp), else 0
  * @param sensorWidth   aerkit's {@code # aerkit-SensorSize: WxH}, else 0
  * @param sensorHeight  see sensorWidth
+ * @param camera        aerkit's {@code # aerkit-Camera:} (the source camera's name), else null
  */
 public record Aedat2Header(long bytes, String version, String aeChip, int addressBits, long tsOffsetUs,
-                           int sensorWidth, int sensorHeight) {
+                           int sensorWidth, int sensorHeight, String camera) {
     /** Longest header line accepted; jAER's lines are short, so a longer one means a corrupt header. */
     static final int MAX_LINE = 1 << 20;
     public static final String OFFSET_KEY = "# aerkit-TimestampOffsetUs:";
     public static final String SIZE_KEY = "# aerkit-SensorSize:";
+    public static final String CAMERA_KEY = "# aerkit-Camera:";
 
     /** Parses the header from the start of the file; the window is left at the first record. */
     static Aedat2Header parse(Path path, FileWindow win) throws IOException {
@@ -38,6 +40,7 @@ public record Aedat2Header(long bytes, String version, String aeChip, int addres
         long offset = 0;
         int w = 0;
         int h = 0;
+        String camera = null;
         while (true) {
             long lineStart = win.position();
             if (!win.require(1)) break;
@@ -70,11 +73,13 @@ public record Aedat2Header(long bytes, String version, String aeChip, int addres
                 }
                 w = (int) lw;
                 h = (int) lh;
+            } else if (line.startsWith(CAMERA_KEY)) {
+                camera = line.substring(CAMERA_KEY.length()).trim();
             } else if (line.startsWith("#End Of ASCII Header")) {
                 break;
             }
         }
-        return new Aedat2Header(win.position(), version, chip, bits, offset, w, h);
+        return new Aedat2Header(win.position(), version, chip, bits, offset, w, h, camera);
     }
 
     /**

@@ -79,7 +79,8 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         }
         rawW = header.sensorWidth() > 0 ? header.sensorWidth() : chip.width;
         rawH = header.sensorHeight() > 0 ? header.sensorHeight() : chip.height;
-        String cam = header.aeChip() != null ? header.aeChip().substring(header.aeChip().lastIndexOf('.') + 1) : chip.name();
+        String cam = header.camera() != null && !header.camera().isEmpty() ? header.camera()
+                : header.aeChip() != null ? header.aeChip().substring(header.aeChip().lastIndexOf('.') + 1) : chip.name();
         swap = opt.swapXY();
         geometry = swap ? new SensorGeometry(rawH, rawW, cam) : new SensorGeometry(rawW, rawH, cam);
         xA = opt.flipX() ? rawW - 1 : 0;

@@ -82,6 +82,8 @@ public final class Aedat2Writer implements RecordingWriter {
         String cls = chip.jaerClass;
         h.append("# AEChip: ").append(cls).append("\r\n");
         if (rawW != chip.width || rawH != chip.height) h.append(Aedat2Header.SIZE_KEY).append(' ').append(rawW).append('x').append(rawH).append("\r\n");
+        String cam = geometry.camera().replaceAll("[\\r\\n]", " ").trim();
+        if (!cam.isEmpty()) h.append(Aedat2Header.CAMERA_KEY).append(' ').append(cam).append("\r\n");
         h.append(Aedat2Header.OFFSET_KEY).append(' ').append(t0).append("\r\n");
         // jAER takes the absolute start of the data from this line (ms); t0 is µs since 1970 for DV files
         if (t0 > 1_000_000_000_000L) h.append("# DataStartTime: System.currentTimeMillis() ").append(t0 / 1000).append("\r\n");

@@ -57,10 +57,13 @@ class Aedat4Aedat2RoundTripTest {
             copy(r, w);
             assertEquals(0, w.skipped().get("outside_sensor"));
         }
+        String camera;
         try (Aedat4Reader r = new Aedat4Reader(in, ReadOptions.byCount(10_000))) {
             a4 = all(r);
+            camera = r.geometry().camera();
         }
         try (Aedat2Reader r = new Aedat2Reader(out, ReadOptions.byCount(7_000))) {
+            assertEquals(camera, r.geometry().camera());
             Batch a2 = all(r);
             assertTrue(a4.events().contentEquals(a2.events()), a4.events() + " vs " + a2.events());
             assertTrue(a4.triggers().contentEquals(a2.triggers()));
