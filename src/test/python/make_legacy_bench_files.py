@@ -2,6 +2,7 @@
 """Benchmark inputs for the AEDAT 1.0/2.0/3.1 readers: the real jAER recordings of ../shared/data
 tiled in time (each copy shifted past the previous one) to about 10 M events, and the same DVS128
 events as AEDAT 3.1 polarity packets (libcaer layout, 4096 events per packet, tsOverflow > 0).
+Also the AEDAT 2.0 records re-encoded in the DAVIS346 layout.
 Usage: make_legacy_bench_files.py SHARED_DATA_REAL OUT_DIR"""
 import struct
 import sys
@@ -39,6 +40,14 @@ def main():
     h, b = split(real / "dvs128_moving_dark_box_aedat2.aedat")
     body, ts, span = tile(b, 8, 20)
     (out / "bench_aedat2.aedat").write_bytes(h + body)
+    # the same records in the DAVIS346 layout (y bits 22-30, x bits 12-21, polarity bit 11)
+    davis = bytearray(body)
+    for i in range(len(body) // 8):
+        addr = struct.unpack_from(">i", body, i * 8)[0]
+        y, x, on = (addr >> 8) & 0x7F, (addr >> 1) & 0x7F, 1 - (addr & 1)
+        struct.pack_into(">i", davis, i * 8, (y << 22) | (x << 12) | (on << 11))
+    dh = b"#!AER-DAT2.0\r\n# AEChip: eu.seebetter.ini.chips.davis.Davis346B\r\n"
+    (out / "bench_davis346_aedat2.aedat").write_bytes(dh + davis)
     # AEDAT 3.1: same events, 64-bit time = copy shift + ts, starting in overflow epoch 3
     head = b"#!AER-DAT3.1\r\n#Format: RAW\r\n#Source 1: DVS128\r\n#!END-HEADER\r\n"
     n = len(b) // 8
