@@ -16,7 +16,7 @@ public class Aedat1Format implements FormatProvider {
 
     @Override
     public int probe(Path path, byte[] head) {
-        return Aedat2Format.versionGuess(head) == 6 ? Aedat2Format.score(head) : 0;
+        return Aedat2Format.versionGuess(path, head) == 6 ? Aedat2Format.score(head) : 0;
     }
 
     @Override

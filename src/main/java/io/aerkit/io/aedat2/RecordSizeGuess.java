@@ -19,7 +19,11 @@ final class RecordSizeGuess {
         long body = win.size() - firstRecord;
         if (body <= 0) return 6;
         int n = (int) Math.min(body, 8L * SAMPLE);
-        ByteBuffer b = win.readAt(firstRecord, n);
+        return guess(win.readAt(firstRecord, n), body);
+    }
+
+    /** The same decision from the first bytes of the body and the body's length. */
+    static int guess(ByteBuffer b, long body) {
         long s6 = decreases(b, 6) * 2L + (body % 6 != 0 ? SAMPLE : 0);
         long s8 = decreases(b, 8) * 2L + (body % 8 != 0 ? SAMPLE : 0);
         return s8 < s6 ? 8 : 6;
