@@ -34,6 +34,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 class LegacyFuzzTest {
     private static final long MAX_ALLOCATED = 256L << 20;
     private static byte[][] seeds;
+    /** Per seed: offsets of the int32 fields a structure-aware mutation targets. */
+    private static int[][] hot;
     private static Path tmp;
 
     @BeforeContainer
@@ -59,6 +61,31 @@ class LegacyFuzzTest {
         l.add(Files.readAllBytes(davis));
         l.add(Aedat3Fixtures.sample(64, 48));
         seeds = l.toArray(new byte[0][]);
+        hot = new int[seeds.length][];
+        for (int i = 0; i < seeds.length; i++) hot[i] = hotOffsets(seeds[i]);
+    }
+
+    /** AEDAT 1.0/2.0: every record's address; AEDAT 3.1: packet-header fields and frame-event headers. */
+    static int[] hotOffsets(byte[] f) {
+        java.util.List<Integer> l = new java.util.ArrayList<>();
+        int p = 0;
+        while (p < f.length && f[p] == '#') {
+            while (p < f.length && f[p] != '\n') p++;
+            p++;
+        }
+        if (f[9] != '3') {
+            int rb = f[9] == '1' ? 6 : 8;
+            for (int q = p; q + rb <= f.length; q += rb) l.add(q);
+        } else {
+            java.nio.ByteBuffer b = java.nio.ByteBuffer.wrap(f).order(java.nio.ByteOrder.LITTLE_ENDIAN);
+            while (p + 28 <= f.length) {
+                for (int k = 0; k < 28; k += 4) l.add(p + k);
+                int type = b.getShort(p), size = b.getInt(p + 4), cap = b.getInt(p + 16);
+                if (type == 2) for (int e = 0; e < cap; e++) for (int k = 0; k < 36; k += 4) l.add(p + 28 + e * size + k);
+                p += 28 + cap * size;
+            }
+        }
+        return l.stream().mapToInt(Integer::intValue).toArray();
     }
 
     @AfterContainer
@@ -72,11 +99,11 @@ class LegacyFuzzTest {
     @Provide
     Arbitrary<Long> mutation() { return Arbitraries.longs(); }
 
-    @Property(tries = 400, seed = "20261213")
+    @Property(tries = 1000, seed = "20261213")
     void mutatedFilesFailCleanly(@ForAll("mutation") long m) throws Exception {
         Random rnd = new Random(m);
         byte[] base = seeds[(int) Math.floorMod(m, (long) seeds.length)];
-        byte[] f = mutate(base, rnd);
+        byte[] f = mutate(base, hot[(int) Math.floorMod(m, (long) seeds.length)], rnd);
         Path p = tmp.resolve("m.aedat");
         Files.write(p, f);
         boolean aedat3 = base[9] == '3';
@@ -97,9 +124,38 @@ class LegacyFuzzTest {
         });
     }
 
-    static byte[] mutate(byte[] base, Random rnd) {
+    static byte[] mutate(byte[] base, int[] hotOffsets, Random rnd) {
         byte[] f = base.clone();
-        int kind = rnd.nextInt(4);
+        int kind = rnd.nextInt(7);
+        if (kind >= 5 && hotOffsets.length > 0) {
+            boolean littleEndian = base[9] == '3';
+            for (int i = 0; i < 1 + rnd.nextInt(4); i++) {
+                int at = hotOffsets[rnd.nextInt(hotOffsets.length)];
+                int v = switch (rnd.nextInt(4)) {
+                    case 0 -> rnd.nextInt() | Integer.MIN_VALUE;
+                    case 1 -> rnd.nextInt(1 << rnd.nextInt(31));
+                    case 2 -> -rnd.nextInt(1000);
+                    default -> rnd.nextInt();
+                };
+                if (base[9] == '1') v >>>= 16;
+                int width = base[9] == '1' ? 2 : 4;
+                for (int b = 0; b < width && at + b < f.length; b++) {
+                    int shift = littleEndian ? 8 * b : 8 * (width - 1 - b);
+                    f[at + b] = (byte) (v >>> shift);
+                }
+            }
+            return f;
+        }
+        if (kind == 4) {
+            // an extreme int32 in the first 2 KB: packet-header fields, first records, header text
+            int[] extremes = {0, -1, Integer.MAX_VALUE, Integer.MIN_VALUE, rnd.nextInt(), 1 << 20, 36};
+            for (int i = 0; i < 1 + rnd.nextInt(3); i++) {
+                int at = rnd.nextInt(Math.max(1, Math.min(f.length, 2048) - 4));
+                int v = extremes[rnd.nextInt(extremes.length)];
+                for (int b = 0; b < 4 && at + b < f.length; b++) f[at + b] = (byte) (v >>> (8 * b));
+            }
+            return f;
+        }
         int n = 1 + rnd.nextInt(16);
         for (int i = 0; i < n; i++) {
             int at = rnd.nextInt(f.length);
