@@ -46,7 +46,8 @@ public final class Aedat2Reader extends AbstractRecordingReader {
     private final boolean swap;
     private final int onValue;
     private final int chunkRecords;
-    private final ApsFrameAssembler aps;
+    /** Created at the first APS sample: DVS-only files do not pay for the frame buffers. */
+    private ApsFrameAssembler aps;
     private final ImuAssembler imu = new ImuAssembler();
 
     // decoder state (saved in the index at each chunk start)
@@ -79,6 +80,12 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         }
         rawW = header.sensorWidth() > 0 ? header.sensorWidth() : chip.width;
         rawH = header.sensorHeight() > 0 ? header.sensorHeight() : chip.height;
+        int maxW = chip.davis() ? 1024 : 128, maxH = chip.davis() ? 512 : 128;
+        if (rawW > maxW || rawH > maxH) {
+            win.close();
+            throw new RecordingFormatException(path, 0, "corrupt header: sensor size " + rawW + "x" + rawH
+                    + " exceeds what the " + chip + " layout's address bits hold (" + maxW + "x" + maxH + ")");
+        }
         String cam = header.camera() != null && !header.camera().isEmpty() ? header.camera()
                 : header.aeChip() != null ? header.aeChip().substring(header.aeChip().lastIndexOf('.') + 1) : chip.name();
         swap = opt.swapXY();
@@ -89,7 +96,6 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         yS = opt.flipY() ? -1 : 1;
         onValue = opt.onValue(chip);
         chunkRecords = (WINDOW / 2) / recordBytes;
-        aps = chip.davis() ? new ApsFrameAssembler(geometry.width(), geometry.height()) : null;
         index.reset(header.bytes(), 0, -1, Long.MIN_VALUE, Long.MIN_VALUE, Long.MIN_VALUE, Long.MIN_VALUE);
         countedUpTo = header.bytes();
     }
@@ -298,6 +304,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
             if (count) dropped.increment("aps_outside_sensor");
             return;
         }
+        if (aps == null) aps = new ApsFrameAssembler(geometry.width(), geometry.height());
         int x = xA + xS * rx;
         int y = yA + yS * ry;
         Frame f = swap ? aps.sample(y, x, type == 1, addr & 0x3FF, t, dropped, count)

@@ -207,6 +207,10 @@ class Aedat2RoundTripTest {
         Path c = Files.write(dir.resolve("c.aedat"), "#!AER-DAT2.0\r\n# AEChip: foo.Bar\r\n".getBytes(StandardCharsets.US_ASCII));
         assertTrue(assertThrows(RecordingFormatException.class, () -> new Aedat2Reader(c, ReadOptions.DEFAULT))
                 .getMessage().contains("unsupported AEChip 'foo.Bar'"));
+        Path z = Files.write(dir.resolve("z.aedat"), ("#!AER-DAT2.0\r\n# AEChip: eu.seebetter.ini.chips.davis.DAVIS240C\r\n"
+                + Aedat2Header.SIZE_KEY + " 30000x30000\r\n").getBytes(StandardCharsets.US_ASCII));
+        assertTrue(assertThrows(RecordingFormatException.class, () -> new Aedat2Reader(z, ReadOptions.DEFAULT))
+                .getMessage().contains("exceeds what the DAVIS240 layout's address bits hold (1024x512)"));
         byte[] longLine = new byte[Aedat2Header.MAX_LINE + 10];
         Arrays.fill(longLine, (byte) 'a');
         longLine[0] = '#';
