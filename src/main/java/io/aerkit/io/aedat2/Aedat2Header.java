@@ -22,9 +22,11 @@ import java.nio.file.Path;
  * @param sensorWidth   aerkit's {@code # aerkit-SensorSize: WxH}, else 0
  * @param sensorHeight  see sensorWidth
  * @param camera        aerkit's {@code # aerkit-Camera:} (the source camera's name), else null
+ * @param byAerkit      true when aerkit wrote the file (its {@code # aerkit-TimestampOffsetUs:} line is
+ *                      there): only then are aerkit's trigger-type codes in special events decoded
  */
 public record Aedat2Header(long bytes, String version, String aeChip, int addressBits, long tsOffsetUs,
-                           int sensorWidth, int sensorHeight, String camera) {
+                           int sensorWidth, int sensorHeight, String camera, boolean byAerkit) {
     /** Longest header line accepted; jAER's lines are short, so a longer one means a corrupt header. */
     static final int MAX_LINE = 1 << 20;
     public static final String OFFSET_KEY = "# aerkit-TimestampOffsetUs:";
@@ -41,6 +43,7 @@ public record Aedat2Header(long bytes, String version, String aeChip, int addres
         int w = 0;
         int h = 0;
         String camera = null;
+        boolean byAerkit = false;
         while (true) {
             long lineStart = win.position();
             if (!win.require(1)) break;
@@ -63,6 +66,7 @@ public record Aedat2Header(long bytes, String version, String aeChip, int addres
                 bits = 32;
             } else if (line.startsWith(OFFSET_KEY)) {
                 offset = parseLong(path, lineStart, line.substring(OFFSET_KEY.length()).trim());
+                byAerkit = true;
             } else if (line.startsWith(SIZE_KEY)) {
                 String[] wh = line.substring(SIZE_KEY.length()).trim().split("x");
                 if (wh.length != 2) throw new RecordingFormatException(path, lineStart, "corrupt header: expected '" + SIZE_KEY + " WxH', got '" + line + "'");
@@ -79,7 +83,7 @@ public record Aedat2Header(long bytes, String version, String aeChip, int addres
                 break;
             }
         }
-        return new Aedat2Header(win.position(), version, chip, bits, offset, w, h, camera);
+        return new Aedat2Header(win.position(), version, chip, bits, offset, w, h, camera, byAerkit);
     }
 
     /**

@@ -46,6 +46,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
     private final boolean swap;
     private final int onValue;
     private final int chunkRecords;
+    private final boolean aerkitCodes;
     /** Created at the first APS sample: DVS-only files do not pay for the frame buffers. */
     private ApsFrameAssembler aps;
     private final ImuAssembler imu = new ImuAssembler();
@@ -96,6 +97,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         yS = opt.flipY() ? -1 : 1;
         onValue = opt.onValue(chip);
         chunkRecords = (WINDOW / 2) / recordBytes;
+        aerkitCodes = header.byAerkit();
         index.reset(header.bytes(), 0, -1, Long.MIN_VALUE, Long.MIN_VALUE, Long.MIN_VALUE, Long.MIN_VALUE);
         countedUpTo = header.bytes();
     }
@@ -200,7 +202,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
             long t = wr + u + offset;
             if ((addr & special) != 0) {
                 int low = addr & 0xFF;
-                trigger(chunk, t, low >= 1 && low <= 10 ? low - 1 : TriggerPacket.EXTERNAL_SIGNAL_PULSE, count);
+                trigger(chunk, t, aerkitCodes && low >= 1 && low <= 10 ? low - 1 : TriggerPacket.EXTERNAL_SIGNAL_PULSE, count);
                 continue;
             }
             int rx = (addr >>> 1) & 0x7F;
@@ -277,7 +279,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         if (code == 2) type = TriggerPacket.EXTERNAL_SIGNAL_FALLING_EDGE;
         else if (code == 3) type = TriggerPacket.EXTERNAL_SIGNAL_RISING_EDGE;
         else if (code == 4) type = TriggerPacket.EXTERNAL_SIGNAL_PULSE;
-        else if (code >= 0x10 && code <= 0x19) type = code - 0x10;   // aerkit's writer: any AEDAT4 trigger type
+        else if (aerkitCodes && code >= 0x10 && code <= 0x19) type = code - 0x10;   // aerkit's writer: any AEDAT4 type
         else {
             if (count) dropped.increment("special_unknown");
             return;

@@ -70,6 +70,22 @@ class Aedat2RoundTripTest {
 
     @Test void dvs128LayoutIsLosslessAcross32BitWraps() throws IOException { roundTrip(SensorGeometry.DVS128, JaerChip.DVS128); }
 
+    @Test
+    void aedatExtensionChoosesTheAedat2Writer() {
+        assertEquals("AEDAT2.0", io.aerkit.io.Formats.forOutput(Path.of("out.aedat")).name());
+        assertEquals("AEDAT2.0", io.aerkit.io.Formats.forOutput(Path.of("out.aedat2")).name());
+    }
+
+    @Test
+    void triggerCodesOfForeignFilesAreNotReadAsAerkitTypes() throws IOException {
+        Davis d = new Davis();
+        d.rec(0x415, 10);                                   // 0x410 + 5 means a type only in aerkit's files
+        try (Aedat2Reader r = new Aedat2Reader(d.save(dir.resolve("foreign.aedat")), ReadOptions.DEFAULT)) {
+            assertEquals(0, all(r).triggers().size());
+            assertEquals(1, r.dropped().get("special_unknown"));
+        }
+    }
+
     @Test void davis346LayoutIsLossless() throws IOException { roundTrip(SensorGeometry.DAVIS346, JaerChip.DAVIS346); }
 
     @Test void otherSizesUseTheDavisLayoutWithASizeLine() throws IOException { roundTrip(SensorGeometry.of(320, 240), JaerChip.DAVIS346); }
