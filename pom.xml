@@ -67,7 +67,7 @@
         <artifactId>maven-jar-plugin</artifactId>
         <version>3.4.2</version>
         <configuration>
-          <archive><manifest><mainClass>io.aerkit.cli.Main</mainClass></manifest></archive>
+          <archive><manifest><mainClass>io.aerkit.cli.Main</mainClass><addDefaultImplementationEntries>true</addDefaultImplementationEntries></manifest></archive>
         </configuration>
       </plugin>
       <plugin>
