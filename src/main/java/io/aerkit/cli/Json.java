@@ -7,8 +7,9 @@ import java.util.Map;
 /**
  * A small JSON writer for the CLI's reports (summary.json, --json output). Values are Map
  * (ordered as iterated), Collection, arrays of double/long, String, Number, Boolean or null.
- * Written by hand because the CLI only ever writes a few flat objects and a JSON library would be
- * a dependency for twenty lines.
+ * {@link #parse} reads JSON back (objects as ordered maps, integers as Long, other numbers as
+ * Double). Written by hand because the CLI only ever reads and writes its own small reports, and a
+ * JSON library would be a dependency for a hundred lines.
  */
 public final class Json {
     private Json() { }
@@ -95,5 +96,128 @@ public final class Json {
             }
         }
         sb.append('"');
+    }
+
+    /** Parses a JSON text; errors name the character offset. */
+    public static Object parse(String text) {
+        Parser p = new Parser(text);
+        p.ws();
+        Object v = p.value();
+        p.ws();
+        if (p.i != text.length()) throw p.error("trailing characters");
+        return v;
+    }
+
+    private static final class Parser {
+        private final String s;
+        private int i;
+
+        Parser(String s) { this.s = s; }
+
+        IllegalArgumentException error(String what) {
+            return new IllegalArgumentException("JSON: " + what + " at character " + i);
+        }
+
+        void ws() {
+            while (i < s.length() && Character.isWhitespace(s.charAt(i))) i++;
+        }
+
+        Object value() {
+            if (i >= s.length()) throw error("unexpected end");
+            char c = s.charAt(i);
+            switch (c) {
+                case '{': return object();
+                case '[': return array();
+                case '"': return string();
+                case 't': return literal("true", Boolean.TRUE);
+                case 'f': return literal("false", Boolean.FALSE);
+                case 'n': return literal("null", null);
+                default: return number();
+            }
+        }
+
+        private Object literal(String word, Object v) {
+            if (!s.startsWith(word, i)) throw error("expected " + word);
+            i += word.length();
+            return v;
+        }
+
+        private Map<String, Object> object() {
+            Map<String, Object> m = new java.util.LinkedHashMap<>();
+            i++;
+            ws();
+            if (i < s.length() && s.charAt(i) == '}') { i++; return m; }
+            while (true) {
+                ws();
+                if (i >= s.length() || s.charAt(i) != '"') throw error("expected a key");
+                String k = string();
+                ws();
+                if (i >= s.length() || s.charAt(i) != ':') throw error("expected ':'");
+                i++;
+                ws();
+                m.put(k, value());
+                ws();
+                if (i < s.length() && s.charAt(i) == ',') { i++; continue; }
+                if (i < s.length() && s.charAt(i) == '}') { i++; return m; }
+                throw error("expected ',' or '}'");
+            }
+        }
+
+        private java.util.List<Object> array() {
+            java.util.List<Object> l = new java.util.ArrayList<>();
+            i++;
+            ws();
+            if (i < s.length() && s.charAt(i) == ']') { i++; return l; }
+            while (true) {
+                ws();
+                l.add(value());
+                ws();
+                if (i < s.length() && s.charAt(i) == ',') { i++; continue; }
+                if (i < s.length() && s.charAt(i) == ']') { i++; return l; }
+                throw error("expected ',' or ']'");
+            }
+        }
+
+        private String string() {
+            StringBuilder b = new StringBuilder();
+            i++;
+            while (i < s.length()) {
+                char c = s.charAt(i++);
+                if (c == '"') return b.toString();
+                if (c == '\\') {
+                    if (i >= s.length()) break;
+                    char e = s.charAt(i++);
+                    switch (e) {
+                        case 'n' -> b.append('\n');
+                        case 't' -> b.append('\t');
+                        case 'r' -> b.append('\r');
+                        case 'b' -> b.append('\b');
+                        case 'f' -> b.append('\f');
+                        case 'u' -> {
+                            if (i + 4 > s.length()) throw error("bad \\u escape");
+                            b.append((char) Integer.parseInt(s.substring(i, i + 4), 16));
+                            i += 4;
+                        }
+                        default -> b.append(e);
+                    }
+                } else {
+                    b.append(c);
+                }
+            }
+            throw error("unterminated string");
+        }
+
+        private Object number() {
+            int a = i;
+            while (i < s.length() && "+-0123456789.eE".indexOf(s.charAt(i)) >= 0) i++;
+            String n = s.substring(a, i);
+            if (n.isEmpty()) throw error("unexpected character '" + s.charAt(a) + "'");
+            try {
+                if (n.indexOf('.') < 0 && n.indexOf('e') < 0 && n.indexOf('E') < 0) return Long.parseLong(n);
+                return Double.parseDouble(n);
+            } catch (NumberFormatException e) {
+                throw error("bad number '" + n + "'");
+            }
+        }
     }
 }

@@ -6,6 +6,8 @@ import io.aerkit.io.Formats;
 import io.aerkit.io.ReadOptions;
 import io.aerkit.io.RecordingReader;
 import io.aerkit.pipeline.FilterChain;
+import io.aerkit.pipeline.Result;
+import io.aerkit.render.SliceRenderer;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -13,48 +15,74 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 
 /**
- * Replays one recording through a chain: reader → chain → result files, then summary.json. The
- * chain is initialised with the recording's sensor. Results carry the recording's own timestamps.
+ * Replays one recording through a chain: reader → chain → result files, optional PNG renders at
+ * chosen times, then summary.json. The chain is initialised with the recording's sensor. Results
+ * carry the recording's own timestamps. Memory: one batch, the chain's state and a sensor map per
+ * render, whatever the file size.
  */
 final class Replay {
+    /** Optional extras: render PNGs at these times (seconds after the first event) with this event window. */
+    record Extras(List<Double> renderAtSeconds, long renderWindowUs, int renderScale) {
+        static final Extras NONE = new Extras(List.of(), 10_000, 3);
+    }
+
+    /** A replay that failed part-way: the message, and how far it got. */
+    static final class Failure extends IOException {
+        final long eventsBefore;
+
+        Failure(Throwable cause, long eventsBefore) {
+            super(Main.message(cause), cause);
+            this.eventsBefore = eventsBefore;
+        }
+    }
+
     private Replay() { }
 
-    /** Runs the replay and returns the summary (also written to {@code outDir/summary.json}). */
     static Map<String, Object> run(Path input, FilterChain chain, Path outDir, ReadOptions options) throws IOException {
+        return run(input, chain, outDir, options, Extras.NONE, BatchRunner.fingerprint(input));
+    }
+
+    /** Runs the replay and returns the summary (also written to {@code outDir/summary.json}). */
+    static Map<String, Object> run(Path input, FilterChain chain, Path outDir, ReadOptions options, Extras extras,
+                                   Map<String, Object> fingerprint) throws IOException {
         long t0 = System.nanoTime();
-        long events = 0;
-        long eventsOut = 0;
-        long frames = 0;
-        long imu = 0;
-        long triggers = 0;
+        long[] counts = new long[5]; // events, events out, frames, imu, triggers
         long tFirst = Long.MAX_VALUE;
         long tLast = Long.MIN_VALUE;
         Map<String, Object> readerInfo = new LinkedHashMap<>();
         List<Path> files;
+        List<String> renders = new ArrayList<>();
         try (RecordingReader reader = Formats.open(input, options)) {
             SensorGeometry g = reader.geometry();
             chain.initialize(g);
+            Renders r = extras.renderAtSeconds().isEmpty() ? null : new Renders(chain, g, extras, outDir);
             Batch batch = new Batch();
-            long[] out = new long[1];
             try (ResultFiles rf = new ResultFiles(chain, outDir)) {
-                while (reader.read(batch)) {
-                    events += batch.events().size();
-                    frames += batch.frames().size();
-                    imu += batch.imu().size();
-                    triggers += batch.triggers().size();
-                    if (!batch.events().isEmpty()) {
-                        tFirst = Math.min(tFirst, batch.events().firstTimestamp());
-                        tLast = Math.max(tLast, batch.events().lastTimestamp());
+                try {
+                    while (reader.read(batch)) {
+                        counts[0] += batch.events().size();
+                        counts[2] += batch.frames().size();
+                        counts[3] += batch.imu().size();
+                        counts[4] += batch.triggers().size();
+                        if (!batch.events().isEmpty()) {
+                            tFirst = Math.min(tFirst, batch.events().firstTimestamp());
+                            tLast = Math.max(tLast, batch.events().lastTimestamp());
+                        }
+                        if (r != null) r.process(batch, counts);
+                        else chain.process(batch, p -> counts[1] += p.size());
                     }
-                    chain.process(batch, p -> out[0] += p.size());
+                    chain.finish();
+                    if (r != null) r.finish();
+                } catch (IOException | RuntimeException e) {
+                    throw new Failure(e, counts[0]);
                 }
-                chain.finish();
                 files = rf.files();
             }
-            eventsOut = out[0];
+            if (r != null) renders.addAll(r.written);
             readerInfo.put("format", reader.format());
             readerInfo.put("camera", g.camera());
             readerInfo.put("width", g.width());
@@ -65,16 +93,18 @@ final class Replay {
 
         Map<String, Object> s = new LinkedHashMap<>();
         s.put("input", input.toString());
+        s.put("status", "ok");
+        s.putAll(fingerprint);
         s.putAll(readerInfo);
-        s.put("events", events);
-        s.put("frames", frames);
-        s.put("imu", imu);
-        s.put("triggers", triggers);
-        s.put("t_first_us", events > 0 ? tFirst : null);
-        s.put("t_last_us", events > 0 ? tLast : null);
-        s.put("events_out", eventsOut);
+        s.put("events", counts[0]);
+        s.put("frames", counts[2]);
+        s.put("imu", counts[3]);
+        s.put("triggers", counts[4]);
+        s.put("t_first_us", counts[0] > 0 ? tFirst : null);
+        s.put("t_last_us", counts[0] > 0 ? tLast : null);
+        s.put("events_out", counts[1]);
         s.put("wall_seconds", wall);
-        s.put("events_per_second", wall > 0 ? events / wall : 0.0);
+        s.put("events_per_second", wall > 0 ? counts[0] / wall : 0.0);
         List<Object> stages = new ArrayList<>();
         for (FilterChain.Stage st : chain.stages()) {
             Map<String, Object> f = new LinkedHashMap<>();
@@ -91,7 +121,95 @@ final class Replay {
         }
         s.put("filters", stages);
         s.put("outputs", ResultFiles.describe(outDir, files));
+        if (!renders.isEmpty()) s.put("renders", renders);
         Files.writeString(outDir.resolve("summary.json"), Json.write(s) + "\n");
         return s;
+    }
+
+    /**
+     * Splits batches at the render times so that each picture shows the events of the window before
+     * its time and, per stage and result type, the latest result at or before it.
+     */
+    private static final class Renders {
+        private final FilterChain chain;
+        private final SliceRenderer renderer;
+        private final Extras extras;
+        private final Path dir;
+        private final List<Double> times;
+        private final Map<String, Map<Class<?>, Result>> latest = new LinkedHashMap<>();
+        private final Batch head = new Batch();
+        private final Batch tail = new Batch();
+        private final List<String> written = new ArrayList<>();
+        private long origin = Long.MIN_VALUE;
+        private int next;
+
+        Renders(FilterChain chain, SensorGeometry g, Extras extras, Path outDir) {
+            this.chain = chain;
+            this.renderer = new SliceRenderer(g);
+            this.extras = extras;
+            this.dir = outDir.resolve("render");
+            this.times = extras.renderAtSeconds().stream().sorted().toList();
+            for (FilterChain.Stage s : chain.stages()) {
+                Map<Class<?>, Result> m = new LinkedHashMap<>();
+                latest.put(s.label(), m);
+                s.filter().results().subscribeAll(r -> m.put(r.getClass(), r));
+            }
+        }
+
+        void process(Batch b, long[] counts) throws IOException {
+            if (origin == Long.MIN_VALUE && !b.isEmpty()) origin = b.firstTimestamp();
+            Batch rest = b;
+            while (next < times.size() && !rest.isEmpty()) {
+                long t = origin + Math.round(times.get(next) * 1e6);
+                if (rest.firstTimestamp() > t) { render(t); continue; }
+                if (rest.lastTimestamp() <= t) break;
+                Batch h = rest == head ? new Batch() : head;
+                Batch tl = rest == tail ? new Batch() : tail;
+                split(rest, t, h, tl);
+                feed(h, counts);
+                render(t);
+                rest = tl;
+            }
+            feed(rest, counts);
+        }
+
+        private void feed(Batch b, long[] counts) {
+            chain.process(b, p -> {
+                counts[1] += p.size();
+                renderer.add(p);
+            });
+        }
+
+        void finish() throws IOException {
+            while (next < times.size()) render(origin + Math.round(times.get(next) * 1e6));
+        }
+
+        private void render(long t) throws IOException {
+            double sec = times.get(next++);
+            for (FilterChain.Stage s : chain.stages()) {
+                List<Result> rs = new ArrayList<>();
+                for (Result r : latest.get(s.label()).values()) if (r.timeUs() <= t) rs.add(r);
+                Path f = dir.resolve(String.format(Locale.ROOT, "%s_%.3fs.png", s.label(), sec));
+                SliceRenderer.writePng(renderer.render(t, extras.renderWindowUs(), extras.renderScale(), rs), f);
+                written.add(dir.getParent().relativize(f).toString());
+            }
+            if (chain.size() == 0) {
+                Path f = dir.resolve(String.format(Locale.ROOT, "events_%.3fs.png", sec));
+                SliceRenderer.writePng(renderer.render(t, extras.renderWindowUs(), extras.renderScale(), List.of()), f);
+                written.add(dir.getParent().relativize(f).toString());
+            }
+        }
+
+        /** Everything with time ≤ t into h, the rest into tl. */
+        private static void split(Batch b, long t, Batch h, Batch tl) {
+            h.clear();
+            tl.clear();
+            int cut = b.events().lowerBound(t + 1);
+            h.events().addAll(b.events().slice(0, cut));
+            tl.events().addAll(b.events().slice(cut, b.events().size()));
+            for (var f : b.frames()) (f.timestampUs() <= t ? h : tl).frames().add(f);
+            for (int i = 0; i < b.imu().size(); i++) (b.imu().t(i) <= t ? h : tl).imu().addFrom(b.imu(), i);
+            for (int i = 0; i < b.triggers().size(); i++) (b.triggers().t(i) <= t ? h : tl).triggers().add(b.triggers().t(i), b.triggers().type(i));
+        }
     }
 }

@@ -1,7 +1,6 @@
 package io.aerkit.cli;
 
 import io.aerkit.io.ReadOptions;
-import io.aerkit.pipeline.FilterChain;
 import io.aerkit.pipeline.FilterRegistry;
 import io.aerkit.pipeline.Parameter;
 import picocli.CommandLine;
@@ -10,7 +9,7 @@ import picocli.CommandLine.Option;
 
 import java.io.PrintWriter;
 import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
+import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -26,13 +25,16 @@ final class RunCommand implements Callable<Integer> {
     /** The chain used when none is given. */
     static final String DEFAULT_CHAIN = "ba,refractory";
 
-    @Option(names = {"-i", "--input"}, description = "Recording to replay (default: the bundled test-data/default recording).")
-    Path input;
+    @Option(names = {"-i", "--input"}, description = "Recording, directory (searched recursively) or glob; repeatable (default: the bundled test-data/default recording).")
+    List<String> inputOptions = new ArrayList<>();
+
+    @CommandLine.Parameters(arity = "0..*", paramLabel = "INPUT", description = "More inputs, as --input.")
+    List<String> inputArgs = new ArrayList<>();
 
     @Option(names = {"-c", "--chain"}, description = "Comma-separated filter names (default: ${DEFAULT-VALUE}).", defaultValue = DEFAULT_CHAIN)
     String chain;
 
-    @Option(names = {"-o", "--out"}, description = "Output folder (default: ${DEFAULT-VALUE}).", defaultValue = "out")
+    @Option(names = {"-o", "--out"}, description = "Output folder (default: ${DEFAULT-VALUE}); one sub-folder per input when there are several.", defaultValue = "out")
     Path out;
 
     @Option(names = "--set", description = "Set a parameter: filter.param=value (repeatable).")
@@ -43,6 +45,21 @@ final class RunCommand implements Callable<Integer> {
 
     @Option(names = "--packet-us", description = "Cut packets by time instead, µs (0: by count only).", defaultValue = "0")
     long packetUs;
+
+    @Option(names = {"-j", "--jobs"}, description = "Files processed in parallel (default: the number of cores).")
+    Integer jobs;
+
+    @Option(names = "--resume", description = "Skip inputs whose output folder already holds a summary for the same, unchanged input.")
+    boolean resume;
+
+    @Option(names = "--render-at", split = ",", paramLabel = "SECONDS", description = "Write PNG overlays of each filter's results at these times (seconds after the first event).")
+    List<Double> renderAt = new ArrayList<>();
+
+    @Option(names = "--render-window-us", defaultValue = "10000", description = "Events shown in a render: the last this many µs (default: ${DEFAULT-VALUE}).")
+    long renderWindowUs;
+
+    @Option(names = {"-q", "--quiet"}, description = "No progress output.")
+    boolean quiet;
 
     @Option(names = "--list-filters", description = "List the filters found on the class path, with their parameters, and exit.")
     boolean listFilters;
@@ -58,13 +75,33 @@ final class RunCommand implements Callable<Integer> {
             listFilters(registry, o);
             return 0;
         }
-        Path in = input != null ? input : defaultRecording();
-        if (!Files.exists(in)) throw new NoSuchFileException(in.toString());
-        FilterChain fc = registry.chain(chain, settings);
+        List<String> args = new ArrayList<>(inputOptions);
+        args.addAll(inputArgs);
+        if (args.isEmpty()) args.add(defaultRecording().toString());
+        InputExpander ex = new InputExpander();
+        for (String a : args) ex.add(a);
+        registry.chain(chain, settings); // validates names and settings once, before any work
         ReadOptions ro = new ReadOptions(packetEvents, packetUs);
-        Map<String, Object> s = Replay.run(in, fc, out, ro);
-        printSummary(s, o);
-        return 0;
+        Replay.Extras extras = new Replay.Extras(renderAt, renderWindowUs, 3);
+        // one recording named directly writes straight into --out; directories, globs and lists get a folder per input
+        boolean single = args.size() == 1 && ex.inputs().size() == 1 && ex.inputs().get(0).path().equals(Path.of(args.get(0)));
+        int n = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
+        if (n < 1) throw new IllegalArgumentException("--jobs must be at least 1, got " + n);
+        boolean terminal = System.console() != null;
+        BatchRunner runner = new BatchRunner(() -> registry.chain(chain, settings), ro, n, resume, extras);
+        List<BatchRunner.Outcome> outcomes = runner.run(ex.inputs(), out, single,
+                new BatchRunner.Progress(spec.commandLine().getErr(), terminal, quiet || single));
+        if (single) {
+            BatchRunner.Outcome oc = outcomes.get(0);
+            if (oc.status().equals("failed")) throw new IOException(oc.error());
+            if (oc.status().startsWith("skipped")) {
+                o.println(oc.input().path() + ": skipped, output complete in " + oc.outDir());
+                return oc.status().equals("skipped") ? 0 : 1;
+            }
+            printSummary(oc.summary(), o);
+            return 0;
+        }
+        return BatchReport.write(outcomes, ex.skipped(), out, o, n);
     }
 
     static void listFilters(FilterRegistry registry, PrintWriter o) {
