@@ -114,6 +114,32 @@ public final class EventPacket {
         size += src.size;
     }
 
+    /**
+     * Appends the events of {@code src} whose entry in {@code keep} is 1 ({@code keep[i]} belongs to
+     * {@code src}'s event i and must be 0 or 1). Branch-free, so selection filters cost about a
+     * nanosecond per event whatever fraction they pass.
+     */
+    public void addSelected(EventPacket src, byte[] keep) {
+        checkWritable();
+        int n = src.size;
+        ensureCapacity(size + n + 1);
+        long[] st = src.t;
+        short[] sx = src.x;
+        short[] sy = src.y;
+        byte[] sp = src.p;
+        int k = size;
+        int o = src.offset;
+        for (int i = 0; i < n; i++) {
+            int j = o + i;
+            t[k] = st[j];
+            x[k] = sx[j];
+            y[k] = sy[j];
+            p[k] = sp[j];
+            k += keep[i];
+        }
+        size = k;
+    }
+
     /** Makes room for at least {@code capacity} events. */
     public void ensureCapacity(int capacity) {
         checkWritable();

@@ -28,26 +28,9 @@ public final class PolarityFilter extends AbstractEventFilter {
         if (k.equals("BOTH")) return in;
         byte want = k.equals("ON") ? (byte) 1 : (byte) 0;
         int n = in.size();
-        EventPacket out = output(n);
-        long[] t = in.timestamps();
-        short[] xs = in.xs();
-        short[] ys = in.ys();
+        byte[] keep = keepMask(n);
         byte[] ps = in.polarities();
-        long[] ot = out.timestamps();
-        short[] ox = out.xs();
-        short[] oy = out.ys();
-        byte[] op = out.polarities();
-        int j = 0;
-        for (int i = in.offset(), end = i + n; i < end; i++) {
-            if (ps[i] == want) {
-                ot[j] = t[i];
-                ox[j] = xs[i];
-                oy[j] = ys[i];
-                op[j] = ps[i];
-                j++;
-            }
-        }
-        out.setSize(j);
-        return out;
+        for (int i = 0, j = in.offset(); i < n; i++, j++) keep[i] = ps[j] == want ? (byte) 1 : (byte) 0;
+        return select(in, keep);
     }
 }

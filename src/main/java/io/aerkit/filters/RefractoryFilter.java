@@ -1,11 +1,7 @@
 package io.aerkit.filters;
 
 import io.aerkit.event.EventPacket;
-import io.aerkit.event.SensorGeometry;
-import io.aerkit.pipeline.AbstractEventFilter;
 import io.aerkit.pipeline.Parameter.LongParam;
-
-import java.util.Arrays;
 
 /**
  * Refractory period: after a pixel passes an event, further events at that pixel (either
@@ -13,67 +9,39 @@ import java.util.Arrays;
  * so a steadily firing pixel passes one event per period. Events outside the sensor are dropped and
  * counted as "outside_sensor".
  */
-public final class RefractoryFilter extends AbstractEventFilter {
-    private static final long NEVER = Long.MIN_VALUE / 4;
-
+public final class RefractoryFilter extends TimestampMapFilter {
     private final LongParam periodUs = params.longParam("periodUs", 1000, 0, 60_000_000, "µs",
             "Minimum time between two passed events at one pixel");
-    private long[] lastPassUs = new long[0];
-    private int width;
-    private int height;
 
     public RefractoryFilter() {
-        super("refractory", "Blocks events at a pixel for a refractory period after it fired");
-    }
-
-    @Override
-    protected void onInitialize(SensorGeometry g) {
-        width = g.width();
-        height = g.height();
-        lastPassUs = new long[g.pixels()];
-        reset();
-    }
-
-    @Override
-    public void reset() {
-        Arrays.fill(lastPassUs, NEVER);
+        super("refractory", "Blocks events at a pixel for a refractory period after it fired", 0);
     }
 
     @Override
     public EventPacket filterPacket(EventPacket in) {
         int n = in.size();
-        EventPacket out = output(n);
+        byte[] keep = keepMask(n);
         long[] t = in.timestamps();
         short[] xs = in.xs();
         short[] ys = in.ys();
-        byte[] ps = in.polarities();
-        long[] ot = out.timestamps();
-        short[] ox = out.xs();
-        short[] oy = out.ys();
-        byte[] op = out.polarities();
-        long[] last = lastPassUs;
+        long[] last = map;
         long period = periodUs.get();
         int w = width;
         int h = height;
-        int k = 0;
         int outside = 0;
-        for (int i = in.offset(), end = i + n; i < end; i++) {
-            int x = xs[i] & 0xFFFF;
-            int y = ys[i] & 0xFFFF;
+        for (int i = 0, j = in.offset(); i < n; i++, j++) {
+            int x = xs[j] & 0xFFFF;
+            int y = ys[j] & 0xFFFF;
+            keep[i] = 0;
             if (x >= w || y >= h) { outside++; continue; }
             int idx = y * w + x;
-            long ti = t[i];
-            if (ti - last[idx] >= period) {
-                last[idx] = ti;
-                ot[k] = ti;
-                ox[k] = xs[i];
-                oy[k] = ys[i];
-                op[k] = ps[i];
-                k++;
+            long tj = t[j];
+            if (tj - last[idx] >= period) {
+                last[idx] = tj;
+                keep[i] = 1;
             }
         }
-        out.setSize(k);
         drops.add("outside_sensor", outside);
-        return out;
+        return select(in, keep);
     }
 }

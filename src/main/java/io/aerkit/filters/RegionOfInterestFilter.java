@@ -29,35 +29,21 @@ public final class RegionOfInterestFilter extends AbstractEventFilter {
 
     @Override
     public EventPacket filterPacket(EventPacket in) {
-        int n = in.size();
-        EventPacket out = output(n);
         int xa = x0.get();
         int ya = y0.get();
         int xb = roiWidth.get() == 0 ? Integer.MAX_VALUE : xa + roiWidth.get();
         int yb = roiHeight.get() == 0 ? Integer.MAX_VALUE : ya + roiHeight.get();
         boolean inv = invert.get();
-        long[] t = in.timestamps();
+        int n = in.size();
+        byte[] keep = keepMask(n);
         short[] xs = in.xs();
         short[] ys = in.ys();
-        byte[] ps = in.polarities();
-        long[] ot = out.timestamps();
-        short[] ox = out.xs();
-        short[] oy = out.ys();
-        byte[] op = out.polarities();
-        int k = 0;
-        for (int i = in.offset(), end = i + n; i < end; i++) {
-            int x = xs[i];
-            int y = ys[i];
+        for (int i = 0, j = in.offset(); i < n; i++, j++) {
+            int x = xs[j];
+            int y = ys[j];
             boolean inside = x >= xa && x < xb && y >= ya && y < yb;
-            if (inside != inv) {
-                ot[k] = t[i];
-                ox[k] = xs[i];
-                oy[k] = ys[i];
-                op[k] = ps[i];
-                k++;
-            }
+            keep[i] = inside != inv ? (byte) 1 : (byte) 0;
         }
-        out.setSize(k);
-        return out;
+        return select(in, keep);
     }
 }

@@ -55,6 +55,21 @@ public abstract class AbstractEventFilter implements EventFilter {
         return out;
     }
 
+    private byte[] keep = new byte[1024];
+
+    /** A reused per-event 0/1 array of at least {@code n} entries, for {@link #select}. */
+    protected final byte[] keepMask(int n) {
+        if (keep.length < n) keep = new byte[Math.max(n, keep.length * 2)];
+        return keep;
+    }
+
+    /** The reused output packet holding the events of {@code in} whose mask entry is 1. */
+    protected final EventPacket select(EventPacket in, byte[] mask) {
+        EventPacket o = output(in.size() + 1);
+        o.addSelected(in, mask);
+        return o;
+    }
+
     @Override
     public String toString() { return name; }
 }

@@ -1,0 +1,47 @@
+package io.aerkit.filters;
+
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.pipeline.AbstractEventFilter;
+
+import java.util.Arrays;
+
+/**
+ * Base of filters that keep one timestamp per pixel in a flat map, optionally padded by a border
+ * of {@code pad} pixels so neighbourhood writes need no bounds checks. Reset sets every cell to
+ * {@link #NEVER}, a time far enough in the past that any difference with it is huge but cannot
+ * overflow.
+ */
+abstract class TimestampMapFilter extends AbstractEventFilter {
+    static final long NEVER = Long.MIN_VALUE / 4;
+
+    private final int pad;
+    protected long[] map = new long[0];
+    protected int width;
+    protected int height;
+    /** Row length of the map: width + 2·pad. */
+    protected int stride;
+
+    TimestampMapFilter(String name, String description, int pad) {
+        super(name, description);
+        this.pad = pad;
+    }
+
+    @Override
+    protected final void onInitialize(SensorGeometry g) {
+        width = g.width();
+        height = g.height();
+        stride = width + 2 * pad;
+        map = new long[stride * (height + 2 * pad)];
+        reset();
+    }
+
+    @Override
+    public void reset() {
+        Arrays.fill(map, NEVER);
+    }
+
+    /** Map index of pixel (x, y) (inside the sensor). */
+    protected final int cell(int x, int y) {
+        return (y + pad) * stride + x + pad;
+    }
+}
