@@ -62,8 +62,14 @@ public interface Scene {
     default boolean hasLabels() { return false; }
 
     /**
-     * Label of events at pixel index {@code y*width+x} fired between the two latest rendered
-     * instants (0 background; scenes document other values). Called only when {@link #hasLabels()}.
+     * Prepares {@link #label} for the events fired between {@code t0Us} and {@code t1Us} (two
+     * consecutive samples). Called only when {@link #hasLabels()}.
+     */
+    default void labelInterval(double t0Us, double t1Us) { }
+
+    /**
+     * Label of events at pixel index {@code y*width+x} in the interval given to the latest
+     * {@link #labelInterval} (0 background; scenes document other values).
      */
     default int label(int pixel) { return 0; }
 }

@@ -13,6 +13,10 @@ public final class Scenes {
     static {
         BY_NAME.put("rotating-bar", RotatingBarScene::new);
         BY_NAME.put("translating-bars", TranslatingBarsScene::new);
+        BY_NAME.put("rotating-star", RotatingStarScene::new);
+        BY_NAME.put("marker", MarkerScene::new);
+        BY_NAME.put("independent-object", IndependentObjectScene::new);
+        BY_NAME.put("camera-rotation", CameraRotationScene::new);
     }
 
     private Scenes() { }

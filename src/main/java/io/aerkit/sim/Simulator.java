@@ -134,6 +134,7 @@ public final class Simulator {
         while (tUs < end) {
             double t1 = Math.min(end, tUs + stepUs(tUs));
             scene.render(t1, image);
+            if (labels != null) scene.labelInterval(tUs, t1);
             model.step(tUs, t1, image, into.events(), scene, labels);
             tUs = t1;
             samples++;
