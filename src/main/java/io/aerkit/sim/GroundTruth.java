@@ -149,16 +149,28 @@ public final class GroundTruth implements EdgeTruth, MotionTruth, VertexTruth, M
         return Math.max(0, Math.min(t.length - 2 < 0 ? 0 : t.length - 2, k));
     }
 
-    /** Interpolation weight of sample k+1 (0 when the interval is discontinuous). */
-    private double weight(int k, double tUs) {
-        if (k + 1 >= t.length || !continuous[k]) return tUs >= (k + 1 < t.length ? t[k + 1] : Long.MAX_VALUE) ? 1 : 0;
-        return Math.max(0, Math.min(1, (tUs - t[k]) / (t[k + 1] - t[k])));
-    }
-
-    private double[] lerp(double[][] a, int k, double w, String what) {
+    /**
+     * Values at {@code tUs} from sample k and k+1: linear interpolation, or across a wrap-around the
+     * earlier sample moved on at its velocity (exact up to the unknown instant of the jump, which
+     * periodic scenes make only while the moving shapes are wholly outside the sensor).
+     */
+    private double[] lerp(double[][] a, int k, double tUs, String what, boolean points) {
         if (a[k] == null) throw new IllegalStateException(source + " (scene " + scene + ") has no " + what);
-        if (w == 0 || k + 1 >= a.length) return a[k].clone();
-        double[] out = new double[a[k].length];
+        double[] out = a[k].clone();
+        if (k + 1 >= a.length) return out;
+        if (tUs >= t[k + 1]) return a[k + 1].clone();
+        if (tUs <= t[k]) return out;
+        if (!continuous[k]) {
+            if (points) {
+                double dt = (tUs - t[k]) * 1e-6;
+                for (int i = 0; i + 1 < out.length; i += 2) {
+                    out[i] += motion[k][4] * dt;
+                    out[i + 1] += motion[k][5] * dt;
+                }
+            }
+            return out;
+        }
+        double w = (tUs - t[k]) / (t[k + 1] - t[k]);
         for (int i = 0; i < out.length; i++) out[i] = a[k][i] + w * (a[k + 1][i] - a[k][i]);
         return out;
     }
@@ -166,14 +178,18 @@ public final class GroundTruth implements EdgeTruth, MotionTruth, VertexTruth, M
     @Override
     public RigidMotion motionAt(double tUs) {
         int k = interval(tUs);
-        double[] v = lerp(motion, k, weight(k, tUs), "motion");
+        double[] v = lerp(motion, k, tUs, "motion", false);
+        if (!continuous[k] && tUs > t[k] && tUs < t[k + 1]) {
+            v[1] += v[4] * (tUs - t[k]) * 1e-6;
+            v[2] += v[5] * (tUs - t[k]) * 1e-6;
+        }
         return new RigidMotion(Math.toRadians(v[0]), v[1], v[2], Math.toRadians(v[3]), v[4], v[5]);
     }
 
     @Override
     public List<TrueSegment> edgesAt(double tUs) {
         int k = interval(tUs);
-        double[] v = lerp(edges, k, weight(k, tUs), "edges");
+        double[] v = lerp(edges, k, tUs, "edges", true);
         List<TrueSegment> l = new ArrayList<>(edgeIds[k].length);
         for (int j = 0; j < edgeIds[k].length; j++) l.add(new TrueSegment(edgeIds[k][j], v[4 * j], v[4 * j + 1], v[4 * j + 2], v[4 * j + 3]));
         return l;
@@ -188,7 +204,7 @@ public final class GroundTruth implements EdgeTruth, MotionTruth, VertexTruth, M
     @Override
     public double[] verticesAt(double tUs) {
         int k = interval(tUs);
-        return lerp(vertices, k, weight(k, tUs), "vertices");
+        return lerp(vertices, k, tUs, "vertices", true);
     }
 
     @Override
@@ -203,7 +219,7 @@ public final class GroundTruth implements EdgeTruth, MotionTruth, VertexTruth, M
     @Override
     public double[] cornersAt(double tUs) {
         int k = interval(tUs);
-        return lerp(markerCorners, k, weight(k, tUs), "marker");
+        return lerp(markerCorners, k, tUs, "marker", true);
     }
 
     /** The sample at or before {@code tUs} decides (visibility changes are quantised to the interval). */
@@ -217,7 +233,7 @@ public final class GroundTruth implements EdgeTruth, MotionTruth, VertexTruth, M
     /** The independent object's corners (x0, y0, ... x3, y3) at {@code tUs}. */
     public double[] objectCornersAt(double tUs) {
         int k = interval(tUs);
-        return lerp(objectCorners, k, weight(k, tUs), "object");
+        return lerp(objectCorners, k, tUs, "object", true);
     }
 
     /** Label of event number {@code eventIndex} (0-based, in stream order). */

@@ -83,6 +83,31 @@ public final class Simulator {
     public Parameters parameters() { return params; }
 
     /**
+     * Applies one {@code name=value} setting as written on the command line: {@code sim.name} sets a
+     * simulator parameter, {@code SCENE.name} a scene parameter, and a bare {@code name} the scene's
+     * parameter of that name or else the simulator's. Errors name the parameter and list the known ones.
+     */
+    public void set(String setting) {
+        int eq = setting.indexOf('=');
+        if (eq <= 0) throw new IllegalArgumentException("setting '" + setting + "' is not name=value");
+        String name = setting.substring(0, eq).trim();
+        String value = setting.substring(eq + 1).trim();
+        Parameters sp = scene.parameters();
+        if (name.startsWith("sim.")) {
+            params.set(name.substring(4), value);
+        } else if (name.startsWith(scene.name() + ".")) {
+            sp.set(name.substring(scene.name().length() + 1), value);
+        } else if (sp.values().containsKey(name)) {
+            sp.set(name, value);
+        } else if (params.values().containsKey(name)) {
+            params.set(name, value);
+        } else {
+            throw new IllegalArgumentException("no parameter '" + name + "' in scene " + scene.name() + " (" + String.join(", ", sp.values().keySet())
+                    + ") or the simulator (sim." + String.join(", sim.", params.values().keySet()) + ")");
+        }
+    }
+
+    /**
      * Prepares the scene and the pixels for a run of {@code durationUs}; {@code g} null means the
      * scene's default geometry. Resets any previous run.
      */
