@@ -1,0 +1,150 @@
+package io.aerkit.lines;
+
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.pipeline.AbstractEventFilter;
+import io.aerkit.pipeline.Parameter.ChoiceParam;
+import io.aerkit.pipeline.Parameter.DoubleParam;
+import io.aerkit.pipeline.Parameter.IntParam;
+import io.aerkit.pipeline.Parameter.LongParam;
+
+import java.util.List;
+
+/**
+ * The {@code elised} filter: ELiSeD line segments ({@link ElisedDetector}) as a pipeline stage.
+ * An analyser: it passes every event through unchanged and publishes a {@link SegmentSnapshot}
+ * of all current segments every {@code snapshotUs} of event time (at multiples of snapshotUs,
+ * covering the events before that time; one snapshot only across a gap with no events). Events
+ * outside the sensor are not analysed and are counted as "outside_sensor" (but still passed).
+ *
+ * <p>Parameters take effect at the next packet; a new {@code bufferSize} clears the detector.
+ */
+public final class ElisedFilter extends AbstractEventFilter {
+    private final IntParam bufferSize = params.intParam("bufferSize", 8000, 16, 4_000_000, "events",
+            "Events kept in the count-based buffer (paper 2500-8000)");
+    private final DoubleParam toleranceDeg = params.doubleParam("toleranceDeg", 22.5, 1, 90, "°",
+            "Angle tolerance rho for joining a neighbour or region (paper 23, jAER 22.5)");
+    private final ChoiceParam sobelSize = params.choiceParam("sobelSize", "3", List.of("3", "5"),
+            "Sobel kernel for the level-line angle: 3 (paper) or 5 (jAER), normalised by the taps used");
+    private final LongParam maxAgeUs = params.longParam("maxAgeUs", 40_000, 1, 60_000_000, "µs",
+            "Neighbours older than this are ignored in the gradient (jAER 40 ms)");
+    private final IntParam minNeighbours = params.intParam("minNeighbours", 2, 1, 8, "px",
+            "Candidate neighbours needed to found a new support region");
+    private final IntParam minSupport = params.intParam("minSupport", 10, 3, 1_000_000, "px",
+            "Support pixels a region needs before its segment is reported");
+    private final DoubleParam widthToSplitPx = params.doubleParam("widthToSplitPx", 15, 1, 10_000, "px",
+            "Regions wider than this are split along their line (paper 15)");
+    private final LongParam snapshotUs = params.longParam("snapshotUs", 1000, 1, 60_000_000, "µs",
+            "Event time between two snapshots of the current segments");
+    private final ChoiceParam fit = params.choiceParam("fit", "compensated", List.of("compensated", "plain"),
+            "compensated: the edge at the snapshot time (moving-line fit); plain: the paper's moment fit over the buffer");
+
+    private ElisedDetector detector;
+    private long nextSnapshotUs;
+    private boolean started;
+    private final Collector collector = new Collector();
+
+    public ElisedFilter() {
+        super("elised", "ELiSeD event-based line segments (Brändli 2016), lag-compensated; passes events");
+        results.declare(SegmentSnapshot.KIND);
+    }
+
+    @Override
+    protected void onInitialize(SensorGeometry g) {
+        detector = new ElisedDetector(g.width(), g.height(), bufferSize.get());
+        reset();
+    }
+
+    @Override
+    public void reset() {
+        if (detector == null) return;
+        if (detector.bufferSize() != bufferSize.get()) {
+            detector = new ElisedDetector(geometry().width(), geometry().height(), bufferSize.get());
+        }
+        detector.clear();
+        started = false;
+    }
+
+    /** The detector (for tests and tools that want the regions themselves). */
+    public ElisedDetector detector() { return detector; }
+
+    private void applyParameters() {
+        if (detector.bufferSize() != bufferSize.get()) reset();
+        detector.setToleranceDeg(toleranceDeg.get());
+        detector.setSobelSize(Integer.parseInt(sobelSize.get()));
+        detector.setMaxAgeUs(maxAgeUs.get());
+        detector.setMinNeighbours(minNeighbours.get());
+        detector.setMinSupport(minSupport.get());
+        detector.setWidthToSplitPx(widthToSplitPx.get());
+        detector.setCompensated(fit.get().equals("compensated"));
+    }
+
+    @Override
+    public EventPacket filterPacket(EventPacket in) {
+        if (detector == null) throw new IllegalStateException("elised was not initialised with a sensor geometry");
+        int n = in.size();
+        if (n == 0) return in;
+        applyParameters();
+        ElisedDetector d = detector;
+        long period = snapshotUs.get();
+        long[] t = in.timestamps();
+        short[] xs = in.xs();
+        short[] ys = in.ys();
+        byte[] ps = in.polarities();
+        int w = geometry().width(), h = geometry().height();
+        int outside = 0;
+        long next = nextSnapshotUs;
+        for (int i = in.offset(), end = i + n; i < end; i++) {
+            long ti = t[i];
+            if (!started) {
+                next = (Math.floorDiv(ti, period) + 1) * period;
+                started = true;
+            }
+            if (ti >= next) {
+                snapshot(next);
+                next = ti >= next + period ? (Math.floorDiv(ti, period) + 1) * period : next + period;
+            }
+            int x = xs[i] & 0xFFFF, y = ys[i] & 0xFFFF;
+            if (x >= w || y >= h) { outside++; continue; }
+            d.addEvent(ti, x, y, ps[i] != 0);
+        }
+        nextSnapshotUs = next;
+        if (outside > 0) drops.add("outside_sensor", outside);
+        return in;
+    }
+
+    private void snapshot(long tUs) {
+        boolean listening = results.hasListeners(SegmentSnapshot.KIND);
+        collector.clear();
+        detector.snapshot(tUs, listening ? collector : null);
+        if (listening) results.publish(SegmentSnapshot.KIND, collector.build(tUs));
+    }
+
+    /** Gathers one snapshot's segments into reused arrays. */
+    private static final class Collector implements ElisedDetector.SegmentSink {
+        long[] ids = new long[64];
+        double[] coords = new double[256];
+        int[] support = new int[64];
+        long[] birth = new long[64];
+        int n;
+
+        void clear() { n = 0; }
+
+        @Override
+        public void segment(SupportRegion r, double x1, double y1, double x2, double y2) {
+            if (n == ids.length) {
+                ids = java.util.Arrays.copyOf(ids, 2 * n);
+                coords = java.util.Arrays.copyOf(coords, 8 * n);
+                support = java.util.Arrays.copyOf(support, 2 * n);
+                birth = java.util.Arrays.copyOf(birth, 2 * n);
+            }
+            ids[n] = r.id();
+            coords[4 * n] = x1; coords[4 * n + 1] = y1; coords[4 * n + 2] = x2; coords[4 * n + 3] = y2;
+            support[n] = r.size();
+            birth[n] = r.birthUs();
+            n++;
+        }
+
+        SegmentSnapshot build(long tUs) { return new SegmentSnapshot(tUs, n, ids, coords, support, birth); }
+    }
+}

@@ -1,0 +1,69 @@
+package io.aerkit.lines;
+
+/**
+ * The last {@code capacity} events as pixel indices (and times), oldest first. Purging is by
+ * count: pushing into a full buffer evicts the oldest event. Because the buffer always spans the
+ * same number of events, whatever the scene's speed, what it holds covers the same stretch of an
+ * edge's travel at any speed.
+ *
+ * <p>Not thread-safe. No allocation after construction.
+ */
+public final class EventRingBuffer {
+    private final int[] pixel;
+    private final long[] timeUs;
+    private int head;
+    private int size;
+    private long evictedTimeUs;
+
+    public EventRingBuffer(int capacity) {
+        if (capacity < 1) throw new IllegalArgumentException("buffer capacity must be >= 1, got " + capacity);
+        pixel = new int[capacity];
+        timeUs = new long[capacity];
+    }
+
+    public int capacity() { return pixel.length; }
+    public int size() { return size; }
+    public boolean isFull() { return size == pixel.length; }
+
+    /**
+     * Appends an event; when the buffer was full, the oldest event leaves and its pixel index is
+     * returned (its time is then {@link #evictedTimeUs()}), else -1.
+     */
+    public int push(int pixelIndex, long tUs) {
+        int cap = pixel.length;
+        int slot = head + size;
+        if (slot >= cap) slot -= cap;
+        int evicted = -1;
+        if (size == cap) {
+            evicted = pixel[head];
+            evictedTimeUs = timeUs[head];
+            head = head + 1 == cap ? 0 : head + 1;
+        } else {
+            size++;
+        }
+        pixel[slot] = pixelIndex;
+        timeUs[slot] = tUs;
+        return evicted;
+    }
+
+    /** Time of the event evicted by the last {@link #push} that returned an index. */
+    public long evictedTimeUs() { return evictedTimeUs; }
+
+    /** Time of the oldest buffered event; the buffer must not be empty. */
+    public long oldestTimeUs() {
+        if (size == 0) throw new IllegalStateException("buffer is empty");
+        return timeUs[head];
+    }
+
+    /** Pixel index of the {@code i}-th oldest buffered event. */
+    public int pixelAt(int i) {
+        if (i < 0 || i >= size) throw new IndexOutOfBoundsException(i + " of " + size);
+        int k = head + i;
+        return pixel[k >= pixel.length ? k - pixel.length : k];
+    }
+
+    public void clear() {
+        head = 0;
+        size = 0;
+    }
+}

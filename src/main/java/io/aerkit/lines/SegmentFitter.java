@@ -1,0 +1,194 @@
+package io.aerkit.lines;
+
+/**
+ * Fits a line segment to a support region's moments, in one of two ways.
+ *
+ * <p><b>Plain</b> (the paper): the major axis of the moment ellipse over all member pixels:
+ * orientation ½·atan2(2µ11, µ20 − µ02), length √(12·λmax), width √(12·λmin), endpoints at the
+ * centroid ± length/2. Because the members span the buffer's whole time window, this is where the
+ * edge was on average over that window.
+ *
+ * <p><b>Compensated</b> (aerkit): in a frame (s along the line, d across it, through the
+ * centroid) the members of an edge under rigid motion satisfy, to first order in time,
+ * {@code d = a + b·s + c·τ + e·τ·s} (τ: the member's event time; c is the normal velocity, e the
+ * angular velocity). The four coefficients are a least-squares fit computed from the region's
+ * time-weighted moments alone, and the segment is that line evaluated at the requested time:
+ * {@code d = (a + c·τe) + (b + e·τe)·s}. Translation and rotation lags are both removed; the fit is
+ * repeated in the frame of its own result so the line's slope in the frame is small. The width
+ * is the spread of the residuals around the moving-line model, so a smeared fast edge is one line
+ * of small width, while two parallel edges in one region are still wide and get split. With too
+ * little spread in time (a static, flickering edge) the time terms are dropped and the fit is the
+ * plain least-squares line.
+ *
+ * <p>Results go into the fitter's fields (no allocation); {@link #residual} evaluates the last
+ * fitted model at a member pixel, for the width split.
+ */
+public final class SegmentFitter {
+    /** Endpoints in pixel coordinates (pixel centres at +0.5). */
+    public double x1, y1, x2, y2;
+    /** Width and length of the fitted segment, px. */
+    public double widthPx, lengthPx;
+
+    private final double[] m0 = new double[6];
+    private final double[] c1 = new double[6];
+    private final double[] c2 = new double[6];
+    private final double[] a = new double[16];
+    private final double[] rhs = new double[4];
+    private final double[] beta = new double[4];
+    private final double[] chol = new double[16];
+    private final double[] tmp = new double[4];
+    // the last model, in the region's local coordinates, for residual()
+    private boolean plainModel;
+    private double fcx, fcy, fux, fuy, fmt, fsigma;
+    private long fTRef;
+    private int fox, foy;
+
+    /** Plain moment fit (the paper's). Returns false for regions of fewer than 2 pixels. */
+    public boolean fitPlain(SupportRegion r) {
+        if (r.m00 < 2) return false;
+        double n = r.m00;
+        double mx = r.m10 / n, my = r.m01 / n;
+        double cxx = r.m20 / n - mx * mx, cxy = r.m11 / n - mx * my, cyy = r.m02 / n - my * my;
+        double theta = 0.5 * Math.atan2(2 * cxy, cxx - cyy);
+        double half = 0.5 * (cxx + cyy);
+        double root = Math.sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
+        lengthPx = Math.sqrt(12 * Math.max(0, half + root));
+        widthPx = Math.sqrt(12 * Math.max(0, half - root));
+        double ux = Math.cos(theta), uy = Math.sin(theta);
+        double px = r.ox + mx + 0.5, py = r.oy + my + 0.5;
+        x1 = px - ux * lengthPx / 2;
+        y1 = py - uy * lengthPx / 2;
+        x2 = px + ux * lengthPx / 2;
+        y2 = py + uy * lengthPx / 2;
+        plainModel = true;
+        fcx = mx; fcy = my; fux = ux; fuy = uy;
+        fox = r.ox; foy = r.oy;
+        return true;
+    }
+
+    /**
+     * Lag-compensated fit evaluated at {@code tEvalUs} (clamped to at most 3 standard deviations of
+     * the members' times past their mean, so a stalled region is not extrapolated far). Returns
+     * false for regions of fewer than 3 pixels.
+     */
+    public boolean fitCompensated(SupportRegion r, long tEvalUs) {
+        if (r.m00 < 3) return false;
+        double n = r.m00;
+        m0[0] = 1; m0[1] = r.m10 / n; m0[2] = r.m01 / n; m0[3] = r.m20 / n; m0[4] = r.m11 / n; m0[5] = r.m02 / n;
+        double mt = r.t1[0] / n;
+        for (int k = 0; k < 6; k++) {
+            double e1 = r.t1[k] / n, e2 = r.t2[k] / n;
+            c1[k] = e1 - mt * m0[k];
+            c2[k] = e2 - 2 * mt * e1 + mt * mt * m0[k];
+        }
+        double varT = c2[0];
+        boolean timed = varT >= 1.0;
+        double sigma = timed ? Math.sqrt(varT) : 1;
+        double te = timed ? Math.min(3.0, (tEvalUs - r.tRefUs - mt) / sigma) : 0;
+        double cx = m0[1], cy = m0[2];
+        double phi = 0.5 * Math.atan2(r.sin2Sum, r.cos2Sum);
+        double ux = 0, uy = 0, nx, ny, aNow = 0, bNow = 0, meanS = 0, varS = 0, res = 0;
+        for (int iter = 0; iter < 3; iter++) {
+            ux = Math.cos(phi); uy = Math.sin(phi);
+            nx = -uy; ny = ux;
+            double s0 = -(ux * cx + uy * cy), d0 = -(nx * cx + ny * cy);
+            double aS = q(m0, 1, 0, 0, s0, ux, uy);
+            double aSS = q(m0, s0, ux, uy, s0, ux, uy);
+            meanS = aS;
+            varS = aSS - aS * aS;
+            A(0, 0, 1); A(0, 1, aS); A(1, 1, aSS);
+            rhs[0] = q(m0, 1, 0, 0, d0, nx, ny);
+            rhs[1] = q(m0, s0, ux, uy, d0, nx, ny);
+            int k = 2;
+            if (timed) {
+                A(0, 2, 0);
+                A(0, 3, q(c1, 1, 0, 0, s0, ux, uy) / sigma);
+                A(1, 2, q(c1, 1, 0, 0, s0, ux, uy) / sigma);
+                A(1, 3, q(c1, s0, ux, uy, s0, ux, uy) / sigma);
+                A(2, 2, 1);
+                A(2, 3, q(c2, 1, 0, 0, s0, ux, uy) / varT);
+                A(3, 3, q(c2, s0, ux, uy, s0, ux, uy) / varT);
+                rhs[2] = q(c1, 1, 0, 0, d0, nx, ny) / sigma;
+                rhs[3] = q(c1, s0, ux, uy, d0, nx, ny) / sigma;
+                k = solve(4) ? 4 : solve(3) ? 3 : 2;
+            }
+            if (k == 2 && !solve(2)) return false;
+            for (int j = k; j < 4; j++) beta[j] = 0;
+            aNow = beta[0] + beta[2] * te;
+            bNow = beta[1] + beta[3] * te;
+            double dd = q(m0, d0, nx, ny, d0, nx, ny);
+            res = dd;
+            for (int j = 0; j < k; j++) res -= beta[j] * rhs[j];
+            if (iter < 2) phi += Math.atan(bNow);
+        }
+        nx = -uy; ny = ux;
+        lengthPx = Math.sqrt(12 * Math.max(0, varS));
+        widthPx = Math.sqrt(12 * Math.max(0, res));
+        double sa = meanS - lengthPx / 2, sb = meanS + lengthPx / 2;
+        double bx = r.ox + cx + 0.5, by = r.oy + cy + 0.5;
+        x1 = bx + ux * sa + nx * (aNow + bNow * sa);
+        y1 = by + uy * sa + ny * (aNow + bNow * sa);
+        x2 = bx + ux * sb + nx * (aNow + bNow * sb);
+        y2 = by + uy * sb + ny * (aNow + bNow * sb);
+        plainModel = false;
+        fcx = cx; fcy = cy; fux = ux; fuy = uy; fmt = mt; fsigma = timed ? sigma : 0;
+        fTRef = r.tRefUs; fox = r.ox; foy = r.oy;
+        return true;
+    }
+
+    /**
+     * Signed distance of a member pixel (sensor coordinates, event time) from the last fitted
+     * model: from the major axis for the plain fit, from the moving line at the pixel's own time
+     * for the compensated fit.
+     */
+    public double residual(int x, int y, long tUs) {
+        double lx = x - fox - fcx, ly = y - foy - fcy;
+        double s = fux * lx + fuy * ly;
+        double d = -fuy * lx + fux * ly;
+        if (plainModel) return d;
+        double tt = fsigma > 0 ? (tUs - fTRef - fmt) / fsigma : 0;
+        return d - (beta[0] + beta[1] * s + beta[2] * tt + beta[3] * tt * s);
+    }
+
+    /** E[(a·[1,x,y])(b·[1,x,y])] from the monomial means {1, x, y, xx, xy, yy}. */
+    private static double q(double[] m, double a0, double a1, double a2, double b0, double b1, double b2) {
+        return a0 * b0 * m[0] + (a0 * b1 + a1 * b0) * m[1] + (a0 * b2 + a2 * b0) * m[2]
+                + a1 * b1 * m[3] + (a1 * b2 + a2 * b1) * m[4] + a2 * b2 * m[5];
+    }
+
+    private void A(int i, int j, double v) {
+        a[i * 4 + j] = v;
+        a[j * 4 + i] = v;
+    }
+
+    /**
+     * Solves the leading k×k block of the symmetric system by Cholesky into {@link #beta};
+     * false when it is not safely positive definite. Hand-written: 4×4 at most, no allocation.
+     */
+    private boolean solve(int k) {
+        double[] L = chol;
+        for (int i = 0; i < k; i++) {
+            for (int j = 0; j <= i; j++) {
+                double s = a[i * 4 + j];
+                for (int m = 0; m < j; m++) s -= L[i * 4 + m] * L[j * 4 + m];
+                if (i == j) {
+                    if (!(s > 1e-9 * Math.max(1e-12, a[i * 4 + i]))) return false;
+                    L[i * 4 + i] = Math.sqrt(s);
+                } else {
+                    L[i * 4 + j] = s / L[j * 4 + j];
+                }
+            }
+        }
+        for (int i = 0; i < k; i++) {
+            double s = rhs[i];
+            for (int m = 0; m < i; m++) s -= L[i * 4 + m] * tmp[m];
+            tmp[i] = s / L[i * 4 + i];
+        }
+        for (int i = k - 1; i >= 0; i--) {
+            double s = tmp[i];
+            for (int m = i + 1; m < k; m++) s -= L[m * 4 + i] * beta[m];
+            beta[i] = s / L[i * 4 + i];
+        }
+        return true;
+    }
+}

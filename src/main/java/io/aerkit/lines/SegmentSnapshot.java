@@ -1,0 +1,79 @@
+package io.aerkit.lines;
+
+import io.aerkit.pipeline.OverlayCanvas;
+import io.aerkit.pipeline.Result;
+import io.aerkit.pipeline.ResultKind;
+
+import java.util.Arrays;
+
+/**
+ * All current line segments at one event time: id, endpoints in sensor pixels (sub-pixel; pixel
+ * centres at +0.5), number of support pixels and birth time. Written as rows of
+ * {@code segments.csv}: {@code t_us,id,x1,y1,x2,y2,support}. Immutable once published.
+ */
+public final class SegmentSnapshot implements Result {
+    /** The result kind: file segments.csv, one row per segment per snapshot. */
+    public static final ResultKind<SegmentSnapshot> KIND = new ResultKind<>("segments", "segments.csv",
+            "t_us,id,x1,y1,x2,y2,support", SegmentSnapshot.class, SegmentSnapshot::appendRows);
+
+    private final long timeUs;
+    private final int count;
+    private final long[] ids;
+    private final double[] coords;
+    private final int[] support;
+    private final long[] birthUs;
+
+    /** Copies the first {@code count} segments (coords holds x1, y1, x2, y2 per segment). */
+    public SegmentSnapshot(long timeUs, int count, long[] ids, double[] coords, int[] support, long[] birthUs) {
+        this.timeUs = timeUs;
+        this.count = count;
+        this.ids = Arrays.copyOf(ids, count);
+        this.coords = Arrays.copyOf(coords, 4 * count);
+        this.support = Arrays.copyOf(support, count);
+        this.birthUs = Arrays.copyOf(birthUs, count);
+    }
+
+    @Override public long timeUs() { return timeUs; }
+    public int size() { return count; }
+    public long id(int i) { return ids[i]; }
+    public double x1(int i) { return coords[4 * i]; }
+    public double y1(int i) { return coords[4 * i + 1]; }
+    public double x2(int i) { return coords[4 * i + 2]; }
+    public double y2(int i) { return coords[4 * i + 3]; }
+    public int support(int i) { return support[i]; }
+    public long birthUs(int i) { return birthUs[i]; }
+    public double lengthPx(int i) { return Math.hypot(x2(i) - x1(i), y2(i) - y1(i)); }
+
+    @Override
+    public void draw(OverlayCanvas canvas) {
+        for (int i = 0; i < count; i++) {
+            canvas.line(x1(i), y1(i), x2(i), y2(i), OverlayCanvas.colorForId(ids[i]));
+        }
+    }
+
+    /** Appends one CSV row per segment. */
+    public static void appendRows(SegmentSnapshot s, StringBuilder out) {
+        for (int i = 0; i < s.count; i++) {
+            out.append(s.timeUs).append(',').append(s.ids[i]);
+            for (int k = 0; k < 4; k++) {
+                out.append(',');
+                appendFixed3(s.coords[4 * i + k], out);
+            }
+            out.append(',').append(s.support[i]).append('\n');
+        }
+    }
+
+    /** Three decimals without String.format (locale-free and cheap: this runs for every row). */
+    static void appendFixed3(double v, StringBuilder out) {
+        long milli = Math.round(v * 1000);
+        if (milli < 0) {
+            out.append('-');
+            milli = -milli;
+        }
+        out.append(milli / 1000).append('.');
+        long frac = milli % 1000;
+        if (frac < 100) out.append('0');
+        if (frac < 10) out.append('0');
+        out.append(frac);
+    }
+}
