@@ -43,6 +43,11 @@ public final class ElisedDetector {
     private int minSupport = 10;
     private double widthToSplitPx = 15;
     private boolean compensated = true;
+    private double mergeDistancePx = 3.5;
+    private double mergeGapPx = 6;
+    private boolean guardedMerges = true;
+    /** Per region slot: the last fit's endpoints, for the collinear merge. */
+    private double[] fits = new double[4 * 64];
     private int[] emitOrder = new int[64];
 
     public ElisedDetector(int width, int height, int bufferSize) {
@@ -63,6 +68,15 @@ public final class ElisedDetector {
     public void setMinNeighbours(int n) { minNeighbours = n; }
     public void setMinSupport(int n) { minSupport = n; }
     public void setWidthToSplitPx(double px) { widthToSplitPx = px; }
+    /** Collinear regions merge when each one's endpoints are this close to the other's line (jAER maxDistance). */
+    public void setMergeDistancePx(double px) { mergeDistancePx = px; }
+    /** ... and the gap between them along the line is at most this (0 disables merging). */
+    public void setMergeGapPx(double px) { mergeGapPx = px; }
+    /**
+     * True (aerkit): established regions merge through a touching pixel only when on one line,
+     * and collinear regions are merged at snapshots; false: the paper's clustering.
+     */
+    public void setGuardedMerges(boolean g) { guardedMerges = g; }
     /** True: lag-compensated segment fit; false: the paper's plain moment fit. */
     public void setCompensated(boolean c) { compensated = c; }
 
@@ -86,22 +100,41 @@ public final class ElisedDetector {
         surface.update(x, y, on, tUs);
         int ev = buffer.push(idx, tUs);
         if (ev >= 0 && --m.count[ev] == 0) {
-            detach(ev, tUs);
+            if (m.label[ev] != LevelLineMap.NONE) detach(ev, tUs);
             m.hasAngle[ev] = false;
         }
         m.count[idx]++;
         if (m.label[idx] != LevelLineMap.NONE) detach(idx, tUs);
         m.timeUs[idx] = tUs;
+        m.polarity[idx] = on ? (byte) 1 : (byte) 0;
         if (surface.gradient(x, y, on, tUs, maxAgeUs, sobelSize) == 0
                 || !m.setAngleFromGradient(idx, surface.gx(), surface.gy())) {
             return;
         }
+        m.weight[idx] = compensated && !Boolean.getBoolean("noweight") ? weight(tUs) : 1f;
         cluster(idx, x, y, tUs);
+    }
+
+    /**
+     * The compensated fit's pixel weight: the edge's slowness |∇T| (µs/px) over the buffer's time
+     * span, at most 1. Where an edge moves fast, the buffer holds a wide smear of its pixels (about
+     * speed × span of them across the edge); where it moves slowly (near the centre of a rotation)
+     * only one. Weighting each pixel by 1 / max(1, speed × span) makes every stretch of the edge
+     * count the same in the moments, so the segment's extent (√12·σ along the line) and centre
+     * are those of the edge rather than of the smear.
+     */
+    private float weight(long tUs) {
+        long spanUs = tUs - buffer.oldestTimeUs();
+        if (spanUs <= 0) return 1f;
+        double slowness = Math.hypot(surface.gx(), surface.gy());
+        return (float) Math.max(1e-3, Math.min(1.0, slowness / spanUs));
     }
 
     private void cluster(int idx, int x, int y, long tUs) {
         LevelLineMap m = map;
         float c2 = m.cos2[idx], s2 = m.sin2[idx];
+        // aerkit: neighbours must share the event's polarity (-1: any)
+        int pol = guardedMerges ? m.polarity[idx] : -1;
         double thr = cos2Tolerance;
         int nc = 0;
         SupportRegion best = null;
@@ -111,7 +144,7 @@ public final class ElisedDetector {
             for (int dx = x0; dx <= x1; dx++) {
                 if ((dx | dy) == 0) continue;
                 int q = idx + dy * width + dx;
-                if (m.count[q] == 0 || !m.hasAngle[q]) continue;
+                if (m.count[q] == 0 || !m.hasAngle[q] || (pol >= 0 && m.polarity[q] != pol)) continue;
                 int lab = m.label[q];
                 if (lab == LevelLineMap.NONE) {
                     if (c2 * m.cos2[q] + s2 * m.sin2[q] < thr) continue;
@@ -133,10 +166,32 @@ public final class ElisedDetector {
             int q = candidates[i];
             int lab = m.label[q];
             if (lab == best.index) continue;
-            if (lab == LevelLineMap.NONE) attach(q, best);
-            else best = merge(best, pool.get(lab), tUs);
+            if (lab == LevelLineMap.NONE) {
+                attach(q, best);
+            } else {
+                SupportRegion other = pool.get(lab);
+                if (guardedMerges && best.count >= minSupport && other.count >= minSupport && !onOneLine(best, other)) continue;
+                best = merge(best, other, tUs);
+            }
         }
         attach(idx, best);
+    }
+
+    /**
+     * True when b's centroid lies within {@code mergeDistancePx} of the line through a's centroid
+     * along a's mean orientation. Two established regions touching through a pixel are merged only
+     * then: the level-line angle follows the motion's wavefront, so at the ends of a moving bar
+     * the pixels of its short sides carry the long sides' angle and would otherwise join both long
+     * sides into one region.
+     */
+    private boolean onOneLine(SupportRegion a, SupportRegion b) {
+        double len = Math.hypot(a.cos2Sum, a.sin2Sum);
+        if (len == 0) return true;
+        double c = a.cos2Sum / len, s = a.sin2Sum / len;
+        double ux = Math.sqrt(Math.max(0, (1 + c) / 2)), uy = Math.copySign(Math.sqrt(Math.max(0, (1 - c) / 2)), s);
+        double dx = (b.ox + b.m10 / b.m00) - (a.ox + a.m10 / a.m00);
+        double dy = (b.oy + b.m01 / b.m00) - (a.oy + a.m01 / a.m00);
+        return Math.abs(-dx * uy + dy * ux) <= mergeDistancePx;
     }
 
     private void attach(int p, SupportRegion r) {
@@ -147,7 +202,7 @@ public final class ElisedDetector {
         if (r.head != LevelLineMap.NONE) m.prev[r.head] = p;
         r.head = p;
         long t = m.timeUs[p];
-        r.accumulate(p % width, p / width, t, m.cos2[p], m.sin2[p], 1);
+        r.accumulate(p % width, p / width, t, m.cos2[p], m.sin2[p], m.weight[p], 1);
         if (t > r.lastUs) r.lastUs = t;
         if (r.needsRecompute()) r.recompute(m);
     }
@@ -155,19 +210,19 @@ public final class ElisedDetector {
     private void detach(int p, long tUs) {
         LevelLineMap m = map;
         SupportRegion r = pool.get(m.label[p]);
-        r.accumulate(p % width, p / width, m.timeUs[p], m.cos2[p], m.sin2[p], -1);
+        r.accumulate(p % width, p / width, m.timeUs[p], m.cos2[p], m.sin2[p], m.weight[p], -1);
         int pr = m.prev[p], nx = m.next[p];
         if (pr != LevelLineMap.NONE) m.next[pr] = nx; else r.head = nx;
         if (nx != LevelLineMap.NONE) m.prev[nx] = pr;
         m.label[p] = LevelLineMap.NONE;
         m.next[p] = m.prev[p] = LevelLineMap.NONE;
-        if (r.m00 == 0) pool.kill(r, tUs);
+        if (r.count == 0) pool.kill(r, tUs);
         else if (r.needsRecompute()) r.recompute(m);
     }
 
     /** Merges two regions; the survivor holds the pixels and the older id and birth time. */
     private SupportRegion merge(SupportRegion a, SupportRegion b, long tUs) {
-        SupportRegion big = a.m00 >= b.m00 ? a : b;
+        SupportRegion big = a.count >= b.count ? a : b;
         SupportRegion small = big == a ? b : a;
         long id = Math.min(a.id, b.id);
         long birth = Math.min(a.birthUs, b.birthUs);
@@ -185,8 +240,9 @@ public final class ElisedDetector {
 
     /**
      * Splits every region wider than {@code widthToSplitPx} along its fitted line (the part with
-     * fewer pixels gets a new id), then reports every region with at least {@code minSupport}
-     * pixels, fitted for time {@code tUs}, in order of id ({@code sink} null: split only).
+     * fewer pixels gets a new id), merges collinear neighbouring regions (the older id survives),
+     * then reports every region with at least {@code minSupport} pixels, fitted for time
+     * {@code tUs}, in order of id ({@code sink} null: split and merge only).
      */
     public void snapshot(long tUs, SegmentSink sink) {
         for (int i = 0; i < pool.activeCount(); i++) {
@@ -194,6 +250,7 @@ public final class ElisedDetector {
             if (r.size() < Math.max(3, minNeighbours + 1) || !fit(r, tUs)) continue;
             if (fitter.widthPx > widthToSplitPx) split(r, tUs);
         }
+        if (guardedMerges && mergeGapPx > 0) mergeCollinear(tUs);
         if (sink == null) return;
         int n = 0;
         for (int i = 0; i < pool.activeCount(); i++) {
@@ -209,6 +266,58 @@ public final class ElisedDetector {
             SupportRegion r = pool.get(emitOrder[i]);
             if (fit(r, tUs)) sink.segment(r, fitter.x1, fitter.y1, fitter.x2, fitter.y2);
         }
+    }
+
+    /**
+     * Merges pairs of reported-size regions whose segments lie on one line: angle within ρ, both
+     * endpoints of each within {@code mergeDistancePx} of the other's line, and a gap along the
+     * line of at most {@code mergeGapPx}. This joins what one edge splits into where it hardly
+     * moves (the middle of a bar rotating about its centre fires no events), so an edge keeps
+     * one segment and one id.
+     */
+    private void mergeCollinear(long tUs) {
+        boolean merged = true;
+        while (merged) {
+            merged = false;
+            int n = pool.activeCount();
+            for (int i = 0; i < n; i++) {
+                SupportRegion r = pool.active(i);
+                int k = 4 * r.index;
+                if (k + 4 > fits.length) fits = java.util.Arrays.copyOf(fits, Math.max(2 * fits.length, k + 4));
+                if (r.size() < minSupport || !fit(r, tUs)) { fits[k] = Double.NaN; continue; }
+                fits[k] = fitter.x1; fits[k + 1] = fitter.y1; fits[k + 2] = fitter.x2; fits[k + 3] = fitter.y2;
+            }
+            outer:
+            for (int i = 0; i < n; i++) {
+                SupportRegion a = pool.active(i);
+                if (Double.isNaN(fits[4 * a.index])) continue;
+                for (int j = i + 1; j < n; j++) {
+                    SupportRegion b = pool.active(j);
+                    if (Double.isNaN(fits[4 * b.index]) || !collinear(4 * a.index, 4 * b.index)) continue;
+                    merge(a, b, tUs);
+                    merged = true;
+                    break outer;
+                }
+            }
+        }
+    }
+
+    private boolean collinear(int a, int b) {
+        double[] f = fits;
+        double ax = f[a + 2] - f[a], ay = f[a + 3] - f[a + 1], la = Math.hypot(ax, ay);
+        double bx = f[b + 2] - f[b], by = f[b + 3] - f[b + 1], lb = Math.hypot(bx, by);
+        if (la == 0 || lb == 0) return false;
+        double cos = Math.abs(ax * bx + ay * by) / (la * lb);
+        if (2 * cos * cos - 1 < cos2Tolerance) return false;
+        double ux = ax / la, uy = ay / la, vx = bx / lb, vy = by / lb;
+        for (int e = 0; e < 4; e += 2) {
+            if (Math.abs(-(f[b + e] - f[a]) * uy + (f[b + e + 1] - f[a + 1]) * ux) > mergeDistancePx) return false;
+            if (Math.abs(-(f[a + e] - f[b]) * vy + (f[a + e + 1] - f[b + 1]) * vx) > mergeDistancePx) return false;
+        }
+        double b1 = (f[b] - f[a]) * ux + (f[b + 1] - f[a + 1]) * uy;
+        double b2 = (f[b + 2] - f[a]) * ux + (f[b + 3] - f[a + 1]) * uy;
+        double gap = Math.max(Math.min(b1, b2) - la, -Math.max(b1, b2));
+        return gap <= mergeGapPx;
     }
 
     private boolean fit(SupportRegion r, long tUs) {

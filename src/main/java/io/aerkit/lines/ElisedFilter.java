@@ -39,6 +39,13 @@ public final class ElisedFilter extends AbstractEventFilter {
     private final ChoiceParam fit = params.choiceParam("fit", "compensated", List.of("compensated", "plain"),
             "compensated: the edge at the snapshot time (moving-line fit); plain: the paper's moment fit over the buffer");
 
+    private final ChoiceParam clustering = params.choiceParam("clustering", "aerkit", List.of("aerkit", "paper"),
+            "aerkit: established regions merge only when on one line, collinear regions join; paper: all candidates join the oldest");
+    private final DoubleParam mergeDistancePx = params.doubleParam("mergeDistancePx", 3.5, 0, 1000, "px",
+            "Regions are on one line when within this distance of each other's line (jAER maxDistance)");
+    private final DoubleParam mergeGapPx = params.doubleParam("mergeGapPx", 6, 0, 10_000, "px",
+            "Collinear regions with at most this gap along the line are merged (0: never)");
+
     private ElisedDetector detector;
     private long nextSnapshotUs;
     private boolean started;
@@ -77,6 +84,9 @@ public final class ElisedFilter extends AbstractEventFilter {
         detector.setMinSupport(minSupport.get());
         detector.setWidthToSplitPx(widthToSplitPx.get());
         detector.setCompensated(fit.get().equals("compensated"));
+        detector.setGuardedMerges(clustering.get().equals("aerkit"));
+        detector.setMergeDistancePx(mergeDistancePx.get());
+        detector.setMergeGapPx(mergeGapPx.get());
     }
 
     @Override

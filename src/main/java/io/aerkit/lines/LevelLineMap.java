@@ -30,6 +30,10 @@ public final class LevelLineMap {
     /** sin 2ω of the level line. */
     final float[] sin2;
     final boolean[] hasAngle;
+    /** Polarity of the pixel's latest event (1 ON, 0 OFF). */
+    final byte[] polarity;
+    /** Weight of the pixel in its region's moments. */
+    final float[] weight;
     /** Support index (into the support pool) or {@link #NONE}. */
     final int[] label;
     final int[] next;
@@ -44,6 +48,8 @@ public final class LevelLineMap {
         cos2 = new float[n];
         sin2 = new float[n];
         hasAngle = new boolean[n];
+        polarity = new byte[n];
+        weight = new float[n];
         label = new int[n];
         next = new int[n];
         prev = new int[n];

@@ -45,7 +45,7 @@ public final class SegmentFitter {
 
     /** Plain moment fit (the paper's). Returns false for regions of fewer than 2 pixels. */
     public boolean fitPlain(SupportRegion r) {
-        if (r.m00 < 2) return false;
+        if (r.count < 2) return false;
         double n = r.m00;
         double mx = r.m10 / n, my = r.m01 / n;
         double cxx = r.m20 / n - mx * mx, cxy = r.m11 / n - mx * my, cyy = r.m02 / n - my * my;
@@ -72,7 +72,7 @@ public final class SegmentFitter {
      * false for regions of fewer than 3 pixels.
      */
     public boolean fitCompensated(SupportRegion r, long tEvalUs) {
-        if (r.m00 < 3) return false;
+        if (r.count < 3) return false;
         double n = r.m00;
         m0[0] = 1; m0[1] = r.m10 / n; m0[2] = r.m01 / n; m0[3] = r.m20 / n; m0[4] = r.m11 / n; m0[5] = r.m02 / n;
         double mt = r.t1[0] / n;
@@ -87,15 +87,13 @@ public final class SegmentFitter {
         double te = timed ? Math.min(3.0, (tEvalUs - r.tRefUs - mt) / sigma) : 0;
         double cx = m0[1], cy = m0[2];
         double phi = 0.5 * Math.atan2(r.sin2Sum, r.cos2Sum);
-        double ux = 0, uy = 0, nx, ny, aNow = 0, bNow = 0, meanS = 0, varS = 0, res = 0;
+        double ux = 0, uy = 0, nx, ny, aNow = 0, bNow = 0, res = 0;
         for (int iter = 0; iter < 3; iter++) {
             ux = Math.cos(phi); uy = Math.sin(phi);
             nx = -uy; ny = ux;
             double s0 = -(ux * cx + uy * cy), d0 = -(nx * cx + ny * cy);
             double aS = q(m0, 1, 0, 0, s0, ux, uy);
             double aSS = q(m0, s0, ux, uy, s0, ux, uy);
-            meanS = aS;
-            varS = aSS - aS * aS;
             A(0, 0, 1); A(0, 1, aS); A(1, 1, aSS);
             rhs[0] = q(m0, 1, 0, 0, d0, nx, ny);
             rhs[1] = q(m0, s0, ux, uy, d0, nx, ny);
@@ -122,6 +120,18 @@ public final class SegmentFitter {
             if (iter < 2) phi += Math.atan(bNow);
         }
         nx = -uy; ny = ux;
+        // extent along the line from the pixel-weighted moments (uniform along the edge)
+        double meanS = 0, varS;
+        if (r.w00 > 0) {
+            double wx = r.w10 / r.w00 - cx, wy = r.w01 / r.w00 - cy;
+            double wxx = r.w20 / r.w00 - 2 * cx * r.w10 / r.w00 + cx * cx;
+            double wxy = r.w11 / r.w00 - cx * r.w01 / r.w00 - cy * r.w10 / r.w00 + cx * cy;
+            double wyy = r.w02 / r.w00 - 2 * cy * r.w01 / r.w00 + cy * cy;
+            meanS = ux * wx + uy * wy;
+            varS = ux * ux * wxx + 2 * ux * uy * wxy + uy * uy * wyy - meanS * meanS;
+        } else {
+            varS = q(m0, -(ux * cx + uy * cy), ux, uy, -(ux * cx + uy * cy), ux, uy);
+        }
         lengthPx = Math.sqrt(12 * Math.max(0, varS));
         widthPx = Math.sqrt(12 * Math.max(0, res));
         double sa = meanS - lengthPx / 2, sb = meanS + lengthPx / 2;

@@ -1,0 +1,70 @@
+package io.aerkit.lines;
+
+import io.aerkit.eval.LinesEvaluator;
+import io.aerkit.event.Batch;
+import io.aerkit.sim.EdgeTruth;
+import io.aerkit.sim.Scene;
+import io.aerkit.sim.Scenes;
+import io.aerkit.sim.Simulator;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+
+/** Runs a generator scene through the elised filter in memory and scores the snapshots. */
+final class SimRun {
+    final LinesEvaluator eval = new LinesEvaluator();
+    final List<SegmentSnapshot> snapshots = new ArrayList<>();
+    long events;
+
+    /**
+     * @param sceneParams scene parameter settings
+     * @param filterParams elised parameter settings
+     * @param skipUs      snapshots before this time are not scored (the buffer fills)
+     */
+    static SimRun run(String sceneName, Map<String, String> sceneParams, Map<String, String> filterParams,
+                      long durationUs, long skipUs) {
+        Scene scene = Scenes.create(sceneName);
+        sceneParams.forEach(scene.parameters()::set);
+        Simulator sim = new Simulator(scene);
+        sim.parameters().set("frameRateHz", "0");
+        sim.parameters().set("imuRateHz", "0");
+        ElisedFilter f = new ElisedFilter();
+        filterParams.forEach(f.parameters()::set);
+        SimRun r = new SimRun();
+        sim.start(null, durationUs);
+        f.initialize(sim.geometry());
+        f.results().subscribe(SegmentSnapshot.KIND, s -> {
+            if (s.timeUs() < skipUs) return;
+            r.snapshots.add(s);
+            r.eval.add(s, (EdgeTruth) scene, sim.geometry());
+        });
+        Batch b = new Batch();
+        while (sim.next(b)) {
+            r.events += b.events().size();
+            f.filterPacket(b.events());
+        }
+        return r;
+    }
+
+    public static void main(String[] a) {
+        String scene = a[0];
+        Map<String, String> sp = parse(a[1]);
+        Map<String, String> fp = parse(a.length > 2 ? a[2] : "");
+        long dur = a.length > 3 ? Long.parseLong(a[3]) : 500_000;
+        long t0 = System.nanoTime();
+        SimRun r = run(scene, sp, fp, dur, dur / 5);
+        System.out.println(scene + " " + sp + " " + fp + " events=" + r.events + " " + r.eval.report()
+                + String.format(" %.1fs", (System.nanoTime() - t0) / 1e9));
+    }
+
+    static Map<String, String> parse(String s) {
+        Map<String, String> m = new java.util.LinkedHashMap<>();
+        if (s.isBlank()) return m;
+        for (String kv : s.split(",")) {
+            String[] p = kv.split("=");
+            m.put(p[0], p[1]);
+        }
+        return m;
+    }
+}
