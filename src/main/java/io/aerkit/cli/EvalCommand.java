@@ -1,14 +1,17 @@
 package io.aerkit.cli;
 
+import picocli.CommandLine;
 import picocli.CommandLine.Command;
 
-import java.util.concurrent.Callable;
+/** {@code aerkit eval}: scores results against ground truth, one subcommand per kind of result. */
+@Command(name = "eval", mixinStandardHelpOptions = true, description = "Score results against ground truth.",
+        subcommands = {EvalLinesCommand.class})
+final class EvalCommand implements Runnable {
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
 
-/** {@code aerkit eval}: not implemented yet (its issue fills it in). */
-@Command(name = "eval", mixinStandardHelpOptions = true, description = "Score results against ground truth.")
-final class EvalCommand implements Callable<Integer> {
     @Override
-    public Integer call() {
-        throw new UnsupportedOperationException("'eval' is not available in this build yet");
+    public void run() {
+        spec.commandLine().usage(spec.commandLine().getOut());
     }
 }

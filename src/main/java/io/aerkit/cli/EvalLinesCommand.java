@@ -1,0 +1,143 @@
+package io.aerkit.cli;
+
+import io.aerkit.eval.LinesEvaluator;
+import io.aerkit.eval.SegmentsCsv;
+import io.aerkit.eval.TruthEdges;
+import io.aerkit.event.Batch;
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.io.Formats;
+import io.aerkit.io.RecordingReader;
+import io.aerkit.lines.SegmentSnapshot;
+import io.aerkit.pipeline.Result;
+import io.aerkit.render.SliceRenderer;
+import io.aerkit.sim.GroundTruth;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.Callable;
+
+/** {@code aerkit eval lines}: line segments (segments.csv) against a generator's true edges. */
+@Command(name = "lines", mixinStandardHelpOptions = true,
+        description = {"Score line segments against true edges: offset, angle error, coverage, id changes.",
+                "Optionally render segments over events at one time to a PNG."})
+final class EvalLinesCommand implements Callable<Integer> {
+    @Option(names = "--truth", required = true, description = "Ground-truth JSON (aerkit simulate --truth).")
+    Path truthFile;
+
+    @Option(names = "--segments", required = true, description = "segments.csv (aerkit run --chain elised).")
+    Path segmentsFile;
+
+    @Option(names = "--snapshot-us", defaultValue = "1000", description = "Snapshot period the segments were written with, µs (default: ${DEFAULT-VALUE}); a snapshot time without rows counts as no segments.")
+    long snapshotUs;
+
+    @Option(names = "--from-us", defaultValue = "0", description = "Score snapshots from this time on, µs (default: ${DEFAULT-VALUE}).")
+    long fromUs;
+
+    @Option(names = "--max-angle-deg", defaultValue = "10", description = "Largest angle between a segment and its edge (default: ${DEFAULT-VALUE}).")
+    double maxAngleDeg;
+
+    @Option(names = "--min-edge-px", defaultValue = "20", description = "Shortest visible edge scored (default: ${DEFAULT-VALUE}).")
+    double minEdgePx;
+
+    @Option(names = "--max-distance-px", defaultValue = "5", description = "Largest distance of a segment's centre from the edge's line (default: ${DEFAULT-VALUE}).")
+    double maxDistancePx;
+
+    @Option(names = "--json", description = "Print one JSON object.")
+    boolean json;
+
+    @Option(names = "--render-at", description = "Render segments over events at this time, µs (needs --events and --png).")
+    Long renderAtUs;
+
+    @Option(names = "--events", description = "Recording the segments came from (for --render-at).")
+    Path events;
+
+    @Option(names = "--png", description = "Output PNG (for --render-at).")
+    Path png;
+
+    @Option(names = "--window-us", defaultValue = "5000", description = "Events of this long before the render time are shown (default: ${DEFAULT-VALUE}).")
+    long windowUs;
+
+    @Option(names = "--scale", defaultValue = "4", description = "Render scale, screen pixels per sensor pixel (default: ${DEFAULT-VALUE}).")
+    int scale;
+
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() throws Exception {
+        if (snapshotUs <= 0) throw new CommandLine.ParameterException(spec.commandLine(), "--snapshot-us must be > 0");
+        GroundTruth truth = GroundTruth.read(truthFile);
+        if (!truth.hasEdges()) throw new IllegalArgumentException(truthFile + ": the scene '" + truth.scene() + "' has no edge truth");
+        SensorGeometry g = truth.geometry();
+        List<SegmentSnapshot> snaps = SegmentsCsv.read(segmentsFile);
+        Map<Long, SegmentSnapshot> byTime = new HashMap<>();
+        for (SegmentSnapshot s : snaps) byTime.put(s.timeUs(), s);
+        LinesEvaluator ev = new LinesEvaluator(maxAngleDeg, minEdgePx, maxDistancePx);
+        long first = Math.max(snapshotUs, Math.floorDiv(fromUs + snapshotUs - 1, snapshotUs) * snapshotUs);
+        int unaligned = 0;
+        for (SegmentSnapshot s : snaps) if (s.timeUs() % snapshotUs != 0) unaligned++;
+        if (unaligned > 0) {
+            throw new IllegalArgumentException(segmentsFile + ": " + unaligned + " snapshot times are not multiples of --snapshot-us " + snapshotUs);
+        }
+        for (long t = first; t < truth.durationUs(); t += snapshotUs) {
+            SegmentSnapshot s = byTime.get(t);
+            if (s == null) s = new SegmentSnapshot(t, 0, new long[0], new double[0], new int[0], new long[0]);
+            ev.add(s, truth, g);
+        }
+        Map<String, Object> r = new LinkedHashMap<>();
+        r.put("truth", truthFile.toString());
+        r.put("segments", segmentsFile.toString());
+        r.put("scene", truth.scene());
+        r.put("scene_parameters", truth.sceneParameters());
+        r.putAll(ev.report());
+        if (renderAtUs != null) r.put("png", render(truth, g, snaps).toString());
+        PrintWriter o = spec.commandLine().getOut();
+        if (json) {
+            o.println(Json.write(r));
+        } else {
+            o.printf(Locale.ROOT, "%s vs %s (%s): %d snapshots, %d edges%n", segmentsFile, truthFile, truth.scene(), (Long) r.get("snapshots"), ev.edges());
+            o.printf(Locale.ROOT, "  mean offset %.3f px, angle error %.3f°, coverage %.2f %%, id changes %d (%.2f per edge)%n",
+                    ev.meanOffsetPx(), ev.meanAngleErrorDeg(), 100 * ev.coverage(), ev.idChanges(), (Double) r.get("id_changes_per_edge"));
+            if (r.containsKey("png")) o.println("  wrote " + r.get("png"));
+        }
+        return 0;
+    }
+
+    private Path render(GroundTruth truth, SensorGeometry g, List<SegmentSnapshot> snaps) throws Exception {
+        if (events == null || png == null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--render-at needs --events and --png");
+        }
+        long t = renderAtUs;
+        SliceRenderer sr = new SliceRenderer(g);
+        try (RecordingReader reader = Formats.open(events)) {
+            if (reader.geometry().width() != g.width() || reader.geometry().height() != g.height()) {
+                throw new IllegalArgumentException(events + ": sensor " + reader.geometry().width() + "x" + reader.geometry().height()
+                        + " differs from the truth's " + g.width() + "x" + g.height());
+            }
+            Batch b = new Batch();
+            while (reader.read(b)) {
+                EventPacket e = b.events();
+                if (e.isEmpty()) continue;
+                sr.add(e.sliceByTime(Long.MIN_VALUE, t + 1));
+                if (e.lastTimestamp() > t) break;
+            }
+        }
+        List<Result> overlay = new ArrayList<>();
+        overlay.add(new TruthEdges(t, truth.edgesAt(t)));
+        SegmentSnapshot latest = null;
+        for (SegmentSnapshot s : snaps) if (s.timeUs() <= t) latest = s;
+        if (latest != null) overlay.add(latest);
+        SliceRenderer.writePng(sr.render(t, windowUs, scale, overlay), png);
+        return png;
+    }
+}

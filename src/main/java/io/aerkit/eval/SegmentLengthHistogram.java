@@ -1,0 +1,48 @@
+package io.aerkit.eval;
+
+import io.aerkit.lines.SegmentSnapshot;
+
+/**
+ * A histogram of segment lengths over many snapshots, in bins of {@code binPx}, to compare the
+ * output of one scene at different speeds (count-based purging should make them equal).
+ */
+public final class SegmentLengthHistogram {
+    private final double binPx;
+    private final long[] counts;
+    private long total;
+
+    public SegmentLengthHistogram(double binPx, double maxPx) {
+        this.binPx = binPx;
+        counts = new long[(int) Math.ceil(maxPx / binPx) + 1];
+    }
+
+    public void add(SegmentSnapshot s) {
+        for (int i = 0; i < s.size(); i++) {
+            int b = (int) Math.min(counts.length - 1, s.lengthPx(i) / binPx);
+            counts[b]++;
+            total++;
+        }
+    }
+
+    public long total() { return total; }
+
+    /** Fraction of segments in bin {@code b}. */
+    public double fraction(int b) { return total == 0 ? 0 : (double) counts[b] / total; }
+
+    public int bins() { return counts.length; }
+
+    /** Total variation distance to another histogram of the same binning: 0 equal, 1 disjoint. */
+    public double distance(SegmentLengthHistogram o) {
+        if (o.counts.length != counts.length || o.binPx != binPx) throw new IllegalArgumentException("histograms of different binning");
+        double d = 0;
+        for (int b = 0; b < counts.length; b++) d += Math.abs(fraction(b) - o.fraction(b));
+        return d / 2;
+    }
+
+    /** Mean length (bin centres), px. */
+    public double meanPx() {
+        double s = 0;
+        for (int b = 0; b < counts.length; b++) s += (b + 0.5) * binPx * counts[b];
+        return total == 0 ? Double.NaN : s / total;
+    }
+}
