@@ -44,6 +44,7 @@ final class BatchReport {
             files.add(f);
         }
         for (Path p : skipped) o.println("not a recording, skipped: " + p);
+        List<String> plots = overlayPlots(outcomes, out);
         Map<String, Object> s = new LinkedHashMap<>();
         s.put("files", outcomes.size());
         s.put("failed", failed);
@@ -51,10 +52,30 @@ final class BatchReport {
         s.put("events", events);
         s.put("processing_seconds", wall);
         s.put("not_recordings", skipped.stream().map(Path::toString).toList());
+        s.put("plots", plots);
         s.put("results", files);
         Files.createDirectories(out);
         Files.writeString(out.resolve("summary.json"), Json.write(s) + "\n");
         o.printf(Locale.ROOT, "%d files, %d failed, %,d events; summary in %s%n", outcomes.size(), failed, events, out.resolve("summary.json"));
         return failed > 0 ? 1 : 0;
+    }
+
+    /** One overlaid segment-length histogram per stage label, a series per input (e.g. per speed). */
+    @SuppressWarnings("unchecked")
+    private static List<String> overlayPlots(List<BatchRunner.Outcome> outcomes, Path out) throws IOException {
+        Map<String, Map<String, Object>> byStage = new LinkedHashMap<>();
+        for (BatchRunner.Outcome oc : outcomes) {
+            if (oc.summary() == null || !(oc.summary().get("segment_length_histograms") instanceof Map<?, ?> m)) continue;
+            for (Map.Entry<?, ?> e : m.entrySet()) {
+                byStage.computeIfAbsent((String) e.getKey(), k -> new LinkedHashMap<>()).put(oc.input().relativeName(), e.getValue());
+            }
+        }
+        List<String> files = new ArrayList<>();
+        for (Map.Entry<String, Map<String, Object>> e : byStage.entrySet()) {
+            Path f = out.resolve("plots").resolve("segment_lengths_" + e.getKey() + ".png");
+            ResultPlots.plotHistograms(e.getValue(), "Segment lengths per input (" + e.getKey() + ")", f);
+            files.add(out.relativize(f).toString());
+        }
+        return files;
     }
 }

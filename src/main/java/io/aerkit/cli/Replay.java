@@ -26,8 +26,8 @@ import java.util.Map;
  */
 final class Replay {
     /** Optional extras: render PNGs at these times (seconds after the first event) with this event window. */
-    record Extras(List<Double> renderAtSeconds, long renderWindowUs, int renderScale) {
-        static final Extras NONE = new Extras(List.of(), 10_000, 3);
+    record Extras(List<Double> renderAtSeconds, long renderWindowUs, int renderScale, boolean plots) {
+        static final Extras NONE = new Extras(List.of(), 10_000, 3, false);
     }
 
     /** A replay that failed part-way: the message, and how far it got. */
@@ -60,6 +60,7 @@ final class Replay {
             SensorGeometry g = reader.geometry();
             chain.initialize(g);
             Renders r = extras.renderAtSeconds().isEmpty() ? null : new Renders(chain, g, extras, outDir);
+            ResultPlots plots = extras.plots() ? new ResultPlots(chain) : null;
             Batch batch = new Batch();
             try (ResultFiles rf = new ResultFiles(chain, outDir)) {
                 try {
@@ -83,6 +84,10 @@ final class Replay {
                 files = rf.files();
             }
             if (r != null) renders.addAll(r.written);
+            if (plots != null && !plots.isEmpty()) {
+                readerInfo.put("plots", plots.write(outDir, input.getFileName().toString()));
+                readerInfo.put("segment_length_histograms", plots.data());
+            }
             readerInfo.put("format", reader.format());
             readerInfo.put("camera", g.camera());
             readerInfo.put("width", g.width());
@@ -95,7 +100,9 @@ final class Replay {
         s.put("input", input.toString());
         s.put("status", "ok");
         s.putAll(fingerprint);
-        s.putAll(readerInfo);
+        for (Map.Entry<String, Object> e : readerInfo.entrySet()) {
+            if (!e.getKey().equals("plots") && !e.getKey().equals("segment_length_histograms")) s.put(e.getKey(), e.getValue());
+        }
         s.put("events", counts[0]);
         s.put("frames", counts[2]);
         s.put("imu", counts[3]);
@@ -122,6 +129,9 @@ final class Replay {
         s.put("filters", stages);
         s.put("outputs", ResultFiles.describe(outDir, files));
         if (!renders.isEmpty()) s.put("renders", renders);
+        for (String k : List.of("plots", "segment_length_histograms")) {
+            if (readerInfo.containsKey(k)) s.put(k, readerInfo.remove(k));
+        }
         Files.writeString(outDir.resolve("summary.json"), Json.write(s) + "\n");
         return s;
     }

@@ -58,6 +58,9 @@ final class RunCommand implements Callable<Integer> {
     @Option(names = "--render-window-us", defaultValue = "10000", description = "Events shown in a render: the last this many µs (default: ${DEFAULT-VALUE}).")
     long renderWindowUs;
 
+    @Option(names = "--no-plots", negatable = false, description = "Do not write plots (segment-length histograms and the like) as PNG.")
+    boolean noPlots;
+
     @Option(names = {"-q", "--quiet"}, description = "No progress output.")
     boolean quiet;
 
@@ -80,9 +83,13 @@ final class RunCommand implements Callable<Integer> {
         if (args.isEmpty()) args.add(defaultRecording().toString());
         InputExpander ex = new InputExpander();
         for (String a : args) ex.add(a);
+        if (ex.inputs().isEmpty()) {
+            throw new IllegalArgumentException("no recordings found in " + String.join(" ", args)
+                    + (ex.skipped().isEmpty() ? "" : " (" + ex.skipped().size() + " files no reader recognises)"));
+        }
         registry.chain(chain, settings); // validates names and settings once, before any work
         ReadOptions ro = new ReadOptions(packetEvents, packetUs);
-        Replay.Extras extras = new Replay.Extras(renderAt, renderWindowUs, 3);
+        Replay.Extras extras = new Replay.Extras(renderAt, renderWindowUs, 3, !noPlots);
         // one recording named directly writes straight into --out; directories, globs and lists get a folder per input
         boolean single = args.size() == 1 && ex.inputs().size() == 1 && ex.inputs().get(0).path().equals(Path.of(args.get(0)));
         int n = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
