@@ -83,6 +83,42 @@ class Aedat2RealFilesTest {
     }
 
     @Test
+    void conventionFlagsSwapAxesAndInvertPolarity() throws IOException {
+        Path p = real("dvs128_grasp_2007_aedat1.dat");
+        // tonic's swapped axes and the iniVation AEDAT 1.0 page's "bit 0 = 1 is ON", no flips
+        Aedat2Options tonic = new Aedat2Options(null, false, false, true, 1);
+        try (Aedat2Reader r = new Aedat2Reader(p, ReadOptions.DEFAULT, tonic);
+             Aedat2Reader raw = new Aedat2Reader(p, ReadOptions.DEFAULT, Aedat2Options.RAW)) {
+            Batch a = new Batch();
+            Batch b = new Batch();
+            long n = 0;
+            while (r.read(a)) {
+                assertTrue(raw.read(b));
+                assertEquals(a.events().size(), b.events().size());
+                for (int i = 0; i < a.events().size(); i++) {
+                    assertEquals(b.events().x(i), a.events().y(i));
+                    assertEquals(b.events().y(i), a.events().x(i));
+                    assertEquals(!b.events().on(i), a.events().on(i));
+                }
+                n += a.events().size();
+            }
+            assertEquals(48_100, n);
+        }
+        // the default: jAER's x = 127 − rawX, and y = 127 − rawY for a top-left origin
+        try (Aedat2Reader r = new Aedat2Reader(p, ReadOptions.DEFAULT);
+             Aedat2Reader raw = new Aedat2Reader(p, ReadOptions.DEFAULT, Aedat2Options.RAW)) {
+            Batch a = new Batch();
+            Batch b = new Batch();
+            assertTrue(r.read(a) && raw.read(b));
+            for (int i = 0; i < a.events().size(); i++) {
+                assertEquals(127 - b.events().x(i), a.events().x(i));
+                assertEquals(127 - b.events().y(i), a.events().y(i));
+                assertEquals(b.events().on(i), a.events().on(i));
+            }
+        }
+    }
+
+    @Test
     void davis240cHeaderOf300KbParsesAndStrayBytesAreATruncationError() throws IOException {
         Path p = real("mibblez_davis240c_aedat2_header_only.aedat");
         assertEquals("AEDAT2.0", Formats.detect(p).name());
