@@ -109,6 +109,15 @@ public final class CoverageRaster {
         if (lo >= width) return;
         int i0 = (int) Math.floor(lo);
         int i1 = (int) Math.ceil(hi);
+        if (i1 <= i0 + 1 && i0 >= 0) {
+            // the piece stays in one cell (the common case): the second differences reduce to
+            // d·(1 − m) in that cell and d·m in the next, m = mean x of the piece within the cell
+            double m = 0.5 * (lo + hi) - i0;
+            acc[base + i0] += d * (1 - m);
+            if (i0 + 1 < width) acc[base + i0 + 1] += d * m;
+            if (i0 < minCol) minCol = i0;
+            return;
+        }
         if (i1 == i0) i1 = i0 + 1;
         double span = hi - lo;
         double hPrev = ramp(i0 - 1, lo, hi, span);

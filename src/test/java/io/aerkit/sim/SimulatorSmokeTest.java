@@ -43,8 +43,6 @@ class SimulatorSmokeTest {
                 if (d > 1.0) far++;
             }
         }
-        System.out.println(scene.name() + ": sampled " + n + " events, " + far + " farther than 1 px, samples " + sim.samples()
-                + ", total " + sim.model().emitted());
         assertTrue(n > 100, "events were generated");
         assertTrue(far <= n / 100, far + " of " + n + " events are more than 1 px from every true edge");
     }
