@@ -119,11 +119,11 @@ public final class CoverageRaster {
             return;
         }
         if (i1 == i0) i1 = i0 + 1;
-        double span = hi - lo;
-        double hPrev = ramp(i0 - 1, lo, hi, span);
-        double hCur = ramp(i0, lo, hi, span);
+        double inv2Span = 0.5 / (hi - lo);
+        double hPrev = ramp(i0 - 1, lo, hi, inv2Span);
+        double hCur = ramp(i0, lo, hi, inv2Span);
         for (int i = i0; i <= i1; i++) {
-            double hNext = ramp(i + 1, lo, hi, span);
+            double hNext = ramp(i + 1, lo, hi, inv2Span);
             double v = d * (hNext - 2 * hCur + hPrev);
             if (i >= width) {
                 break;
@@ -140,12 +140,12 @@ public final class CoverageRaster {
         if (i0 < 0 && minCol > 0) minCol = 0;
     }
 
-    /** H(u) = E[max(0, u − X)], X uniform on [lo, hi] (a point mass when span = 0). */
-    private static double ramp(double u, double lo, double hi, double span) {
+    /** H(u) = E[max(0, u − X)], X uniform on [lo, hi]; {@code inv2Span} = 1 / (2(hi − lo)). */
+    private static double ramp(double u, double lo, double hi, double inv2Span) {
         if (u <= lo) return 0;
         if (u >= hi) return u - 0.5 * (lo + hi);
         double a = u - lo;
-        return a * a / (2 * span);
+        return a * a * inv2Span;
     }
 
     /**

@@ -87,6 +87,8 @@ public final class IndependentObjectScene extends AbstractScene implements Motio
         objCov = new float[g.pixels()];
         objImg = new float[g.pixels()];
         labelCov = new float[g.pixels()];
+        labelRow0 = 0;
+        labelRow1 = -1;
     }
 
     /** The background's translation at {@code tUs} (texture origin; no rotation). */
@@ -120,19 +122,26 @@ public final class IndependentObjectScene extends AbstractScene implements Motio
         background.draw(raster, backgroundMotionAt(tUs), periodX, periodY, cell, 1);
         raster.addTo(image);
         RigidMotion m = motionAt(tUs);
-        java.util.Arrays.fill(objCov, 0);
-        java.util.Arrays.fill(objImg, 0);
         Shapes.rect(m, 0, 0, half, half, xs, ys);
         raster.fillPolygon(xs, ys, 4, 1);
         raster.addTo(objCov);
         raster.fillPolygon(xs, ys, 4, objIntensity);
         objectTexture.draw(raster, m, 0, 0, 0, 1);
         raster.addTo(objImg);
-        for (int i = 0; i < image.length; i++) {
+        // only the rows the object touches hold coverage; composite them and clear them for the next call
+        int r0 = Math.max(0, (int) Math.floor(min(ys)) - 1);
+        int r1 = Math.min(height - 1, (int) Math.ceil(max(ys)) + 1);
+        for (int i = r0 * width, e = (r1 + 1) * width; i < e && r0 <= r1; i++) {
             float c = objCov[i];
             if (c != 0) image[i] = image[i] * (1 - c) + objImg[i];
+            objCov[i] = 0;
+            objImg[i] = 0;
         }
     }
+
+    private static double min(double[] v) { return Math.min(Math.min(v[0], v[1]), Math.min(v[2], v[3])); }
+
+    private static double max(double[] v) { return Math.max(Math.max(v[0], v[1]), Math.max(v[2], v[3])); }
 
     @Override
     public double maxSpeedPxPerS(double tUs) { return speed; }
@@ -141,13 +150,20 @@ public final class IndependentObjectScene extends AbstractScene implements Motio
 
     @Override
     public void labelInterval(double t0Us, double t1Us) {
-        java.util.Arrays.fill(labelCov, 0);
+        if (labelRow0 <= labelRow1) java.util.Arrays.fill(labelCov, labelRow0 * width, (labelRow1 + 1) * width, 0);
         Shapes.rect(motionAt(t0Us), 0, 0, half, half, xs, ys);
         raster.fillPolygon(xs, ys, 4, 1);
+        double lo = min(ys);
+        double hi = max(ys);
         Shapes.rect(motionAt(t1Us), 0, 0, half, half, xs, ys);
         raster.fillPolygon(xs, ys, 4, 1);
         raster.addTo(labelCov);
+        labelRow0 = Math.max(0, (int) Math.floor(Math.min(lo, min(ys))) - 1);
+        labelRow1 = Math.min(height - 1, (int) Math.ceil(Math.max(hi, max(ys))) + 1);
     }
+
+    private int labelRow0 = 0;
+    private int labelRow1 = -1;
 
     @Override
     public int label(int pixel) { return labelCov[pixel] > 1e-6f ? 1 : 0; }
