@@ -11,10 +11,13 @@ import java.nio.file.Path;
  * A simulation seen as a {@link RecordingReader}, so anything that replays recordings (the filter
  * chain, the viewer, tests) can run on a synthetic stream without a file. {@link #path()} is
  * {@code sim:SCENE}; {@link #format()} is {@code SIM}. The simulator must not be started again
- * while this reader is in use.
+ * while this reader is in use. {@link #dropped()} is empty: nothing of the stream is lost on the way;
+ * the events the sensor model itself suppresses (refractory period) are counted in
+ * {@code simulator().dropped()}.
  */
 public final class SimulatedRecording implements RecordingReader {
     private final Simulator sim;
+    private final DropCounts none = new DropCounts();
 
     /** Starts {@code sim} for {@code durationUs} on {@code g} (null: the scene's default). */
     public SimulatedRecording(Simulator sim, SensorGeometry g, long durationUs) {
@@ -28,6 +31,6 @@ public final class SimulatedRecording implements RecordingReader {
     @Override public String format() { return "SIM"; }
     @Override public SensorGeometry geometry() { return sim.geometry(); }
     @Override public boolean read(Batch into) { return sim.next(into); }
-    @Override public DropCounts dropped() { return sim.dropped(); }
+    @Override public DropCounts dropped() { return none; }
     @Override public void close() { }
 }
