@@ -78,8 +78,11 @@ public final class EventModel {
         nextNoiseUs = nextGap();
     }
 
-    /** A standard normal deviate (Box–Muller; SplittableRandom has no nextGaussian in Java 17). */
-    private static double gaussian(SplittableRandom r) {
+    /**
+     * A standard normal deviate by Box–Muller, written out so that the deviates are fixed by this
+     * code rather than by the JDK's nextGaussian algorithm, which may change between releases.
+     */
+    static double gaussian(SplittableRandom r) {
         double u = 1 - r.nextDouble();
         return Math.sqrt(-2 * Math.log(u)) * Math.cos(2 * Math.PI * r.nextDouble());
     }

@@ -32,7 +32,8 @@ import java.util.function.Consumer;
  * apart. Batches cover consecutive spans of {@code batchUs}; each holds the events, the frames
  * whose timestamp (exposure midpoint) and the IMU samples that fall in its span. Frames average
  * the scene over their exposure (sampled like the events), so fast motion blurs; 8-bit gray,
- * value = round(255 · min(1, I / frameWhite)). Timestamps are µs from 0.
+ * value = round(255 · min(1, I / frameWhite)). IMU samples are the scene's exact reading plus
+ * optional white noise and gyroscope bias. Timestamps are µs from 0.
  *
  * <p>Parameters are read by {@link #start}. Not thread-safe.
  */
@@ -58,6 +59,12 @@ public final class Simulator {
     private final LongParam exposure = params.longParam("exposureUs", 5000, 1, 10_000_000, "µs", "APS exposure, centred on the frame timestamp");
     private final DoubleParam frameWhite = params.doubleParam("frameWhite", 1.0, 1e-6, 1e6, "", "intensity that maps to 255 in frames");
     private final DoubleParam imuRate = params.doubleParam("imuRateHz", 1000, 0, 100_000, "Hz", "IMU sample rate (0: no IMU)");
+    private final DoubleParam gyroNoise = params.doubleParam("gyroNoiseDegPerS", 0, 0, 1000, "°/s",
+            "standard deviation of white noise added to each gyroscope axis");
+    private final DoubleParam gyroBias = params.doubleParam("gyroBiasDegPerS", 0, -1000, 1000, "°/s",
+            "constant bias added to each gyroscope axis");
+    private final DoubleParam accelNoise = params.doubleParam("accelNoiseG", 0, 0, 10, "g",
+            "standard deviation of white noise added to each accelerometer axis");
     private final LongParam seed = params.longParam("seed", 1, Long.MIN_VALUE, Long.MAX_VALUE, "",
             "seeds thresholds, noise and scene textures");
 
@@ -73,6 +80,7 @@ public final class Simulator {
     private long frameIndex;
     private long imuIndex;
     private final double[] imuValues = new double[6];
+    private java.util.SplittableRandom imuRng;
     private long samples;
 
     public Simulator(Scene scene) { this.scene = scene; }
@@ -126,6 +134,7 @@ public final class Simulator {
         frameSum = new float[geometry.pixels()];
         frameTmp = new float[geometry.pixels()];
         labels = scene.hasLabels() ? new EventLabels() : null;
+        imuRng = new java.util.SplittableRandom(seed.get() ^ 0x1A0C0FFEEL);
         tUs = 0;
         batchStartUs = 0;
         frameIndex = 0;
@@ -229,12 +238,20 @@ public final class Simulator {
         double rate = imuRate.get();
         if (rate <= 0) return;
         double period = 1e6 / rate;
+        double gn = gyroNoise.get();
+        double gb = gyroBias.get();
+        double an = accelNoise.get();
         while (true) {
             long ts = Math.round(imuIndex * period);
             if (ts >= to) return;
             if (ts >= from) {
                 scene.imu(ts, imuValues);
                 double[] v = imuValues;
+                for (int c = 0; c < 6; c++) {
+                    double sd = c < 3 ? an : gn;
+                    if (sd > 0) v[c] += sd * EventModel.gaussian(imuRng);
+                    if (c >= 3) v[c] += gb;
+                }
                 into.imu().add(ts, (float) v[0], (float) v[1], (float) v[2], (float) v[3], (float) v[4], (float) v[5], 25f);
             }
             imuIndex++;

@@ -137,4 +137,30 @@ class MotionScenesTest {
         assertEquals(index, sim.labels().size(), "one label per event");
         assertTrue(object > 1000 && background > 10 * 1000, "both kinds occur: " + object + " object, " + background + " background");
     }
+
+    @Test
+    void imuNoiseAndBiasHaveTheConfiguredStatistics() {
+        Simulator sim = new Simulator(new CameraRotationScene());
+        sim.parameters().set("frameRateHz", "0");
+        sim.parameters().set("gyroNoiseDegPerS", "0.5");
+        sim.parameters().set("gyroBiasDegPerS", "2");
+        sim.parameters().set("accelNoiseG", "0.01");
+        sim.start(G, 400_000);
+        Batch b = new Batch();
+        ImuPacket imu = new ImuPacket();
+        while (sim.next(b)) imu.addAll(b.imu());
+        double sum = 0;
+        double sum2 = 0;
+        double ax2 = 0;
+        for (int i = 0; i < imu.size(); i++) {
+            double e = imu.gz(i) - 90 - 2;
+            sum += e;
+            sum2 += e * e;
+            ax2 += Math.pow(imu.ax(i) + Math.sin(Math.toRadians(90 * imu.t(i) * 1e-6)), 2);
+        }
+        int n = imu.size();
+        assertEquals(0, sum / n, 5 * 0.5 / Math.sqrt(n), "gyro error mean is the bias only");
+        assertEquals(0.5, Math.sqrt(sum2 / n - (sum / n) * (sum / n)), 0.05, "gyro noise sd");
+        assertEquals(0.01, Math.sqrt(ax2 / n), 0.001, "accelerometer noise sd");
+    }
 }
