@@ -26,6 +26,7 @@ import java.nio.file.Path;
 public final class PropheseeReader extends AbstractRecordingReader {
     /** Upper bound of one chunk of words (the chunk also bounds the decoded events). */
     private static final int MAX_CHUNK_BYTES = 1 << 21;
+    private static final long CHECKPOINT_SPACING = 1 << 20;
 
     private final String format;
     private final WordDecoder decoder;
@@ -132,7 +133,8 @@ public final class PropheseeReader extends AbstractRecordingReader {
             throw new RecordingFormatException(path, offset, "truncated: the file ends " + left + " byte"
                     + (left == 1 ? "" : "s") + " into a " + wb + "-byte " + format + " " + (wb == 8 ? "record" : "word"));
         }
-        if (offset > index.lastOffset()) {
+        // a checkpoint per MiB: seeks decode at most that much extra, the index stays ~48 bytes/MiB
+        if (index.size() == 0 || offset >= index.lastOffset() + CHECKPOINT_SPACING) {
             int k = index.add(offset, maxTime);
             decoder.save(index.states(), index.stateAt(k));
         }

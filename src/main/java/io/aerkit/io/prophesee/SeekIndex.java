@@ -3,10 +3,10 @@ package io.aerkit.io.prophesee;
 import java.util.Arrays;
 
 /**
- * Checkpoints recorded while a file is decoded for the first time: at the start of every chunk the
- * file offset, the largest timestamp returned before it, and the decoder state. Seeking restores
- * the last checkpoint whose key is below the target, so no event at or after the target lies before
- * it. Grows by one entry per chunk (a few tens of bytes per megabyte of file).
+ * Checkpoints recorded while a file is decoded for the first time: at the start of a chunk, at
+ * least every MiB, the file offset, the largest timestamp returned before it, and the decoder
+ * state. Seeking restores the last checkpoint whose key is below the target, so no event at or
+ * after the target lies before it. About 50 bytes per MiB of file.
  */
 final class SeekIndex {
     private final int stateSize;

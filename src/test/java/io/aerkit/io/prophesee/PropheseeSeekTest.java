@@ -6,6 +6,8 @@ import io.aerkit.io.ReadOptions;
 import io.aerkit.io.RecordingReader;
 import io.aerkit.io.TestData;
 import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.provider.CsvSource;
 import org.junit.jupiter.params.provider.ValueSource;
 
 import java.nio.file.Path;
@@ -15,11 +17,26 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /** Seeking by time lands on the first event at or after the target, forwards and backwards. */
 class PropheseeSeekTest {
+    @TempDir Path dir;
+
     @ParameterizedTest
     @ValueSource(strings = {"real/faery_evt2.raw", "real/expelliarmus_evt3_sample.raw", "real/expelliarmus_evt2_sample.raw",
             "real/tonic_sample_ncars.dat"})
     void seekMatchesTheFullRead(String file) throws Exception {
-        Path p = TestData.file(file);
+        checkSeeks(TestData.file(file));
+    }
+
+    /** Files of several MiB have many checkpoints; every format, with its decoder state restored. */
+    @ParameterizedTest
+    @CsvSource({"evt2, conformance/faery_davis346_20k.evt2.raw, 320", "evt3, conformance/faery_davis346_20k.evt3.raw, 5",
+            "dat, conformance/faery_davis346_20k.dat, 20000"})
+    void seekInTiledFiles(String kind, String file, String step) throws Exception {
+        Path tiled = dir.resolve("tiled." + kind);
+        TileForBench.main(new String[] {kind, TestData.file(file).toString(), tiled.toString(), "60", step});
+        checkSeeks(tiled);
+    }
+
+    private static void checkSeeks(Path p) throws Exception {
         EventPacket all;
         try (RecordingReader r = Formats.open(p)) {
             all = TestData.readAll(r);
