@@ -114,6 +114,20 @@ public final class EventPacket {
         size += src.size;
     }
 
+    /**
+     * Exchanges the contents (arrays and sizes) of two owning packets in O(1): a decoder can hand
+     * a whole decoded chunk to a consumer without copying it (double buffering).
+     */
+    public void swapContents(EventPacket other) {
+        checkWritable();
+        other.checkWritable();
+        long[] t2 = t; t = other.t; other.t = t2;
+        short[] x2 = x; x = other.x; other.x = x2;
+        short[] y2 = y; y = other.y; other.y = y2;
+        byte[] p2 = p; p = other.p; other.p = p2;
+        int s2 = size; size = other.size; other.size = s2;
+    }
+
     /** Makes room for at least {@code capacity} events. */
     public void ensureCapacity(int capacity) {
         checkWritable();

@@ -82,6 +82,13 @@ public abstract class AbstractRecordingReader implements RecordingReader {
             }
             long limit = slice > 0 ? sliceEnd : Long.MAX_VALUE;
             EventPacket ev = pending.events();
+            if (slice == 0 && eventPos == 0 && into.isEmpty() && ev.size() <= max && ev.size() > 0) {
+                // a fresh chunk that fits whole: hand it over without copying, return it as the batch
+                into.events().swapContents(ev);
+                eventPos = 0;
+                moveAux(into, Long.MAX_VALUE);
+                break;
+            }
             int end = Math.min(ev.size(), eventPos + (max - into.events().size()));
             if (slice > 0) end = Math.min(end, Math.max(eventPos, ev.lowerBound(limit)));
             if (end > eventPos) into.events().addAll(ev.slice(eventPos, end));

@@ -18,13 +18,21 @@ import java.util.Map;
  * Reads AEDAT 4.0 (DV, dv-processing, faery, aestream): the IOHeader, then packets
  * {@code int32 streamId, int32 size, payload} until the data table. EVTS, FRME, IMUS and TRIG
  * streams are decoded (the first stream of each type); packets of other streams are skipped and
- * counted as {@code stream_<TYPE>_packets}. Memory is the read window plus the largest packet.
+ * counted as {@code stream_<TYPE>_packets}. Packets are decoded from a memory mapping of the file;
+ * heap use is bounded by the largest packet, whatever the file size.
  * Seeks by time through the file data table (or, without one, by decoding from the start).
  */
 public final class Aedat4Reader extends AbstractRecordingReader {
-    private static final int WINDOW_BYTES = 8 << 20;
+    /** The FileWindow only serves the header and the data table. */
+    private static final int WINDOW_BYTES = 1 << 16;
 
     private final FileWindow window;
+    private final MappedFile file;
+    private final GrowableBytes scratch = new GrowableBytes(1 << 16);
+    /** File offset of the next packet header. */
+    private long position;
+    /** Most events seen in one packet so far (to stop gathering before a chunk outgrows a batch). */
+    private int largestPacketEvents = 1;
     private final Aedat4Header header;
     private final Codec codec;
     private final PacketDecoder decoder;
@@ -42,6 +50,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
             window.close();
             throw e;
         }
+        file = new MappedFile(path);
         codec = new Codec(header.compression());
         Map<Integer, StreamInfo> streams = header.streams();
         eventsStream = firstOf(streams, "EVTS");
@@ -50,7 +59,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
         triggersStream = firstOf(streams, "TRIG");
         SensorGeometry g = header.geometry();
         decoder = new PacketDecoder(g.width(), g.height(), dropped);
-        window.seek(header.firstPacket());
+        position = header.firstPacket();
     }
 
     private static int firstOf(Map<Integer, StreamInfo> streams, String type) {
@@ -68,19 +77,21 @@ public final class Aedat4Reader extends AbstractRecordingReader {
     @Override
     protected boolean decodeNext(Batch chunk) throws IOException {
         long end = header.packetsEnd();
+        boolean decoded = false;
         while (true) {
-            long at = window.position();
+            long at = position;
             if (at >= end) {
+                if (decoded) return true;
                 header.failIfTableBroken(path);
                 return false;
             }
             if (end - at < 8) {
                 throw new RecordingFormatException(path, at, "file ends inside a packet header (" + (end - at) + " of 8 bytes)");
             }
-            window.require(8);
-            ByteBuffer w = window.buffer();
-            int streamId = w.getInt(w.position());
-            int size = w.getInt(w.position() + 4);
+            ByteBuffer w = file.cover(at, 8);
+            int h = (int) (at - file.base());
+            int streamId = w.getInt(h);
+            int size = w.getInt(h + 4);
             if (size < 0 || size > Codec.MAX_PACKET_BYTES) {
                 throw new RecordingFormatException(path, at + 4, "impossible packet size " + Integer.toUnsignedString(size) + " (stream " + streamId + ")");
             }
@@ -94,39 +105,36 @@ public final class Aedat4Reader extends AbstractRecordingReader {
             if (kind < 0) {
                 StreamInfo s = header.streams().get(streamId);
                 dropped.increment(s == null ? "stream_undeclared_packets" : "stream_" + s.type() + "_packets");
-                window.skip(8L + size);
+                position = at + 8 + size;
                 continue;
             }
+            int before = chunk.events().size();
             decodePacket(chunk, kind, at, size);
-            return true;
+            decoded = true;
+            // gather packets up to the batch size, so the base class can hand the chunk over whole
+            int added = chunk.events().size() - before;
+            largestPacketEvents = Math.max(largestPacketEvents, added);
+            if (chunk.events().size() + largestPacketEvents > options.maxEvents()) return true;
         }
     }
 
     private void decodePacket(Batch chunk, int kind, long at, int size) throws IOException {
-        ByteBuffer bb;
-        int start;
-        int len;
-        boolean inWindow = size + 8 <= WINDOW_BYTES;
-        ByteBuffer big = null;
-        if (inWindow) {
-            window.require(8 + size);
-            bb = window.buffer();
-            start = bb.position() + 8;
-        } else {
-            big = window.readAt(at + 8, size);
-            bb = big;
-            start = 0;
-        }
-        len = size;
+        // one bulk copy out of the mapping into a reused heap array: the decoders' loops over a
+        // heap array run about twice as fast as over a mapped (direct) buffer
+        ByteBuffer mapped = file.cover(at + 8, size);
+        scratch.ensure(size);
+        mapped.get((int) (at + 8 - file.base()), scratch.array(), 0, size);
+        ByteBuffer bb = scratch.buffer();
+        int start = 0;
+        int len = size;
         if (header.compression() != Compression.NONE) {
             try {
-                len = codec.decompress(bb.array(), bb.arrayOffset() + start, size);
+                len = codec.decompress(scratch.array(), 0, size);
             } catch (Codec.DecodeException e) {
                 throw new RecordingFormatException(path, at + 8 + e.at, "undecodable " + header.compression() + " packet of "
                         + size + " bytes at byte " + at + ": " + e.getMessage());
             }
             bb = codec.output().buffer();
-            start = 0;
         }
         try {
             switch (kind) {
@@ -140,7 +148,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
         } catch (IndexOutOfBoundsException | IllegalArgumentException e) {
             throw corrupt(at, 0, "offset outside the packet (" + e.getMessage() + ")");
         }
-        window.skip(8L + size);
+        position = at + 8 + size;
     }
 
     private RecordingFormatException corrupt(long at, int inner, String msg) {
@@ -155,12 +163,13 @@ public final class Aedat4Reader extends AbstractRecordingReader {
     public void seek(long timeUs) throws IOException {
         discardPending();
         decoder.restart(timeUs);
-        window.seek(header.seekOffset(timeUs, window, eventsStream, framesStream, imuStream, triggersStream));
+        position = header.seekOffset(timeUs, window, eventsStream, framesStream, imuStream, triggersStream);
     }
 
     @Override
     public void close() throws IOException {
         codec.close();
+        file.close();
         window.close();
     }
 }

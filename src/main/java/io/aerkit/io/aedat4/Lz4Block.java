@@ -2,6 +2,10 @@ package io.aerkit.io.aedat4;
 
 import io.aerkit.io.aedat4.Lz4FrameDecoder.Lz4FormatException;
 
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
+import java.nio.ByteOrder;
+
 /**
  * The LZ4 block decoder: sequences of (token, literals, 16-bit offset, match). Every read and
  * write is bounds-checked, so a corrupt block fails with an exception instead of reading or
@@ -9,6 +13,10 @@ import io.aerkit.io.aedat4.Lz4FrameDecoder.Lz4FormatException;
  * linked blocks: anywhere earlier in the frame).
  */
 final class Lz4Block {
+    /** Bytes the output array must have past the decode limit, for the 8-byte copies. */
+    static final int SLACK = 32;
+    private static final VarHandle LONG = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
+
     private Lz4Block() { }
 
     /**
@@ -31,9 +39,11 @@ final class Lz4Block {
             }
             if (lit > sEnd - sp) throw new Lz4FormatException(sp - frameOff, "LZ4 literal run of " + lit + " bytes passes the block end");
             if (lit > dEnd - dp) throw new Lz4FormatException(sp - frameOff, "LZ4 block decodes past its maximum size");
-            if (lit <= 16 && sEnd - sp >= 16 && dEnd - dp >= 16) {
-                // short runs dominate event data: a fixed 16-byte copy is cheaper than a sized one
-                System.arraycopy(src, sp, dst, dp, 16);
+            if (lit <= 16 && src.length - sp >= 16 && dst.length - dp >= 16) {
+                // short runs dominate event data: two fixed 8-byte copies beat a sized arraycopy call
+                // (bytes written past the run are overwritten by what follows, within the slack)
+                LONG.set(dst, dp, (long) LONG.get(src, sp));
+                LONG.set(dst, dp + 8, (long) LONG.get(src, sp + 8));
             } else {
                 System.arraycopy(src, sp, dst, dp, lit);
             }
@@ -58,18 +68,22 @@ final class Lz4Block {
             len += 4;
             if (len > dEnd - dp) throw new Lz4FormatException(sp - frameOff, "LZ4 match decodes past the block's maximum size");
             int m = dp - offset;
-            if (offset >= len) {
+            if (len <= 16 && offset >= 8 && dst.length - dp >= 16) {
+                // with offset >= 8 each 8-byte read lies in output already written
+                LONG.set(dst, dp, (long) LONG.get(dst, m));
+                LONG.set(dst, dp + 8, (long) LONG.get(dst, m + 8));
+            } else if (offset >= len) {
                 System.arraycopy(dst, m, dst, dp, len);
-                dp += len;
             } else {
                 // overlapping match: the pattern of period `offset` repeats; each copy doubles the run
-                int endM = dp + len;
-                while (dp < endM) {
-                    int c = Math.min(endM - dp, dp - m);
-                    System.arraycopy(dst, m, dst, dp, c);
-                    dp += c;
+                int e = dp + len;
+                for (int d = dp; d < e; ) {
+                    int c = Math.min(e - d, d - m);
+                    System.arraycopy(dst, m, dst, d, c);
+                    d += c;
                 }
             }
+            dp += len;
             if (sp >= sEnd) throw new Lz4FormatException(sp - frameOff, "LZ4 block ends after a match (the last sequence must be literals)");
         }
     }

@@ -77,7 +77,7 @@ final class Lz4FrameDecoder {
             }
             int room = (int) Math.min((long) dp + blockMax, maxOutput);
             if (stored && size > room - dp) throw new Lz4FormatException(sp - off, "LZ4 frame decodes to more than the limit of " + maxOutput + " bytes");
-            out.ensure(room);
+            out.ensure(room + Lz4Block.SLACK);
             byte[] dst = out.array();
             if (stored) {
                 System.arraycopy(src, sp, dst, dp, size);

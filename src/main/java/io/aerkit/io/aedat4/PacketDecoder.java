@@ -7,7 +7,10 @@ import io.aerkit.event.ImuPacket;
 import io.aerkit.event.TriggerPacket;
 import io.aerkit.io.aedat4.Aedat4Schema.FbException;
 
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
 import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
 import java.util.List;
 
 import static io.aerkit.io.aedat4.Aedat4Schema.*;
@@ -20,6 +23,8 @@ import static io.aerkit.io.aedat4.Aedat4Schema.*;
  * Not thread-safe.
  */
 final class PacketDecoder {
+    private static final VarHandle LONG_LE = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
+    private static final VarHandle SHORT_LE = MethodHandles.byteArrayViewVarHandle(short[].class, ByteOrder.LITTLE_ENDIAN);
     private final FbTable table = new FbTable();
     private final FbTable frameTable = new FbTable();
     private final int width;
@@ -59,6 +64,50 @@ final class PacketDecoder {
         short[] ys = out.ys();
         byte[] ps = out.polarities();
         long last = Math.max(lastEventT, skipBeforeUs);
+        if (!bb.hasArray()) throw new IllegalStateException("packets are decoded from heap buffers");
+        if (!decodeValid(bb.array(), bb.arrayOffset() + p, n, ts, xs, ys, ps, k, last)) {
+            k = decodeFiltered(bb, p, n, ts, xs, ys, ps, k, last);
+        } else {
+            k += n;
+        }
+        out.setSize(k);
+        if (k > 0) lastEventT = ts[k - 1];
+    }
+
+    /**
+     * The common case, a packet of valid, sorted events: decode every event with no branch, one
+     * field group per loop (simple strided loops run fastest), then check the decoded arrays in
+     * aggregate; false when some event needs the filtered path.
+     */
+    private boolean decodeValid(byte[] b, int p, int n, long[] ts, short[] xs, short[] ys, byte[] ps, int k, long last) {
+        for (int i = 0; i < n; i++) ts[k + i] = (long) LONG_LE.get(b, p + i * EVENT_BYTES);
+        for (int i = 0; i < n; i++) {
+            int q = p + i * EVENT_BYTES;
+            xs[k + i] = (short) SHORT_LE.get(b, q + 8);
+            ys[k + i] = (short) SHORT_LE.get(b, q + 10);
+            int pol = b[q + 12];
+            ps[k + i] = (byte) ((pol | -pol) >>> 31);
+        }
+        int wm = width - 1;
+        int hm = height - 1;
+        int bad = 0;
+        for (int i = k; i < k + n; i++) {
+            int x = xs[i];
+            int y = ys[i];
+            bad |= x | (wm - x) | y | (hm - y); // negative when any coordinate is outside the sensor
+        }
+        boolean sorted = true;
+        long prev = last;
+        for (int i = k; i < k + n; i++) {
+            long t = ts[i];
+            sorted &= t >= prev;
+            prev = t;
+        }
+        return bad >= 0 && sorted;
+    }
+
+    /** The general case: drops events outside the sensor or older than the last kept one. */
+    private int decodeFiltered(ByteBuffer bb, int p, int n, long[] ts, short[] xs, short[] ys, byte[] ps, int k, long last) {
         int w = width;
         int h = height;
         int outside = 0;
@@ -80,10 +129,9 @@ final class PacketDecoder {
             last = t;
             k++;
         }
-        out.setSize(k);
-        if (k > 0) lastEventT = ts[k - 1];
         drops.add("outside_sensor", outside);
         drops.add("out_of_order", late);
+        return k;
     }
 
     /** Appends the IMU samples of an IMUS FlatBuffer (a vector of IMU tables). */
