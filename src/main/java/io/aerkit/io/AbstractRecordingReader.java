@@ -82,8 +82,9 @@ public abstract class AbstractRecordingReader implements RecordingReader {
             }
             long limit = slice > 0 ? sliceEnd : Long.MAX_VALUE;
             EventPacket ev = pending.events();
-            if (slice == 0 && eventPos == 0 && into.isEmpty() && ev.size() <= max && ev.size() > 0) {
-                // a fresh chunk that fits whole: hand it over without copying, return it as the batch
+            if (slice == 0 && eventPos == 0 && into.isEmpty() && ev.size() <= max && ev.size() >= max / 2) {
+                // a fresh chunk that fills at least half a batch: hand it over without copying and
+                // return it as the batch (smaller chunks are gathered by copying, as before)
                 into.events().swapContents(ev);
                 eventPos = 0;
                 moveAux(into, Long.MAX_VALUE);

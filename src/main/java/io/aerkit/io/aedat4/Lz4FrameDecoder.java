@@ -1,5 +1,8 @@
 package io.aerkit.io.aedat4;
 
+import net.jpountz.lz4.LZ4Exception;
+import net.jpountz.lz4.LZ4Factory;
+import net.jpountz.lz4.LZ4SafeDecompressor;
 import net.jpountz.xxhash.XXHash32;
 import net.jpountz.xxhash.XXHashFactory;
 
@@ -18,6 +21,7 @@ import net.jpountz.xxhash.XXHashFactory;
 final class Lz4FrameDecoder {
     static final int MAGIC = 0x184D2204;
     private static final XXHash32 XXH = XXHashFactory.fastestInstance().hash32();
+    private static final LZ4SafeDecompressor SAFE = LZ4Factory.fastestInstance().safeDecompressor();
 
     /** Thrown for a malformed frame; {@code at} is the offset inside the frame. */
     static final class Lz4FormatException extends Exception {
@@ -83,7 +87,7 @@ final class Lz4FrameDecoder {
                 System.arraycopy(src, sp, dst, dp, size);
                 dp += size;
             } else {
-                dp = Lz4Block.decode(src, sp, sp + size, dst, dp, room, independent ? dp : 0, off);
+                dp = independent ? nativeBlock(src, sp, size, dst, dp, room, off) : Lz4Block.decode(src, sp, sp + size, dst, dp, room, 0, off);
             }
             sp += size + (blockChecksum ? 4 : 0);
         }
@@ -95,6 +99,18 @@ final class Lz4FrameDecoder {
             throw new Lz4FormatException(6, "LZ4 frame declares " + contentSize + " bytes but decodes to " + dp);
         }
         return dp;
+    }
+
+    /**
+     * An independent block cannot reach into earlier output, so liblz4 (through lz4-java's safe
+     * decompressor) can decode it; it is faster than the Java decoder.
+     */
+    private static int nativeBlock(byte[] src, int sp, int size, byte[] dst, int dp, int room, int off) throws Lz4FormatException {
+        try {
+            return dp + SAFE.decompress(src, sp, size, dst, dp, room - dp);
+        } catch (LZ4Exception e) {
+            throw new Lz4FormatException(sp - off, "LZ4 block does not decode (" + e.getMessage() + ")");
+        }
     }
 
     static int le32(byte[] b, int i) {
