@@ -28,13 +28,13 @@ public final class Aedat4Reader extends AbstractRecordingReader {
 
     private final FileWindow window;
     private final MappedFile file;
-    private final GrowableBytes scratch = new GrowableBytes(1 << 16);
+    private final PacketPrefetcher prefetcher;
     /** File offset of the next packet header. */
     private long position;
     /** Most events seen in one packet so far (to stop gathering before a chunk outgrows a batch). */
     private int largestPacketEvents = 1;
+    private boolean reachedEnd;
     private final Aedat4Header header;
-    private final Codec codec;
     private final PacketDecoder decoder;
     private final int eventsStream;
     private final int framesStream;
@@ -51,7 +51,6 @@ public final class Aedat4Reader extends AbstractRecordingReader {
             throw e;
         }
         file = new MappedFile(path);
-        codec = new Codec(header.compression());
         Map<Integer, StreamInfo> streams = header.streams();
         eventsStream = firstOf(streams, "EVTS");
         framesStream = firstOf(streams, "FRME");
@@ -60,6 +59,11 @@ public final class Aedat4Reader extends AbstractRecordingReader {
         SensorGeometry g = header.geometry();
         decoder = new PacketDecoder(g.width(), g.height(), dropped);
         position = header.firstPacket();
+        prefetcher = new PacketPrefetcher(path, file, header.compression(), new PacketPrefetcher.Layout() {
+            @Override public long packetsEnd() { return header.packetsEnd(); }
+            @Override public boolean hasTable() { return header.hasTable(); }
+            @Override public boolean decoded(int streamId) { return decodes(streamId); }
+        });
     }
 
     private static int firstOf(Map<Integer, StreamInfo> streams, String type) {
@@ -76,79 +80,65 @@ public final class Aedat4Reader extends AbstractRecordingReader {
 
     @Override
     protected boolean decodeNext(Batch chunk) throws IOException {
-        long end = header.packetsEnd();
+        if (reachedEnd) {
+            header.failIfTableBroken(path);
+            return false;
+        }
+        if (!prefetcher.running()) prefetcher.start(position);
         boolean decoded = false;
         while (true) {
-            long at = position;
-            if (at >= end) {
-                if (decoded) return true;
-                header.failIfTableBroken(path);
-                return false;
+            PacketPrefetcher.Packet p = prefetcher.next();
+            try {
+                if (p.error != null) {
+                    if (p.error instanceof IOException e) throw e;
+                    if (p.error instanceof RuntimeException e) throw e;
+                    throw (Error) p.error;
+                }
+                if (p.end) {
+                    reachedEnd = true;
+                    if (decoded) return true;
+                    header.failIfTableBroken(path);
+                    return false;
+                }
+                position = p.at + 8 + p.size;
+                if (!p.decode) {
+                    StreamInfo s = header.streams().get(p.streamId);
+                    dropped.increment(s == null ? "stream_undeclared_packets" : "stream_" + s.type() + "_packets");
+                    continue;
+                }
+                int before = chunk.events().size();
+                decodePacket(chunk, kindOf(p.streamId), p.at, p.data, p.len);
+                decoded = true;
+                // gather packets up to the batch size, so the base class can hand the chunk over whole
+                largestPacketEvents = Math.max(largestPacketEvents, chunk.events().size() - before);
+                if (chunk.events().size() + largestPacketEvents > options.maxEvents()) return true;
+            } finally {
+                prefetcher.recycle(p);
             }
-            if (end - at < 8) {
-                throw new RecordingFormatException(path, at, "file ends inside a packet header (" + (end - at) + " of 8 bytes)");
-            }
-            ByteBuffer w = file.cover(at, 8);
-            int h = (int) (at - file.base());
-            int streamId = w.getInt(h);
-            int size = w.getInt(h + 4);
-            if (size < 0 || size > Codec.MAX_PACKET_BYTES) {
-                throw new RecordingFormatException(path, at + 4, "impossible packet size " + Integer.toUnsignedString(size) + " (stream " + streamId + ")");
-            }
-            if (size > end - at - 8) {
-                throw new RecordingFormatException(path, at, "packet of stream " + streamId + " declares " + size
-                        + " bytes but only " + (end - at - 8) + " remain" + (header.hasTable() ? " before the data table" : " in the file")
-                        + " (truncated file?)");
-            }
-            int kind = streamId == eventsStream ? 0 : streamId == framesStream ? 1 : streamId == imuStream ? 2
-                    : streamId == triggersStream ? 3 : -1;
-            if (kind < 0) {
-                StreamInfo s = header.streams().get(streamId);
-                dropped.increment(s == null ? "stream_undeclared_packets" : "stream_" + s.type() + "_packets");
-                position = at + 8 + size;
-                continue;
-            }
-            int before = chunk.events().size();
-            decodePacket(chunk, kind, at, size);
-            decoded = true;
-            // gather packets up to the batch size, so the base class can hand the chunk over whole
-            int added = chunk.events().size() - before;
-            largestPacketEvents = Math.max(largestPacketEvents, added);
-            if (chunk.events().size() + largestPacketEvents > options.maxEvents()) return true;
         }
     }
 
-    private void decodePacket(Batch chunk, int kind, long at, int size) throws IOException {
-        // one bulk copy out of the mapping into a reused heap array: the decoders' loops over a
-        // heap array run about twice as fast as over a mapped (direct) buffer
-        ByteBuffer mapped = file.cover(at + 8, size);
-        scratch.ensure(size);
-        mapped.get((int) (at + 8 - file.base()), scratch.array(), 0, size);
-        ByteBuffer bb = scratch.buffer();
-        int start = 0;
-        int len = size;
-        if (header.compression() != Compression.NONE) {
-            try {
-                len = codec.decompress(scratch.array(), 0, size);
-            } catch (Codec.DecodeException e) {
-                throw new RecordingFormatException(path, at + 8 + e.at, "undecodable " + header.compression() + " packet of "
-                        + size + " bytes at byte " + at + ": " + e.getMessage());
-            }
-            bb = codec.output().buffer();
-        }
+    private int kindOf(int streamId) {
+        return streamId == eventsStream ? 0 : streamId == framesStream ? 1 : streamId == imuStream ? 2 : 3;
+    }
+
+    private boolean decodes(int streamId) {
+        return streamId == eventsStream || streamId == framesStream || streamId == imuStream || streamId == triggersStream;
+    }
+
+    private void decodePacket(Batch chunk, int kind, long at, ByteBuffer bb, int len) throws IOException {
         try {
             switch (kind) {
-                case 0 -> decoder.events(bb, start, len, chunk.events());
-                case 1 -> decoder.frame(bb, start, len, chunk.frames());
-                case 2 -> decoder.imu(bb, start, len, chunk.imu());
-                default -> decoder.triggers(bb, start, len, chunk.triggers());
+                case 0 -> decoder.events(bb, 0, len, chunk.events());
+                case 1 -> decoder.frame(bb, 0, len, chunk.frames());
+                case 2 -> decoder.imu(bb, 0, len, chunk.imu());
+                default -> decoder.triggers(bb, 0, len, chunk.triggers());
             }
         } catch (FbException e) {
             throw corrupt(at, e.at, e.getMessage());
         } catch (IndexOutOfBoundsException | IllegalArgumentException e) {
             throw corrupt(at, 0, "offset outside the packet (" + e.getMessage() + ")");
         }
-        position = at + 8 + size;
     }
 
     private RecordingFormatException corrupt(long at, int inner, String msg) {
@@ -164,11 +154,13 @@ public final class Aedat4Reader extends AbstractRecordingReader {
         discardPending();
         decoder.restart(timeUs);
         position = header.seekOffset(timeUs, window, eventsStream, framesStream, imuStream, triggersStream);
+        reachedEnd = false;
+        prefetcher.start(position);
     }
 
     @Override
     public void close() throws IOException {
-        codec.close();
+        prefetcher.close();
         file.close();
         window.close();
     }

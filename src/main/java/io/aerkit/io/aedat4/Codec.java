@@ -28,7 +28,6 @@ final class Codec implements AutoCloseable {
 
     final Compression compression;
     private final GrowableBytes out = new GrowableBytes(1 << 16);
-    private final Lz4FrameDecoder lz4Decoder = new Lz4FrameDecoder(out);
     private Lz4FrameEncoder lz4Encoder;
     private ZstdDecompressCtx zstdIn;
     private ZstdCompressCtx zstdOut;
@@ -39,19 +38,22 @@ final class Codec implements AutoCloseable {
     GrowableBytes output() { return out; }
 
     /** Decompresses one frame; returns the length of the result in {@link #output()}. */
-    int decompress(byte[] src, int off, int len) throws DecodeException {
+    int decompress(byte[] src, int off, int len) throws DecodeException { return decompress(src, off, len, out); }
+
+    /** Decompresses one frame into {@code out} from 0; returns the length of the result. */
+    int decompress(byte[] src, int off, int len, GrowableBytes out) throws DecodeException {
         if (compression.isLz4()) {
             try {
-                return lz4Decoder.decode(src, off, len, MAX_PACKET_BYTES);
+                return Lz4FrameDecoder.decode(src, off, len, MAX_PACKET_BYTES, out);
             } catch (Lz4FrameDecoder.Lz4FormatException e) {
                 throw new DecodeException(e.at, e.getMessage(), null);
             }
         }
-        if (compression.isZstd()) return unzstd(src, off, len);
+        if (compression.isZstd()) return unzstd(src, off, len, out);
         throw new IllegalStateException("decompress with " + compression);
     }
 
-    private int unzstd(byte[] src, int off, int len) throws DecodeException {
+    private int unzstd(byte[] src, int off, int len, GrowableBytes out) throws DecodeException {
         if (zstdIn == null) zstdIn = new ZstdDecompressCtx();
         long declared;
         try {

@@ -16,7 +16,7 @@ import net.jpountz.xxhash.XXHashFactory;
  * ordinary match. Header, block and content checksums are validated when the frame has them.
  *
  * <p>Errors are reported as {@link Lz4FormatException} with the offset inside the frame; the
- * caller adds the file and packet offset. Not thread-safe (reuses its output buffer).
+ * caller adds the file and packet offset. Stateless; the caller owns the output buffer.
  */
 final class Lz4FrameDecoder {
     static final int MAGIC = 0x184D2204;
@@ -33,12 +33,10 @@ final class Lz4FrameDecoder {
         }
     }
 
-    private final GrowableBytes out;
+    private Lz4FrameDecoder() { }
 
-    Lz4FrameDecoder(GrowableBytes out) { this.out = out; }
-
-    /** Decodes the frame in {@code src[off, off+len)}; returns the decoded length (in {@link #out}). */
-    int decode(byte[] src, int off, int len, int maxOutput) throws Lz4FormatException {
+    /** Decodes the frame in {@code src[off, off+len)} into {@code out} from 0; returns the decoded length. */
+    static int decode(byte[] src, int off, int len, int maxOutput, GrowableBytes out) throws Lz4FormatException {
         int end = off + len;
         if (len < 7) throw new Lz4FormatException(0, "LZ4 frame of " + len + " bytes is shorter than a frame header");
         int magic = le32(src, off);
