@@ -11,6 +11,8 @@ import io.aerkit.io.aedat4.Aedat4Schema.FbException;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
+import java.nio.channels.FileChannel;
+import java.nio.file.StandardOpenOption;
 import java.nio.file.Path;
 import java.util.Map;
 
@@ -18,8 +20,8 @@ import java.util.Map;
  * Reads AEDAT 4.0 (DV, dv-processing, faery, aestream): the IOHeader, then packets
  * {@code int32 streamId, int32 size, payload} until the data table. EVTS, FRME, IMUS and TRIG
  * streams are decoded (the first stream of each type); packets of other streams are skipped and
- * counted as {@code stream_<TYPE>_packets}. Packets are decoded from a memory mapping of the file;
- * heap use is bounded by the largest packet, whatever the file size.
+ * counted as {@code stream_<TYPE>_packets}. Packets are read and decompressed a few ahead on a worker
+ * thread ({@link PacketPrefetcher}); memory is bounded by a few packets, whatever the file size.
  * Seeks by time through the file data table (or, without one, by decoding from the start).
  */
 public final class Aedat4Reader extends AbstractRecordingReader {
@@ -27,7 +29,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
     private static final int WINDOW_BYTES = 1 << 16;
 
     private final FileWindow window;
-    private final MappedFile file;
+    private final FileChannel channel;
     private final PacketPrefetcher prefetcher;
     /** File offset of the next packet header. */
     private long position;
@@ -50,7 +52,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
             window.close();
             throw e;
         }
-        file = new MappedFile(path);
+        channel = FileChannel.open(path, StandardOpenOption.READ);
         Map<Integer, StreamInfo> streams = header.streams();
         eventsStream = firstOf(streams, "EVTS");
         framesStream = firstOf(streams, "FRME");
@@ -59,7 +61,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
         SensorGeometry g = header.geometry();
         decoder = new PacketDecoder(g.width(), g.height(), dropped);
         position = header.firstPacket();
-        prefetcher = new PacketPrefetcher(path, file, header.compression(), new PacketPrefetcher.Layout() {
+        prefetcher = new PacketPrefetcher(path, channel, header.compression(), new PacketPrefetcher.Layout() {
             @Override public long packetsEnd() { return header.packetsEnd(); }
             @Override public boolean hasTable() { return header.hasTable(); }
             @Override public boolean decoded(int streamId) { return decodes(streamId); }
@@ -161,7 +163,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
     @Override
     public void close() throws IOException {
         prefetcher.close();
-        file.close();
+        channel.close();
         window.close();
     }
 }

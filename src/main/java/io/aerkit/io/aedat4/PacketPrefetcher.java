@@ -4,6 +4,7 @@ import io.aerkit.io.RecordingFormatException;
 
 import java.io.IOException;
 import java.nio.ByteBuffer;
+import java.nio.channels.FileChannel;
 import java.nio.file.Path;
 import java.util.concurrent.ArrayBlockingQueue;
 import java.util.concurrent.TimeUnit;
@@ -11,7 +12,7 @@ import java.util.concurrent.TimeUnit;
 /**
  * Reads and decompresses the packets of one AEDAT 4.0 file on a worker thread, a few packets
  * ahead of the reader: on two cores, decompression (or, uncompressed, the page faults of the
- * mapping) overlaps with the FlatBuffer decoding. Packets arrive in file order; an error arrives
+ * file read) overlaps with the FlatBuffer decoding. Packets arrive in file order; an error arrives
  * in place of the packet that caused it, after every packet before it. Memory: {@value #DEPTH}
  * packets in flight. Used by one consumer thread.
  */
@@ -40,7 +41,7 @@ final class PacketPrefetcher implements AutoCloseable {
     }
 
     private final Path path;
-    private final MappedFile file;
+    private final FileChannel channel;
     private final Compression compression;
     private final Layout layout;
     private final ArrayBlockingQueue<Packet> full = new ArrayBlockingQueue<>(DEPTH);
@@ -48,9 +49,9 @@ final class PacketPrefetcher implements AutoCloseable {
     private Thread worker;
     private volatile boolean stop;
 
-    PacketPrefetcher(Path path, MappedFile file, Compression compression, Layout layout) {
+    PacketPrefetcher(Path path, FileChannel channel, Compression compression, Layout layout) {
         this.path = path;
-        this.file = file;
+        this.channel = channel;
         this.compression = compression;
         this.layout = layout;
         for (int i = 0; i < DEPTH; i++) free.add(new Packet());
@@ -117,8 +118,8 @@ final class PacketPrefetcher implements AutoCloseable {
             return at;
         }
         if (end - at < 8) throw new RecordingFormatException(path, at, "file ends inside a packet header (" + (end - at) + " of 8 bytes)");
-        ByteBuffer w = file.cover(at, 8);
-        int h = (int) (at - file.base());
+        ByteBuffer w = readFully(at, 8, p.raw);
+        int h = 0;
         int streamId = w.getInt(h);
         int size = w.getInt(h + 4);
         if (size < 0 || size > Codec.MAX_PACKET_BYTES) {
@@ -133,11 +134,9 @@ final class PacketPrefetcher implements AutoCloseable {
         p.size = size;
         if (!layout.decoded(streamId)) return at + 8 + size;
         p.decode = true;
-        // one bulk copy out of the mapping into a heap array: the decoders' loops over a heap array
-        // run about twice as fast as over a mapped (direct) buffer
-        ByteBuffer mapped = file.cover(at + 8, size);
-        p.raw.ensure(size);
-        mapped.get((int) (at + 8 - file.base()), p.raw.array(), 0, size);
+        // positional reads straight into the packet's heap array: decoding loops over a heap array
+        // run about twice as fast as over a mapped (direct) buffer, and no mapping outlives its use
+        readFully(at + 8, size, p.raw);
         if (compression == Compression.NONE) {
             p.data = p.raw.buffer();
             p.len = size;
@@ -151,6 +150,17 @@ final class PacketPrefetcher implements AutoCloseable {
             p.data = p.unpacked.buffer();
         }
         return at + 8 + size;
+    }
+
+    /** Reads {@code n} bytes at {@code offset} into {@code into} from 0 (they lie in the file). */
+    private ByteBuffer readFully(long offset, int n, GrowableBytes into) throws IOException {
+        into.ensure(n);
+        ByteBuffer b = ByteBuffer.wrap(into.array(), 0, n);
+        while (b.hasRemaining()) {
+            int r = channel.read(b, offset + b.position());
+            if (r < 0) throw new RecordingFormatException(path, offset + b.position(), "file ended while reading (was it truncated during the read?)");
+        }
+        return into.buffer();
     }
 
     private void stopWorker() {
