@@ -13,17 +13,21 @@ import java.util.concurrent.TimeUnit;
  * Reads and decompresses the packets of one AEDAT 4.0 file on a worker thread, a few packets
  * ahead of the reader: on two cores, decompression (or, uncompressed, the page faults of the
  * file read) overlaps with the FlatBuffer decoding. Packets arrive in file order; an error arrives
- * in place of the packet that caused it, after every packet before it. Memory: {@value #DEPTH}
- * packets in flight. Used by one consumer thread.
+ * in place of the packet that caused it, after every packet before it. Each packet is a complete
+ * LZ4 or ZSTD frame, so compressed packets can be decompressed by several lanes in parallel. Memory:
+ * {@value #DEPTH} packets in flight per lane. Used by one consumer thread.
  */
 final class PacketPrefetcher implements AutoCloseable {
     private static final int DEPTH = 4;
+    /** System property: decompression lanes (threads) for compressed files, 1..8 (default 1). */
+    static final String LANES_PROPERTY = "aerkit.aedat4.lanes";
 
     /** One packet as the consumer receives it: the decompressed FlatBuffer, or skip/end/error. */
     static final class Packet {
         long at;
         int streamId;
         int size;
+        int lane;
         boolean decode;
         boolean end;
         Throwable error;
@@ -44,48 +48,85 @@ final class PacketPrefetcher implements AutoCloseable {
     private final FileChannel channel;
     private final Compression compression;
     private final Layout layout;
-    private final ArrayBlockingQueue<Packet> full = new ArrayBlockingQueue<>(DEPTH);
-    private final ArrayBlockingQueue<Packet> free = new ArrayBlockingQueue<>(DEPTH);
-    private Thread worker;
+    /** Worker lanes: lane k decompresses packets k, k + lanes, ... (packets are independent frames). */
+    private final int lanes;
+    private final ArrayBlockingQueue<Packet>[] full;
+    private final ArrayBlockingQueue<Packet>[] free;
+    private final Thread[] workers;
+    private long nextIndex;
     private volatile boolean stop;
 
+    @SuppressWarnings("unchecked")
     PacketPrefetcher(Path path, FileChannel channel, Compression compression, Layout layout) {
         this.path = path;
         this.channel = channel;
         this.compression = compression;
         this.layout = layout;
-        for (int i = 0; i < DEPTH; i++) free.add(new Packet());
+        // one lane by default: on this shared 2-core machine a second decompression lane measured
+        // no faster; on an idle multi-core machine -Daerkit.aedat4.lanes=2 lets two cores decompress
+        // (docs/formats.md, "AEDAT 4.0")
+        lanes = compression == Compression.NONE ? 1 : Math.max(1, Math.min(8, Integer.getInteger(LANES_PROPERTY, 1)));
+        full = new ArrayBlockingQueue[lanes];
+        free = new ArrayBlockingQueue[lanes];
+        workers = new Thread[lanes];
+        for (int l = 0; l < lanes; l++) {
+            full[l] = new ArrayBlockingQueue<>(DEPTH);
+            free[l] = new ArrayBlockingQueue<>(DEPTH);
+            for (int i = 0; i < DEPTH; i++) {
+                Packet p = new Packet();
+                p.lane = l;
+                free[l].add(p);
+            }
+        }
     }
 
     /** Starts reading at the packet header at {@code position} (stopping a previous run). */
     void start(long position) {
-        stopWorker();
+        stopWorkers();
         stop = false;
-        worker = new Thread(() -> run(position), "aerkit-aedat4-prefetch");
-        worker.setDaemon(true);
-        worker.start();
+        nextIndex = 0;
+        for (int l = 0; l < lanes; l++) {
+            int lane = l;
+            workers[l] = new Thread(() -> run(lane, position), "aerkit-aedat4-prefetch-" + l);
+            workers[l].setDaemon(true);
+            workers[l].start();
+        }
     }
 
-    boolean running() { return worker != null; }
+    boolean running() { return workers[0] != null; }
 
-    /** The next packet; give it back with {@link #recycle} once decoded. */
+    /** The next packet in file order; give it back with {@link #recycle} once decoded. */
     Packet next() throws IOException {
         try {
-            return full.take();
+            Packet p = full[(int) (nextIndex % lanes)].take();
+            nextIndex++;
+            return p;
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new java.io.InterruptedIOException("interrupted while reading " + path);
         }
     }
 
-    void recycle(Packet p) { free.add(p); }
+    void recycle(Packet p) { free[p.lane].add(p); }
 
-    private void run(long position) {
+    private void run(int lane, long position) {
+        ByteBuffer hdr = ByteBuffer.allocate(8).order(java.nio.ByteOrder.LITTLE_ENDIAN);
         try (Codec codec = new Codec(compression)) {
             long pos = position;
-            while (!stop) {
-                Packet p = free.poll(20, TimeUnit.MILLISECONDS);
-                if (p == null) continue;
+            for (long index = 0; !stop; index++) {
+                if (index % lanes != lane) {
+                    // another lane's packet: only step over it; at the end or at damage, the
+                    // packet's own lane reports, so this lane just stops
+                    long next = skip(pos, hdr);
+                    if (next < 0) return;
+                    pos = next;
+                    continue;
+                }
+                Packet p = null;
+                while (!stop && (p = free[lane].poll(20, TimeUnit.MILLISECONDS)) == null) {
+                    // every packet of this lane is with the consumer: wait
+                }
+                if (p == null) return;
                 p.error = null;
                 p.end = false;
                 p.decode = false;
@@ -96,11 +137,11 @@ final class PacketPrefetcher implements AutoCloseable {
                     p.error = e;
                 }
                 boolean queued = false;
-                while (!stop && !(queued = full.offer(p, 20, TimeUnit.MILLISECONDS))) {
+                while (!stop && !(queued = full[lane].offer(p, 20, TimeUnit.MILLISECONDS))) {
                     // the consumer is behind: wait
                 }
                 if (!queued) {
-                    free.add(p);
+                    free[lane].add(p);
                     return;
                 }
                 if (p.end || p.error != null) return;
@@ -108,6 +149,21 @@ final class PacketPrefetcher implements AutoCloseable {
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }
+    }
+
+    /** Offset of the packet after the one at {@code at}, or -1 at the end or when its header is bad. */
+    private long skip(long at, ByteBuffer hdr) {
+        long end = layout.packetsEnd();
+        if (end - at < 8) return -1;
+        try {
+            hdr.clear();
+            while (hdr.hasRemaining()) if (channel.read(hdr, at + hdr.position()) < 0) return -1;
+        } catch (IOException e) {
+            return -1;
+        }
+        int size = hdr.getInt(4);
+        if (size < 0 || size > Codec.MAX_PACKET_BYTES || size > end - at - 8) return -1;
+        return at + 8 + size;
     }
 
     /** Fills {@code p} with the packet at {@code at}; returns the next packet's offset. */
@@ -163,25 +219,30 @@ final class PacketPrefetcher implements AutoCloseable {
         return into.buffer();
     }
 
-    private void stopWorker() {
-        if (worker == null) return;
+    private void stopWorkers() {
+        if (workers[0] == null) return;
         stop = true;
         boolean interrupted = false;
-        while (worker.isAlive()) {
-            Packet p;
-            while ((p = full.poll()) != null) free.add(p);
-            try {
-                worker.join(20);
-            } catch (InterruptedException e) {
-                interrupted = true;
+        for (int l = 0; l < lanes; l++) {
+            while (workers[l].isAlive()) {
+                drain(l);
+                try {
+                    workers[l].join(20);
+                } catch (InterruptedException e) {
+                    interrupted = true;
+                }
             }
+            drain(l);
+            workers[l] = null;
         }
-        Packet p;
-        while ((p = full.poll()) != null) free.add(p);
-        worker = null;
         if (interrupted) Thread.currentThread().interrupt();
     }
 
+    private void drain(int lane) {
+        Packet p;
+        while ((p = full[lane].poll()) != null) free[lane].add(p);
+    }
+
     @Override
-    public void close() { stopWorker(); }
+    public void close() { stopWorkers(); }
 }
