@@ -82,6 +82,14 @@ public abstract class AbstractRecordingReader implements RecordingReader {
             }
             long limit = slice > 0 ? sliceEnd : Long.MAX_VALUE;
             EventPacket ev = pending.events();
+            if (slice == 0 && eventPos == 0 && into.isEmpty() && ev.size() <= max && ev.size() >= max / 2) {
+                // a fresh chunk that fills at least half a batch: hand it over without copying and
+                // return it as the batch (smaller chunks are gathered by copying, as before)
+                into.events().swapContents(ev);
+                eventPos = 0;
+                moveAux(into, Long.MAX_VALUE);
+                break;
+            }
             int end = Math.min(ev.size(), eventPos + (max - into.events().size()));
             if (slice > 0) end = Math.min(end, Math.max(eventPos, ev.lowerBound(limit)));
             if (end > eventPos) into.events().addAll(ev.slice(eventPos, end));

@@ -11,6 +11,8 @@ import io.aerkit.io.aedat4.Aedat4Schema.FbException;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
+import java.nio.channels.FileChannel;
+import java.nio.file.StandardOpenOption;
 import java.nio.file.Path;
 import java.util.Map;
 
@@ -18,15 +20,23 @@ import java.util.Map;
  * Reads AEDAT 4.0 (DV, dv-processing, faery, aestream): the IOHeader, then packets
  * {@code int32 streamId, int32 size, payload} until the data table. EVTS, FRME, IMUS and TRIG
  * streams are decoded (the first stream of each type); packets of other streams are skipped and
- * counted as {@code stream_<TYPE>_packets}. Memory is the read window plus the largest packet.
+ * counted as {@code stream_<TYPE>_packets}. Packets are read and decompressed a few ahead on a worker
+ * thread ({@link PacketPrefetcher}); memory is bounded by a few packets, whatever the file size.
  * Seeks by time through the file data table (or, without one, by decoding from the start).
  */
 public final class Aedat4Reader extends AbstractRecordingReader {
-    private static final int WINDOW_BYTES = 8 << 20;
+    /** The FileWindow only serves the header and the data table. */
+    private static final int WINDOW_BYTES = 1 << 16;
 
     private final FileWindow window;
+    private final FileChannel channel;
+    private final PacketPrefetcher prefetcher;
+    /** File offset of the next packet header. */
+    private long position;
+    /** Most events seen in one packet so far (to stop gathering before a chunk outgrows a batch). */
+    private int largestPacketEvents = 1;
+    private boolean reachedEnd;
     private final Aedat4Header header;
-    private final Codec codec;
     private final PacketDecoder decoder;
     private final int eventsStream;
     private final int framesStream;
@@ -42,7 +52,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
             window.close();
             throw e;
         }
-        codec = new Codec(header.compression());
+        channel = FileChannel.open(path, StandardOpenOption.READ);
         Map<Integer, StreamInfo> streams = header.streams();
         eventsStream = firstOf(streams, "EVTS");
         framesStream = firstOf(streams, "FRME");
@@ -50,7 +60,12 @@ public final class Aedat4Reader extends AbstractRecordingReader {
         triggersStream = firstOf(streams, "TRIG");
         SensorGeometry g = header.geometry();
         decoder = new PacketDecoder(g.width(), g.height(), dropped);
-        window.seek(header.firstPacket());
+        position = header.firstPacket();
+        prefetcher = new PacketPrefetcher(path, channel, header.compression(), new PacketPrefetcher.Layout() {
+            @Override public long packetsEnd() { return header.packetsEnd(); }
+            @Override public boolean hasTable() { return header.hasTable(); }
+            @Override public boolean decoded(int streamId) { return decodes(streamId); }
+        });
     }
 
     private static int firstOf(Map<Integer, StreamInfo> streams, String type) {
@@ -67,80 +82,65 @@ public final class Aedat4Reader extends AbstractRecordingReader {
 
     @Override
     protected boolean decodeNext(Batch chunk) throws IOException {
-        long end = header.packetsEnd();
+        if (reachedEnd) {
+            header.failIfTableBroken(path);
+            return false;
+        }
+        if (!prefetcher.running()) prefetcher.start(position);
+        boolean decoded = false;
         while (true) {
-            long at = window.position();
-            if (at >= end) {
-                header.failIfTableBroken(path);
-                return false;
+            PacketPrefetcher.Packet p = prefetcher.next();
+            try {
+                if (p.error != null) {
+                    if (p.error instanceof IOException e) throw e;
+                    if (p.error instanceof RuntimeException e) throw e;
+                    throw (Error) p.error;
+                }
+                if (p.end) {
+                    reachedEnd = true;
+                    if (decoded) return true;
+                    header.failIfTableBroken(path);
+                    return false;
+                }
+                position = p.at + 8 + p.size;
+                if (!p.decode) {
+                    StreamInfo s = header.streams().get(p.streamId);
+                    dropped.increment(s == null ? "stream_undeclared_packets" : "stream_" + s.type() + "_packets");
+                    continue;
+                }
+                int before = chunk.events().size();
+                decodePacket(chunk, kindOf(p.streamId), p.at, p.data, p.len);
+                decoded = true;
+                // gather packets up to the batch size, so the base class can hand the chunk over whole
+                largestPacketEvents = Math.max(largestPacketEvents, chunk.events().size() - before);
+                if (chunk.events().size() + largestPacketEvents > options.maxEvents()) return true;
+            } finally {
+                prefetcher.recycle(p);
             }
-            if (end - at < 8) {
-                throw new RecordingFormatException(path, at, "file ends inside a packet header (" + (end - at) + " of 8 bytes)");
-            }
-            window.require(8);
-            ByteBuffer w = window.buffer();
-            int streamId = w.getInt(w.position());
-            int size = w.getInt(w.position() + 4);
-            if (size < 0 || size > Codec.MAX_PACKET_BYTES) {
-                throw new RecordingFormatException(path, at + 4, "impossible packet size " + Integer.toUnsignedString(size) + " (stream " + streamId + ")");
-            }
-            if (size > end - at - 8) {
-                throw new RecordingFormatException(path, at, "packet of stream " + streamId + " declares " + size
-                        + " bytes but only " + (end - at - 8) + " remain" + (header.hasTable() ? " before the data table" : " in the file")
-                        + " (truncated file?)");
-            }
-            int kind = streamId == eventsStream ? 0 : streamId == framesStream ? 1 : streamId == imuStream ? 2
-                    : streamId == triggersStream ? 3 : -1;
-            if (kind < 0) {
-                StreamInfo s = header.streams().get(streamId);
-                dropped.increment(s == null ? "stream_undeclared_packets" : "stream_" + s.type() + "_packets");
-                window.skip(8L + size);
-                continue;
-            }
-            decodePacket(chunk, kind, at, size);
-            return true;
         }
     }
 
-    private void decodePacket(Batch chunk, int kind, long at, int size) throws IOException {
-        ByteBuffer bb;
-        int start;
-        int len;
-        boolean inWindow = size + 8 <= WINDOW_BYTES;
-        ByteBuffer big = null;
-        if (inWindow) {
-            window.require(8 + size);
-            bb = window.buffer();
-            start = bb.position() + 8;
-        } else {
-            big = window.readAt(at + 8, size);
-            bb = big;
-            start = 0;
-        }
-        len = size;
-        if (header.compression() != Compression.NONE) {
-            try {
-                len = codec.decompress(bb.array(), bb.arrayOffset() + start, size);
-            } catch (Codec.DecodeException e) {
-                throw new RecordingFormatException(path, at + 8 + e.at, "undecodable " + header.compression() + " packet of "
-                        + size + " bytes at byte " + at + ": " + e.getMessage());
-            }
-            bb = codec.output().buffer();
-            start = 0;
-        }
+    private int kindOf(int streamId) {
+        return streamId == eventsStream ? 0 : streamId == framesStream ? 1 : streamId == imuStream ? 2 : 3;
+    }
+
+    private boolean decodes(int streamId) {
+        return streamId == eventsStream || streamId == framesStream || streamId == imuStream || streamId == triggersStream;
+    }
+
+    private void decodePacket(Batch chunk, int kind, long at, ByteBuffer bb, int len) throws IOException {
         try {
             switch (kind) {
-                case 0 -> decoder.events(bb, start, len, chunk.events());
-                case 1 -> decoder.frame(bb, start, len, chunk.frames());
-                case 2 -> decoder.imu(bb, start, len, chunk.imu());
-                default -> decoder.triggers(bb, start, len, chunk.triggers());
+                case 0 -> decoder.events(bb, 0, len, chunk.events());
+                case 1 -> decoder.frame(bb, 0, len, chunk.frames());
+                case 2 -> decoder.imu(bb, 0, len, chunk.imu());
+                default -> decoder.triggers(bb, 0, len, chunk.triggers());
             }
         } catch (FbException e) {
             throw corrupt(at, e.at, e.getMessage());
         } catch (IndexOutOfBoundsException | IllegalArgumentException e) {
             throw corrupt(at, 0, "offset outside the packet (" + e.getMessage() + ")");
         }
-        window.skip(8L + size);
     }
 
     private RecordingFormatException corrupt(long at, int inner, String msg) {
@@ -155,12 +155,15 @@ public final class Aedat4Reader extends AbstractRecordingReader {
     public void seek(long timeUs) throws IOException {
         discardPending();
         decoder.restart(timeUs);
-        window.seek(header.seekOffset(timeUs, window, eventsStream, framesStream, imuStream, triggersStream));
+        position = header.seekOffset(timeUs, window, eventsStream, framesStream, imuStream, triggersStream);
+        reachedEnd = false;
+        prefetcher.start(position);
     }
 
     @Override
     public void close() throws IOException {
-        codec.close();
+        prefetcher.close();
+        channel.close();
         window.close();
     }
 }
