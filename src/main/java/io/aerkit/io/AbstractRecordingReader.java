@@ -91,7 +91,8 @@ public abstract class AbstractRecordingReader implements RecordingReader {
                 break;
             }
             int end = Math.min(ev.size(), eventPos + (max - into.events().size()));
-            if (slice > 0) end = Math.min(end, Math.max(eventPos, ev.lowerBound(limit)));
+            // search only the events not yet returned, so that the position always advances
+            if (slice > 0) end = Math.min(end, eventPos + ev.slice(eventPos, ev.size()).lowerBound(limit));
             if (end > eventPos) into.events().addAll(ev.slice(eventPos, end));
             eventPos = end;
             moveAux(into, Math.min(limit, eventPos < ev.size() ? ev.t(eventPos) : Long.MAX_VALUE));
