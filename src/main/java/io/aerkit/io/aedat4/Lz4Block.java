@@ -27,6 +27,24 @@ final class Lz4Block {
             throws Lz4FormatException {
         if (sp >= sEnd) throw new Lz4FormatException(sp - frameOff, "empty LZ4 block");
         while (true) {
+            // fast path for the usual sequence, far from both ends: at most 14 literals and a match
+            // of at most 16 bytes from at least 8 back; one bounds test covers all its reads and writes
+            while (sEnd - sp > 32 && dEnd - dp > 48 && dst.length - dp > 48) {
+                int token = src[sp] & 0xFF;
+                int lit = token >>> 4;
+                int len = (token & 15) + 4;
+                if (lit == 15 || len > 16) break;
+                int offset = (src[sp + 1 + lit] & 0xFF) | (src[sp + 2 + lit] & 0xFF) << 8;
+                int m = dp + lit - offset;
+                if (offset < 8 || m < historyStart) break;
+                LONG.set(dst, dp, (long) LONG.get(src, sp + 1));
+                LONG.set(dst, dp + 8, (long) LONG.get(src, sp + 9));
+                sp += 3 + lit;
+                dp += lit;
+                LONG.set(dst, dp, (long) LONG.get(dst, m));
+                LONG.set(dst, dp + 8, (long) LONG.get(dst, m + 8));
+                dp += len;
+            }
             int token = src[sp++] & 0xFF;
             int lit = token >>> 4;
             if (lit == 15) {
