@@ -129,4 +129,27 @@ class Aedat4RoundTripTest {
             assertEquals(false, r.read(new Batch()));
         }
     }
+
+    @ParameterizedTest
+    @EnumSource(value = Compression.class, names = {"LZ4", "ZSTD_HIGH"})
+    void parallelDecompressionLanesGiveTheSameContentAndErrors(Compression c) throws IOException {
+        Recorded src = synthetic(5);
+        Path f = tmp.resolve("lanes_" + c + ".aedat4");
+        write(src, f, c.name());
+        byte[] all = java.nio.file.Files.readAllBytes(f);
+        Path cut = tmp.resolve("lanes_cut_" + c + ".aedat4");
+        java.nio.file.Files.write(cut, java.util.Arrays.copyOf(all, all.length * 2 / 3));
+        Aedat4BadInputTest.Outcome oneLane = Aedat4BadInputTest.readUntilError(cut);
+        String old = System.getProperty(PacketPrefetcher.LANES_PROPERTY);
+        System.setProperty(PacketPrefetcher.LANES_PROPERTY, "3");
+        try {
+            src.assertSameContent(Recorded.read(f));
+            Aedat4BadInputTest.Outcome threeLanes = Aedat4BadInputTest.readUntilError(cut);
+            assertTrue(oneLane.events().contentEquals(threeLanes.events()));
+            assertEquals(oneLane.error().getMessage(), threeLanes.error().getMessage());
+        } finally {
+            if (old == null) System.clearProperty(PacketPrefetcher.LANES_PROPERTY);
+            else System.setProperty(PacketPrefetcher.LANES_PROPERTY, old);
+        }
+    }
 }
