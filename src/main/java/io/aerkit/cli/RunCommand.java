@@ -1,6 +1,7 @@
 package io.aerkit.cli;
 
 import io.aerkit.io.ReadOptions;
+import io.aerkit.pipeline.ChainFile;
 import io.aerkit.pipeline.FilterChain;
 import io.aerkit.pipeline.FilterRegistry;
 import io.aerkit.pipeline.Parameter;
@@ -32,6 +33,9 @@ final class RunCommand implements Callable<Integer> {
     @Option(names = {"-c", "--chain"}, description = "Comma-separated filter names (default: ${DEFAULT-VALUE}).", defaultValue = DEFAULT_CHAIN)
     String chain;
 
+    @Option(names = "--chain-file", description = "Chain file (filters, enabled flags, parameters; see docs/viewer.md); --set applies after it.")
+    Path chainFile;
+
     @Option(names = {"-o", "--out"}, description = "Output folder (default: ${DEFAULT-VALUE}).", defaultValue = "out")
     Path out;
 
@@ -60,7 +64,16 @@ final class RunCommand implements Callable<Integer> {
         }
         Path in = input != null ? input : defaultRecording();
         if (!Files.exists(in)) throw new NoSuchFileException(in.toString());
-        FilterChain fc = registry.chain(chain, settings);
+        FilterChain fc;
+        if (chainFile != null) {
+            if (spec.commandLine().getParseResult().hasMatchedOption("--chain")) {
+                throw new CommandLine.ParameterException(spec.commandLine(), "give --chain or --chain-file, not both");
+            }
+            fc = ChainFile.read(chainFile, registry);
+            for (String s : settings) FilterRegistry.applySetting(fc, s);
+        } else {
+            fc = registry.chain(chain, settings);
+        }
         ReadOptions ro = new ReadOptions(packetEvents, packetUs);
         Map<String, Object> s = Replay.run(in, fc, out, ro);
         printSummary(s, o);

@@ -1,14 +1,91 @@
 package io.aerkit.cli;
 
+import io.aerkit.viewer.Viewer;
+import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
 
+import java.awt.Dimension;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
 import java.util.concurrent.Callable;
 
-/** {@code aerkit view}: not implemented yet (its issue fills it in). */
-@Command(name = "view", mixinStandardHelpOptions = true, description = "Open the desktop event viewer.")
+/** {@code aerkit view}: the desktop event viewer (see docs/viewer.md). */
+@Command(name = "view", mixinStandardHelpOptions = true,
+        description = {"Open the desktop event viewer.",
+                "With --screenshot: play to --at as fast as possible, save the window as PNG and exit."})
 final class ViewCommand implements Callable<Integer> {
+    @Parameters(arity = "0..1", paramLabel = "FILE", description = "Recording to open (any format aerkit reads).")
+    Path file;
+
+    @Option(names = {"-c", "--chain"}, description = "Comma-separated filter names (default: the chain saved by the last session).")
+    String chain;
+
+    @Option(names = "--chain-file", description = "Chain file to load (as written by File > Export Chain).")
+    Path chainFile;
+
+    @Option(names = "--set", description = "Set a parameter: filter.param=value (repeatable; applied after the chain).")
+    List<String> settings = new ArrayList<>();
+
+    @Option(names = "--screenshot", paramLabel = "OUT.png", description = "Save a screenshot of the window at --at and exit.")
+    Path screenshot;
+
+    @Option(names = "--at", paramLabel = "SECONDS", defaultValue = "0", description = "Screenshot time after the first timestamp (default: ${DEFAULT-VALUE}).")
+    double atSeconds;
+
+    @Option(names = "--size", paramLabel = "WxH", description = "Window size in pixels, e.g. 1200x700.")
+    String size;
+
+    @Option(names = "--speed", defaultValue = "1", description = "Playback speed factor, or 'max' (default: ${DEFAULT-VALUE}).")
+    String speed;
+
+    @Option(names = "--play-to-end", description = "Play the whole recording at --speed, print whether playback kept up, and exit.")
+    boolean playToEnd;
+
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
     @Override
-    public Integer call() {
-        throw new UnsupportedOperationException("'view' is not available in this build yet");
+    public Integer call() throws Exception {
+        if (chain != null && chainFile != null) throw new CommandLine.ParameterException(spec.commandLine(), "give --chain or --chain-file, not both");
+        if (file != null && !Files.exists(file)) throw new NoSuchFileException(file.toString());
+        if ((screenshot != null || playToEnd) && file == null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--screenshot and --play-to-end need a FILE");
+        }
+        if (atSeconds < 0) throw new CommandLine.ParameterException(spec.commandLine(), "--at must be >= 0");
+        Viewer.Options o = new Viewer.Options(file, chain, chainFile, settings, screenshot, atSeconds, parseSize(), parseSpeed(),
+                playToEnd, null);
+        return Viewer.run(o, spec.commandLine().getOut());
+    }
+
+    private Dimension parseSize() {
+        if (size == null) return null;
+        String[] wh = size.toLowerCase(Locale.ROOT).split("x");
+        try {
+            if (wh.length == 2) {
+                int w = Integer.parseInt(wh[0].trim());
+                int h = Integer.parseInt(wh[1].trim());
+                if (w >= 100 && h >= 100 && w <= 10_000 && h <= 10_000) return new Dimension(w, h);
+            }
+        } catch (NumberFormatException e) {
+            // fall through to the usage error below
+        }
+        throw new CommandLine.ParameterException(spec.commandLine(), "--size: expected WxH between 100x100 and 10000x10000, got '" + size + "'");
+    }
+
+    private double parseSpeed() {
+        if (speed.equalsIgnoreCase("max")) return Double.POSITIVE_INFINITY;
+        try {
+            double s = Double.parseDouble(speed);
+            if (s > 0 && Double.isFinite(s)) return s;
+        } catch (NumberFormatException e) {
+            // fall through
+        }
+        throw new CommandLine.ParameterException(spec.commandLine(), "--speed: expected a positive number or 'max', got '" + speed + "'");
     }
 }

@@ -1,0 +1,415 @@
+package io.aerkit.viewer;
+
+import io.aerkit.event.Batch;
+import io.aerkit.event.Frame;
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.io.Formats;
+import io.aerkit.io.ReadOptions;
+import io.aerkit.io.RecordingReader;
+import io.aerkit.pipeline.FilterChain;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ConcurrentLinkedQueue;
+import java.util.function.Consumer;
+
+/**
+ * The playback thread: reads the recording, runs the filter chain, accumulates the display image
+ * and hands immutable {@link Snapshot}s to a sink (the window) at most ~30 times a second. Every
+ * change of the reader or the chain's structure is a command queued to this thread, so filters
+ * only ever run here; parameters and enabled flags are volatile and are changed directly.
+ *
+ * <p>Pacing: each batch (the reader cuts 1 ms slices) is due at {@code (t − t_anchor) / speed}
+ * after the wall-clock anchor; the thread sleeps until then. When it cannot keep up, the lag is
+ * reported in the snapshot rather than events being skipped.
+ */
+public final class Player implements AutoCloseable {
+    /** Reader slice: small enough for smooth slow motion, large enough to cost nothing at 10 M events/s. */
+    static final long READ_SLICE_US = 1000;
+    private static final long PUBLISH_NANOS = 33_000_000L;
+    private static final long NONE = Long.MIN_VALUE;
+
+    private final ConcurrentLinkedQueue<Runnable> commands = new ConcurrentLinkedQueue<>();
+    private final Object wake = new Object();
+    private final Thread thread;
+    private final Consumer<Snapshot> sink;
+    private final ResultStore results = new ResultStore();
+    private final List<CompletableFuture<Snapshot>> waiting = new ArrayList<>();
+
+    private volatile double speed = 1.0;
+    private volatile long windowUs = 20_000;
+    private volatile EventImage.Mode mode = EventImage.Mode.SLICE;
+    private volatile boolean showFrames = true;
+    private volatile boolean closed;
+
+    private FilterChain chain = new FilterChain();
+    private RecordingReader reader;
+    private volatile Path path;
+    private String message;
+    private EventImage image;
+    private final Batch batch = new Batch();
+    private boolean pending;
+    private boolean playing;
+    private boolean atEnd;
+    private boolean dirty = true;
+    private long firstUs;
+    private long nowUs;
+    private long runTargetUs = NONE;
+    private volatile long durationUs = -1;
+    private long anchorWallNanos;
+    private long anchorRecUs;
+    private long lagUs;
+    private long maxLagUs;
+    private long lastPublishNanos;
+    private long eventsIn;
+    private long rateEvents;
+    private long rateMarkUs;
+    private double inputRate;
+    /** Per stage label: events out at the last rate mark, and the last output rate (as raw double bits). */
+    private final java.util.Map<String, long[]> stageMarks = new java.util.HashMap<>();
+
+    /** Opens readers; {@link Formats#open(Path, ReadOptions)} unless a test supplies its own source. */
+    @FunctionalInterface
+    public interface Opener {
+        RecordingReader open(Path file, ReadOptions options) throws IOException;
+    }
+
+    private final Opener opener;
+
+    public Player(Consumer<Snapshot> sink) { this(sink, Formats::open); }
+
+    public Player(Consumer<Snapshot> sink, Opener opener) {
+        this.sink = sink;
+        this.opener = opener;
+        thread = new Thread(this::loop, "aerkit-playback");
+        thread.setDaemon(true);
+        thread.start();
+    }
+
+    // ---- commands (any thread) ----
+
+    private void submit(Runnable r) {
+        commands.add(r);
+        synchronized (wake) { wake.notifyAll(); }
+    }
+
+    /** Opens a recording (closing the current one); errors appear in the snapshot and in the future. */
+    public CompletableFuture<Void> open(Path file) {
+        CompletableFuture<Void> done = new CompletableFuture<>();
+        submit(() -> {
+            try {
+                doOpen(file);
+                done.complete(null);
+            } catch (IOException | RuntimeException e) {
+                message = file + ": " + (e.getMessage() != null ? e.getMessage() : e.getClass().getSimpleName());
+                dirty = true;
+                done.completeExceptionally(e);
+            }
+        });
+        return done;
+    }
+
+    public void play() { submit(() -> { if (reader != null && !atEnd) { playing = true; reanchor(); } dirty = true; }); }
+    public void pause() { submit(() -> { playing = false; dirty = true; }); }
+    public void togglePlay() { submit(() -> { if (playing) playing = false; else if (reader != null && !atEnd) { playing = true; reanchor(); } dirty = true; }); }
+
+    /** Advances by one display window and pauses. */
+    public void step() { submit(() -> { if (reader != null) { playing = false; runTargetUs = nowUs + windowUs; } }); }
+
+    /** Seeks to {@code relUs} after the first timestamp (paused state is kept). */
+    public void seek(long relUs) { submit(() -> doSeek(firstUs + Math.max(0, relUs))); }
+
+    /**
+     * Plays as fast as possible to {@code relUs} after the first timestamp, pauses there and
+     * completes with the snapshot published at that point (or at the end of the recording).
+     */
+    public CompletableFuture<Snapshot> runTo(long relUs) {
+        CompletableFuture<Snapshot> f = new CompletableFuture<>();
+        submit(() -> {
+            playing = false;
+            runTargetUs = firstUs + relUs;
+            waiting.add(f);
+            if (reader == null || atEnd) finishWaiting(publish());
+        });
+        return f;
+    }
+
+    /** Plays from the current position to the end at the current speed; completes at the end. */
+    public CompletableFuture<Snapshot> runToEndPlaying() {
+        CompletableFuture<Snapshot> f = new CompletableFuture<>();
+        submit(() -> {
+            waiting.add(f);
+            if (reader == null || atEnd) {
+                finishWaiting(publish());
+                return;
+            }
+            playing = true;
+            reanchor();
+            maxLagUs = 0;
+        });
+        return f;
+    }
+
+    /** Runs {@code op} on the playback thread between batches (chain structure changes), then {@code after} on the EDT. */
+    public void edit(Consumer<FilterChain> op, Runnable after) {
+        submit(() -> {
+            op.accept(chain);
+            results.attach(chain);
+            dirty = true;
+            if (after != null) javax.swing.SwingUtilities.invokeLater(after);
+        });
+    }
+
+    /** Replaces the chain (e.g. loaded from a chain file), initialising it for the open recording. */
+    public void setChain(FilterChain c, Runnable after) {
+        submit(() -> {
+            chain = c;
+            if (image != null) chain.initialize(reader.geometry());
+            results.clear();
+            results.attach(chain);
+            dirty = true;
+            if (after != null) javax.swing.SwingUtilities.invokeLater(after);
+        });
+    }
+
+    /** Resets one stage's state and forgets its results. */
+    public void resetStage(FilterChain.Stage s) { submit(() -> { s.filter().reset(); results.clearStage(s.label()); dirty = true; }); }
+
+    /** The current chain (read-only use outside the playback thread: stages(), parameters, enabled flags). */
+    public FilterChain chain() { return chain; }
+
+    /** Playback speed factor; {@link Double#POSITIVE_INFINITY} for as fast as possible. */
+    public void setSpeed(double s) { speed = s; submit(this::reanchor); }
+    public double speed() { return speed; }
+    public void setWindowUs(long us) { windowUs = Math.max(1, us); submit(() -> dirty = true); }
+    public long windowUs() { return windowUs; }
+    public void setMode(EventImage.Mode m) { mode = m; submit(() -> dirty = true); }
+    public EventImage.Mode mode() { return mode; }
+    public void setShowFrames(boolean b) { showFrames = b; submit(() -> dirty = true); }
+    public boolean showFrames() { return showFrames; }
+    /** The largest lag behind the wall clock seen while playing at a finite speed (µs). */
+    public long maxLagUs() { return maxLagUs; }
+    public long eventsIn() { return eventsIn; }
+
+    @Override
+    public void close() {
+        submit(() -> { closed = true; closeReader(); });
+        try { thread.join(2000); } catch (InterruptedException e) { Thread.currentThread().interrupt(); }
+    }
+
+    // ---- the playback thread ----
+
+    private void loop() {
+        while (true) {
+            Runnable c;
+            while ((c = commands.poll()) != null) c.run();
+            if (closed) return;
+            boolean running = reader != null && !atEnd && (playing || runTargetUs != NONE);
+            if (!running) {
+                if (dirty) publish();
+                sleepNanos(100_000_000L);
+                continue;
+            }
+            try {
+                if (!pending && !reader.read(batch)) {
+                    endOfRecording(null);
+                    continue;
+                }
+            } catch (IOException | RuntimeException e) {
+                endOfRecording(e.getMessage() != null ? e.getMessage() : e.toString());
+                continue;
+            }
+            pending = false;
+            process();
+            if (runTargetUs != NONE && nowUs >= runTargetUs) {
+                runTargetUs = NONE;
+                finishWaiting(publish());
+                continue;
+            }
+            if (playing) pace();
+            if (System.nanoTime() - lastPublishNanos >= PUBLISH_NANOS) publish();
+        }
+    }
+
+    private void process() {
+        eventsIn += batch.events().size();
+        rateEvents += batch.events().size();
+        chain.process(batch, image::accumulate);
+        for (Frame f : batch.frames()) image.acceptFrame(f);
+        long last = batch.lastTimestamp();
+        if (last != Long.MIN_VALUE && last > nowUs) nowUs = last;
+        dirty = true;
+    }
+
+    private void pace() {
+        double s = speed;
+        if (Double.isInfinite(s)) { lagUs = 0; return; }
+        long dueNanos = anchorWallNanos + (long) ((nowUs - anchorRecUs) * 1000.0 / s);
+        long late = System.nanoTime() - dueNanos;
+        lagUs = Math.max(0, late / 1000);
+        maxLagUs = Math.max(maxLagUs, lagUs);
+        if (late > 1_000_000_000L) reanchor();   // after a long stall, play on from here instead of racing
+        while (late < 0 && commands.isEmpty() && !closed) {
+            sleepNanos(Math.min(-late, 20_000_000L));
+            late = System.nanoTime() - dueNanos;
+        }
+    }
+
+    private void reanchor() {
+        anchorWallNanos = System.nanoTime();
+        anchorRecUs = nowUs;
+        lagUs = 0;
+    }
+
+    private void sleepNanos(long nanos) {
+        synchronized (wake) {
+            if (!commands.isEmpty()) return;
+            try {
+                wake.wait(Math.max(1, nanos / 1_000_000L), (int) (nanos % 1_000_000L));
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                closed = true;
+            }
+        }
+    }
+
+    private void endOfRecording(String error) {
+        atEnd = true;
+        playing = false;
+        runTargetUs = NONE;
+        if (error != null) message = path + ": " + error;
+        chain.finish();
+        if (durationUs < 0) durationUs = nowUs - firstUs;
+        finishWaiting(publish());
+    }
+
+    private void finishWaiting(Snapshot s) {
+        for (CompletableFuture<Snapshot> f : waiting) f.complete(s);
+        waiting.clear();
+    }
+
+    private void doOpen(Path file) throws IOException {
+        closeReader();
+        image = null;
+        path = file;
+        message = null;
+        reader = opener.open(file, new ReadOptions(1 << 16, READ_SLICE_US));
+        SensorGeometry g = reader.geometry();
+        image = new EventImage(g);
+        chain.initialize(g);
+        results.clear();
+        results.attach(chain);
+        atEnd = false;
+        playing = false;
+        pending = reader.read(batch);
+        firstUs = pending ? batch.firstTimestamp() : 0;
+        nowUs = firstUs;
+        rateMarkUs = firstUs;
+        rateEvents = 0;
+        stageMarks.clear();
+        eventsIn = 0;
+        maxLagUs = 0;
+        atEnd = !pending;
+        startDurationScan(file);
+        dirty = true;
+    }
+
+    private void doSeek(long targetUs) {
+        if (reader == null) return;
+        try {
+            if (reader.canSeek()) {
+                reader.seek(targetUs);
+                pending = false;
+            } else {
+                // no index: re-open and skip whole batches (unfiltered) up to the target
+                reader.close();
+                reader = opener.open(path, new ReadOptions(1 << 16, READ_SLICE_US));
+                pending = false;
+                while (reader.read(batch)) {
+                    if (batch.lastTimestamp() >= targetUs) { pending = true; break; }
+                }
+            }
+            atEnd = false;
+            chain.reset();
+            image.clear();
+            results.clear();
+            nowUs = targetUs;
+            rateEvents = 0;
+            rateMarkUs = targetUs;
+            stageMarks.clear();
+            reanchor();
+            message = null;
+        } catch (IOException | RuntimeException e) {
+            message = path + ": seek failed: " + e.getMessage();
+        }
+        dirty = true;
+    }
+
+    private void closeReader() {
+        if (reader == null) return;
+        try { reader.close(); } catch (IOException ignored) {
+            // closing a read-only file cannot lose data; nothing to report
+        }
+        reader = null;
+    }
+
+    /** Finds the recording's length on a low-priority thread with its own reader, for the timeline. */
+    private void startDurationScan(Path file) {
+        durationUs = -1;
+        long first = firstUs;
+        Thread t = new Thread(() -> {
+            long last = Long.MIN_VALUE;
+            try (RecordingReader r = opener.open(file, ReadOptions.byCount(1 << 18))) {
+                Batch b = new Batch();
+                while (r.read(b) && path == file) last = Math.max(last, b.lastTimestamp());
+            } catch (IOException | RuntimeException e) {
+                // the playback reader reports damage; the timeline then ends at the last good data
+            }
+            if (path == file && last != Long.MIN_VALUE) durationUs = last - first;
+        }, "aerkit-duration-scan");
+        t.setDaemon(true);
+        t.setPriority(Thread.MIN_PRIORITY);
+        t.start();
+    }
+
+    private Snapshot publish() {
+        lastPublishNanos = System.nanoTime();
+        dirty = false;
+        Snapshot s;
+        if (image == null) {
+            s = new Snapshot(null, path == null ? "" : path.getFileName().toString(), "", 0, -1, false, false, 0, 0,
+                    List.of(), List.of(), message);
+        } else {
+            long recDelta = nowUs - rateMarkUs;
+            Set<String> disabled = new HashSet<>();
+            List<Snapshot.StageStat> stats = new ArrayList<>();
+            for (FilterChain.Stage st : chain.stages()) {
+                if (!st.enabled()) disabled.add(st.label());
+                long[] mark = stageMarks.computeIfAbsent(st.label(), k -> new long[]{st.eventsOut(), 0});
+                if (recDelta > 0) {
+                    mark[1] = Double.doubleToRawLongBits((st.eventsOut() - mark[0]) * 1e6 / recDelta);
+                    mark[0] = st.eventsOut();
+                }
+                double thr = st.nanos() > 0 ? st.eventsIn() / (st.nanos() / 1e9) : 0;
+                stats.add(new Snapshot.StageStat(st.label(), st.enabled(), st.eventsIn(), st.eventsOut(),
+                        Double.longBitsToDouble(mark[1]), thr));
+            }
+            if (recDelta > 0) {
+                inputRate = rateEvents * 1e6 / recDelta;
+                rateEvents = 0;
+                rateMarkUs = nowUs;
+            }
+            long trail = Math.max(50_000, 5 * windowUs);
+            s = new Snapshot(image.render(nowUs, windowUs, mode, showFrames), path.getFileName().toString(), reader.format(),
+                    nowUs - firstUs, durationUs, playing, atEnd, inputRate, playing ? lagUs : 0,
+                    List.copyOf(stats), results.overlays(nowUs, trail, disabled, image.width(), image.height()), message);
+        }
+        sink.accept(s);
+        return s;
+    }
+}
