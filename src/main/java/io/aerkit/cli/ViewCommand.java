@@ -20,7 +20,7 @@ import java.util.concurrent.Callable;
         description = {"Open the desktop event viewer.",
                 "With --screenshot: play to --at as fast as possible, save the window as PNG and exit."})
 final class ViewCommand implements Callable<Integer> {
-    @Parameters(arity = "0..1", paramLabel = "FILE", description = "Recording to open (any format aerkit reads).")
+    @Parameters(arity = "0..1", paramLabel = "FILE", description = "Recording to open (any format aerkit reads), or sim:SCENE for a generated stream, e.g. sim:rotating-bar.")
     Path file;
 
     @Option(names = {"-c", "--chain"}, description = "Comma-separated filter names (default: the chain saved by the last session).")
@@ -53,7 +53,7 @@ final class ViewCommand implements Callable<Integer> {
     @Override
     public Integer call() throws Exception {
         if (chain != null && chainFile != null) throw new CommandLine.ParameterException(spec.commandLine(), "give --chain or --chain-file, not both");
-        if (file != null && !Files.exists(file)) throw new NoSuchFileException(file.toString());
+        if (file != null && !file.toString().startsWith("sim:") && !Files.exists(file)) throw new NoSuchFileException(file.toString());
         if ((screenshot != null || playToEnd) && file == null) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--screenshot and --play-to-end need a FILE");
         }

@@ -128,9 +128,19 @@ final class ChainPanel extends JPanel {
         title.setBorder(BorderFactory.createEmptyBorder(4, 4, 4, 4));
         p.add(title, BorderLayout.NORTH);
         p.add(new ParameterPanel(s.filter().parameters().list(), errors), BorderLayout.CENTER);
-        JPanel holder = new JPanel(new BorderLayout());
+        JPanel holder = new WidthTrackingPanel();
         holder.add(p, BorderLayout.NORTH);
         paramScroll.setViewportView(holder);
+    }
+
+    /** Fits the parameter controls to the scroll pane's width (scrolls vertically only). */
+    private static final class WidthTrackingPanel extends JPanel implements javax.swing.Scrollable {
+        WidthTrackingPanel() { super(new BorderLayout()); }
+        @Override public Dimension getPreferredScrollableViewportSize() { return getPreferredSize(); }
+        @Override public int getScrollableUnitIncrement(java.awt.Rectangle r, int o, int d) { return 16; }
+        @Override public int getScrollableBlockIncrement(java.awt.Rectangle r, int o, int d) { return r.height; }
+        @Override public boolean getScrollableTracksViewportWidth() { return true; }
+        @Override public boolean getScrollableTracksViewportHeight() { return false; }
     }
 
     private final class StageModel extends AbstractTableModel {

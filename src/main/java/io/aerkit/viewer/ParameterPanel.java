@@ -110,7 +110,7 @@ final class ParameterPanel extends JPanel {
     private JComponent integral(Parameter p, long value, long min, long max) {
         SpinnerNumberModel m = new SpinnerNumberModel(Long.valueOf(value), Long.valueOf(min), Long.valueOf(max), Long.valueOf(1));
         JSpinner spinner = new JSpinner(m);
-        ((JSpinner.DefaultEditor) spinner.getEditor()).getTextField().setColumns(8);
+        ((JSpinner.DefaultEditor) spinner.getEditor()).getTextField().setColumns(7);
         if (max - min > SLIDER_SPAN || min < Integer.MIN_VALUE || max > Integer.MAX_VALUE) {
             spinner.addChangeListener(e -> apply(p, m.getNumber().toString()));
             return spinner;
@@ -141,7 +141,7 @@ final class ParameterPanel extends JPanel {
         JSpinner.NumberEditor ed = new JSpinner.NumberEditor(spinner, "0.######");
         ed.getFormat().setDecimalFormatSymbols(java.text.DecimalFormatSymbols.getInstance(Locale.ROOT));
         spinner.setEditor(ed);
-        ed.getTextField().setColumns(8);
+        ed.getTextField().setColumns(7);
         if (!Double.isFinite(span) || span <= 0 || span > 1e7) {
             spinner.addChangeListener(e -> apply(p, Double.toString(m.getNumber().doubleValue())));
             return spinner;
@@ -167,6 +167,8 @@ final class ParameterPanel extends JPanel {
 
     private static JComponent pair(JSlider slider, JSpinner spinner) {
         JPanel p = new JPanel(new BorderLayout(4, 0));
+        slider.setPreferredSize(new java.awt.Dimension(90, slider.getPreferredSize().height));
+        slider.setMinimumSize(new java.awt.Dimension(40, slider.getPreferredSize().height));
         p.add(slider, BorderLayout.CENTER);
         p.add(spinner, BorderLayout.EAST);
         return p;

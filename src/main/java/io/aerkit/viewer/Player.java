@@ -3,7 +3,6 @@ package io.aerkit.viewer;
 import io.aerkit.event.Batch;
 import io.aerkit.event.Frame;
 import io.aerkit.event.SensorGeometry;
-import io.aerkit.io.Formats;
 import io.aerkit.io.ReadOptions;
 import io.aerkit.io.RecordingReader;
 import io.aerkit.pipeline.FilterChain;
@@ -73,15 +72,18 @@ public final class Player implements AutoCloseable {
     /** Per stage label: events out at the last rate mark, and the last output rate (as raw double bits). */
     private final java.util.Map<String, long[]> stageMarks = new java.util.HashMap<>();
 
-    /** Opens readers; {@link Formats#open(Path, ReadOptions)} unless a test supplies its own source. */
+    /** Opens readers; {@link Sources} unless a test supplies its own source. */
     @FunctionalInterface
     public interface Opener {
         RecordingReader open(Path file, ReadOptions options) throws IOException;
+
+        /** The length when the source knows it without reading (generated streams), else −1. */
+        default long knownDurationUs(Path file) { return -1; }
     }
 
     private final Opener opener;
 
-    public Player(Consumer<Snapshot> sink) { this(sink, Formats::open); }
+    public Player(Consumer<Snapshot> sink) { this(sink, new Sources()); }
 
     public Player(Consumer<Snapshot> sink, Opener opener) {
         this.sink = sink;
@@ -225,7 +227,17 @@ public final class Player implements AutoCloseable {
                 continue;
             }
             pending = false;
-            process();
+            try {
+                process();
+            } catch (RuntimeException e) {
+                // a failing plug-in must not take the window down: stop here and say which filter broke
+                playing = false;
+                runTargetUs = NONE;
+                message = culprit(e) + " failed at t = " + Timeline.seconds(batch.lastTimestamp() - firstUs) + ": " + e
+                        + (e.getStackTrace().length > 0 ? " at " + e.getStackTrace()[0] : "");
+                finishWaiting(publish());
+                continue;
+            }
             if (runTargetUs != NONE && nowUs >= runTargetUs) {
                 runTargetUs = NONE;
                 finishWaiting(publish());
@@ -244,6 +256,17 @@ public final class Player implements AutoCloseable {
         long last = batch.lastTimestamp();
         if (last != Long.MIN_VALUE && last > nowUs) nowUs = last;
         dirty = true;
+    }
+
+    /** The stage whose filter class appears in the stack trace (plug-ins are not known by name here). */
+    private String culprit(RuntimeException e) {
+        for (StackTraceElement el : e.getStackTrace()) {
+            for (FilterChain.Stage s : chain.stages()) {
+                if (el.getClassName().startsWith(s.filter().getClass().getPackageName())
+                        && el.getClassName().equals(s.filter().getClass().getName())) return "filter " + s.label();
+            }
+        }
+        return "a filter";
     }
 
     private void pace() {
@@ -360,7 +383,8 @@ public final class Player implements AutoCloseable {
 
     /** Finds the recording's length on a low-priority thread with its own reader, for the timeline. */
     private void startDurationScan(Path file) {
-        durationUs = -1;
+        durationUs = opener.knownDurationUs(file);
+        if (durationUs >= 0) return;
         long first = firstUs;
         Thread t = new Thread(() -> {
             long last = Long.MIN_VALUE;

@@ -1,7 +1,6 @@
 package io.aerkit.viewer;
 
 import com.formdev.flatlaf.FlatDarkLaf;
-import io.aerkit.io.Formats;
 import io.aerkit.pipeline.ChainFile;
 import io.aerkit.pipeline.FilterChain;
 import io.aerkit.pipeline.FilterRegistry;
@@ -47,7 +46,7 @@ public final class Viewer {
 
     /** Runs the viewer; returns the exit code. */
     public static int run(Options o, PrintWriter out) throws Exception {
-        return run(o, out, FilterRegistry.discover(), Formats::open);
+        return run(o, out, FilterRegistry.discover(), new Sources());
     }
 
     /** Runs with a given filter registry and reader source (tests). */
@@ -134,6 +133,7 @@ public final class Viewer {
                 return null;
             });
             out.printf(Locale.ROOT, "wrote %s (t = %.3f s, %d overlay drawings)%n", o.screenshot(), s.timeUs() / 1e6, s.overlays().size());
+            if (s.message() != null) throw new IOException(s.message());
             return 0;
         } catch (TimeoutException e) {
             throw new IOException("playback did not reach " + o.atSeconds() + " s within 10 minutes");

@@ -1,0 +1,39 @@
+package io.aerkit.viewer;
+
+import io.aerkit.io.Formats;
+import io.aerkit.io.ReadOptions;
+import io.aerkit.io.RecordingReader;
+import io.aerkit.sim.Scenes;
+import io.aerkit.sim.SimulatedRecording;
+import io.aerkit.sim.Simulator;
+
+import java.io.IOException;
+import java.nio.file.Path;
+
+/**
+ * What the viewer can open: any recording {@link Formats} detects, and {@code sim:SCENE} (for
+ * example {@code sim:rotating-bar}), the generator's scene with its default parameters for
+ * {@value #SIM_SECONDS} s, so the viewer shows synthetic streams without writing a file first.
+ */
+final class Sources implements Player.Opener {
+    static final String SIM_PREFIX = "sim:";
+    static final long SIM_SECONDS = 10;
+
+    static boolean isSimulation(Path p) { return p.toString().startsWith(SIM_PREFIX); }
+
+    @Override
+    public RecordingReader open(Path file, ReadOptions options) throws IOException {
+        if (isSimulation(file)) {
+            String scene = file.toString().substring(SIM_PREFIX.length());
+            try {
+                return new SimulatedRecording(new Simulator(Scenes.create(scene)), null, SIM_SECONDS * 1_000_000L);
+            } catch (IllegalArgumentException e) {
+                throw new IOException(file + ": " + e.getMessage(), e);
+            }
+        }
+        return Formats.open(file, options);
+    }
+
+    @Override
+    public long knownDurationUs(Path file) { return isSimulation(file) ? SIM_SECONDS * 1_000_000L : -1; }
+}
