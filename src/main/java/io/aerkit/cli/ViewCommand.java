@@ -44,6 +44,15 @@ final class ViewCommand implements Callable<Integer> {
     @Option(names = "--speed", defaultValue = "1", description = "Playback speed factor, or 'max' (default: ${DEFAULT-VALUE}).")
     String speed;
 
+    @Option(names = "--window-ms", description = "Display window: time slice, or decay constant of the time surface, in ms.")
+    Double windowMs;
+
+    @Option(names = "--surface", negatable = true, description = "Show a decaying time surface instead of time slices (--no-surface: slices).")
+    Boolean surface;
+
+    @Option(names = "--frames", negatable = true, description = "Draw APS frames under the events (--no-frames: events only).")
+    Boolean frames;
+
     @Option(names = "--play-to-end", description = "Play the whole recording at --speed, print whether playback kept up, and exit.")
     boolean playToEnd;
 
@@ -57,9 +66,12 @@ final class ViewCommand implements Callable<Integer> {
         if ((screenshot != null || playToEnd) && file == null) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--screenshot and --play-to-end need a FILE");
         }
+        if (windowMs != null && !(windowMs >= 0.1 && windowMs <= 10_000)) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--window-ms must be in 0.1..10000");
+        }
         if (atSeconds < 0) throw new CommandLine.ParameterException(spec.commandLine(), "--at must be >= 0");
         Viewer.Options o = new Viewer.Options(file, chain, chainFile, settings, screenshot, atSeconds, parseSize(), parseSpeed(),
-                playToEnd, null);
+                playToEnd, null, new Viewer.Display(windowMs, surface, frames));
         return Viewer.run(o, spec.commandLine().getOut());
     }
 

@@ -37,10 +37,23 @@ public final class Viewer {
      * @param size        window size, or null for the saved one
      * @param speed       playback speed (∞ for as fast as possible)
      * @param playToEnd   play from the start and close at the end, reporting the lag
-     * @param settingsFile settings file to read and (interactive mode only) write
+     * @param settingsFile settings file to read and (interactive mode only) write, or null for the default
+     * @param display     display options, each null for the saved setting
      */
     public record Options(Path file, String chainSpec, Path chainFile, List<String> settings, Path screenshot,
-                          double atSeconds, Dimension size, double speed, boolean playToEnd, Path settingsFile) { }
+                          double atSeconds, Dimension size, double speed, boolean playToEnd, Path settingsFile,
+                          Display display) { }
+
+    /**
+     * Display choices given on the command line (null: as saved).
+     *
+     * @param windowMs time slice or decay constant in ms
+     * @param surface  true for the decaying time surface, false for time slices
+     * @param frames   whether APS frames are drawn under the events
+     */
+    public record Display(Double windowMs, Boolean surface, Boolean frames) {
+        public static final Display SAVED = new Display(null, null, null);
+    }
 
     private Viewer() { }
 
@@ -75,6 +88,7 @@ public final class Viewer {
                 @Override public void windowClosed(java.awt.event.WindowEvent e) { closed.countDown(); }
             });
             f.setChain(chain);
+            if (o.display() != null) f.applyDisplay(o.display());
             f.setVisible(true);
             return f;
         });

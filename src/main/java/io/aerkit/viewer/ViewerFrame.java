@@ -59,6 +59,9 @@ final class ViewerFrame extends JFrame {
     private final JButton playButton = new JButton("Play");
     private final JMenu recentMenu = new JMenu("Open Recent");
     private final JComboBox<String> speedBox = new JComboBox<>(SPEED_LABELS);
+    private final JComboBox<String> modeBox = new JComboBox<>(new String[]{"Time slice", "Time surface"});
+    private final JCheckBox framesBox = new JCheckBox("Frames");
+    private SpinnerNumberModel windowModel;
     private final AtomicReference<Snapshot> latest = new AtomicReference<>();
     private final AtomicBoolean scheduled = new AtomicBoolean();
     private Snapshot shown = Snapshot.empty();
@@ -138,16 +141,17 @@ final class ViewerFrame extends JFrame {
     private JPanel displayControls() {
         JPanel p = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 2));
         p.setBorder(BorderFactory.createEmptyBorder(2, 2, 2, 2));
-        SpinnerNumberModel windowModel = new SpinnerNumberModel(settings.getDouble("windowMs", 20), 0.1, 10_000, 1);
+        windowModel = new SpinnerNumberModel(settings.getDouble("windowMs", 20), 0.1, 10_000, 1);
         JSpinner window = new JSpinner(windowModel);
         window.setToolTipText("Display window: the time slice shown, or the time constant of the decaying surface (ms)");
         window.addChangeListener(e -> player.setWindowUs(Math.round(windowModel.getNumber().doubleValue() * 1000)));
         player.setWindowUs(Math.round(windowModel.getNumber().doubleValue() * 1000));
-        JComboBox<String> mode = new JComboBox<>(new String[]{"Time slice", "Time surface"});
+        JComboBox<String> mode = modeBox;
         mode.setToolTipText("Time slice: ON/OFF colours of the last window; time surface: colours fading with age");
         mode.addActionListener(e -> player.setMode(mode.getSelectedIndex() == 0 ? EventImage.Mode.SLICE : EventImage.Mode.TIME_SURFACE));
         mode.setSelectedIndex("TIME_SURFACE".equals(settings.get("mode", "SLICE")) ? 1 : 0);
-        JCheckBox frames = new JCheckBox("Frames", Boolean.parseBoolean(settings.get("frames", "true")));
+        JCheckBox frames = framesBox;
+        frames.setSelected(Boolean.parseBoolean(settings.get("frames", "true")));
         frames.setToolTipText("Show APS frames under the events");
         frames.addActionListener(e -> player.setShowFrames(frames.isSelected()));
         player.setShowFrames(frames.isSelected());
@@ -156,6 +160,13 @@ final class ViewerFrame extends JFrame {
         p.add(mode);
         p.add(frames);
         return p;
+    }
+
+    /** Applies display options given on the command line (EDT); the controls follow. */
+    void applyDisplay(Viewer.Display d) {
+        if (d.windowMs() != null) windowModel.setValue(d.windowMs());
+        if (d.surface() != null) modeBox.setSelectedIndex(d.surface() ? 1 : 0);
+        if (d.frames() != null && d.frames() != framesBox.isSelected()) framesBox.doClick();
     }
 
     private static int indexOfSpeed(double s) {
