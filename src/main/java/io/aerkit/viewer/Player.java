@@ -48,6 +48,8 @@ public final class Player implements AutoCloseable {
 
     private FilterChain chain = new FilterChain();
     private RecordingReader reader;
+    /** Decodes ahead while playing; null when stopped (then this thread may use the reader). */
+    private Prefetcher prefetch;
     private volatile Path path;
     private String message;
     private EventImage image;
@@ -60,10 +62,13 @@ public final class Player implements AutoCloseable {
     private long nowUs;
     private long runTargetUs = NONE;
     private volatile long durationUs = -1;
+    /** Wall time (ns) of the last moment playback waited for the clock or for a command; the duration scan gives way while it is old. */
+    private volatile long lastIdleNanos = System.nanoTime();
     private long anchorWallNanos;
     private long anchorRecUs;
     private long lagUs;
     private long maxLagUs;
+    private volatile long stalls;
     private long lastPublishNanos;
     private long eventsIn;
     private long rateEvents;
@@ -153,6 +158,7 @@ public final class Player implements AutoCloseable {
             playing = true;
             reanchor();
             maxLagUs = 0;
+            stalls = 0;
         });
         return f;
     }
@@ -197,6 +203,8 @@ public final class Player implements AutoCloseable {
     /** The largest lag behind the wall clock seen while playing at a finite speed (µs). */
     public long maxLagUs() { return maxLagUs; }
     public long eventsIn() { return eventsIn; }
+    /** How often playback fell more than 1 s behind and restarted its clock (see {@link #maxLagUs}). */
+    public long stalls() { return stalls; }
 
     @Override
     public void close() {
@@ -217,26 +225,35 @@ public final class Player implements AutoCloseable {
                 sleepNanos(100_000_000L);
                 continue;
             }
-            try {
-                if (!pending && !reader.read(batch)) {
-                    endOfRecording(null);
+            Batch b;
+            if (pending) {
+                b = batch;
+                pending = false;
+            } else {
+                if (prefetch == null) prefetch = new Prefetcher(reader);
+                try {
+                    b = prefetch.take(20);
+                } catch (InterruptedException e) {
+                    return;
+                }
+                if (b == null) continue;   // decoding is behind: look at the commands, then wait again
+                if (prefetch.isEnd(b)) {
+                    endOfRecording(prefetch.error());
                     continue;
                 }
-            } catch (IOException | RuntimeException e) {
-                endOfRecording(e.getMessage() != null ? e.getMessage() : e.toString());
-                continue;
             }
-            pending = false;
             try {
-                process();
+                process(b);
             } catch (RuntimeException e) {
                 // a failing plug-in must not take the window down: stop here and say which filter broke
                 playing = false;
                 runTargetUs = NONE;
-                message = culprit(e) + " failed at t = " + Timeline.seconds(batch.lastTimestamp() - firstUs) + ": " + e
+                message = culprit(e) + " failed at t = " + Timeline.seconds(b.lastTimestamp() - firstUs) + ": " + e
                         + (e.getStackTrace().length > 0 ? " at " + e.getStackTrace()[0] : "");
                 finishWaiting(publish());
                 continue;
+            } finally {
+                if (b != batch) prefetch.recycle(b);
             }
             if (runTargetUs != NONE && nowUs >= runTargetUs) {
                 runTargetUs = NONE;
@@ -248,12 +265,12 @@ public final class Player implements AutoCloseable {
         }
     }
 
-    private void process() {
-        eventsIn += batch.events().size();
-        rateEvents += batch.events().size();
-        chain.process(batch, image::accumulate);
-        for (Frame f : batch.frames()) image.acceptFrame(f);
-        long last = batch.lastTimestamp();
+    private void process(Batch b) {
+        eventsIn += b.events().size();
+        rateEvents += b.events().size();
+        chain.process(b, image::accumulate);
+        for (Frame f : b.frames()) image.acceptFrame(f);
+        long last = b.lastTimestamp();
         if (last != Long.MIN_VALUE && last > nowUs) nowUs = last;
         dirty = true;
     }
@@ -276,7 +293,10 @@ public final class Player implements AutoCloseable {
         long late = System.nanoTime() - dueNanos;
         lagUs = Math.max(0, late / 1000);
         maxLagUs = Math.max(maxLagUs, lagUs);
-        if (late > 1_000_000_000L) reanchor();   // after a long stall, play on from here instead of racing
+        if (late > 1_000_000_000L) {   // after a long stall, play on from here instead of racing
+            stalls++;
+            reanchor();
+        }
         while (late < 0 && commands.isEmpty() && !closed) {
             sleepNanos(Math.min(-late, 20_000_000L));
             late = System.nanoTime() - dueNanos;
@@ -290,6 +310,7 @@ public final class Player implements AutoCloseable {
     }
 
     private void sleepNanos(long nanos) {
+        lastIdleNanos = System.nanoTime();
         synchronized (wake) {
             if (!commands.isEmpty()) return;
             try {
@@ -344,6 +365,7 @@ public final class Player implements AutoCloseable {
 
     private void doSeek(long targetUs) {
         if (reader == null) return;
+        stopPrefetch();
         try {
             if (reader.canSeek()) {
                 reader.seek(targetUs);
@@ -373,7 +395,14 @@ public final class Player implements AutoCloseable {
         dirty = true;
     }
 
+    private void stopPrefetch() {
+        if (prefetch == null) return;
+        prefetch.stop();
+        prefetch = null;
+    }
+
     private void closeReader() {
+        stopPrefetch();
         if (reader == null) return;
         try { reader.close(); } catch (IOException ignored) {
             // closing a read-only file cannot lose data; nothing to report
@@ -390,9 +419,16 @@ public final class Player implements AutoCloseable {
             long last = Long.MIN_VALUE;
             try (RecordingReader r = opener.open(file, ReadOptions.byCount(1 << 18))) {
                 Batch b = new Batch();
-                while (r.read(b) && path == file) last = Math.max(last, b.lastTimestamp());
+                while (r.read(b) && path == file) {
+                    last = Math.max(last, b.lastTimestamp());
+                    // Java thread priorities mean nothing on Linux: back off by hand while playback needs every cycle
+                    while (path == file && System.nanoTime() - lastIdleNanos > 200_000_000L) Thread.sleep(50);
+                }
             } catch (IOException | RuntimeException e) {
                 // the playback reader reports damage; the timeline then ends at the last good data
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                return;
             }
             if (path == file && last != Long.MIN_VALUE) durationUs = last - first;
         }, "aerkit-duration-scan");

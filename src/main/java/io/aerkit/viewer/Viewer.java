@@ -160,12 +160,13 @@ public final class Viewer {
         try {
             long t0 = System.nanoTime();
             Snapshot s = frame.player.runToEndPlaying().get(24, TimeUnit.HOURS);
+            if (s.message() != null) throw new IOException(s.message());
             double wall = (System.nanoTime() - t0) / 1e9;
             double rec = s.timeUs() / 1e6;
-            out.printf(Locale.ROOT, "played %,d events, %.3f s of recording in %.3f s wall at speed %s: "
-                            + "%.2f M events/s input, largest lag behind real time %.3f s%n",
+            out.printf(Locale.ROOT, "played %,d events, %.3f s of recording in %.3f s wall at speed %s: %.2f M events/s of recording time, "
+                            + "real-time factor %.2f; largest lag behind the clock %.3f s, %d stall(s) over 1 s%n",
                     frame.player.eventsIn(), rec, wall, Double.isInfinite(o.speed()) ? "max" : Double.toString(o.speed()),
-                    frame.player.eventsIn() / Math.max(rec, 1e-9) / 1e6, frame.player.maxLagUs() / 1e6);
+                    frame.player.eventsIn() / Math.max(rec, 1e-9) / 1e6, rec / wall, frame.player.maxLagUs() / 1e6, frame.player.stalls());
             return 0;
         } finally {
             SwingUtilities.invokeLater(frame::dispose);
