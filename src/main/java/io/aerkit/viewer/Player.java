@@ -55,7 +55,8 @@ public final class Player implements AutoCloseable {
     private EventImage image;
     private final Batch batch = new Batch();
     private boolean pending;
-    private boolean playing;
+    /** Volatile: the duration scan reads it to stay out of playback's way. */
+    private volatile boolean playing;
     private boolean atEnd;
     private boolean dirty = true;
     private long firstUs;
@@ -410,7 +411,11 @@ public final class Player implements AutoCloseable {
         reader = null;
     }
 
-    /** Finds the recording's length on a low-priority thread with its own reader, for the timeline. */
+    /**
+     * Finds the recording's length with its own reader, for the timeline. It reads only while
+     * playback is paused and idle: on a two-core machine a second decoder would otherwise take
+     * the core the prefetch thread needs (the timeline grows with playback until then).
+     */
     private void startDurationScan(Path file) {
         durationUs = opener.knownDurationUs(file);
         if (durationUs >= 0) return;
@@ -422,7 +427,7 @@ public final class Player implements AutoCloseable {
                 while (r.read(b) && path == file) {
                     last = Math.max(last, b.lastTimestamp());
                     // Java thread priorities mean nothing on Linux: back off by hand while playback needs every cycle
-                    while (path == file && System.nanoTime() - lastIdleNanos > 200_000_000L) Thread.sleep(50);
+                    while (path == file && (playing || System.nanoTime() - lastIdleNanos > 200_000_000L)) Thread.sleep(50);
                 }
             } catch (IOException | RuntimeException e) {
                 // the playback reader reports damage; the timeline then ends at the last good data

@@ -14,7 +14,7 @@ import java.util.concurrent.TimeUnit;
  * back (for seeking) without interrupting it, since an interrupt would close a FileChannel.
  */
 final class Prefetcher {
-    private static final int DEPTH = 16;
+    private static final int DEPTH = 64;
     private final RecordingReader reader;
     private final ArrayBlockingQueue<Batch> free = new ArrayBlockingQueue<>(DEPTH);
     private final ArrayBlockingQueue<Batch> full = new ArrayBlockingQueue<>(DEPTH + 1);
