@@ -5,6 +5,9 @@ import io.aerkit.pipeline.FilterRegistry;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
+import javax.swing.JButton;
+import javax.swing.JSpinner;
+import javax.swing.JTable;
 import javax.swing.SwingUtilities;
 import java.awt.Frame;
 import java.awt.GraphicsEnvironment;
@@ -44,7 +47,19 @@ class ViewerSessionTest {
                 null, 0, new java.awt.Dimension(900, 600), 1.0, false, settings, new Viewer.Display(7.0, true, null)), registry, bars);
         ViewerFrame f = awaitFrame();
         Snapshot opened = f.player.runTo(0).get(10, TimeUnit.SECONDS);
-        f.player.chain().stages().get(1).setEnabled(false);
+        assertEquals("4321", f.player.chain().stages().get(0).filter().parameters().get("periodUs").valueAsString());
+        // drive the chain panel as a user would: edit a parameter, move a stage up, untick it
+        JTable table = find(f, JTable.class, c -> true);
+        SwingUtilities.invokeAndWait(() -> table.setRowSelectionInterval(0, 0));
+        SwingUtilities.invokeAndWait(() -> find(f, JSpinner.class, c -> c.getValue() instanceof Long).setValue(2222L));
+        assertEquals("2222", f.player.chain().stages().get(0).filter().parameters().get("periodUs").valueAsString(), "applied live");
+        SwingUtilities.invokeAndWait(() -> table.setRowSelectionInterval(1, 1));
+        SwingUtilities.invokeAndWait(() -> find(f, JButton.class, b -> b.getText().equals("Up")).doClick());
+        for (int i = 0; i < 100 && !f.player.chain().stages().get(0).label().equals("lineprobe"); i++) Thread.sleep(50);
+        assertEquals("lineprobe", f.player.chain().stages().get(0).label());
+        for (int i = 0; i < 100 && !table.getValueAt(0, 1).equals("lineprobe"); i++) Thread.sleep(50);
+        SwingUtilities.invokeAndWait(() -> table.setValueAt(Boolean.FALSE, 0, 0));
+        assertFalse(f.player.chain().stages().get(0).enabled());
         long t0 = System.nanoTime();
         f.player.play();
         Thread.sleep(1500);
@@ -61,16 +76,28 @@ class ViewerSessionTest {
                 Viewer.Display.SAVED), registry, bars);
         ViewerFrame g = awaitFrame();
         FilterChain restored = awaitChain(g, 2);
-        assertEquals(List.of("refractory", "lineprobe"), restored.stages().stream().map(FilterChain.Stage::label).toList());
-        assertEquals("4321", restored.stages().get(0).filter().parameters().get("periodUs").valueAsString());
-        assertTrue(restored.stages().get(0).enabled());
-        assertFalse(restored.stages().get(1).enabled());
+        assertEquals(List.of("lineprobe", "refractory"), restored.stages().stream().map(FilterChain.Stage::label).toList());
+        assertEquals("2222", restored.stages().get(1).filter().parameters().get("periodUs").valueAsString());
+        assertFalse(restored.stages().get(0).enabled());
+        assertTrue(restored.stages().get(1).enabled());
         assertEquals(7000, g.player.windowUs());
         assertEquals(EventImage.Mode.TIME_SURFACE, g.player.mode());
         assertEquals(900, g.getWidth());
         assertTrue(ViewerSettings.load(settings).recent().get(0).endsWith("bars.synthetic"));
         close(g);
         assertEquals(0, second.get(10, TimeUnit.SECONDS));
+    }
+
+    /** The first component of a type in the window that matches, searched depth-first. */
+    private static <T extends java.awt.Component> T find(java.awt.Container root, Class<T> type, java.util.function.Predicate<T> p) {
+        for (java.awt.Component c : root.getComponents()) {
+            if (type.isInstance(c) && p.test(type.cast(c))) return type.cast(c);
+            if (c instanceof java.awt.Container k) {
+                T t = find(k, type, p);
+                if (t != null) return t;
+            }
+        }
+        return null;
     }
 
     private static CompletableFuture<Integer> start(Viewer.Options o, FilterRegistry r, Player.Opener opener) {
