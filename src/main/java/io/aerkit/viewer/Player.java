@@ -46,7 +46,7 @@ public final class Player implements AutoCloseable {
     private volatile boolean showFrames = true;
     private volatile boolean closed;
 
-    private FilterChain chain = new FilterChain();
+    private volatile FilterChain chain = new FilterChain();
     private RecordingReader reader;
     /** Decodes ahead while playing; null when stopped (then this thread may use the reader). */
     private Prefetcher prefetch;
@@ -65,28 +65,10 @@ public final class Player implements AutoCloseable {
     private volatile long durationUs = -1;
     /** Wall time (ns) of the last moment playback waited for the clock or for a command; the duration scan gives way while it is old. */
     private volatile long lastIdleNanos = System.nanoTime();
-    private long anchorWallNanos;
-    private long anchorRecUs;
-    private long lagUs;
-    private long maxLagUs;
-    private volatile long stalls;
+    private final PlaybackClock clock = new PlaybackClock();
     private long lastPublishNanos;
-    private long eventsIn;
-    private long rateEvents;
-    private long rateMarkUs;
-    private double inputRate;
-    /** Per stage label: events out at the last rate mark, and the last output rate (as raw double bits). */
-    private final java.util.Map<String, long[]> stageMarks = new java.util.HashMap<>();
-
-    /** Opens readers; {@link Sources} unless a test supplies its own source. */
-    @FunctionalInterface
-    public interface Opener {
-        RecordingReader open(Path file, ReadOptions options) throws IOException;
-
-        /** The length when the source knows it without reading (generated streams), else −1. */
-        default long knownDurationUs(Path file) { return -1; }
-    }
-
+    private volatile long eventsIn;
+    private final RateMeter rates = new RateMeter();
     private final Opener opener;
 
     public Player(Consumer<Snapshot> sink) { this(sink, new Sources()); }
@@ -98,8 +80,6 @@ public final class Player implements AutoCloseable {
         thread.setDaemon(true);
         thread.start();
     }
-
-    // ---- commands (any thread) ----
 
     private void submit(Runnable r) {
         commands.add(r);
@@ -152,14 +132,8 @@ public final class Player implements AutoCloseable {
         CompletableFuture<Snapshot> f = new CompletableFuture<>();
         submit(() -> {
             waiting.add(f);
-            if (reader == null || atEnd) {
-                finishWaiting(publish());
-                return;
-            }
-            playing = true;
-            reanchor();
-            maxLagUs = 0;
-            stalls = 0;
+            if (reader == null || atEnd) finishWaiting(publish());
+            else { playing = true; reanchor(); clock.clearStatistics(); }
         });
         return f;
     }
@@ -202,18 +176,16 @@ public final class Player implements AutoCloseable {
     public void setShowFrames(boolean b) { showFrames = b; submit(() -> dirty = true); }
     public boolean showFrames() { return showFrames; }
     /** The largest lag behind the wall clock seen while playing at a finite speed (µs). */
-    public long maxLagUs() { return maxLagUs; }
+    public long maxLagUs() { return clock.maxLagUs(); }
     public long eventsIn() { return eventsIn; }
     /** How often playback fell more than 1 s behind and restarted its clock (see {@link #maxLagUs}). */
-    public long stalls() { return stalls; }
+    public long stalls() { return clock.stalls(); }
 
     @Override
     public void close() {
         submit(() -> { closed = true; closeReader(); });
         try { thread.join(2000); } catch (InterruptedException e) { Thread.currentThread().interrupt(); }
     }
-
-    // ---- the playback thread ----
 
     private void loop() {
         while (true) {
@@ -268,7 +240,7 @@ public final class Player implements AutoCloseable {
 
     private void process(Batch b) {
         eventsIn += b.events().size();
-        rateEvents += b.events().size();
+        rates.countInput(b.events().size());
         chain.process(b, image::accumulate);
         for (Frame f : b.frames()) image.acceptFrame(f);
         long last = b.lastTimestamp();
@@ -280,35 +252,21 @@ public final class Player implements AutoCloseable {
     private String culprit(RuntimeException e) {
         for (StackTraceElement el : e.getStackTrace()) {
             for (FilterChain.Stage s : chain.stages()) {
-                if (el.getClassName().startsWith(s.filter().getClass().getPackageName())
-                        && el.getClassName().equals(s.filter().getClass().getName())) return "filter " + s.label();
+                if (el.getClassName().equals(s.filter().getClass().getName())) return "filter " + s.label();
             }
         }
         return "a filter";
     }
 
     private void pace() {
-        double s = speed;
-        if (Double.isInfinite(s)) { lagUs = 0; return; }
-        long dueNanos = anchorWallNanos + (long) ((nowUs - anchorRecUs) * 1000.0 / s);
-        long late = System.nanoTime() - dueNanos;
-        lagUs = Math.max(0, late / 1000);
-        maxLagUs = Math.max(maxLagUs, lagUs);
-        if (late > 1_000_000_000L) {   // after a long stall, play on from here instead of racing
-            stalls++;
-            reanchor();
-        }
-        while (late < 0 && commands.isEmpty() && !closed) {
-            sleepNanos(Math.min(-late, 20_000_000L));
-            late = System.nanoTime() - dueNanos;
+        long wait = clock.untilDue(nowUs, speed);
+        while (wait > 0 && commands.isEmpty() && !closed) {
+            sleepNanos(Math.min(wait, 20_000_000L));
+            wait = clock.untilDue(nowUs, speed);
         }
     }
 
-    private void reanchor() {
-        anchorWallNanos = System.nanoTime();
-        anchorRecUs = nowUs;
-        lagUs = 0;
-    }
+    private void reanchor() { clock.restart(nowUs); }
 
     private void sleepNanos(long nanos) {
         lastIdleNanos = System.nanoTime();
@@ -354,11 +312,9 @@ public final class Player implements AutoCloseable {
         pending = reader.read(batch);
         firstUs = pending ? batch.firstTimestamp() : 0;
         nowUs = firstUs;
-        rateMarkUs = firstUs;
-        rateEvents = 0;
-        stageMarks.clear();
+        rates.restart(firstUs);
         eventsIn = 0;
-        maxLagUs = 0;
+        clock.clearStatistics();
         atEnd = !pending;
         startDurationScan(file);
         dirty = true;
@@ -385,9 +341,7 @@ public final class Player implements AutoCloseable {
             image.clear();
             results.clear();
             nowUs = targetUs;
-            rateEvents = 0;
-            rateMarkUs = targetUs;
-            stageMarks.clear();
+            rates.restart(targetUs);
             reanchor();
             message = null;
         } catch (IOException | RuntimeException e) {
@@ -411,35 +365,14 @@ public final class Player implements AutoCloseable {
         reader = null;
     }
 
-    /**
-     * Finds the recording's length with its own reader, for the timeline. It reads only while
-     * playback is paused and idle: on a two-core machine a second decoder would otherwise take
-     * the core the prefetch thread needs (the timeline grows with playback until then).
-     */
     private void startDurationScan(Path file) {
         durationUs = opener.knownDurationUs(file);
         if (durationUs >= 0) return;
         long first = firstUs;
-        Thread t = new Thread(() -> {
-            long last = Long.MIN_VALUE;
-            try (RecordingReader r = opener.open(file, ReadOptions.byCount(1 << 18))) {
-                Batch b = new Batch();
-                while (r.read(b) && path == file) {
-                    last = Math.max(last, b.lastTimestamp());
-                    // Java thread priorities mean nothing on Linux: back off by hand while playback needs every cycle
-                    while (path == file && (playing || System.nanoTime() - lastIdleNanos > 200_000_000L)) Thread.sleep(50);
-                }
-            } catch (IOException | RuntimeException e) {
-                // the playback reader reports damage; the timeline then ends at the last good data
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-                return;
-            }
-            if (path == file && last != Long.MIN_VALUE) durationUs = last - first;
-        }, "aerkit-duration-scan");
-        t.setDaemon(true);
-        t.setPriority(Thread.MIN_PRIORITY);
-        t.start();
+        // the scan gives way while playback runs or has not idled for 200 ms (see DurationScan)
+        DurationScan.start(opener, file, () -> path == file,
+                () -> playing || System.nanoTime() - lastIdleNanos > 200_000_000L,
+                last -> durationUs = last - first);
     }
 
     private Snapshot publish() {
@@ -450,29 +383,13 @@ public final class Player implements AutoCloseable {
             s = new Snapshot(null, path == null ? "" : path.getFileName().toString(), "", 0, -1, false, false, 0, 0,
                     List.of(), List.of(), message);
         } else {
-            long recDelta = nowUs - rateMarkUs;
+            List<Snapshot.StageStat> stats = rates.measure(chain, nowUs);
             Set<String> disabled = new HashSet<>();
-            List<Snapshot.StageStat> stats = new ArrayList<>();
-            for (FilterChain.Stage st : chain.stages()) {
-                if (!st.enabled()) disabled.add(st.label());
-                long[] mark = stageMarks.computeIfAbsent(st.label(), k -> new long[]{st.eventsOut(), 0});
-                if (recDelta > 0) {
-                    mark[1] = Double.doubleToRawLongBits((st.eventsOut() - mark[0]) * 1e6 / recDelta);
-                    mark[0] = st.eventsOut();
-                }
-                double thr = st.nanos() > 0 ? st.eventsIn() / (st.nanos() / 1e9) : 0;
-                stats.add(new Snapshot.StageStat(st.label(), st.enabled(), st.eventsIn(), st.eventsOut(),
-                        Double.longBitsToDouble(mark[1]), thr));
-            }
-            if (recDelta > 0) {
-                inputRate = rateEvents * 1e6 / recDelta;
-                rateEvents = 0;
-                rateMarkUs = nowUs;
-            }
+            for (Snapshot.StageStat st : stats) if (!st.enabled()) disabled.add(st.label());
             long trail = Math.max(50_000, 5 * windowUs);
             s = new Snapshot(image.render(nowUs, windowUs, mode, showFrames), path.getFileName().toString(), reader.format(),
-                    nowUs - firstUs, durationUs, playing, atEnd, inputRate, playing ? lagUs : 0,
-                    List.copyOf(stats), results.overlays(nowUs, trail, disabled, image.width(), image.height()), message);
+                    nowUs - firstUs, durationUs, playing, atEnd, rates.inputRate(), playing ? clock.lagUs() : 0,
+                    stats, results.overlays(nowUs, trail, disabled, image.width(), image.height()), message);
         }
         sink.accept(s);
         return s;

@@ -15,7 +15,7 @@ import java.nio.file.Path;
  * example {@code sim:rotating-bar}), the generator's scene with its default parameters for
  * {@value #SIM_SECONDS} s, so the viewer shows synthetic streams without writing a file first.
  */
-final class Sources implements Player.Opener {
+final class Sources implements Opener {
     static final String SIM_PREFIX = "sim:";
     static final long SIM_SECONDS = 10;
 

@@ -63,7 +63,7 @@ public final class Viewer {
     }
 
     /** Runs with a given filter registry and reader source (tests). */
-    static int run(Options o, PrintWriter out, FilterRegistry registry, Player.Opener opener) throws Exception {
+    static int run(Options o, PrintWriter out, FilterRegistry registry, Opener opener) throws Exception {
         if (GraphicsEnvironment.isHeadless()) {
             throw new IllegalStateException("no display: the viewer needs a graphical display (set DISPLAY, or run under xvfb-run -a)");
         }

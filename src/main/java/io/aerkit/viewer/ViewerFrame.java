@@ -66,7 +66,7 @@ final class ViewerFrame extends JFrame {
     private final AtomicBoolean scheduled = new AtomicBoolean();
     private Snapshot shown = Snapshot.empty();
 
-    ViewerFrame(FilterRegistry registry, ViewerSettings settings, Player.Opener opener) {
+    ViewerFrame(FilterRegistry registry, ViewerSettings settings, Opener opener) {
         super("aerkit viewer");
         this.registry = registry;
         this.settings = settings;

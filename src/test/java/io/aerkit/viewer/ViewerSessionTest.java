@@ -38,7 +38,7 @@ class ViewerSessionTest {
         FilterRegistry registry = new FilterRegistry();
         registry.register(new FilterRegistry.Entry("refractory", "", io.aerkit.filters.RefractoryFilter.class, io.aerkit.filters.RefractoryFilter::new));
         registry.register(new FilterRegistry.Entry("lineprobe", "", LineProbeFilter.class, LineProbeFilter::new));
-        Player.Opener bars = (p, o) -> new SyntheticBarReader(p, o, io.aerkit.event.SensorGeometry.DVS128, 2e5, 0.5, 20_000_000);
+        Opener bars = (p, o) -> new SyntheticBarReader(p, o, io.aerkit.event.SensorGeometry.DVS128, 2e5, 0.5, 20_000_000);
         Path settings = dir.resolve("viewer.properties");
         Path file = dir.resolve("bars.synthetic");
         Files.writeString(file, "synthetic");
@@ -100,7 +100,7 @@ class ViewerSessionTest {
         return null;
     }
 
-    private static CompletableFuture<Integer> start(Viewer.Options o, FilterRegistry r, Player.Opener opener) {
+    private static CompletableFuture<Integer> start(Viewer.Options o, FilterRegistry r, Opener opener) {
         return CompletableFuture.supplyAsync(() -> {
             try {
                 return Viewer.run(o, new PrintWriter(new StringWriter()), r, opener);
