@@ -21,13 +21,17 @@ import java.nio.file.Path;
  * @param tsOffsetUs    aerkit's {@code # aerkit-TimestampOffsetUs:} (added to every timestamp), else 0
  * @param sensorWidth   aerkit's {@code # aerkit-SensorSize: WxH}, else 0
  * @param sensorHeight  see sensorWidth
+ * @param camera        aerkit's {@code # aerkit-Camera:} (the source camera's name), else null
+ * @param byAerkit      true when aerkit wrote the file (its {@code # aerkit-TimestampOffsetUs:} line is
+ *                      there): only then are aerkit's trigger-type codes in special events decoded
  */
 public record Aedat2Header(long bytes, String version, String aeChip, int addressBits, long tsOffsetUs,
-                           int sensorWidth, int sensorHeight) {
+                           int sensorWidth, int sensorHeight, String camera, boolean byAerkit) {
     /** Longest header line accepted; jAER's lines are short, so a longer one means a corrupt header. */
     static final int MAX_LINE = 1 << 20;
     public static final String OFFSET_KEY = "# aerkit-TimestampOffsetUs:";
     public static final String SIZE_KEY = "# aerkit-SensorSize:";
+    public static final String CAMERA_KEY = "# aerkit-Camera:";
 
     /** Parses the header from the start of the file; the window is left at the first record. */
     static Aedat2Header parse(Path path, FileWindow win) throws IOException {
@@ -38,6 +42,8 @@ public record Aedat2Header(long bytes, String version, String aeChip, int addres
         long offset = 0;
         int w = 0;
         int h = 0;
+        String camera = null;
+        boolean byAerkit = false;
         while (true) {
             long lineStart = win.position();
             if (!win.require(1)) break;
@@ -60,19 +66,24 @@ public record Aedat2Header(long bytes, String version, String aeChip, int addres
                 bits = 32;
             } else if (line.startsWith(OFFSET_KEY)) {
                 offset = parseLong(path, lineStart, line.substring(OFFSET_KEY.length()).trim());
+                byAerkit = true;
             } else if (line.startsWith(SIZE_KEY)) {
                 String[] wh = line.substring(SIZE_KEY.length()).trim().split("x");
                 if (wh.length != 2) throw new RecordingFormatException(path, lineStart, "corrupt header: expected '" + SIZE_KEY + " WxH', got '" + line + "'");
-                w = (int) parseLong(path, lineStart, wh[0].trim());
-                h = (int) parseLong(path, lineStart, wh[1].trim());
-                if (w <= 0 || h <= 0 || w > 32767 || h > 32767) {
-                    throw new RecordingFormatException(path, lineStart, "corrupt header: impossible sensor size " + w + "x" + h);
+                long lw = parseLong(path, lineStart, wh[0].trim());
+                long lh = parseLong(path, lineStart, wh[1].trim());
+                if (lw <= 0 || lh <= 0 || lw > 32767 || lh > 32767) {
+                    throw new RecordingFormatException(path, lineStart, "corrupt header: impossible sensor size " + lw + "x" + lh);
                 }
+                w = (int) lw;
+                h = (int) lh;
+            } else if (line.startsWith(CAMERA_KEY)) {
+                camera = line.substring(CAMERA_KEY.length()).trim();
             } else if (line.startsWith("#End Of ASCII Header")) {
                 break;
             }
         }
-        return new Aedat2Header(win.position(), version, chip, bits, offset, w, h);
+        return new Aedat2Header(win.position(), version, chip, bits, offset, w, h, camera, byAerkit);
     }
 
     /**

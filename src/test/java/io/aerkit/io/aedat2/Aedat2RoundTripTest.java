@@ -70,6 +70,22 @@ class Aedat2RoundTripTest {
 
     @Test void dvs128LayoutIsLosslessAcross32BitWraps() throws IOException { roundTrip(SensorGeometry.DVS128, JaerChip.DVS128); }
 
+    @Test
+    void aedatExtensionChoosesTheAedat2Writer() {
+        assertEquals("AEDAT2.0", io.aerkit.io.Formats.forOutput(Path.of("out.aedat")).name());
+        assertEquals("AEDAT2.0", io.aerkit.io.Formats.forOutput(Path.of("out.aedat2")).name());
+    }
+
+    @Test
+    void triggerCodesOfForeignFilesAreNotReadAsAerkitTypes() throws IOException {
+        Davis d = new Davis();
+        d.rec(0x415, 10);                                   // 0x410 + 5 means a type only in aerkit's files
+        try (Aedat2Reader r = new Aedat2Reader(d.save(dir.resolve("foreign.aedat")), ReadOptions.DEFAULT)) {
+            assertEquals(0, all(r).triggers().size());
+            assertEquals(1, r.dropped().get("special_unknown"));
+        }
+    }
+
     @Test void davis346LayoutIsLossless() throws IOException { roundTrip(SensorGeometry.DAVIS346, JaerChip.DAVIS346); }
 
     @Test void otherSizesUseTheDavisLayoutWithASizeLine() throws IOException { roundTrip(SensorGeometry.of(320, 240), JaerChip.DAVIS346); }
@@ -207,6 +223,10 @@ class Aedat2RoundTripTest {
         Path c = Files.write(dir.resolve("c.aedat"), "#!AER-DAT2.0\r\n# AEChip: foo.Bar\r\n".getBytes(StandardCharsets.US_ASCII));
         assertTrue(assertThrows(RecordingFormatException.class, () -> new Aedat2Reader(c, ReadOptions.DEFAULT))
                 .getMessage().contains("unsupported AEChip 'foo.Bar'"));
+        Path z = Files.write(dir.resolve("z.aedat"), ("#!AER-DAT2.0\r\n# AEChip: eu.seebetter.ini.chips.davis.DAVIS240C\r\n"
+                + Aedat2Header.SIZE_KEY + " 30000x30000\r\n").getBytes(StandardCharsets.US_ASCII));
+        assertTrue(assertThrows(RecordingFormatException.class, () -> new Aedat2Reader(z, ReadOptions.DEFAULT))
+                .getMessage().contains("exceeds what the DAVIS240 layout's address bits hold (1024x512)"));
         byte[] longLine = new byte[Aedat2Header.MAX_LINE + 10];
         Arrays.fill(longLine, (byte) 'a');
         longLine[0] = '#';
