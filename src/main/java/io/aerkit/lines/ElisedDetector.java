@@ -99,19 +99,47 @@ public final class ElisedDetector {
         LevelLineMap m = map;
         surface.update(x, y, on, tUs);
         int ev = buffer.push(idx, tUs);
-        if (ev >= 0 && --m.count[ev] == 0) {
-            if (m.label[ev] != LevelLineMap.NONE) detach(ev, tUs);
-            m.hasAngle[ev] = false;
+        if (ev >= 0) {
+            int st = m.state[ev] - LevelLineMap.COUNT_ONE;
+            if (st < LevelLineMap.COUNT_ONE) {
+                if (m.label[ev] != LevelLineMap.NONE) detach(ev, tUs);
+                st &= ~LevelLineMap.HAS_ANGLE;
+            }
+            m.state[ev] = st;
         }
-        m.count[idx]++;
-        if (m.label[idx] != LevelLineMap.NONE) detach(idx, tUs);
+        int pol = on ? LevelLineMap.POLARITY : 0;
+        int state = m.state[idx] + LevelLineMap.COUNT_ONE;
+        m.state[idx] = state;
+        float[] o = m.orient;
+        int oi = 4 * idx;
+        boolean gradient = surface.gradient(x, y, on, tUs, maxAgeUs, sobelSize) != 0;
+        double gx = surface.gx(), gy = surface.gy();
+        double r2 = gx * gx + gy * gy;
+        int lab = m.label[idx];
+        if (lab != LevelLineMap.NONE) {
+            SupportRegion r = pool.get(lab);
+            if (gradient && r2 > 0 && (!guardedMerges || (state & LevelLineMap.POLARITY) == pol)) {
+                // fast path: a member fires again with an orientation its region still accepts
+                float inv = (float) (1 / r2);
+                float fx = (float) gx, fy = (float) gy;
+                float c2 = (fy * fy - fx * fx) * inv, s2 = -2 * fx * fy * inv;
+                if (accepts(r, c2, s2)) {
+                    float w = compensated ? weight(tUs, r2) : 1f;
+                    r.retime(x, y, m.timeUs[idx], tUs, c2 - o[oi], s2 - o[oi + 1], o[oi + 2], w);
+                    m.timeUs[idx] = tUs;
+                    o[oi] = c2;
+                    o[oi + 1] = s2;
+                    o[oi + 2] = w;
+                    if (r.needsRecompute()) r.recompute(m);
+                    return;
+                }
+            }
+            detach(idx, tUs);
+        }
         m.timeUs[idx] = tUs;
-        m.polarity[idx] = on ? (byte) 1 : (byte) 0;
-        if (surface.gradient(x, y, on, tUs, maxAgeUs, sobelSize) == 0
-                || !m.setAngleFromGradient(idx, surface.gx(), surface.gy())) {
-            return;
-        }
-        m.weight[idx] = compensated && !Boolean.getBoolean("noweight") ? weight(tUs) : 1f;
+        m.state[idx] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE)) | pol;
+        if (!gradient || !m.setAngleFromGradient(idx, gx, gy)) return;
+        o[oi + 2] = compensated ? weight(tUs, r2) : 1f;
         cluster(idx, x, y, tUs);
     }
 
@@ -123,18 +151,30 @@ public final class ElisedDetector {
      * count the same in the moments, so the segment's extent (√12·σ along the line) and centre
      * are those of the edge rather than of the smear.
      */
-    private float weight(long tUs) {
+    private float weight(long tUs, double gradient2) {
         long spanUs = tUs - buffer.oldestTimeUs();
         if (spanUs <= 0) return 1f;
-        double slowness = Math.hypot(surface.gx(), surface.gy());
-        return (float) Math.max(1e-3, Math.min(1.0, slowness / spanUs));
+        float slowness = (float) Math.sqrt((float) gradient2);
+        return Math.max(1e-3f, Math.min(1f, slowness / spanUs));
+    }
+
+    /** True when orientation (c2, s2) is within ρ of the region's mean orientation. */
+    private boolean accepts(SupportRegion r, float c2, float s2) {
+        double cs = r.cos2Sum, ss = r.sin2Sum;
+        double dot = c2 * cs + s2 * ss;
+        double thr = cos2Tolerance;
+        // dot ≥ thr·|mean| without a square root (thr ≥ 0 for ρ ≤ 45°)
+        if (thr >= 0) return dot >= 0 && dot * dot >= thr * thr * (cs * cs + ss * ss);
+        return dot >= thr * Math.sqrt(cs * cs + ss * ss);
     }
 
     private void cluster(int idx, int x, int y, long tUs) {
         LevelLineMap m = map;
-        float c2 = m.cos2[idx], s2 = m.sin2[idx];
-        // aerkit: neighbours must share the event's polarity (-1: any)
-        int pol = guardedMerges ? m.polarity[idx] : -1;
+        float[] o = m.orient;
+        float c2 = o[4 * idx], s2 = o[4 * idx + 1];
+        // a neighbour needs buffered events and an angle; aerkit: also the event's polarity
+        int mask = guardedMerges ? LevelLineMap.HAS_ANGLE | LevelLineMap.POLARITY : LevelLineMap.HAS_ANGLE;
+        int want = LevelLineMap.HAS_ANGLE | (m.state[idx] & mask & LevelLineMap.POLARITY);
         double thr = cos2Tolerance;
         int nc = 0;
         SupportRegion best = null;
@@ -144,15 +184,15 @@ public final class ElisedDetector {
             for (int dx = x0; dx <= x1; dx++) {
                 if ((dx | dy) == 0) continue;
                 int q = idx + dy * width + dx;
-                if (m.count[q] == 0 || !m.hasAngle[q] || (pol >= 0 && m.polarity[q] != pol)) continue;
+                int st = m.state[q];
+                if (st < LevelLineMap.COUNT_ONE || (st & mask) != want) continue;
                 int lab = m.label[q];
                 if (lab == LevelLineMap.NONE) {
-                    if (c2 * m.cos2[q] + s2 * m.sin2[q] < thr) continue;
+                    if (c2 * o[4 * q] + s2 * o[4 * q + 1] < thr) continue;
                 } else {
                     // a region is joined on its own orientation, so a stray pixel cannot pull in a region at a corner
                     SupportRegion r = pool.get(lab);
-                    double dot = c2 * r.cos2Sum + s2 * r.sin2Sum;
-                    if (dot < thr * Math.sqrt(r.cos2Sum * r.cos2Sum + r.sin2Sum * r.sin2Sum)) continue;
+                    if (!accepts(r, c2, s2)) continue;
                     if (best == null || r.id < best.id) best = r;
                 }
                 candidates[nc++] = q;
@@ -185,7 +225,7 @@ public final class ElisedDetector {
      * sides into one region.
      */
     private boolean onOneLine(SupportRegion a, SupportRegion b) {
-        double len = Math.hypot(a.cos2Sum, a.sin2Sum);
+        double len = Math.sqrt(a.cos2Sum * a.cos2Sum + a.sin2Sum * a.sin2Sum);
         if (len == 0) return true;
         double c = a.cos2Sum / len, s = a.sin2Sum / len;
         double ux = Math.sqrt(Math.max(0, (1 + c) / 2)), uy = Math.copySign(Math.sqrt(Math.max(0, (1 - c) / 2)), s);
@@ -202,7 +242,8 @@ public final class ElisedDetector {
         if (r.head != LevelLineMap.NONE) m.prev[r.head] = p;
         r.head = p;
         long t = m.timeUs[p];
-        r.accumulate(p % width, p / width, t, m.cos2[p], m.sin2[p], m.weight[p], 1);
+        int y = p / width;
+        r.accumulate(p - y * width, y, t, m.orient[4 * p], m.orient[4 * p + 1], m.orient[4 * p + 2], 1);
         if (t > r.lastUs) r.lastUs = t;
         if (r.needsRecompute()) r.recompute(m);
     }
@@ -210,7 +251,8 @@ public final class ElisedDetector {
     private void detach(int p, long tUs) {
         LevelLineMap m = map;
         SupportRegion r = pool.get(m.label[p]);
-        r.accumulate(p % width, p / width, m.timeUs[p], m.cos2[p], m.sin2[p], m.weight[p], -1);
+        int y = p / width;
+        r.accumulate(p - y * width, y, m.timeUs[p], m.orient[4 * p], m.orient[4 * p + 1], m.orient[4 * p + 2], -1);
         int pr = m.prev[p], nx = m.next[p];
         if (pr != LevelLineMap.NONE) m.next[pr] = nx; else r.head = nx;
         if (nx != LevelLineMap.NONE) m.prev[nx] = pr;

@@ -21,35 +21,34 @@ public final class LevelLineMap {
 
     final int width;
     final int height;
-    /** Events of this pixel in the buffer. */
-    final int[] count;
+    /**
+     * Per pixel, packed so that one read answers the clustering test: bit 0 the polarity of the
+     * latest event (1 ON), bit 1 "has an angle", bits 2.. the number of its events in the buffer.
+     */
+    final int[] state;
     /** Time of the pixel's latest event, µs. */
     final long[] timeUs;
-    /** cos 2ω of the level line (valid when {@link #hasAngle}). */
-    final float[] cos2;
-    /** sin 2ω of the level line. */
-    final float[] sin2;
-    final boolean[] hasAngle;
-    /** Polarity of the pixel's latest event (1 ON, 0 OFF). */
-    final byte[] polarity;
-    /** Weight of the pixel in its region's moments. */
-    final float[] weight;
+    /**
+     * Per pixel, 4 floats (one 16-byte group, so one cache line holds all of a pixel's):
+     * cos 2ω, sin 2ω of the level line, the pixel's weight in its region's moments, unused.
+     */
+    final float[] orient;
     /** Support index (into the support pool) or {@link #NONE}. */
     final int[] label;
     final int[] next;
     final int[] prev;
 
+    static final int POLARITY = 1;
+    static final int HAS_ANGLE = 2;
+    static final int COUNT_ONE = 4;
+
     public LevelLineMap(int width, int height) {
         this.width = width;
         this.height = height;
         int n = width * height;
-        count = new int[n];
+        state = new int[n];
         timeUs = new long[n];
-        cos2 = new float[n];
-        sin2 = new float[n];
-        hasAngle = new boolean[n];
-        polarity = new byte[n];
-        weight = new float[n];
+        orient = new float[4 * n];
         label = new int[n];
         next = new int[n];
         prev = new int[n];
@@ -57,8 +56,7 @@ public final class LevelLineMap {
     }
 
     public void clear() {
-        Arrays.fill(count, 0);
-        Arrays.fill(hasAngle, false);
+        Arrays.fill(state, 0);
         Arrays.fill(label, NONE);
         Arrays.fill(next, NONE);
         Arrays.fill(prev, NONE);
@@ -66,15 +64,18 @@ public final class LevelLineMap {
 
     public int width() { return width; }
     public int height() { return height; }
-    public int count(int pixel) { return count[pixel]; }
+    public int count(int pixel) { return state[pixel] >>> 2; }
     public long timeUs(int pixel) { return timeUs[pixel]; }
     public int label(int pixel) { return label[pixel]; }
-    public boolean hasAngle(int pixel) { return hasAngle[pixel]; }
+    public boolean hasAngle(int pixel) { return (state[pixel] & HAS_ANGLE) != 0; }
+
+    /** Polarity of the pixel's latest event. */
+    public boolean on(int pixel) { return (state[pixel] & POLARITY) != 0; }
 
     /** Level-line orientation of a pixel in degrees, in [0, 180), or NaN without one. */
     public double angleDeg(int pixel) {
-        if (!hasAngle[pixel]) return Double.NaN;
-        double a = Math.toDegrees(0.5 * Math.atan2(sin2[pixel], cos2[pixel]));
+        if (!hasAngle(pixel)) return Double.NaN;
+        double a = Math.toDegrees(0.5 * Math.atan2(orient[4 * pixel + 1], orient[4 * pixel]));
         return a < 0 ? a + 180 : a;
     }
 
@@ -87,12 +88,13 @@ public final class LevelLineMap {
     boolean setAngleFromGradient(int pixel, double gx, double gy) {
         double r2 = gx * gx + gy * gy;
         if (!(r2 > 0)) {
-            hasAngle[pixel] = false;
+            state[pixel] &= ~HAS_ANGLE;
             return false;
         }
-        cos2[pixel] = (float) ((gy * gy - gx * gx) / r2);
-        sin2[pixel] = (float) (-2 * gx * gy / r2);
-        hasAngle[pixel] = true;
+        double inv = 1 / r2;
+        orient[4 * pixel] = (float) ((gy * gy - gx * gx) * inv);
+        orient[4 * pixel + 1] = (float) (-2 * gx * gy * inv);
+        state[pixel] |= HAS_ANGLE;
         return true;
     }
 }

@@ -31,6 +31,8 @@ public final class SegmentFitter {
 
     private final double[] m0 = new double[6];
     private final double[] c1 = new double[6];
+    private final double[] t1 = new double[6];
+    private final double[] t2 = new double[6];
     private final double[] c2 = new double[6];
     private final double[] a = new double[16];
     private final double[] rhs = new double[4];
@@ -75,9 +77,10 @@ public final class SegmentFitter {
         if (r.count < 3) return false;
         double n = r.m00;
         m0[0] = 1; m0[1] = r.m10 / n; m0[2] = r.m01 / n; m0[3] = r.m20 / n; m0[4] = r.m11 / n; m0[5] = r.m02 / n;
-        double mt = r.t1[0] / n;
+        r.timeMoments(t1, t2);
+        double mt = t1[0] / n;
         for (int k = 0; k < 6; k++) {
-            double e1 = r.t1[k] / n, e2 = r.t2[k] / n;
+            double e1 = t1[k] / n, e2 = t2[k] / n;
             c1[k] = e1 - mt * m0[k];
             c2[k] = e2 - 2 * mt * e1 + mt * mt * m0[k];
         }

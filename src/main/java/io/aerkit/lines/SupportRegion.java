@@ -36,10 +36,10 @@ public final class SupportRegion {
     long m00, m10, m01, m20, m11, m02;
     /** Weighted moments Σ w·{1, x, y, xx, xy, yy}, for the segment's extent. */
     double w00, w10, w01, w20, w11, w02;
-    /** Σ τ·{1, x, y, xx, xy, yy}. */
-    final double[] t1 = new double[6];
+    /** Σ τ·{1, x, y, xx, xy, yy} (fields, not an array: this is the per-event hot path). */
+    double a0, a1, a2, a3, a4, a5;
     /** Σ τ²·{1, x, y, xx, xy, yy}. */
-    final double[] t2 = new double[6];
+    double b0, b1, b2, b3, b4, b5;
     double cos2Sum;
     double sin2Sum;
     int updatesSinceRecompute;
@@ -69,8 +69,8 @@ public final class SupportRegion {
         w00 = w10 = w01 = w20 = w11 = w02 = 0;
         m00 = m10 = m01 = m20 = m11 = m02 = 0;
         w00 = w10 = w01 = w20 = w11 = w02 = 0;
-        java.util.Arrays.fill(t1, 0);
-        java.util.Arrays.fill(t2, 0);
+        a0 = a1 = a2 = a3 = a4 = a5 = 0;
+        b0 = b1 = b2 = b3 = b4 = b5 = 0;
         cos2Sum = sin2Sum = 0;
         updatesSinceRecompute = 0;
     }
@@ -95,14 +95,41 @@ public final class SupportRegion {
         w11 += sw * xy;
         w02 += sw * yy;
         double tau = sign * (double) (tUs - tRefUs);
-        double[] a = t1;
-        a[0] += tau; a[1] += tau * lx; a[2] += tau * ly; a[3] += tau * xx; a[4] += tau * xy; a[5] += tau * yy;
+        a0 += tau; a1 += tau * lx; a2 += tau * ly; a3 += tau * xx; a4 += tau * xy; a5 += tau * yy;
         double tau2 = tau * (tUs - tRefUs);
-        double[] b = t2;
-        b[0] += tau2; b[1] += tau2 * lx; b[2] += tau2 * ly; b[3] += tau2 * xx; b[4] += tau2 * xy; b[5] += tau2 * yy;
+        b0 += tau2; b1 += tau2 * lx; b2 += tau2 * ly; b3 += tau2 * xx; b4 += tau2 * xy; b5 += tau2 * yy;
         cos2Sum += sign * c2;
         sin2Sum += sign * s2;
         updatesSinceRecompute++;
+    }
+
+    /**
+     * A member pixel fired again: moves its contribution from its old time, orientation and
+     * weight to the new ones. Same result as removing and adding it, at half the cost (its
+     * position, hence the exact spatial moments, does not change).
+     */
+    void retime(int x, int y, long oldUs, long newUs, float dc2, float ds2, float oldW, float newW) {
+        long lx = x - ox;
+        long ly = y - oy;
+        double xx = (double) (lx * lx), xy = (double) (lx * ly), yy = (double) (ly * ly);
+        double dw = (double) newW - oldW;
+        if (dw != 0) {
+            w00 += dw; w10 += dw * lx; w01 += dw * ly; w20 += dw * xx; w11 += dw * xy; w02 += dw * yy;
+        }
+        double to = oldUs - tRefUs, tn = newUs - tRefUs;
+        double d1 = tn - to, d2 = tn * tn - to * to;
+        a0 += d1; a1 += d1 * lx; a2 += d1 * ly; a3 += d1 * xx; a4 += d1 * xy; a5 += d1 * yy;
+        b0 += d2; b1 += d2 * lx; b2 += d2 * ly; b3 += d2 * xx; b4 += d2 * xy; b5 += d2 * yy;
+        cos2Sum += dc2;
+        sin2Sum += ds2;
+        if (newUs > lastUs) lastUs = newUs;
+        updatesSinceRecompute++;
+    }
+
+    /** Copies Σ τ·{…} into t1 and Σ τ²·{…} into t2 (6 each). */
+    void timeMoments(double[] t1, double[] t2) {
+        t1[0] = a0; t1[1] = a1; t1[2] = a2; t1[3] = a3; t1[4] = a4; t1[5] = a5;
+        t2[0] = b0; t2[1] = b1; t2[2] = b2; t2[3] = b3; t2[4] = b4; t2[5] = b5;
     }
 
     /** True when the double sums should be recomputed to bound their drift. */
@@ -113,6 +140,7 @@ public final class SupportRegion {
     /** Recomputes every sum exactly from the member list, with the origin at the centroid. */
     void recompute(LevelLineMap map) {
         int w = map.width;
+        float[] o = map.orient;
         if (m00 > 0) {
             ox += (int) Math.floorDiv(m10, m00);
             oy += (int) Math.floorDiv(m01, m00);
@@ -122,18 +150,19 @@ public final class SupportRegion {
         w00 = w10 = w01 = w20 = w11 = w02 = 0;
         m00 = m10 = m01 = m20 = m11 = m02 = 0;
         w00 = w10 = w01 = w20 = w11 = w02 = 0;
-        java.util.Arrays.fill(t1, 0);
-        java.util.Arrays.fill(t2, 0);
+        a0 = a1 = a2 = a3 = a4 = a5 = 0;
+        b0 = b1 = b2 = b3 = b4 = b5 = 0;
         cos2Sum = sin2Sum = 0;
         for (int p = head; p != LevelLineMap.NONE; p = map.next[p]) {
-            accumulate(p % w, p / w, map.timeUs[p], map.cos2[p], map.sin2[p], map.weight[p], 1);
+            int y = p / w;
+            accumulate(p - y * w, y, map.timeUs[p], o[4 * p], o[4 * p + 1], o[4 * p + 2], 1);
         }
         updatesSinceRecompute = 0;
     }
 
     /** Mean doubled-angle vector length, in [0, 1]: 1 when all members share one orientation. */
     double orientationCoherence() {
-        return count == 0 ? 0 : Math.hypot(cos2Sum, sin2Sum) / count;
+        return count == 0 ? 0 : Math.sqrt(cos2Sum * cos2Sum + sin2Sum * sin2Sum) / count;
     }
 
     /** Mean level-line orientation of the members, degrees in [0, 180). */

@@ -10,7 +10,8 @@ import java.util.Arrays;
  * neighbours that fired within {@code maxAgeUs}; each axis is normalised by the taps actually used
  * ({@code Σ w·dx} over the used taps), so a linear time ramp gives its exact slope in µs/px even
  * when only the half of the window behind a moving edge has fired. The window is symmetric
- * (3×3 or 5×5 around the pixel, borders clipped). Units: µs per pixel; the gradient points the way
+ * (3×3 or 5×5 around the pixel; the surfaces carry a border of never-fired cells, so sensor
+ * borders need no special case). Units: µs per pixel; the gradient points the way
  * the edge moves, its inverse length is the edge's normal speed.
  *
  * <p>Not thread-safe. No allocation after construction.
@@ -24,8 +25,12 @@ public final class TimestampSurface {
     /** Smoothing taps for |dy| = 0, 1, 2 of the 5×5 Sobel kernel: [1 4 6 4 1]. */
     private static final int[] SMOOTH5 = {6, 4, 1};
 
+    /** Border cells around the sensor (NEVER), so a 5×5 window needs no clipping. */
+    private static final int PAD = 2;
+
     private final int width;
     private final int height;
+    private final int stride;
     private final long[] onUs;
     private final long[] offUs;
     private double gx;
@@ -34,8 +39,9 @@ public final class TimestampSurface {
     public TimestampSurface(int width, int height) {
         this.width = width;
         this.height = height;
-        onUs = new long[width * height];
-        offUs = new long[width * height];
+        stride = width + 2 * PAD;
+        onUs = new long[stride * (height + 2 * PAD)];
+        offUs = new long[stride * (height + 2 * PAD)];
         clear();
     }
 
@@ -49,12 +55,12 @@ public final class TimestampSurface {
 
     /** Stamps an event's time into its polarity's surface. */
     public void update(int x, int y, boolean on, long tUs) {
-        (on ? onUs : offUs)[y * width + x] = tUs;
+        (on ? onUs : offUs)[(y + PAD) * stride + x + PAD] = tUs;
     }
 
     /** Latest time at a pixel of one polarity ({@link #NEVER} when it never fired). */
     public long time(int x, int y, boolean on) {
-        return (on ? onUs : offUs)[y * width + x];
+        return (on ? onUs : offUs)[(y + PAD) * stride + x + PAD];
     }
 
     /**
@@ -66,48 +72,65 @@ public final class TimestampSurface {
      */
     public int gradient(int x, int y, boolean on, long tUs, long maxAgeUs, int kernel) {
         long[] s = on ? onUs : offUs;
-        int r = kernel == 5 ? 2 : 1;
-        int x0 = Math.max(0, x - r);
-        int x1 = Math.min(width - 1, x + r);
-        int y0 = Math.max(0, y - r);
-        int y1 = Math.min(height - 1, y + r);
+        int c = (y + PAD) * stride + x + PAD;
         long oldest = tUs - maxAgeUs;
+        if (kernel != 5) return gradient3(s, c, tUs, oldest);
         long sumX = 0, normX = 0, sumY = 0, normY = 0;
         int used = 0;
-        for (int yy = y0; yy <= y1; yy++) {
-            int dy = yy - y;
+        for (int dy = -2; dy <= 2; dy++) {
             int ady = dy < 0 ? -dy : dy;
-            int row = yy * width;
-            for (int xx = x0; xx <= x1; xx++) {
-                int dx = xx - x;
+            int row = c + dy * stride;
+            for (int dx = -2; dx <= 2; dx++) {
                 if ((dx | dy) == 0) continue;
-                long tn = s[row + xx];
+                long tn = s[row + dx];
                 if (tn < oldest || tn > tUs) continue;
                 long dt = tn - tUs;
                 int adx = dx < 0 ? -dx : dx;
-                int wx, wy;
-                if (r == 1) {
-                    wx = dx * (2 - ady);
-                    wy = dy * (2 - adx);
-                    // normalisers: Σ wx·dx and Σ wy·dy over the used taps
-                    normX += (long) wx * dx;
-                    normY += (long) wy * dy;
-                } else {
-                    // 5×5: derivative tap d(|dx|) with sign of dx (d·dx is 2 for every non-zero dx)
-                    wx = Integer.signum(dx) * DERIV5[adx] * SMOOTH5[ady];
-                    wy = Integer.signum(dy) * DERIV5[ady] * SMOOTH5[adx];
-                    normX += (long) wx * dx;
-                    normY += (long) wy * dy;
-                }
+                // 5×5 Sobel: derivative tap with the sign of dx times the smoothing tap; w·dx = 2·smoothing
+                int wx = Integer.signum(dx) * DERIV5[adx] * SMOOTH5[ady];
+                int wy = Integer.signum(dy) * DERIV5[ady] * SMOOTH5[adx];
+                normX += (long) wx * dx;
+                normY += (long) wy * dy;
                 sumX += wx * dt;
                 sumY += wy * dt;
                 used++;
             }
         }
+        return finish(sumX, normX, sumY, normY, used);
+    }
+
+    /**
+     * The 3×3 Sobel, unrolled and branch-free (whether a neighbour is recent enough is data, not
+     * control flow: mispredicted branches cost more than the arithmetic here). For each tap, m is
+     * all ones when oldest ≤ t ≤ tUs, else 0; wx = dx·(2 − |dy|), wy = dy·(2 − |dx|).
+     */
+    private int gradient3(long[] s, int c, long tUs, long oldest) {
+        int st = stride;
+        long t, d, m;
+        long sumX = 0, normX = 0, sumY = 0, normY = 0, used = 0;
+        t = s[c - st - 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
+        sumX -= d; sumY -= d; normX += m & 1; normY += m & 1; used += m & 1;
+        t = s[c - st]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
+        sumY -= 2 * d; normY += m & 2; used += m & 1;
+        t = s[c - st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
+        sumX += d; sumY -= d; normX += m & 1; normY += m & 1; used += m & 1;
+        t = s[c - 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
+        sumX -= 2 * d; normX += m & 2; used += m & 1;
+        t = s[c + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
+        sumX += 2 * d; normX += m & 2; used += m & 1;
+        t = s[c + st - 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
+        sumX -= d; sumY += d; normX += m & 1; normY += m & 1; used += m & 1;
+        t = s[c + st]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
+        sumY += 2 * d; normY += m & 2; used += m & 1;
+        t = s[c + st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
+        sumX += d; sumY += d; normX += m & 1; normY += m & 1; used += m & 1;
+        return finish(sumX, normX, sumY, normY, (int) used);
+    }
+
+    private int finish(long sumX, long normX, long sumY, long normY, int used) {
         gx = normX > 0 ? (double) sumX / normX : 0;
         gy = normY > 0 ? (double) sumY / normY : 0;
-        if (gx == 0 && gy == 0) used = 0;
-        return used;
+        return gx == 0 && gy == 0 ? 0 : used;
     }
 
     /** x component of the last gradient, µs/px. */
