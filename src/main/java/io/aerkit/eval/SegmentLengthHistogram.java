@@ -10,6 +10,8 @@ public final class SegmentLengthHistogram {
     private final double binPx;
     private final long[] counts;
     private long total;
+    private double sum;
+    private double sum2;
 
     public SegmentLengthHistogram(double binPx, double maxPx) {
         this.binPx = binPx;
@@ -21,6 +23,8 @@ public final class SegmentLengthHistogram {
             int b = (int) Math.min(counts.length - 1, s.lengthPx(i) / binPx);
             counts[b]++;
             total++;
+            sum += s.lengthPx(i);
+            sum2 += s.lengthPx(i) * s.lengthPx(i);
         }
     }
 
@@ -39,10 +43,13 @@ public final class SegmentLengthHistogram {
         return d / 2;
     }
 
-    /** Mean length (bin centres), px. */
-    public double meanPx() {
-        double s = 0;
-        for (int b = 0; b < counts.length; b++) s += (b + 0.5) * binPx * counts[b];
-        return total == 0 ? Double.NaN : s / total;
+    /** Mean length, px (exact, not from the bins). */
+    public double meanPx() { return total == 0 ? Double.NaN : sum / total; }
+
+    /** Standard deviation of the lengths, px. */
+    public double sdPx() {
+        if (total == 0) return Double.NaN;
+        double m = sum / total;
+        return Math.sqrt(Math.max(0, sum2 / total - m * m));
     }
 }

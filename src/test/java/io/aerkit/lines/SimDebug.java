@@ -4,10 +4,10 @@ import java.util.Map;
 
 final class SimDebug {
     public static void main(String[] a) {
-        SimRun r = SimRun.run(a[0], SimRun.parse(a[1]), SimRun.parse(a.length > 2 ? a[2] : ""), 300_000, 100_000);
+        SimRun r = SimRun.run(a[0], SimRun.parse(a[1]), SimRun.parse(a.length > 2 ? a[2] : ""), Long.parseLong(System.getProperty("dur","300000")), 20_000);
         int k = 0;
         for (SegmentSnapshot s : r.snapshots) {
-            if (k++ % 10 != 0) continue;
+            if (k++ % Integer.getInteger("every", 10) != 0) continue;
             StringBuilder sb = new StringBuilder("t=" + s.timeUs());
             for (int i = 0; i < s.size(); i++) {
                 sb.append(String.format(" [%d n=%d L=%.0f a=%.0f]", s.id(i), s.support(i), s.lengthPx(i),
