@@ -20,6 +20,15 @@ public final class SegmentsCsv {
     private SegmentsCsv() { }
 
     public static List<SegmentSnapshot> read(Path file) throws IOException {
+        int[] lineNo = {0};
+        try {
+            return read(file, lineNo);
+        } catch (java.nio.charset.CharacterCodingException e) {
+            throw new IllegalArgumentException(file + ": line " + (lineNo[0] + 1) + ": not UTF-8 text (is this a segments.csv?)");
+        }
+    }
+
+    private static List<SegmentSnapshot> read(Path file, int[] lineNo) throws IOException {
         List<SegmentSnapshot> out = new ArrayList<>();
         try (BufferedReader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
             String header = r.readLine();
@@ -30,8 +39,10 @@ public final class SegmentsCsv {
             Builder b = new Builder();
             String line;
             int no = 1;
+            lineNo[0] = 1;
             while ((line = r.readLine()) != null) {
                 no++;
+                lineNo[0] = no;
                 if (line.isBlank()) continue;
                 String[] f = line.split(",", -1);
                 if (f.length != 7) throw new IllegalArgumentException(file + ": line " + no + ": expected 7 fields, found " + f.length);

@@ -1,0 +1,56 @@
+package io.aerkit.cli;
+
+import io.aerkit.event.Batch;
+import io.aerkit.io.Formats;
+import io.aerkit.io.RecordingWriter;
+import io.aerkit.io.WriteOptions;
+import io.aerkit.sim.GroundTruthWriter;
+import io.aerkit.sim.Scene;
+import io.aerkit.sim.Scenes;
+import io.aerkit.sim.Simulator;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import java.io.Writer;
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+/** End to end: generator files → aerkit run --chain elised → aerkit eval lines (scores, PNG, errors). */
+class EvalLinesCliTest {
+    @Test
+    void runThenEvalLines(@TempDir Path dir) throws Exception {
+        Scene scene = Scenes.create("rotating-bar");
+        scene.parameters().set("speedDegPerS", "720");
+        Simulator sim = new Simulator(scene);
+        sim.parameters().set("frameRateHz", "0");
+        sim.parameters().set("imuRateHz", "0");
+        Path rec = dir.resolve("bar.aedat4");
+        Path truth = dir.resolve("bar.json");
+        sim.start(null, 60_000);
+        try (RecordingWriter w = Formats.forOutput(rec).openWriter(rec, WriteOptions.of(sim.geometry()))) {
+            Batch b = new Batch();
+            while (sim.next(b)) w.write(b);
+        }
+        try (Writer w = Files.newBufferedWriter(truth)) {
+            GroundTruthWriter.write(w, sim, 1000);
+        }
+        Path out = dir.resolve("out");
+        CliTest.Out run = CliTest.cli("run", "--chain", "elised", "--input", rec.toString(), "--out", out.toString());
+        assertEquals(0, run.code(), run.err());
+        Path png = dir.resolve("r.png");
+        CliTest.Out ev = CliTest.cli("eval", "lines", "--truth", truth.toString(), "--segments", out.resolve("segments.csv").toString(),
+                "--from-us", "20000", "--json", "--render-at", "50000", "--events", rec.toString(), "--png", png.toString());
+        assertEquals(0, ev.code(), ev.err());
+        assertTrue(ev.out().contains("\"coverage\": 1"), ev.out());
+        double offset = Double.parseDouble(ev.out().replaceAll("(?s).*\"mean_offset_px\": ([0-9.eE-]+).*", "$1"));
+        assertTrue(offset < 1.0, ev.out());
+        assertTrue(Files.size(png) > 1000, "PNG written");
+
+        CliTest.Out bad = CliTest.cli("eval", "lines", "--truth", truth.toString(), "--segments", rec.toString());
+        assertEquals(1, bad.code());
+        assertTrue(bad.err().contains("line 1") && bad.err().split("\n").length == 1, bad.err());
+    }
+}
