@@ -46,7 +46,9 @@ public final class Aedat2Reader extends AbstractRecordingReader {
     private final boolean swap;
     private final int onValue;
     private final int chunkRecords;
-    private final ApsFrameAssembler aps;
+    private final boolean aerkitCodes;
+    /** Created at the first APS sample: DVS-only files do not pay for the frame buffers. */
+    private ApsFrameAssembler aps;
     private final ImuAssembler imu = new ImuAssembler();
 
     // decoder state (saved in the index at each chunk start)
@@ -79,7 +81,14 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         }
         rawW = header.sensorWidth() > 0 ? header.sensorWidth() : chip.width;
         rawH = header.sensorHeight() > 0 ? header.sensorHeight() : chip.height;
-        String cam = header.aeChip() != null ? header.aeChip().substring(header.aeChip().lastIndexOf('.') + 1) : chip.name();
+        int maxW = chip.davis() ? 1024 : 128, maxH = chip.davis() ? 512 : 128;
+        if (rawW > maxW || rawH > maxH) {
+            win.close();
+            throw new RecordingFormatException(path, 0, "corrupt header: sensor size " + rawW + "x" + rawH
+                    + " exceeds what the " + chip + " layout's address bits hold (" + maxW + "x" + maxH + ")");
+        }
+        String cam = header.camera() != null && !header.camera().isEmpty() ? header.camera()
+                : header.aeChip() != null ? header.aeChip().substring(header.aeChip().lastIndexOf('.') + 1) : chip.name();
         swap = opt.swapXY();
         geometry = swap ? new SensorGeometry(rawH, rawW, cam) : new SensorGeometry(rawW, rawH, cam);
         xA = opt.flipX() ? rawW - 1 : 0;
@@ -88,7 +97,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         yS = opt.flipY() ? -1 : 1;
         onValue = opt.onValue(chip);
         chunkRecords = (WINDOW / 2) / recordBytes;
-        aps = chip.davis() ? new ApsFrameAssembler(geometry.width(), geometry.height()) : null;
+        aerkitCodes = header.byAerkit();
         index.reset(header.bytes(), 0, -1, Long.MIN_VALUE, Long.MIN_VALUE, Long.MIN_VALUE, Long.MIN_VALUE);
         countedUpTo = header.bytes();
     }
@@ -193,7 +202,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
             long t = wr + u + offset;
             if ((addr & special) != 0) {
                 int low = addr & 0xFF;
-                trigger(chunk, t, low >= 1 && low <= 10 ? low - 1 : TriggerPacket.EXTERNAL_SIGNAL_PULSE, count);
+                trigger(chunk, t, aerkitCodes && low >= 1 && low <= 10 ? low - 1 : TriggerPacket.EXTERNAL_SIGNAL_PULSE, count);
                 continue;
             }
             int rx = (addr >>> 1) & 0x7F;
@@ -270,7 +279,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         if (code == 2) type = TriggerPacket.EXTERNAL_SIGNAL_FALLING_EDGE;
         else if (code == 3) type = TriggerPacket.EXTERNAL_SIGNAL_RISING_EDGE;
         else if (code == 4) type = TriggerPacket.EXTERNAL_SIGNAL_PULSE;
-        else if (code >= 0x10 && code <= 0x19) type = code - 0x10;   // aerkit's writer: any AEDAT4 trigger type
+        else if (aerkitCodes && code >= 0x10 && code <= 0x19) type = code - 0x10;   // aerkit's writer: any AEDAT4 type
         else {
             if (count) dropped.increment("special_unknown");
             return;
@@ -297,6 +306,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
             if (count) dropped.increment("aps_outside_sensor");
             return;
         }
+        if (aps == null) aps = new ApsFrameAssembler(geometry.width(), geometry.height());
         int x = xA + xS * rx;
         int y = yA + yS * ry;
         Frame f = swap ? aps.sample(y, x, type == 1, addr & 0x3FF, t, dropped, count)
