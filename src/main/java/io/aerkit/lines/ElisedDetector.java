@@ -41,7 +41,7 @@ public final class ElisedDetector {
     private long maxAgeUs = 40_000;
     private int minNeighbours = 2;
     private int minSupport = 10;
-    private double widthToSplitPx = 15;
+    private double widthToSplitPx = 4;
     private boolean compensated = true;
     private double mergeDistancePx = 3.5;
     private double mergeGapPx = 6;

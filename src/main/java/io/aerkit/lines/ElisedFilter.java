@@ -32,8 +32,8 @@ public final class ElisedFilter extends AbstractEventFilter {
             "Candidate neighbours needed to found a new support region");
     private final IntParam minSupport = params.intParam("minSupport", 10, 3, 1_000_000, "px",
             "Support pixels a region needs before its segment is reported");
-    private final DoubleParam widthToSplitPx = params.doubleParam("widthToSplitPx", 15, 1, 10_000, "px",
-            "Regions wider than this are split along their line (paper 15)");
+    private final DoubleParam widthToSplitPx = params.doubleParam("widthToSplitPx", 4, 1, 10_000, "px",
+            "Regions wider than this are split along their line (residual width of the fit; the paper used 15 with the plain fit)");
     private final LongParam snapshotUs = params.longParam("snapshotUs", 1000, 1, 60_000_000, "µs",
             "Event time between two snapshots of the current segments");
     private final ChoiceParam fit = params.choiceParam("fit", "compensated", List.of("compensated", "plain"),
