@@ -34,6 +34,8 @@ public final class ElisedDetector {
     private final SupportPool pool = new SupportPool();
     private final SegmentFitter fitter = new SegmentFitter();
     private final int[] candidates = new int[8];
+    private final int[] candX = new int[8];
+    private final int[] candY = new int[8];
     private final int[] scratch;
 
     private double cos2Tolerance = Math.cos(2 * Math.toRadians(22.5));
@@ -134,7 +136,7 @@ public final class ElisedDetector {
                     return;
                 }
             }
-            detach(idx, tUs);
+            detach(idx, x, y, tUs);
         }
         m.timeUs[idx] = tUs;
         m.state[idx] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE)) | pol;
@@ -178,6 +180,8 @@ public final class ElisedDetector {
         double thr = cos2Tolerance;
         int nc = 0;
         SupportRegion best = null;
+        int lastLab = LevelLineMap.NONE;
+        boolean lastOk = false;
         int x0 = x > 0 ? -1 : 0, x1 = x < width - 1 ? 1 : 0;
         int y0 = y > 0 ? -1 : 0, y1 = y < height - 1 ? 1 : 0;
         for (int dy = y0; dy <= y1; dy++) {
@@ -192,9 +196,15 @@ public final class ElisedDetector {
                 } else {
                     // a region is joined on its own orientation, so a stray pixel cannot pull in a region at a corner
                     SupportRegion r = pool.get(lab);
-                    if (!accepts(r, c2, s2)) continue;
+                    if (lab != lastLab) {
+                        lastLab = lab;
+                        lastOk = accepts(r, c2, s2);
+                    }
+                    if (!lastOk) continue;
                     if (best == null || r.id < best.id) best = r;
                 }
+                candX[nc] = x + dx;
+                candY[nc] = y + dy;
                 candidates[nc++] = q;
             }
         }
@@ -207,14 +217,14 @@ public final class ElisedDetector {
             int lab = m.label[q];
             if (lab == best.index) continue;
             if (lab == LevelLineMap.NONE) {
-                attach(q, best);
+                attach(q, candX[i], candY[i], best);
             } else {
                 SupportRegion other = pool.get(lab);
                 if (guardedMerges && best.count >= minSupport && other.count >= minSupport && !onOneLine(best, other)) continue;
                 best = merge(best, other, tUs);
             }
         }
-        attach(idx, best);
+        attach(idx, x, y, best);
     }
 
     /**
@@ -235,6 +245,12 @@ public final class ElisedDetector {
     }
 
     private void attach(int p, SupportRegion r) {
+        int y = p / width;
+        attach(p, p - y * width, y, r);
+    }
+
+    /** Adds pixel p = (x, y) to r (coordinates passed in: the division is costly per event). */
+    private void attach(int p, int x, int y, SupportRegion r) {
         LevelLineMap m = map;
         m.label[p] = r.index;
         m.prev[p] = LevelLineMap.NONE;
@@ -242,17 +258,20 @@ public final class ElisedDetector {
         if (r.head != LevelLineMap.NONE) m.prev[r.head] = p;
         r.head = p;
         long t = m.timeUs[p];
-        int y = p / width;
-        r.accumulate(p - y * width, y, t, m.orient[4 * p], m.orient[4 * p + 1], m.orient[4 * p + 2], 1);
+        r.accumulate(x, y, t, m.orient[4 * p], m.orient[4 * p + 1], m.orient[4 * p + 2], 1);
         if (t > r.lastUs) r.lastUs = t;
         if (r.needsRecompute()) r.recompute(m);
     }
 
     private void detach(int p, long tUs) {
+        int y = p / width;
+        detach(p, p - y * width, y, tUs);
+    }
+
+    private void detach(int p, int x, int y, long tUs) {
         LevelLineMap m = map;
         SupportRegion r = pool.get(m.label[p]);
-        int y = p / width;
-        r.accumulate(p - y * width, y, m.timeUs[p], m.orient[4 * p], m.orient[4 * p + 1], m.orient[4 * p + 2], -1);
+        r.accumulate(x, y, m.timeUs[p], m.orient[4 * p], m.orient[4 * p + 1], m.orient[4 * p + 2], -1);
         int pr = m.prev[p], nx = m.next[p];
         if (pr != LevelLineMap.NONE) m.next[pr] = nx; else r.head = nx;
         if (nx != LevelLineMap.NONE) m.prev[nx] = pr;
