@@ -31,12 +31,13 @@ public final class ElisedDetector {
     private final TimestampSurface surface;
     private final EventRingBuffer buffer;
     private final LevelLineMap map;
-    private final SupportPool pool = new SupportPool();
+    private final SupportPool pool;
     private final SegmentFitter fitter = new SegmentFitter();
     private final int[] candidates = new int[8];
     private final int[] candX = new int[8];
     private final int[] candY = new int[8];
-    private final int[] scratch;
+    private final WidthSplit widthSplit;
+    private final CollinearMerge collinearMerge;
 
     private double cos2Tolerance = Math.cos(2 * Math.toRadians(22.5));
     private int sobelSize = 3;
@@ -48,8 +49,6 @@ public final class ElisedDetector {
     private double mergeDistancePx = 3.5;
     private double mergeGapPx = 6;
     private boolean guardedMerges = true;
-    /** Per region slot: the last fit's endpoints, for the collinear merge. */
-    private double[] fits = new double[4 * 64];
     private int[] emitOrder = new int[64];
 
     public ElisedDetector(int width, int height, int bufferSize) {
@@ -58,7 +57,12 @@ public final class ElisedDetector {
         surface = new TimestampSurface(width, height);
         buffer = new EventRingBuffer(bufferSize);
         map = new LevelLineMap(width, height);
-        scratch = new int[width * height];
+        pool = new SupportPool(map);
+        widthSplit = new WidthSplit(map);
+        collinearMerge = new CollinearMerge(new CollinearMerge.Fit() {
+            @Override public boolean fit(SupportRegion r, long tUs) { return ElisedDetector.this.fit(r, tUs); }
+            @Override public SegmentFitter fitter() { return fitter; }
+        });
     }
 
     public void setToleranceDeg(double deg) { cos2Tolerance = Math.cos(2 * Math.toRadians(deg)); }
@@ -104,7 +108,7 @@ public final class ElisedDetector {
         if (ev >= 0) {
             int st = m.state[ev] - LevelLineMap.COUNT_ONE;
             if (st < LevelLineMap.COUNT_ONE) {
-                if (m.label[ev] != LevelLineMap.NONE) detach(ev, tUs);
+                if (m.label[ev] != LevelLineMap.NONE) pool.detach(ev, tUs);
                 st &= ~LevelLineMap.HAS_ANGLE;
             }
             m.state[ev] = st;
@@ -136,7 +140,7 @@ public final class ElisedDetector {
                     return;
                 }
             }
-            detach(idx, x, y, tUs);
+            pool.detach(idx, x, y, tUs);
         }
         m.timeUs[idx] = tUs;
         m.state[idx] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE)) | pol;
@@ -217,14 +221,14 @@ public final class ElisedDetector {
             int lab = m.label[q];
             if (lab == best.index) continue;
             if (lab == LevelLineMap.NONE) {
-                attach(q, candX[i], candY[i], best);
+                pool.attach(q, candX[i], candY[i], best);
             } else {
                 SupportRegion other = pool.get(lab);
                 if (guardedMerges && best.count >= minSupport && other.count >= minSupport && !onOneLine(best, other)) continue;
-                best = merge(best, other, tUs);
+                best = pool.merge(best, other, tUs);
             }
         }
-        attach(idx, x, y, best);
+        pool.attach(idx, x, y, best);
     }
 
     /**
@@ -244,61 +248,6 @@ public final class ElisedDetector {
         return Math.abs(-dx * uy + dy * ux) <= mergeDistancePx;
     }
 
-    private void attach(int p, SupportRegion r) {
-        int y = p / width;
-        attach(p, p - y * width, y, r);
-    }
-
-    /** Adds pixel p = (x, y) to r (coordinates passed in: the division is costly per event). */
-    private void attach(int p, int x, int y, SupportRegion r) {
-        LevelLineMap m = map;
-        m.label[p] = r.index;
-        m.prev[p] = LevelLineMap.NONE;
-        m.next[p] = r.head;
-        if (r.head != LevelLineMap.NONE) m.prev[r.head] = p;
-        r.head = p;
-        long t = m.timeUs[p];
-        r.accumulate(x, y, t, m.orient[4 * p], m.orient[4 * p + 1], m.orient[4 * p + 2], 1);
-        if (t > r.lastUs) r.lastUs = t;
-        if (r.needsRecompute()) r.recompute(m);
-    }
-
-    private void detach(int p, long tUs) {
-        int y = p / width;
-        detach(p, p - y * width, y, tUs);
-    }
-
-    private void detach(int p, int x, int y, long tUs) {
-        LevelLineMap m = map;
-        SupportRegion r = pool.get(m.label[p]);
-        r.accumulate(x, y, m.timeUs[p], m.orient[4 * p], m.orient[4 * p + 1], m.orient[4 * p + 2], -1);
-        int pr = m.prev[p], nx = m.next[p];
-        if (pr != LevelLineMap.NONE) m.next[pr] = nx; else r.head = nx;
-        if (nx != LevelLineMap.NONE) m.prev[nx] = pr;
-        m.label[p] = LevelLineMap.NONE;
-        m.next[p] = m.prev[p] = LevelLineMap.NONE;
-        if (r.count == 0) pool.kill(r, tUs);
-        else if (r.needsRecompute()) r.recompute(m);
-    }
-
-    /** Merges two regions; the survivor holds the pixels and the older id and birth time. */
-    private SupportRegion merge(SupportRegion a, SupportRegion b, long tUs) {
-        SupportRegion big = a.count >= b.count ? a : b;
-        SupportRegion small = big == a ? b : a;
-        long id = Math.min(a.id, b.id);
-        long birth = Math.min(a.birthUs, b.birthUs);
-        int p = small.head;
-        while (p != LevelLineMap.NONE) {
-            int nx = map.next[p];
-            detach(p, tUs);
-            attach(p, big);
-            p = nx;
-        }
-        big.id = id;
-        big.birthUs = birth;
-        return big;
-    }
-
     /**
      * Splits every region wider than {@code widthToSplitPx} along its fitted line (the part with
      * fewer pixels gets a new id), merges collinear neighbouring regions (the older id survives),
@@ -309,9 +258,16 @@ public final class ElisedDetector {
         for (int i = 0; i < pool.activeCount(); i++) {
             SupportRegion r = pool.active(i);
             if (r.size() < Math.max(3, minNeighbours + 1) || !fit(r, tUs)) continue;
-            if (fitter.widthPx > widthToSplitPx) split(r, tUs);
+            if (fitter.widthPx > widthToSplitPx) widthSplit.apply(r, fitter, pool, tUs);
         }
-        if (guardedMerges && mergeGapPx > 0) mergeCollinear(tUs);
+        if (guardedMerges && mergeGapPx > 0) {
+            CollinearMerge c = collinearMerge;
+            c.cos2Tolerance = cos2Tolerance;
+            c.mergeDistancePx = mergeDistancePx;
+            c.mergeGapPx = mergeGapPx;
+            c.minSupport = minSupport;
+            c.apply(pool, tUs);
+        }
         if (sink == null) return;
         int n = 0;
         for (int i = 0; i < pool.activeCount(); i++) {
@@ -329,85 +285,8 @@ public final class ElisedDetector {
         }
     }
 
-    /**
-     * Merges pairs of reported-size regions whose segments lie on one line: angle within ρ, both
-     * endpoints of each within {@code mergeDistancePx} of the other's line, and a gap along the
-     * line of at most {@code mergeGapPx}. This joins what one edge splits into where it hardly
-     * moves (the middle of a bar rotating about its centre fires no events), so an edge keeps
-     * one segment and one id.
-     */
-    private void mergeCollinear(long tUs) {
-        boolean merged = true;
-        while (merged) {
-            merged = false;
-            int n = pool.activeCount();
-            for (int i = 0; i < n; i++) {
-                SupportRegion r = pool.active(i);
-                int k = 4 * r.index;
-                if (k + 4 > fits.length) fits = java.util.Arrays.copyOf(fits, Math.max(2 * fits.length, k + 4));
-                if (r.size() < minSupport || !fit(r, tUs)) { fits[k] = Double.NaN; continue; }
-                fits[k] = fitter.x1; fits[k + 1] = fitter.y1; fits[k + 2] = fitter.x2; fits[k + 3] = fitter.y2;
-            }
-            outer:
-            for (int i = 0; i < n; i++) {
-                SupportRegion a = pool.active(i);
-                if (Double.isNaN(fits[4 * a.index])) continue;
-                for (int j = i + 1; j < n; j++) {
-                    SupportRegion b = pool.active(j);
-                    if (Double.isNaN(fits[4 * b.index]) || !collinear(4 * a.index, 4 * b.index)) continue;
-                    merge(a, b, tUs);
-                    merged = true;
-                    break outer;
-                }
-            }
-        }
-    }
-
-    private boolean collinear(int a, int b) {
-        double[] f = fits;
-        double ax = f[a + 2] - f[a], ay = f[a + 3] - f[a + 1], la = Math.hypot(ax, ay);
-        double bx = f[b + 2] - f[b], by = f[b + 3] - f[b + 1], lb = Math.hypot(bx, by);
-        if (la == 0 || lb == 0) return false;
-        double cos = Math.abs(ax * bx + ay * by) / (la * lb);
-        if (2 * cos * cos - 1 < cos2Tolerance) return false;
-        double ux = ax / la, uy = ay / la, vx = bx / lb, vy = by / lb;
-        for (int e = 0; e < 4; e += 2) {
-            if (Math.abs(-(f[b + e] - f[a]) * uy + (f[b + e + 1] - f[a + 1]) * ux) > mergeDistancePx) return false;
-            if (Math.abs(-(f[a + e] - f[b]) * vy + (f[a + e + 1] - f[b + 1]) * vx) > mergeDistancePx) return false;
-        }
-        double b1 = (f[b] - f[a]) * ux + (f[b + 1] - f[a + 1]) * uy;
-        double b2 = (f[b + 2] - f[a]) * ux + (f[b + 3] - f[a + 1]) * uy;
-        double gap = Math.max(Math.min(b1, b2) - la, -Math.max(b1, b2));
-        return gap <= mergeGapPx;
-    }
-
     private boolean fit(SupportRegion r, long tUs) {
         return compensated ? fitter.fitCompensated(r, tUs) : fitter.fitPlain(r);
-    }
-
-    /** Moves the members on the smaller side of the last fitted model into a new region. */
-    private void split(SupportRegion r, long tUs) {
-        LevelLineMap m = map;
-        int neg = 0, pos = 0;
-        for (int p = r.head; p != LevelLineMap.NONE; p = m.next[p]) {
-            if (fitter.residual(p % width, p / width, m.timeUs[p]) < 0) scratch[neg++] = p; else pos++;
-        }
-        if (neg == 0 || pos == 0) return;
-        int k = 0;
-        if (neg > pos) {
-            for (int p = r.head; p != LevelLineMap.NONE; p = m.next[p]) {
-                if (fitter.residual(p % width, p / width, m.timeUs[p]) >= 0) scratch[k++] = p;
-            }
-        } else {
-            k = neg;
-        }
-        int first = scratch[0];
-        SupportRegion fresh = pool.create(tUs, first % width, first / width);
-        fresh.lastUs = Long.MIN_VALUE;
-        for (int i = 0; i < k; i++) {
-            detach(scratch[i], tUs);
-            attach(scratch[i], fresh);
-        }
     }
 
     /** The segment fitter (its fields hold the last fit). */

@@ -9,8 +9,12 @@ import java.util.Arrays;
  * oldest region" is the one with the smallest id.
  *
  * <p>Live regions are kept in a dense array for iteration ({@link #active}), with O(1) removal.
+ * Membership changes ({@link #attach}, {@link #detach}, {@link #merge}) keep the pixel map's
+ * labels and member lists and the regions' moments consistent; an emptied region dies.
  */
 public final class SupportPool {
+    private final LevelLineMap map;
+    private final int width;
     private SupportRegion[] regions = new SupportRegion[64];
     private int[] free = new int[64];
     private int freeCount;
@@ -21,6 +25,12 @@ public final class SupportPool {
     private long nextId = 1;
     private long born;
     private long died;
+
+    /** A pool for the regions over {@code map}, whose member lists it maintains. */
+    public SupportPool(LevelLineMap map) {
+        this.map = map;
+        this.width = map.width;
+    }
 
     /** The region in slot {@code index}. */
     public SupportRegion get(int index) { return regions[index]; }
@@ -76,5 +86,60 @@ public final class SupportPool {
         nextId = 1;
         born = 0;
         died = 0;
+    }
+
+    void attach(int p, SupportRegion r) {
+        int y = p / width;
+        attach(p, p - y * width, y, r);
+    }
+
+    /** Adds pixel p = (x, y) to r (coordinates passed in: the division is costly per event). */
+    void attach(int p, int x, int y, SupportRegion r) {
+        LevelLineMap m = map;
+        m.label[p] = r.index;
+        m.prev[p] = LevelLineMap.NONE;
+        m.next[p] = r.head;
+        if (r.head != LevelLineMap.NONE) m.prev[r.head] = p;
+        r.head = p;
+        long t = m.timeUs[p];
+        r.accumulate(x, y, t, m.orient[4 * p], m.orient[4 * p + 1], m.orient[4 * p + 2], 1);
+        if (t > r.lastUs) r.lastUs = t;
+        if (r.needsRecompute()) r.recompute(m);
+    }
+
+    void detach(int p, long tUs) {
+        int y = p / width;
+        detach(p, p - y * width, y, tUs);
+    }
+
+    void detach(int p, int x, int y, long tUs) {
+        LevelLineMap m = map;
+        SupportRegion r = regions[m.label[p]];
+        r.accumulate(x, y, m.timeUs[p], m.orient[4 * p], m.orient[4 * p + 1], m.orient[4 * p + 2], -1);
+        int pr = m.prev[p], nx = m.next[p];
+        if (pr != LevelLineMap.NONE) m.next[pr] = nx; else r.head = nx;
+        if (nx != LevelLineMap.NONE) m.prev[nx] = pr;
+        m.label[p] = LevelLineMap.NONE;
+        m.next[p] = m.prev[p] = LevelLineMap.NONE;
+        if (r.count == 0) kill(r, tUs);
+        else if (r.needsRecompute()) r.recompute(m);
+    }
+
+    /** Merges two regions; the survivor holds the pixels and the older id and birth time. */
+    SupportRegion merge(SupportRegion a, SupportRegion b, long tUs) {
+        SupportRegion big = a.count >= b.count ? a : b;
+        SupportRegion small = big == a ? b : a;
+        long id = Math.min(a.id, b.id);
+        long birth = Math.min(a.birthUs, b.birthUs);
+        int p = small.head;
+        while (p != LevelLineMap.NONE) {
+            int nx = map.next[p];
+            detach(p, tUs);
+            attach(p, big);
+            p = nx;
+        }
+        big.id = id;
+        big.birthUs = birth;
+        return big;
     }
 }

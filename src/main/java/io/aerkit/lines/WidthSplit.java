@@ -1,0 +1,46 @@
+package io.aerkit.lines;
+
+/**
+ * The width split of ELiSeD: a region wider than the threshold (two edges joined, or a smear the
+ * fit cannot explain) is cut along its fitted line: the members on the side with fewer of them
+ * (by the sign of their residual from the last fit) move into a new region with a new id, so the
+ * larger part keeps the identity. No allocation (a scratch array of one sensor's pixels).
+ */
+final class WidthSplit {
+    private final LevelLineMap map;
+    private final int width;
+    private final int[] scratch;
+
+    WidthSplit(LevelLineMap map) {
+        this.map = map;
+        this.width = map.width;
+        scratch = new int[map.width * map.height];
+    }
+
+    /** Splits {@code r} by the model last fitted by {@code fitter} (which must have fitted r). */
+    void apply(SupportRegion r, SegmentFitter fitter, SupportPool pool, long tUs) {
+        LevelLineMap m = map;
+        int neg = 0, pos = 0;
+        for (int p = r.head; p != LevelLineMap.NONE; p = m.next[p]) {
+            int y = p / width;
+            if (fitter.residual(p - y * width, y, m.timeUs[p]) < 0) scratch[neg++] = p; else pos++;
+        }
+        if (neg == 0 || pos == 0) return;
+        int k = 0;
+        if (neg > pos) {
+            for (int p = r.head; p != LevelLineMap.NONE; p = m.next[p]) {
+                int y = p / width;
+                if (fitter.residual(p - y * width, y, m.timeUs[p]) >= 0) scratch[k++] = p;
+            }
+        } else {
+            k = neg;
+        }
+        int first = scratch[0];
+        SupportRegion fresh = pool.create(tUs, first % width, first / width);
+        fresh.lastUs = Long.MIN_VALUE;
+        for (int i = 0; i < k; i++) {
+            pool.detach(scratch[i], tUs);
+            pool.attach(scratch[i], fresh);
+        }
+    }
+}
