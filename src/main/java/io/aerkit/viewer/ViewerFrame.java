@@ -72,7 +72,10 @@ final class ViewerFrame extends JFrame {
         this.settings = settings;
         this.player = new Player(this::offer, opener);
         this.timeline = new Timeline(player::seek);
-        this.chainPanel = new ChainPanel(player, registry, e -> status.setError(e));
+        this.chainPanel = new ChainPanel(player, registry, e -> {
+            status.setError(e);
+            status.show(shown);
+        });
         setDefaultCloseOperation(JFrame.DISPOSE_ON_CLOSE);
         setJMenuBar(menus());
 
