@@ -1,6 +1,8 @@
 package io.aerkit.cli;
 
 import io.aerkit.io.ReadOptions;
+import io.aerkit.pipeline.ChainFile;
+import io.aerkit.pipeline.FilterChain;
 import io.aerkit.pipeline.FilterRegistry;
 import io.aerkit.pipeline.Parameter;
 import picocli.CommandLine;
@@ -33,6 +35,9 @@ final class RunCommand implements Callable<Integer> {
 
     @Option(names = {"-c", "--chain"}, description = "Comma-separated filter names (default: ${DEFAULT-VALUE}).", defaultValue = DEFAULT_CHAIN)
     String chain;
+
+    @Option(names = "--chain-file", description = "Chain file (filters in order, enabled flags, parameters; see docs/viewer.md); --set applies after it.")
+    Path chainFile;
 
     @Option(names = {"-o", "--out"}, description = "Output folder (default: ${DEFAULT-VALUE}); one sub-folder per input when there are several.", defaultValue = "out")
     Path out;
@@ -87,7 +92,11 @@ final class RunCommand implements Callable<Integer> {
             throw new IllegalArgumentException("no recordings found in " + String.join(" ", args)
                     + (ex.skipped().isEmpty() ? "" : " (" + ex.skipped().size() + " files no reader recognises)"));
         }
-        registry.chain(chain, settings); // validates names and settings once, before any work
+        if (chainFile != null && spec.commandLine().getParseResult().hasMatchedOption("--chain")) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "give --chain or --chain-file, not both");
+        }
+        String chainText = chainFile != null ? Files.readString(chainFile) : null;
+        buildChain(registry, chainText); // validates names and settings once, before any work
         ReadOptions ro = new ReadOptions(packetEvents, packetUs);
         Replay.Extras extras = new Replay.Extras(renderAt, renderWindowUs, 3, !noPlots);
         // one recording named directly writes straight into --out; directories, globs and lists get a folder per input
@@ -95,7 +104,7 @@ final class RunCommand implements Callable<Integer> {
         int n = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
         if (n < 1) throw new IllegalArgumentException("--jobs must be at least 1, got " + n);
         boolean terminal = System.console() != null;
-        BatchRunner runner = new BatchRunner(() -> registry.chain(chain, settings), ro, n, resume, extras);
+        BatchRunner runner = new BatchRunner(() -> buildChain(registry, chainText), ro, n, resume, extras);
         List<BatchRunner.Outcome> outcomes = runner.run(ex.inputs(), out, single,
                 new BatchRunner.Progress(spec.commandLine().getErr(), terminal, quiet || single));
         if (single) {
@@ -109,6 +118,14 @@ final class RunCommand implements Callable<Integer> {
             return 0;
         }
         return BatchReport.write(outcomes, ex.skipped(), out, o, n);
+    }
+
+    /** The chain from --chain-file (then --set) when given, else from --chain and --set. */
+    private FilterChain buildChain(FilterRegistry registry, String chainText) {
+        if (chainText == null) return registry.chain(chain, settings);
+        FilterChain fc = ChainFile.parse(chainText, chainFile.toString(), registry);
+        for (String s : settings) FilterRegistry.applySetting(fc, s);
+        return fc;
     }
 
     static void listFilters(FilterRegistry registry, PrintWriter o) {

@@ -31,23 +31,24 @@ public final class ElisedDetector {
     private final TimestampSurface surface;
     private final EventRingBuffer buffer;
     private final LevelLineMap map;
-    private final SupportPool pool = new SupportPool();
+    private final SupportPool pool;
     private final SegmentFitter fitter = new SegmentFitter();
     private final int[] candidates = new int[8];
-    private final int[] scratch;
+    private final int[] candX = new int[8];
+    private final int[] candY = new int[8];
+    private final WidthSplit widthSplit;
+    private final CollinearMerge collinearMerge;
 
     private double cos2Tolerance = Math.cos(2 * Math.toRadians(22.5));
     private int sobelSize = 3;
     private long maxAgeUs = 40_000;
     private int minNeighbours = 2;
     private int minSupport = 10;
-    private double widthToSplitPx = 15;
+    private double widthToSplitPx = 4;
     private boolean compensated = true;
     private double mergeDistancePx = 3.5;
     private double mergeGapPx = 6;
     private boolean guardedMerges = true;
-    /** Per region slot: the last fit's endpoints, for the collinear merge. */
-    private double[] fits = new double[4 * 64];
     private int[] emitOrder = new int[64];
 
     public ElisedDetector(int width, int height, int bufferSize) {
@@ -56,7 +57,12 @@ public final class ElisedDetector {
         surface = new TimestampSurface(width, height);
         buffer = new EventRingBuffer(bufferSize);
         map = new LevelLineMap(width, height);
-        scratch = new int[width * height];
+        pool = new SupportPool(map);
+        widthSplit = new WidthSplit(map);
+        collinearMerge = new CollinearMerge(new CollinearMerge.Fit() {
+            @Override public boolean fit(SupportRegion r, long tUs) { return ElisedDetector.this.fit(r, tUs); }
+            @Override public SegmentFitter fitter() { return fitter; }
+        });
     }
 
     public void setToleranceDeg(double deg) { cos2Tolerance = Math.cos(2 * Math.toRadians(deg)); }
@@ -99,19 +105,47 @@ public final class ElisedDetector {
         LevelLineMap m = map;
         surface.update(x, y, on, tUs);
         int ev = buffer.push(idx, tUs);
-        if (ev >= 0 && --m.count[ev] == 0) {
-            if (m.label[ev] != LevelLineMap.NONE) detach(ev, tUs);
-            m.hasAngle[ev] = false;
+        if (ev >= 0) {
+            int st = m.state[ev] - LevelLineMap.COUNT_ONE;
+            if (st < LevelLineMap.COUNT_ONE) {
+                if (m.label[ev] != LevelLineMap.NONE) pool.detach(ev, tUs);
+                st &= ~LevelLineMap.HAS_ANGLE;
+            }
+            m.state[ev] = st;
         }
-        m.count[idx]++;
-        if (m.label[idx] != LevelLineMap.NONE) detach(idx, tUs);
+        int pol = on ? LevelLineMap.POLARITY : 0;
+        int state = m.state[idx] + LevelLineMap.COUNT_ONE;
+        m.state[idx] = state;
+        float[] o = m.orient;
+        int oi = 4 * idx;
+        boolean gradient = surface.gradient(x, y, on, tUs, maxAgeUs, sobelSize) != 0;
+        double gx = surface.gx(), gy = surface.gy();
+        double r2 = gx * gx + gy * gy;
+        int lab = m.label[idx];
+        if (lab != LevelLineMap.NONE) {
+            SupportRegion r = pool.get(lab);
+            if (gradient && r2 > 0 && (!guardedMerges || (state & LevelLineMap.POLARITY) == pol)) {
+                // fast path: a member fires again with an orientation its region still accepts
+                float inv = (float) (1 / r2);
+                float fx = (float) gx, fy = (float) gy;
+                float c2 = (fy * fy - fx * fx) * inv, s2 = -2 * fx * fy * inv;
+                if (accepts(r, c2, s2)) {
+                    float w = compensated ? weight(tUs, r2) : 1f;
+                    r.retime(x, y, m.timeUs[idx], tUs, c2 - o[oi], s2 - o[oi + 1], o[oi + 2], w);
+                    m.timeUs[idx] = tUs;
+                    o[oi] = c2;
+                    o[oi + 1] = s2;
+                    o[oi + 2] = w;
+                    if (r.needsRecompute()) r.recompute(m);
+                    return;
+                }
+            }
+            pool.detach(idx, x, y, tUs);
+        }
         m.timeUs[idx] = tUs;
-        m.polarity[idx] = on ? (byte) 1 : (byte) 0;
-        if (surface.gradient(x, y, on, tUs, maxAgeUs, sobelSize) == 0
-                || !m.setAngleFromGradient(idx, surface.gx(), surface.gy())) {
-            return;
-        }
-        m.weight[idx] = compensated && !Boolean.getBoolean("noweight") ? weight(tUs) : 1f;
+        m.state[idx] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE)) | pol;
+        if (!gradient || !m.setAngleFromGradient(idx, gx, gy)) return;
+        o[oi + 2] = compensated ? weight(tUs, r2) : 1f;
         cluster(idx, x, y, tUs);
     }
 
@@ -123,38 +157,58 @@ public final class ElisedDetector {
      * count the same in the moments, so the segment's extent (√12·σ along the line) and centre
      * are those of the edge rather than of the smear.
      */
-    private float weight(long tUs) {
+    private float weight(long tUs, double gradient2) {
         long spanUs = tUs - buffer.oldestTimeUs();
         if (spanUs <= 0) return 1f;
-        double slowness = Math.hypot(surface.gx(), surface.gy());
-        return (float) Math.max(1e-3, Math.min(1.0, slowness / spanUs));
+        float slowness = (float) Math.sqrt((float) gradient2);
+        return Math.max(1e-3f, Math.min(1f, slowness / spanUs));
+    }
+
+    /** True when orientation (c2, s2) is within ρ of the region's mean orientation. */
+    private boolean accepts(SupportRegion r, float c2, float s2) {
+        double cs = r.cos2Sum, ss = r.sin2Sum;
+        double dot = c2 * cs + s2 * ss;
+        double thr = cos2Tolerance;
+        // dot ≥ thr·|mean| without a square root (thr ≥ 0 for ρ ≤ 45°)
+        if (thr >= 0) return dot >= 0 && dot * dot >= thr * thr * (cs * cs + ss * ss);
+        return dot >= thr * Math.sqrt(cs * cs + ss * ss);
     }
 
     private void cluster(int idx, int x, int y, long tUs) {
         LevelLineMap m = map;
-        float c2 = m.cos2[idx], s2 = m.sin2[idx];
-        // aerkit: neighbours must share the event's polarity (-1: any)
-        int pol = guardedMerges ? m.polarity[idx] : -1;
+        float[] o = m.orient;
+        float c2 = o[4 * idx], s2 = o[4 * idx + 1];
+        // a neighbour needs buffered events and an angle; aerkit: also the event's polarity
+        int mask = guardedMerges ? LevelLineMap.HAS_ANGLE | LevelLineMap.POLARITY : LevelLineMap.HAS_ANGLE;
+        int want = LevelLineMap.HAS_ANGLE | (m.state[idx] & mask & LevelLineMap.POLARITY);
         double thr = cos2Tolerance;
         int nc = 0;
         SupportRegion best = null;
+        int lastLab = LevelLineMap.NONE;
+        boolean lastOk = false;
         int x0 = x > 0 ? -1 : 0, x1 = x < width - 1 ? 1 : 0;
         int y0 = y > 0 ? -1 : 0, y1 = y < height - 1 ? 1 : 0;
         for (int dy = y0; dy <= y1; dy++) {
             for (int dx = x0; dx <= x1; dx++) {
                 if ((dx | dy) == 0) continue;
                 int q = idx + dy * width + dx;
-                if (m.count[q] == 0 || !m.hasAngle[q] || (pol >= 0 && m.polarity[q] != pol)) continue;
+                int st = m.state[q];
+                if (st < LevelLineMap.COUNT_ONE || (st & mask) != want) continue;
                 int lab = m.label[q];
                 if (lab == LevelLineMap.NONE) {
-                    if (c2 * m.cos2[q] + s2 * m.sin2[q] < thr) continue;
+                    if (c2 * o[4 * q] + s2 * o[4 * q + 1] < thr) continue;
                 } else {
                     // a region is joined on its own orientation, so a stray pixel cannot pull in a region at a corner
                     SupportRegion r = pool.get(lab);
-                    double dot = c2 * r.cos2Sum + s2 * r.sin2Sum;
-                    if (dot < thr * Math.sqrt(r.cos2Sum * r.cos2Sum + r.sin2Sum * r.sin2Sum)) continue;
+                    if (lab != lastLab) {
+                        lastLab = lab;
+                        lastOk = accepts(r, c2, s2);
+                    }
+                    if (!lastOk) continue;
                     if (best == null || r.id < best.id) best = r;
                 }
+                candX[nc] = x + dx;
+                candY[nc] = y + dy;
                 candidates[nc++] = q;
             }
         }
@@ -167,14 +221,14 @@ public final class ElisedDetector {
             int lab = m.label[q];
             if (lab == best.index) continue;
             if (lab == LevelLineMap.NONE) {
-                attach(q, best);
+                pool.attach(q, candX[i], candY[i], best);
             } else {
                 SupportRegion other = pool.get(lab);
                 if (guardedMerges && best.count >= minSupport && other.count >= minSupport && !onOneLine(best, other)) continue;
-                best = merge(best, other, tUs);
+                best = pool.merge(best, other, tUs);
             }
         }
-        attach(idx, best);
+        pool.attach(idx, x, y, best);
     }
 
     /**
@@ -185,57 +239,13 @@ public final class ElisedDetector {
      * sides into one region.
      */
     private boolean onOneLine(SupportRegion a, SupportRegion b) {
-        double len = Math.hypot(a.cos2Sum, a.sin2Sum);
+        double len = Math.sqrt(a.cos2Sum * a.cos2Sum + a.sin2Sum * a.sin2Sum);
         if (len == 0) return true;
         double c = a.cos2Sum / len, s = a.sin2Sum / len;
         double ux = Math.sqrt(Math.max(0, (1 + c) / 2)), uy = Math.copySign(Math.sqrt(Math.max(0, (1 - c) / 2)), s);
         double dx = (b.ox + b.m10 / b.m00) - (a.ox + a.m10 / a.m00);
         double dy = (b.oy + b.m01 / b.m00) - (a.oy + a.m01 / a.m00);
         return Math.abs(-dx * uy + dy * ux) <= mergeDistancePx;
-    }
-
-    private void attach(int p, SupportRegion r) {
-        LevelLineMap m = map;
-        m.label[p] = r.index;
-        m.prev[p] = LevelLineMap.NONE;
-        m.next[p] = r.head;
-        if (r.head != LevelLineMap.NONE) m.prev[r.head] = p;
-        r.head = p;
-        long t = m.timeUs[p];
-        r.accumulate(p % width, p / width, t, m.cos2[p], m.sin2[p], m.weight[p], 1);
-        if (t > r.lastUs) r.lastUs = t;
-        if (r.needsRecompute()) r.recompute(m);
-    }
-
-    private void detach(int p, long tUs) {
-        LevelLineMap m = map;
-        SupportRegion r = pool.get(m.label[p]);
-        r.accumulate(p % width, p / width, m.timeUs[p], m.cos2[p], m.sin2[p], m.weight[p], -1);
-        int pr = m.prev[p], nx = m.next[p];
-        if (pr != LevelLineMap.NONE) m.next[pr] = nx; else r.head = nx;
-        if (nx != LevelLineMap.NONE) m.prev[nx] = pr;
-        m.label[p] = LevelLineMap.NONE;
-        m.next[p] = m.prev[p] = LevelLineMap.NONE;
-        if (r.count == 0) pool.kill(r, tUs);
-        else if (r.needsRecompute()) r.recompute(m);
-    }
-
-    /** Merges two regions; the survivor holds the pixels and the older id and birth time. */
-    private SupportRegion merge(SupportRegion a, SupportRegion b, long tUs) {
-        SupportRegion big = a.count >= b.count ? a : b;
-        SupportRegion small = big == a ? b : a;
-        long id = Math.min(a.id, b.id);
-        long birth = Math.min(a.birthUs, b.birthUs);
-        int p = small.head;
-        while (p != LevelLineMap.NONE) {
-            int nx = map.next[p];
-            detach(p, tUs);
-            attach(p, big);
-            p = nx;
-        }
-        big.id = id;
-        big.birthUs = birth;
-        return big;
     }
 
     /**
@@ -248,9 +258,16 @@ public final class ElisedDetector {
         for (int i = 0; i < pool.activeCount(); i++) {
             SupportRegion r = pool.active(i);
             if (r.size() < Math.max(3, minNeighbours + 1) || !fit(r, tUs)) continue;
-            if (fitter.widthPx > widthToSplitPx) split(r, tUs);
+            if (fitter.widthPx > widthToSplitPx) widthSplit.apply(r, fitter, pool, tUs);
         }
-        if (guardedMerges && mergeGapPx > 0) mergeCollinear(tUs);
+        if (guardedMerges && mergeGapPx > 0) {
+            CollinearMerge c = collinearMerge;
+            c.cos2Tolerance = cos2Tolerance;
+            c.mergeDistancePx = mergeDistancePx;
+            c.mergeGapPx = mergeGapPx;
+            c.minSupport = minSupport;
+            c.apply(pool, tUs);
+        }
         if (sink == null) return;
         int n = 0;
         for (int i = 0; i < pool.activeCount(); i++) {
@@ -268,85 +285,8 @@ public final class ElisedDetector {
         }
     }
 
-    /**
-     * Merges pairs of reported-size regions whose segments lie on one line: angle within ρ, both
-     * endpoints of each within {@code mergeDistancePx} of the other's line, and a gap along the
-     * line of at most {@code mergeGapPx}. This joins what one edge splits into where it hardly
-     * moves (the middle of a bar rotating about its centre fires no events), so an edge keeps
-     * one segment and one id.
-     */
-    private void mergeCollinear(long tUs) {
-        boolean merged = true;
-        while (merged) {
-            merged = false;
-            int n = pool.activeCount();
-            for (int i = 0; i < n; i++) {
-                SupportRegion r = pool.active(i);
-                int k = 4 * r.index;
-                if (k + 4 > fits.length) fits = java.util.Arrays.copyOf(fits, Math.max(2 * fits.length, k + 4));
-                if (r.size() < minSupport || !fit(r, tUs)) { fits[k] = Double.NaN; continue; }
-                fits[k] = fitter.x1; fits[k + 1] = fitter.y1; fits[k + 2] = fitter.x2; fits[k + 3] = fitter.y2;
-            }
-            outer:
-            for (int i = 0; i < n; i++) {
-                SupportRegion a = pool.active(i);
-                if (Double.isNaN(fits[4 * a.index])) continue;
-                for (int j = i + 1; j < n; j++) {
-                    SupportRegion b = pool.active(j);
-                    if (Double.isNaN(fits[4 * b.index]) || !collinear(4 * a.index, 4 * b.index)) continue;
-                    merge(a, b, tUs);
-                    merged = true;
-                    break outer;
-                }
-            }
-        }
-    }
-
-    private boolean collinear(int a, int b) {
-        double[] f = fits;
-        double ax = f[a + 2] - f[a], ay = f[a + 3] - f[a + 1], la = Math.hypot(ax, ay);
-        double bx = f[b + 2] - f[b], by = f[b + 3] - f[b + 1], lb = Math.hypot(bx, by);
-        if (la == 0 || lb == 0) return false;
-        double cos = Math.abs(ax * bx + ay * by) / (la * lb);
-        if (2 * cos * cos - 1 < cos2Tolerance) return false;
-        double ux = ax / la, uy = ay / la, vx = bx / lb, vy = by / lb;
-        for (int e = 0; e < 4; e += 2) {
-            if (Math.abs(-(f[b + e] - f[a]) * uy + (f[b + e + 1] - f[a + 1]) * ux) > mergeDistancePx) return false;
-            if (Math.abs(-(f[a + e] - f[b]) * vy + (f[a + e + 1] - f[b + 1]) * vx) > mergeDistancePx) return false;
-        }
-        double b1 = (f[b] - f[a]) * ux + (f[b + 1] - f[a + 1]) * uy;
-        double b2 = (f[b + 2] - f[a]) * ux + (f[b + 3] - f[a + 1]) * uy;
-        double gap = Math.max(Math.min(b1, b2) - la, -Math.max(b1, b2));
-        return gap <= mergeGapPx;
-    }
-
     private boolean fit(SupportRegion r, long tUs) {
         return compensated ? fitter.fitCompensated(r, tUs) : fitter.fitPlain(r);
-    }
-
-    /** Moves the members on the smaller side of the last fitted model into a new region. */
-    private void split(SupportRegion r, long tUs) {
-        LevelLineMap m = map;
-        int neg = 0, pos = 0;
-        for (int p = r.head; p != LevelLineMap.NONE; p = m.next[p]) {
-            if (fitter.residual(p % width, p / width, m.timeUs[p]) < 0) scratch[neg++] = p; else pos++;
-        }
-        if (neg == 0 || pos == 0) return;
-        int k = 0;
-        if (neg > pos) {
-            for (int p = r.head; p != LevelLineMap.NONE; p = m.next[p]) {
-                if (fitter.residual(p % width, p / width, m.timeUs[p]) >= 0) scratch[k++] = p;
-            }
-        } else {
-            k = neg;
-        }
-        int first = scratch[0];
-        SupportRegion fresh = pool.create(tUs, first % width, first / width);
-        fresh.lastUs = Long.MIN_VALUE;
-        for (int i = 0; i < k; i++) {
-            detach(scratch[i], tUs);
-            attach(scratch[i], fresh);
-        }
     }
 
     /** The segment fitter (its fields hold the last fit). */
