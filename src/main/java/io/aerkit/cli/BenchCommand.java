@@ -80,6 +80,9 @@ final class BenchCommand implements Runnable {
         @Option(names = "--json", description = "Print one JSON object.")
         boolean json;
 
+        @CommandLine.Mixin
+        FormatOptions formatOptions = new FormatOptions();
+
         @CommandLine.Spec
         CommandLine.Model.CommandSpec spec;
 
@@ -92,7 +95,7 @@ final class BenchCommand implements Runnable {
             for (String s : settings) FilterRegistry.applySetting(chain, s);
             EventPacket all = new EventPacket(1 << 16);
             SensorGeometry g;
-            try (RecordingReader r = Formats.open(in, ReadOptions.byCount(1 << 16))) {
+            try (RecordingReader r = Formats.open(in, formatOptions.apply(ReadOptions.byCount(1 << 16)))) {
                 g = r.geometry();
                 Batch b = new Batch();
                 while (r.read(b)) all.addAll(b.events());

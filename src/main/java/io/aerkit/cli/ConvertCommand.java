@@ -39,6 +39,9 @@ final class ConvertCommand implements Callable<Integer> {
     @Option(names = "--compression", paramLabel = "C", description = "AEDAT 4.0 compression: NONE, LZ4, LZ4_HIGH, ZSTD, ZSTD_HIGH (default: LZ4).")
     String compression;
 
+    @picocli.CommandLine.Mixin
+    FormatOptions formatOptions = new FormatOptions();
+
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
@@ -64,8 +67,8 @@ final class ConvertCommand implements Callable<Integer> {
         long triggers = 0;
         String source;
         String dropped;
-        try (RecordingReader r = Formats.open(in, ReadOptions.byCount(1 << 16));
-             RecordingWriter w = target.openWriter(out, new WriteOptions(r.geometry(), c))) {
+        try (RecordingReader r = Formats.open(in, formatOptions.apply(ReadOptions.byCount(1 << 16)));
+             RecordingWriter w = target.openWriter(out, new WriteOptions(r.geometry(), c, formatOptions.map()))) {
             source = r.format();
             Batch b = new Batch();
             while (r.read(b)) {

@@ -32,6 +32,9 @@ final class InfoCommand implements Callable<Integer> {
     @Option(names = "--json", description = "Print exactly one JSON object.")
     boolean json;
 
+    @picocli.CommandLine.Mixin
+    FormatOptions formatOptions = new FormatOptions();
+
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
@@ -39,7 +42,7 @@ final class InfoCommand implements Callable<Integer> {
     public Integer call() throws Exception {
         Map<String, Object> s = new LinkedHashMap<>();
         IOException damage = null;
-        try (RecordingReader r = Formats.open(file, ReadOptions.byCount(1 << 16))) {
+        try (RecordingReader r = Formats.open(file, formatOptions.apply(ReadOptions.byCount(1 << 16)))) {
             SensorGeometry g = r.geometry();
             long events = 0;
             long on = 0;

@@ -35,6 +35,9 @@ final class ReadBench implements Callable<Integer> {
     @Option(names = "--json", description = "Print one JSON object.")
     boolean json;
 
+    @picocli.CommandLine.Mixin
+    FormatOptions formatOptions = new FormatOptions();
+
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
@@ -47,7 +50,7 @@ final class ReadBench implements Callable<Integer> {
         for (int rep = -warmup; rep < runs; rep++) {
             long n = 0;
             long t0 = System.nanoTime();
-            try (RecordingReader r = Formats.open(file, ReadOptions.byCount(batchEvents))) {
+            try (RecordingReader r = Formats.open(file, formatOptions.apply(ReadOptions.byCount(batchEvents)))) {
                 while (r.read(b)) n += b.events().size();
             }
             double s = (System.nanoTime() - t0) / 1e9;

@@ -72,6 +72,9 @@ final class RunCommand implements Callable<Integer> {
     @Option(names = "--list-filters", description = "List the filters found on the class path, with their parameters, and exit.")
     boolean listFilters;
 
+    @picocli.CommandLine.Mixin
+    FormatOptions formatOptions = new FormatOptions();
+
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
@@ -97,7 +100,7 @@ final class RunCommand implements Callable<Integer> {
         }
         String chainText = chainFile != null ? Files.readString(chainFile) : null;
         buildChain(registry, chainText); // validates names and settings once, before any work
-        ReadOptions ro = new ReadOptions(packetEvents, packetUs);
+        ReadOptions ro = formatOptions.apply(new ReadOptions(packetEvents, packetUs));
         Replay.Extras extras = new Replay.Extras(renderAt, renderWindowUs, 3, !noPlots);
         // one recording named directly writes straight into --out; directories, globs and lists get a folder per input
         boolean single = args.size() == 1 && ex.inputs().size() == 1 && ex.inputs().get(0).path().equals(Path.of(args.get(0)));

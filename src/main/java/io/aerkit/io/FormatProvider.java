@@ -22,6 +22,9 @@ public interface FormatProvider {
      */
     int probe(Path path, byte[] head);
 
+    /** The format-option keys this format understands ({@link ReadOptions#formatOptions}), e.g. "aedat2.flipX". */
+    default java.util.List<String> optionKeys() { return java.util.List.of(); }
+
     default boolean canRead() { return true; }
 
     default boolean canWrite() { return false; }

@@ -20,7 +20,10 @@ public class Aedat1Format implements FormatProvider {
     }
 
     @Override
+    public java.util.List<String> optionKeys() { return java.util.List.of("aedat2.flipX", "aedat2.flipY", "aedat2.swapXY", "aedat2.onBit", "aedat2.chip"); }
+
+    @Override
     public RecordingReader openReader(Path path, ReadOptions options) throws IOException {
-        return new Aedat2Reader(path, options, Aedat2Options.fromSystemProperties());
+        return new Aedat2Reader(path, options, Aedat2Options.from(options.formatOptions()));
     }
 }

@@ -15,7 +15,7 @@ import java.nio.file.Path;
 import java.util.List;
 
 /**
- * AEDAT 2.0 (jAER): reads and writes. Conventions come from {@link Aedat2Options#fromSystemProperties()}
+ * AEDAT 2.0 (jAER): reads and writes. Conventions come from {@link Aedat2Options#from} (format options)
  * (defaults: jAER's, top-left origin).
  */
 public class Aedat2Format implements FormatProvider {
@@ -27,13 +27,16 @@ public class Aedat2Format implements FormatProvider {
     public int probe(Path path, byte[] head) { return versionGuess(path, head) == 8 ? score(head) : 0; }
 
     @Override
+    public java.util.List<String> optionKeys() { return java.util.List.of("aedat2.flipX", "aedat2.flipY", "aedat2.swapXY", "aedat2.onBit", "aedat2.chip"); }
+
+    @Override
     public RecordingReader openReader(Path path, ReadOptions options) throws IOException {
-        return new Aedat2Reader(path, options, Aedat2Options.fromSystemProperties());
+        return new Aedat2Reader(path, options, Aedat2Options.from(options.formatOptions()));
     }
 
     @Override
     public RecordingWriter openWriter(Path path, WriteOptions options) throws IOException {
-        return new Aedat2Writer(path, options, Aedat2Options.fromSystemProperties(), null);
+        return new Aedat2Writer(path, options, Aedat2Options.from(options.formatOptions()), null);
     }
 
     /**

@@ -1,6 +1,7 @@
 package io.aerkit.io.aedat2;
 
 import java.util.Locale;
+import java.util.Map;
 
 /**
  * How AEDAT 1.0/2.0 addresses map to aerkit's pixel coordinates (top-left origin, x right, y down)
@@ -35,22 +36,27 @@ public record Aedat2Options(String chip, boolean flipX, boolean flipY, boolean s
     }
 
     /**
-     * Options from system properties {@code aerkit.aedat2.chip}, {@code .flipX}, {@code .flipY},
-     * {@code .swapXY}, {@code .onBit}; absent ones keep {@link #DEFAULT}'s value. Lets the CLI and the
-     * viewer change conventions without an API of their own.
+     * Options from format options {@code aedat2.chip}, {@code aedat2.flipX}, {@code aedat2.flipY},
+     * {@code aedat2.swapXY}, {@code aedat2.onBit} (see {@link io.aerkit.io.ReadOptions}); absent
+     * ones keep {@link #DEFAULT}'s value. Bad values are refused naming the key.
      */
-    public static Aedat2Options fromSystemProperties() {
-        String chip = System.getProperty("aerkit.aedat2.chip");
-        boolean fx = bool("aerkit.aedat2.flipX", DEFAULT.flipX);
-        boolean fy = bool("aerkit.aedat2.flipY", DEFAULT.flipY);
-        boolean sw = bool("aerkit.aedat2.swapXY", DEFAULT.swapXY);
-        String on = System.getProperty("aerkit.aedat2.onBit");
-        int onv = on == null ? -1 : Integer.parseInt(on.trim());
+    public static Aedat2Options from(Map<String, String> o) {
+        String chip = o.get("aedat2.chip");
+        boolean fx = bool(o, "aedat2.flipX", DEFAULT.flipX);
+        boolean fy = bool(o, "aedat2.flipY", DEFAULT.flipY);
+        boolean sw = bool(o, "aedat2.swapXY", DEFAULT.swapXY);
+        String on = o.get("aedat2.onBit");
+        int onv;
+        try {
+            onv = on == null ? -1 : Integer.parseInt(on.trim());
+        } catch (NumberFormatException e) {
+            throw new IllegalArgumentException("aedat2.onBit must be 0 or 1, got '" + on + "'");
+        }
         return new Aedat2Options(chip == null || chip.isBlank() ? null : chip, fx, fy, sw, onv);
     }
 
-    private static boolean bool(String key, boolean def) {
-        String v = System.getProperty(key);
+    private static boolean bool(Map<String, String> o, String key, boolean def) {
+        String v = o.get(key);
         if (v == null) return def;
         return switch (v.trim().toLowerCase(Locale.ROOT)) {
             case "true", "1", "yes" -> true;

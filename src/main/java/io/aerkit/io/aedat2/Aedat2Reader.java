@@ -132,7 +132,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
             c = JaerChip.fromAeChip(h.aeChip());
             if (c == null) {
                 throw new RecordingFormatException(path, 0, "unsupported AEChip '" + h.aeChip()
-                        + "' (aerkit decodes DVS128/Tmpdiff128, DAVIS240 and DAVIS346; force one with -Daerkit.aedat2.chip=NAME)");
+                        + "' (aerkit decodes DVS128/Tmpdiff128, DAVIS240 and DAVIS346; force one with the format option aedat2.chip=NAME)");
             }
         } else {
             c = JaerChip.DVS128;   // files without an AEChip line predate DAVIS: jAER opens them as DVS128

@@ -11,7 +11,7 @@ import java.util.Locale;
 
 /**
  * The sensor of an AEDAT 3.1 file, which its header does not state in numbers: the system property
- * {@code aerkit.aedat3.size=WxH} when set, else the size of the camera named by the first
+ * the format option {@code aedat3.size=WxH} when given, else the size of the camera named by the first
  * {@code #Source} line, else the extent of the polarity events and frames in the first packets.
  */
 final class Aedat3Geometry {
@@ -20,12 +20,16 @@ final class Aedat3Geometry {
 
     private Aedat3Geometry() { }
 
-    static SensorGeometry of(Path path, FileWindow win, Aedat3Header h) throws IOException {
+    /** @param size the format option aedat3.size ("WxH"), or null */
+    static SensorGeometry of(Path path, FileWindow win, Aedat3Header h, String size) throws IOException {
         String name = h.source().isEmpty() ? "AEDAT3.1" : h.source().split("[\\s,]+")[0];
-        String prop = System.getProperty("aerkit.aedat3.size");
-        if (prop != null && !prop.isBlank()) {
-            String[] wh = prop.trim().toLowerCase(Locale.ROOT).split("x");
-            return new SensorGeometry(Integer.parseInt(wh[0]), Integer.parseInt(wh[1]), name);
+        if (size != null && !size.isBlank()) {
+            String[] wh = size.trim().toLowerCase(Locale.ROOT).split("x");
+            try {
+                return new SensorGeometry(Integer.parseInt(wh[0]), Integer.parseInt(wh[1]), name);
+            } catch (RuntimeException e) {
+                throw new IllegalArgumentException("aedat3.size must be WIDTHxHEIGHT, got '" + size + "'");
+            }
         }
         String s = h.source().toUpperCase(Locale.ROOT);
         if (s.contains("DAVIS346")) return new SensorGeometry(346, 260, name);

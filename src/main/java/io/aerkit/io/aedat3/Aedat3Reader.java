@@ -51,7 +51,7 @@ public final class Aedat3Reader extends AbstractRecordingReader {
         win = new FileWindow(path, WINDOW, ByteOrder.LITTLE_ENDIAN);
         try {
             header = Aedat3Header.parse(path, win);
-            geometry = Aedat3Geometry.of(path, win, header);
+            geometry = Aedat3Geometry.of(path, win, header, options.formatOption("aedat3.size", null));
         } catch (IOException | RuntimeException e) {
             win.close();
             throw e;

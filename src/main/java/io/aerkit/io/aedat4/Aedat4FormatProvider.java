@@ -28,6 +28,9 @@ public final class Aedat4FormatProvider implements FormatProvider {
     }
 
     @Override
+    public java.util.List<String> optionKeys() { return java.util.List.of("aedat4.lanes"); }
+
+    @Override
     public RecordingReader openReader(Path path, ReadOptions options) throws IOException {
         return new Aedat4Reader(path, options);
     }

@@ -61,7 +61,13 @@ public final class Aedat4Reader extends AbstractRecordingReader {
         SensorGeometry g = header.geometry();
         decoder = new PacketDecoder(g.width(), g.height(), dropped);
         position = header.firstPacket();
-        prefetcher = new PacketPrefetcher(path, channel, header.compression(), new PacketPrefetcher.Layout() {
+        int lanes;
+        try {
+            lanes = Integer.parseInt(options.formatOption(PacketPrefetcher.LANES_OPTION, "1").trim());
+        } catch (NumberFormatException e) {
+            throw new IllegalArgumentException(PacketPrefetcher.LANES_OPTION + " must be a whole number 1..8");
+        }
+        prefetcher = new PacketPrefetcher(path, channel, header.compression(), lanes, new PacketPrefetcher.Layout() {
             @Override public long packetsEnd() { return header.packetsEnd(); }
             @Override public boolean hasTable() { return header.hasTable(); }
             @Override public boolean decoded(int streamId) { return decodes(streamId); }

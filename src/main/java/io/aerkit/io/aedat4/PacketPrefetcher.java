@@ -20,7 +20,8 @@ import java.util.concurrent.TimeUnit;
 final class PacketPrefetcher implements AutoCloseable {
     private static final int DEPTH = 4;
     /** System property: decompression lanes (threads) for compressed files, 1..8 (default 1). */
-    static final String LANES_PROPERTY = "aerkit.aedat4.lanes";
+    /** Format option: number of parallel decompression lanes (1..8). */
+    static final String LANES_OPTION = "aedat4.lanes";
 
     /** One packet as the consumer receives it: the decompressed FlatBuffer, or skip/end/error. */
     static final class Packet {
@@ -57,15 +58,15 @@ final class PacketPrefetcher implements AutoCloseable {
     private volatile boolean stop;
 
     @SuppressWarnings("unchecked")
-    PacketPrefetcher(Path path, FileChannel channel, Compression compression, Layout layout) {
+    PacketPrefetcher(Path path, FileChannel channel, Compression compression, int lanesWanted, Layout layout) {
         this.path = path;
         this.channel = channel;
         this.compression = compression;
         this.layout = layout;
         // one lane by default: on this shared 2-core machine a second decompression lane measured
-        // no faster; on an idle multi-core machine -Daerkit.aedat4.lanes=2 lets two cores decompress
-        // (docs/formats.md, "AEDAT 4.0")
-        lanes = compression == Compression.NONE ? 1 : Math.max(1, Math.min(8, Integer.getInteger(LANES_PROPERTY, 1)));
+        // no faster; on an idle multi-core machine the format option aedat4.lanes=2 lets two cores
+        // decompress (docs/formats.md, "AEDAT 4.0")
+        lanes = compression == Compression.NONE ? 1 : Math.max(1, Math.min(8, lanesWanted));
         full = new ArrayBlockingQueue[lanes];
         free = new ArrayBlockingQueue[lanes];
         workers = new Thread[lanes];

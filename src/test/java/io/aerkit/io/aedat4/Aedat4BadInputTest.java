@@ -32,9 +32,11 @@ class Aedat4BadInputTest {
     /** Reads events until the end or an error; returns the events and the error (or null). */
     record Outcome(EventPacket events, RecordingFormatException error) { }
 
-    static Outcome readUntilError(Path p) throws IOException {
+    static Outcome readUntilError(Path p) throws IOException { return readUntilError(p, ReadOptions.byCount(1000)); }
+
+    static Outcome readUntilError(Path p, ReadOptions options) throws IOException {
         EventPacket all = new EventPacket(1 << 16);
-        try (RecordingReader r = Formats.open(p, ReadOptions.byCount(1000))) {
+        try (RecordingReader r = Formats.open(p, options)) {
             Batch b = new Batch();
             while (r.read(b)) all.addAll(b.events());
         } catch (RecordingFormatException e) {

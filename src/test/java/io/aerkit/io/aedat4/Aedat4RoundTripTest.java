@@ -139,17 +139,11 @@ class Aedat4RoundTripTest {
         byte[] all = java.nio.file.Files.readAllBytes(f);
         Path cut = tmp.resolve("lanes_cut_" + c + ".aedat4");
         java.nio.file.Files.write(cut, java.util.Arrays.copyOf(all, all.length * 2 / 3));
-        Aedat4BadInputTest.Outcome oneLane = Aedat4BadInputTest.readUntilError(cut);
-        String old = System.getProperty(PacketPrefetcher.LANES_PROPERTY);
-        System.setProperty(PacketPrefetcher.LANES_PROPERTY, "3");
-        try {
-            src.assertSameContent(Recorded.read(f));
-            Aedat4BadInputTest.Outcome threeLanes = Aedat4BadInputTest.readUntilError(cut);
-            assertTrue(oneLane.events().contentEquals(threeLanes.events()));
-            assertEquals(oneLane.error().getMessage(), threeLanes.error().getMessage());
-        } finally {
-            if (old == null) System.clearProperty(PacketPrefetcher.LANES_PROPERTY);
-            else System.setProperty(PacketPrefetcher.LANES_PROPERTY, old);
-        }
+        Aedat4BadInputTest.Outcome oneLane = Aedat4BadInputTest.readUntilError(cut, ReadOptions.byCount(1000));
+        ReadOptions three = ReadOptions.byCount(1000).withFormatOptions(java.util.Map.of(PacketPrefetcher.LANES_OPTION, "3"));
+        src.assertSameContent(Recorded.read(f, three));
+        Aedat4BadInputTest.Outcome threeLanes = Aedat4BadInputTest.readUntilError(cut, three);
+        assertTrue(oneLane.events().contentEquals(threeLanes.events()));
+        assertEquals(oneLane.error().getMessage(), threeLanes.error().getMessage());
     }
 }
