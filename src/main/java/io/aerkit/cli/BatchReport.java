@@ -1,5 +1,6 @@
 package io.aerkit.cli;
 
+import io.aerkit.io.Json;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;

@@ -1,5 +1,6 @@
 package io.aerkit.cli;
 
+import io.aerkit.io.Json;
 import io.aerkit.io.ReadOptions;
 import io.aerkit.pipeline.FilterChain;
 

@@ -1,5 +1,6 @@
 package io.aerkit.cli;
 
+import io.aerkit.io.Json;
 import io.aerkit.eval.LinesEvaluator;
 import io.aerkit.eval.SegmentsCsv;
 import io.aerkit.eval.TruthEdges;

@@ -1,5 +1,6 @@
 package io.aerkit.cli;
 
+import io.aerkit.io.Json;
 import io.aerkit.event.Batch;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;

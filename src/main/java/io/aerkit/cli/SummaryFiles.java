@@ -1,5 +1,6 @@
 package io.aerkit.cli;
 
+import io.aerkit.io.Json;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;

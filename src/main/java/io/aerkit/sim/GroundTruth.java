@@ -117,7 +117,7 @@ public final class GroundTruth implements EdgeTruth, MotionTruth, VertexTruth, M
     /** Reads a truth file; errors name the file and the line. */
     public static GroundTruth read(Path path) throws IOException {
         String text = Files.readString(path, StandardCharsets.UTF_8);
-        Object v = JsonValues.parse(text, path.toString());
+        Object v = io.aerkit.io.Json.parse(text, path.toString());
         if (!(v instanceof Map)) throw new IllegalArgumentException(path + ": the ground truth must be a JSON object");
         try {
             return new GroundTruth(map(v), path.toString());
@@ -275,7 +275,7 @@ public final class GroundTruth implements EdgeTruth, MotionTruth, VertexTruth, M
     @SuppressWarnings("unchecked")
     private static List<Object> list(Object o) { return (List<Object>) o; }
 
-    private static Double num(Object o) { return (Double) o; }
+    private static Double num(Object o) { return ((Number) o).doubleValue(); }
 
     private static double[] points(Object o) {
         List<Object> ps = list(o);

@@ -1,5 +1,6 @@
 package io.aerkit.cli;
 
+import io.aerkit.io.Json;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;

@@ -1,15 +1,15 @@
-package io.aerkit.cli;
+package io.aerkit.io;
 
 import java.util.Collection;
 import java.util.Locale;
 import java.util.Map;
 
 /**
- * A small JSON writer for the CLI's reports (summary.json, --json output). Values are Map
+ * A small JSON reader and writer for aerkit's own files: run summaries, --json output, ground truth. Values are Map
  * (ordered as iterated), Collection, arrays of double/long, String, Number, Boolean or null.
  * {@link #parse} reads JSON back (objects as ordered maps, integers as Long, other numbers as
- * Double). Written by hand because the CLI only ever reads and writes its own small reports, and a
- * JSON library would be a dependency for a hundred lines.
+ * Double). Written by hand because aerkit only reads and writes its own small, flat documents, and
+ * a JSON library would be a dependency for a hundred lines.
  */
 public final class Json {
     private Json() { }
@@ -98,9 +98,12 @@ public final class Json {
         sb.append('"');
     }
 
-    /** Parses a JSON text; errors name the character offset. */
-    public static Object parse(String text) {
-        Parser p = new Parser(text);
+    /** Parses a JSON text; errors name the line and character offset. */
+    public static Object parse(String text) { return parse(text, "JSON"); }
+
+    /** Parses a JSON text; errors start with {@code source} (e.g. the file name), then line and offset. */
+    public static Object parse(String text, String source) {
+        Parser p = new Parser(text, source);
         p.ws();
         Object v = p.value();
         p.ws();
@@ -110,12 +113,18 @@ public final class Json {
 
     private static final class Parser {
         private final String s;
+        private final String source;
         private int i;
 
-        Parser(String s) { this.s = s; }
+        Parser(String s, String source) {
+            this.s = s;
+            this.source = source;
+        }
 
         IllegalArgumentException error(String what) {
-            return new IllegalArgumentException("JSON: " + what + " at character " + i);
+            int line = 1;
+            for (int k = 0; k < Math.min(i, s.length()); k++) if (s.charAt(k) == '\n') line++;
+            return new IllegalArgumentException(source + ": line " + line + " (offset " + i + "): " + what);
         }
 
         void ws() {
