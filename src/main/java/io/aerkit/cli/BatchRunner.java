@@ -82,7 +82,7 @@ final class BatchRunner {
             if (previous != null && fingerprint.get("input_bytes").equals(previous.get("input_bytes"))
                     && fingerprint.get("input_modified_ms").equals(previous.get("input_modified_ms"))) {
                 Object status = previous.getOrDefault("status", "ok");
-                progress.fileDone(in, 0, bytes, "skipped");
+                progress.fileDone(in, bytes, "skipped");
                 return new Outcome(in, dir, "ok".equals(status) ? "skipped" : "skipped-failed", previous,
                         (String) previous.get("error"), 0);
             }
@@ -91,9 +91,9 @@ final class BatchRunner {
         try {
             Files.createDirectories(dir);
             Files.deleteIfExists(dir.resolve("summary.json"));
-            Map<String, Object> s = Replay.run(in.path(), chains.get(), dir, options, extras, fingerprint);
+            Map<String, Object> s = Replay.run(in.path(), chains.get(), dir, options, extras, fingerprint, progress::events);
             double secs = (System.nanoTime() - t0) / 1e9;
-            progress.fileDone(in, (Long) s.get("events"), bytes, "ok");
+            progress.fileDone(in, bytes, "ok");
             return new Outcome(in, dir, "ok", s, null, secs);
         } catch (Exception | OutOfMemoryError e) {
             double secs = (System.nanoTime() - t0) / 1e9;
@@ -110,7 +110,7 @@ final class BatchRunner {
             } catch (IOException ignored) {
                 // the failure is still reported in the overall summary
             }
-            progress.fileDone(in, 0, bytes, "failed");
+            progress.fileDone(in, bytes, "failed");
             return new Outcome(in, dir, "failed", s, msg, secs);
         }
     }
@@ -138,8 +138,8 @@ final class BatchRunner {
     }
 
     /**
-     * Progress on a terminal: one line rewritten in place (files done, events/s, ETA from bytes);
-     * elsewhere one plain log line per finished file.
+     * Progress on a terminal: one line redrawn in place twice a second (files done, events/s, ETA
+     * from the bytes of the finished files); elsewhere one plain log line per finished file.
      */
     static final class Progress {
         private final PrintWriter out;
@@ -148,6 +148,7 @@ final class BatchRunner {
         private final AtomicInteger done = new AtomicInteger();
         private final AtomicLong events = new AtomicLong();
         private final AtomicLong bytesDone = new AtomicLong();
+        private java.util.concurrent.ScheduledExecutorService ticker;
         private int total;
         private long totalBytes;
         private long t0;
@@ -162,36 +163,64 @@ final class BatchRunner {
             total = files;
             totalBytes = bytes;
             t0 = System.nanoTime();
+            if (terminal && !quiet) {
+                ticker = Executors.newSingleThreadScheduledExecutor(r -> {
+                    Thread t = new Thread(r, "aerkit-progress");
+                    t.setDaemon(true);
+                    return t;
+                });
+                ticker.scheduleAtFixedRate(this::draw, 500, 500, java.util.concurrent.TimeUnit.MILLISECONDS);
+            }
         }
 
-        synchronized void fileDone(InputExpander.Input in, long ev, long bytes, String status) {
-            int d = done.incrementAndGet();
-            long e = events.addAndGet(ev);
-            long b = bytesDone.addAndGet(bytes);
+        /** Events read so far, from any job. */
+        void events(long n) { events.addAndGet(n); }
+
+        synchronized void fileDone(InputExpander.Input in, long bytes, String status) {
+            done.incrementAndGet();
+            bytesDone.addAndGet(bytes);
             if (quiet) return;
-            double secs = (System.nanoTime() - t0) / 1e9;
-            double rate = secs > 0 ? e / secs : 0;
-            double eta = b > 0 && totalBytes > b ? secs * (totalBytes - b) / b : 0;
             if (terminal) {
-                int width = 30;
-                int filled = total == 0 ? width : (int) Math.round(width * (double) d / total);
-                out.printf(Locale.ROOT, "\r[%s%s] %d/%d files  %.1f M events/s  ETA %s   ", "#".repeat(filled),
-                        " ".repeat(width - filled), d, total, rate / 1e6, formatEta(eta));
+                draw();
             } else {
-                out.printf(Locale.ROOT, "[%d/%d] %s %s (%.1f M events/s overall, ETA %s)%n", d, total, status,
-                        in.relativeName(), rate / 1e6, formatEta(eta));
+                out.printf(Locale.ROOT, "[%d/%d] %s %s (%.1f M events/s overall, ETA %s)%n", done.get(), total, status,
+                        in.relativeName(), rate() / 1e6, formatEta(eta()));
+                out.flush();
             }
+        }
+
+        private double seconds() { return (System.nanoTime() - t0) / 1e9; }
+
+        private double rate() {
+            double s = seconds();
+            return s > 0 ? events.get() / s : 0;
+        }
+
+        private double eta() {
+            long b = bytesDone.get();
+            return b > 0 && totalBytes > b ? seconds() * (totalBytes - b) / b : (b >= totalBytes ? 0 : Double.NaN);
+        }
+
+        private synchronized void draw() {
+            int width = 30;
+            int d = done.get();
+            int filled = total == 0 ? width : (int) Math.round(width * (double) d / total);
+            out.printf(Locale.ROOT, "\r[%s%s] %d/%d files  %,d events  %.1f M events/s  ETA %s   ", "#".repeat(filled),
+                    " ".repeat(width - filled), d, total, events.get(), rate() / 1e6, formatEta(eta()));
             out.flush();
         }
 
         void finish() {
+            if (ticker != null) ticker.shutdownNow();
             if (terminal && !quiet) {
+                draw();
                 out.println();
                 out.flush();
             }
         }
 
         private static String formatEta(double s) {
+            if (Double.isNaN(s)) return "?";
             long x = Math.round(s);
             return x >= 3600 ? String.format(Locale.ROOT, "%dh%02dm", x / 3600, (x % 3600) / 60)
                     : String.format(Locale.ROOT, "%dm%02ds", x / 60, x % 60);

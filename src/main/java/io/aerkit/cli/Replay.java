@@ -44,12 +44,13 @@ final class Replay {
     private Replay() { }
 
     static Map<String, Object> run(Path input, FilterChain chain, Path outDir, ReadOptions options) throws IOException {
-        return run(input, chain, outDir, options, Extras.NONE, BatchRunner.fingerprint(input));
+        return run(input, chain, outDir, options, Extras.NONE, BatchRunner.fingerprint(input), n -> { });
     }
 
     /** Runs the replay and returns the summary (also written to {@code outDir/summary.json}). */
+    /** @param progress told the number of events of each batch as it is read (for progress displays) */
     static Map<String, Object> run(Path input, FilterChain chain, Path outDir, ReadOptions options, Extras extras,
-                                   Map<String, Object> fingerprint) throws IOException {
+                                   Map<String, Object> fingerprint, java.util.function.LongConsumer progress) throws IOException {
         long t0 = System.nanoTime();
         long[] counts = new long[5]; // events, events out, frames, imu, triggers
         long tFirst = Long.MAX_VALUE;
@@ -67,6 +68,7 @@ final class Replay {
                 try {
                     while (reader.read(batch)) {
                         counts[0] += batch.events().size();
+                        progress.accept(batch.events().size());
                         counts[2] += batch.frames().size();
                         counts[3] += batch.imu().size();
                         counts[4] += batch.triggers().size();
