@@ -115,6 +115,20 @@ public final class EventPacket {
     }
 
     /**
+     * Exchanges the contents (arrays and sizes) of two owning packets in O(1): a decoder can hand
+     * a whole decoded chunk to a consumer without copying it (double buffering).
+     */
+    public void swapContents(EventPacket other) {
+        checkWritable();
+        other.checkWritable();
+        long[] t2 = t; t = other.t; other.t = t2;
+        short[] x2 = x; x = other.x; other.x = x2;
+        short[] y2 = y; y = other.y; other.y = y2;
+        byte[] p2 = p; p = other.p; other.p = p2;
+        int s2 = size; size = other.size; other.size = s2;
+    }
+
+    /**
      * Appends the events of {@code src} whose entry in {@code keep} is 1 ({@code keep[i]} belongs to
      * {@code src}'s event i and must be 0 or 1). Branch-free, so selection filters cost about a
      * nanosecond per event whatever fraction they pass.

@@ -1,5 +1,8 @@
 package io.aerkit.io.aedat4;
 
+import net.jpountz.lz4.LZ4Exception;
+import net.jpountz.lz4.LZ4Factory;
+import net.jpountz.lz4.LZ4SafeDecompressor;
 import net.jpountz.xxhash.XXHash32;
 import net.jpountz.xxhash.XXHashFactory;
 
@@ -13,11 +16,12 @@ import net.jpountz.xxhash.XXHashFactory;
  * ordinary match. Header, block and content checksums are validated when the frame has them.
  *
  * <p>Errors are reported as {@link Lz4FormatException} with the offset inside the frame; the
- * caller adds the file and packet offset. Not thread-safe (reuses its output buffer).
+ * caller adds the file and packet offset. Stateless; the caller owns the output buffer.
  */
 final class Lz4FrameDecoder {
     static final int MAGIC = 0x184D2204;
     private static final XXHash32 XXH = XXHashFactory.fastestInstance().hash32();
+    private static final LZ4SafeDecompressor SAFE = LZ4Factory.fastestInstance().safeDecompressor();
 
     /** Thrown for a malformed frame; {@code at} is the offset inside the frame. */
     static final class Lz4FormatException extends Exception {
@@ -29,12 +33,10 @@ final class Lz4FrameDecoder {
         }
     }
 
-    private final GrowableBytes out;
+    private Lz4FrameDecoder() { }
 
-    Lz4FrameDecoder(GrowableBytes out) { this.out = out; }
-
-    /** Decodes the frame in {@code src[off, off+len)}; returns the decoded length (in {@link #out}). */
-    int decode(byte[] src, int off, int len, int maxOutput) throws Lz4FormatException {
+    /** Decodes the frame in {@code src[off, off+len)} into {@code out} from 0; returns the decoded length. */
+    static int decode(byte[] src, int off, int len, int maxOutput, GrowableBytes out) throws Lz4FormatException {
         int end = off + len;
         if (len < 7) throw new Lz4FormatException(0, "LZ4 frame of " + len + " bytes is shorter than a frame header");
         int magic = le32(src, off);
@@ -77,13 +79,13 @@ final class Lz4FrameDecoder {
             }
             int room = (int) Math.min((long) dp + blockMax, maxOutput);
             if (stored && size > room - dp) throw new Lz4FormatException(sp - off, "LZ4 frame decodes to more than the limit of " + maxOutput + " bytes");
-            out.ensure(room);
+            out.ensure(room + Lz4Block.SLACK);
             byte[] dst = out.array();
             if (stored) {
                 System.arraycopy(src, sp, dst, dp, size);
                 dp += size;
             } else {
-                dp = Lz4Block.decode(src, sp, sp + size, dst, dp, room, independent ? dp : 0, off);
+                dp = independent ? nativeBlock(src, sp, size, dst, dp, room, off) : Lz4Block.decode(src, sp, sp + size, dst, dp, room, 0, off);
             }
             sp += size + (blockChecksum ? 4 : 0);
         }
@@ -95,6 +97,18 @@ final class Lz4FrameDecoder {
             throw new Lz4FormatException(6, "LZ4 frame declares " + contentSize + " bytes but decodes to " + dp);
         }
         return dp;
+    }
+
+    /**
+     * An independent block cannot reach into earlier output, so liblz4 (through lz4-java's safe
+     * decompressor) can decode it; it is faster than the Java decoder.
+     */
+    private static int nativeBlock(byte[] src, int sp, int size, byte[] dst, int dp, int room, int off) throws Lz4FormatException {
+        try {
+            return dp + SAFE.decompress(src, sp, size, dst, dp, room - dp);
+        } catch (LZ4Exception e) {
+            throw new Lz4FormatException(sp - off, "LZ4 block does not decode (" + e.getMessage() + ")");
+        }
     }
 
     static int le32(byte[] b, int i) {

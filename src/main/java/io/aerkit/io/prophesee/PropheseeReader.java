@@ -6,13 +6,11 @@ import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.event.TriggerPacket;
 import io.aerkit.io.AbstractRecordingReader;
-import io.aerkit.io.FileWindow;
 import io.aerkit.io.ReadOptions;
 import io.aerkit.io.RecordingFormatException;
 
 import java.io.IOException;
 import java.nio.ByteBuffer;
-import java.nio.ByteOrder;
 import java.nio.file.Path;
 
 /**
@@ -26,11 +24,13 @@ import java.nio.file.Path;
  * file ({@link SeekIndex}); seeking past what was indexed decodes forward, discarding, to build it.
  */
 public final class PropheseeReader extends AbstractRecordingReader {
-    private static final int WINDOW_BYTES = 1 << 21;
+    /** Upper bound of one chunk of words (the chunk also bounds the decoded events). */
+    private static final int MAX_CHUNK_BYTES = 1 << 21;
+    private static final long CHECKPOINT_SPACING = 1 << 20;
 
     private final String format;
     private final WordDecoder decoder;
-    private final FileWindow window;
+    private final MappedWindow window;
     private final PropheseeHeader header;
     private final long dataStart;
     private final int chunkBytes;
@@ -51,8 +51,8 @@ public final class PropheseeReader extends AbstractRecordingReader {
         int wb = decoder.wordBytes();
         // a chunk's events must fit in memory whatever the words say: bound words × events per word
         int maxWords = Math.max(1, (1 << 16) / decoder.maxEventsPerWord());
-        this.chunkBytes = Math.min(WINDOW_BYTES / wb, maxWords) * wb;
-        this.window = new FileWindow(path, WINDOW_BYTES, ByteOrder.LITTLE_ENDIAN);
+        this.chunkBytes = Math.min(MAX_CHUNK_BYTES / wb, maxWords) * wb;
+        this.window = new MappedWindow(path);
         try {
             this.t0 = header.t0(path);
             this.index = new SeekIndex(decoder.stateSize());
@@ -117,8 +117,12 @@ public final class PropheseeReader extends AbstractRecordingReader {
     private boolean decodeChunk(Batch chunk, DropCounts drops) throws IOException {
         long offset = window.position();
         int wb = decoder.wordBytes();
-        window.require(chunkBytes);
         ByteBuffer buf = window.buffer();
+        // move the mapping only when less than a word is left in it
+        if (buf.remaining() < wb) {
+            window.require(chunkBytes);
+            buf = window.buffer();
+        }
         int avail = Math.min(buf.remaining(), chunkBytes);
         avail -= avail % wb;
         if (avail == 0) {
@@ -129,7 +133,8 @@ public final class PropheseeReader extends AbstractRecordingReader {
             throw new RecordingFormatException(path, offset, "truncated: the file ends " + left + " byte"
                     + (left == 1 ? "" : "s") + " into a " + wb + "-byte " + format + " " + (wb == 8 ? "record" : "word"));
         }
-        if (offset > index.lastOffset()) {
+        // a checkpoint per MiB: seeks decode at most that much extra, the index stays ~48 bytes/MiB
+        if (index.size() == 0 || offset >= index.lastOffset() + CHECKPOINT_SPACING) {
             int k = index.add(offset, maxTime);
             decoder.save(index.states(), index.stateAt(k));
         }
@@ -137,14 +142,14 @@ public final class PropheseeReader extends AbstractRecordingReader {
         int before = ev.size();
         ev.ensureCapacity(before + avail / wb * decoder.maxEventsPerWord());
         int pos = buf.position();
-        decoder.decode(buf.array(), buf.arrayOffset() + pos, buf.arrayOffset() + pos + avail, ev, chunk.triggers());
+        decoder.decode(buf, pos, pos + avail, ev, chunk.triggers());
         buf.position(pos + avail);
         if (drops == dropped) clamped += decoder.clamped;
         decoder.clamped = 0;
         decoder.flushCounts(drops);
-        long[] ts = ev.timestamps();
         long m = maxTime;
-        for (int i = before, n = ev.size(); i < n; i++) m = Math.max(m, ts[i]);
+        // the decoders never let event time go back, so the chunk's last event holds its maximum
+        if (ev.size() > before) m = Math.max(m, ev.timestamps()[ev.size() - 1]);
         TriggerPacket tr = chunk.triggers();
         for (int i = 0; i < tr.size(); i++) m = Math.max(m, tr.t(i));
         maxTime = m;
