@@ -130,11 +130,12 @@ public final class ElisedDetector {
                 float fx = (float) gx, fy = (float) gy;
                 float c2 = (fy * fy - fx * fx) * inv, s2 = -2 * fx * fy * inv;
                 if (accepts(r, c2, s2)) {
-                    // the weight stays the one from when the edge reached the pixel (its slowness then)
-                    r.retime(x, y, m.timeUs[idx], tUs, c2 - o[oi], s2 - o[oi + 1]);
+                    float w = compensated ? weight(tUs, r2) : 1f;
+                    r.retime(x, y, m.timeUs[idx], tUs, c2 - o[oi], s2 - o[oi + 1], o[oi + 2], w);
                     m.timeUs[idx] = tUs;
                     o[oi] = c2;
                     o[oi + 1] = s2;
+                    o[oi + 2] = w;
                     if (r.needsRecompute()) r.recompute(m);
                     return;
                 }

@@ -104,14 +104,18 @@ public final class SupportRegion {
     }
 
     /**
-     * A member pixel fired again: moves its contribution from its old time and orientation to
-     * the new ones (its weight is kept). Same result as removing and adding it, at half the cost
-     * (its position, hence the spatial moments, does not change).
+     * A member pixel fired again: moves its contribution from its old time, orientation and
+     * weight to the new ones. Same result as removing and adding it, at half the cost (its
+     * position, hence the exact spatial moments, does not change).
      */
-    void retime(int x, int y, long oldUs, long newUs, float dc2, float ds2) {
+    void retime(int x, int y, long oldUs, long newUs, float dc2, float ds2, float oldW, float newW) {
         long lx = x - ox;
         long ly = y - oy;
         double xx = (double) (lx * lx), xy = (double) (lx * ly), yy = (double) (ly * ly);
+        double dw = (double) newW - oldW;
+        if (dw != 0) {
+            w00 += dw; w10 += dw * lx; w01 += dw * ly; w20 += dw * xx; w11 += dw * xy; w02 += dw * yy;
+        }
         double to = oldUs - tRefUs, tn = newUs - tRefUs;
         double d1 = tn - to, d2 = tn * tn - to * to;
         a0 += d1; a1 += d1 * lx; a2 += d1 * ly; a3 += d1 * xx; a4 += d1 * xy; a5 += d1 * yy;
