@@ -25,7 +25,7 @@ import java.util.concurrent.Callable;
                 "With no arguments: the bundled default recording through the default chain, into out/."})
 final class RunCommand implements Callable<Integer> {
     /** The chain used when none is given. */
-    static final String DEFAULT_CHAIN = "ba,refractory";
+    static final String DEFAULT_CHAIN = "elised";
 
     @Option(names = {"-i", "--input"}, description = "Recording, directory (searched recursively) or glob; repeatable (default: the bundled test-data/default recording).")
     List<String> inputOptions = new ArrayList<>();
@@ -88,7 +88,8 @@ final class RunCommand implements Callable<Integer> {
         }
         List<String> args = new ArrayList<>(inputOptions);
         args.addAll(inputArgs);
-        if (args.isEmpty()) args.add(defaultRecording().toString());
+        boolean bundled = args.isEmpty();
+        if (bundled) args.add(defaultRecording().toString());
         InputExpander ex = new InputExpander();
         for (String a : args) ex.add(a);
         if (ex.inputs().isEmpty()) {
@@ -118,6 +119,7 @@ final class RunCommand implements Callable<Integer> {
                 return oc.status().equals("skipped") ? 0 : 1;
             }
             printSummary(oc.summary(), o);
+            if (bundled) scoreBundled(o);
             return 0;
         }
         return BatchReport.write(outcomes, ex.skipped(), out, o, n);
@@ -154,6 +156,21 @@ final class RunCommand implements Callable<Integer> {
         }
         Map<String, Object> outs = (Map<String, Object>) s.get("outputs");
         o.println("  wrote summary.json" + (outs.isEmpty() ? "" : ", " + String.join(", ", outs.keySet())));
+    }
+
+    /**
+     * The bundled recording comes with its ground truth: when its replay wrote segments, score them
+     * as {@code aerkit eval lines} would, so the first run shows what the library does.
+     */
+    private void scoreBundled(PrintWriter o) {
+        Path truth = defaultRecording().resolveSibling("default.truth.json");
+        Path segments = out.resolve("segments.csv");
+        if (!Files.isRegularFile(truth) || !Files.isRegularFile(segments)) return;
+        o.println("scored against the bundled ground truth (aerkit eval lines --truth " + truth + " --segments " + segments + " --from-us 20000):");
+        CommandLine eval = new CommandLine(new EvalLinesCommand());
+        eval.setOut(o);
+        eval.setErr(spec.commandLine().getErr());
+        eval.execute("--truth", truth.toString(), "--segments", segments.toString(), "--from-us", "20000");
     }
 
     /** test-data/default.aedat4 under the aerkit home (set by the launcher), else the working directory. */
