@@ -19,7 +19,6 @@
     <!-- A separate build directory may be chosen with -Daerkit.buildDir=... (parallel work trees). -->
     <aerkit.buildDir>${project.basedir}/target</aerkit.buildDir>
     <junit.version>5.14.2</junit.version>
-    <jmh.version>1.37</jmh.version>
   </properties>
 
   <dependencies>
@@ -30,8 +29,6 @@
     <dependency><groupId>com.github.luben</groupId><artifactId>zstd-jni</artifactId><version>1.5.7-4</version></dependency>
     <dependency><groupId>com.formdev</groupId><artifactId>flatlaf</artifactId><version>3.5.4</version></dependency>
     <dependency><groupId>org.knowm.xchart</groupId><artifactId>xchart</artifactId><version>3.8.8</version></dependency>
-    <dependency><groupId>org.openjdk.jmh</groupId><artifactId>jmh-core</artifactId><version>${jmh.version}</version></dependency>
-    <dependency><groupId>org.openjdk.jmh</groupId><artifactId>jmh-generator-annprocess</artifactId><version>${jmh.version}</version><scope>provided</scope></dependency>
 
     <dependency><groupId>org.junit.jupiter</groupId><artifactId>junit-jupiter</artifactId><version>${junit.version}</version><scope>test</scope></dependency>
     <dependency><groupId>net.jqwik</groupId><artifactId>jqwik</artifactId><version>1.9.3</version><scope>test</scope></dependency>
@@ -48,7 +45,6 @@
           <release>17</release>
           <compilerArgs><arg>-Xlint:all,-processing,-serial</arg></compilerArgs>
           <annotationProcessorPaths>
-            <path><groupId>org.openjdk.jmh</groupId><artifactId>jmh-generator-annprocess</artifactId><version>${jmh.version}</version></path>
             <path><groupId>info.picocli</groupId><artifactId>picocli-codegen</artifactId><version>4.7.7</version></path>
           </annotationProcessorPaths>
         </configuration>
