@@ -23,10 +23,32 @@ public interface OverlayCanvas {
         }
     }
 
-    /** A stable, well-separated colour for an id (golden-angle hue walk). */
+    /**
+     * A stable, well-separated colour for an id: hues walk by the golden ratio, saturation 0.85,
+     * full value (HSV to RGB here rather than java.awt.Color, so results need no AWT).
+     */
     static int colorForId(long id) {
         double h = (id * 0.618033988749895) % 1.0;
         if (h < 0) h += 1;
-        return java.awt.Color.HSBtoRGB((float) h, 0.85f, 1.0f) & 0xFFFFFF;
+        double s = 0.85;
+        double hh = h * 6;
+        int sector = (int) hh % 6;
+        double f = hh - Math.floor(hh);
+        int v = 255;
+        int p = (int) Math.round(255 * (1 - s));
+        int q = (int) Math.round(255 * (1 - s * f));
+        int t = (int) Math.round(255 * (1 - s * (1 - f)));
+        int r;
+        int g;
+        int b;
+        switch (sector) {
+            case 0 -> { r = v; g = t; b = p; }
+            case 1 -> { r = q; g = v; b = p; }
+            case 2 -> { r = p; g = v; b = t; }
+            case 3 -> { r = p; g = q; b = v; }
+            case 4 -> { r = t; g = p; b = v; }
+            default -> { r = v; g = p; b = q; }
+        }
+        return (r << 16) | (g << 8) | b;
     }
 }
