@@ -60,6 +60,31 @@ class CliTest {
     }
 
     @Test
+    void repeatedKindsGoToOneFolderPerStageWithRecordingTimestamps(@org.junit.jupiter.api.io.TempDir java.nio.file.Path tmp) throws Exception {
+        java.nio.file.Path rec = java.nio.file.Path.of("test-data/default.aedat4");
+        Out r = cli("run", "--input", rec.toString(), "--chain", "every-other,every-other", "--set", "every-other-2.every=3",
+                "--out", tmp.toString());
+        assertEquals(0, r.code(), r.err());
+        java.nio.file.Path a = tmp.resolve("every-other/counts.csv");
+        java.nio.file.Path b = tmp.resolve("every-other-2/counts.csv");
+        assertTrue(java.nio.file.Files.isRegularFile(a) && java.nio.file.Files.isRegularFile(b), "one folder per stage");
+        assertFalse(java.nio.file.Files.exists(tmp.resolve("counts.csv")));
+        java.util.List<String> rows = java.nio.file.Files.readAllLines(a);
+        assertEquals("t_us,seen", rows.get(0));
+        // the first stage passes every 2nd event of the recording: its first result is the 2nd event's own time
+        long t2;
+        try (io.aerkit.io.RecordingReader rd = io.aerkit.io.Formats.open(rec)) {
+            io.aerkit.event.Batch batch = new io.aerkit.event.Batch();
+            rd.read(batch);
+            t2 = batch.events().t(1);
+        }
+        assertEquals(t2 + ",2", rows.get(1), "results carry the recording's own timestamps");
+        long n = (Long) ((java.util.Map<?, ?>) io.aerkit.io.Json.parse(java.nio.file.Files.readString(tmp.resolve("summary.json")))).get("events");
+        assertEquals(n / 2 + 1, rows.size(), "one row per passed event plus the header");
+        assertEquals(n / 2 / 3 + 1, java.nio.file.Files.readAllLines(b).size());
+    }
+
+    @Test
     void unknownOptionIsUsageError() {
         Out r = cli("run", "--bogus");
         assertEquals(2, r.code());
