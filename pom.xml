@@ -18,6 +18,8 @@
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
     <!-- A separate build directory may be chosen with -Daerkit.buildDir=... (parallel work trees). -->
     <aerkit.buildDir>${project.basedir}/target</aerkit.buildDir>
+    <!-- Tests run headless unless a display is offered: -Daerkit.headless=false (CI, under Xvfb). -->
+    <aerkit.headless>true</aerkit.headless>
     <junit.version>5.14.2</junit.version>
   </properties>
 
@@ -95,11 +97,4 @@
       </plugin>
     </plugins>
   </build>
-  <profiles>
-    <profile>
-      <id>headless-default</id>
-      <activation><activeByDefault>true</activeByDefault></activation>
-      <properties><aerkit.headless>true</aerkit.headless></properties>
-    </profile>
-  </profiles>
 </project>
