@@ -24,7 +24,7 @@ import static io.aerkit.io.aedat4.Aedat4Schema.*;
  */
 final class PacketDecoder {
     private static final VarHandle LONG_LE = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
-    private static final VarHandle SHORT_LE = MethodHandles.byteArrayViewVarHandle(short[].class, ByteOrder.LITTLE_ENDIAN);
+    private static final VarHandle INT_LE = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.LITTLE_ENDIAN);
     private final FbTable table = new FbTable();
     private final FbTable frameTable = new FbTable();
     private final int width;
@@ -80,28 +80,28 @@ final class PacketDecoder {
      * aggregate; false when some event needs the filtered path.
      */
     private boolean decodeValid(byte[] b, int p, int n, long[] ts, short[] xs, short[] ys, byte[] ps, int k, long last) {
-        for (int i = 0; i < n; i++) ts[k + i] = (long) LONG_LE.get(b, p + i * EVENT_BYTES);
+        boolean sorted = true;
+        long prev = last;
         for (int i = 0; i < n; i++) {
-            int q = p + i * EVENT_BYTES;
-            xs[k + i] = (short) SHORT_LE.get(b, q + 8);
-            ys[k + i] = (short) SHORT_LE.get(b, q + 10);
-            int pol = b[q + 12];
-            ps[k + i] = (byte) ((pol | -pol) >>> 31);
+            long t = (long) LONG_LE.get(b, p + i * EVENT_BYTES);
+            ts[k + i] = t;
+            sorted &= t >= prev;
+            prev = t;
         }
         int wm = width - 1;
         int hm = height - 1;
         int bad = 0;
-        for (int i = k; i < k + n; i++) {
-            int x = xs[i];
-            int y = ys[i];
+        for (int i = 0; i < n; i++) {
+            int q = p + i * EVENT_BYTES;
+            // x and y are adjacent little-endian int16s: one 32-bit load gives both
+            int xy = (int) INT_LE.get(b, q + 8);
+            int x = (short) xy;
+            int y = xy >> 16;
+            xs[k + i] = (short) x;
+            ys[k + i] = (short) y;
+            int pol = b[q + 12];
+            ps[k + i] = (byte) ((pol | -pol) >>> 31);
             bad |= x | (wm - x) | y | (hm - y); // negative when any coordinate is outside the sensor
-        }
-        boolean sorted = true;
-        long prev = last;
-        for (int i = k; i < k + n; i++) {
-            long t = ts[i];
-            sorted &= t >= prev;
-            prev = t;
         }
         return bad >= 0 && sorted;
     }
