@@ -103,25 +103,30 @@ public final class ElisedDetector {
     public void addEvent(long tUs, int x, int y, boolean on) {
         int idx = y * width + x;
         LevelLineMap m = map;
+        int[] cell = m.cell;
         surface.update(x, y, on, tUs);
         int ev = buffer.push(idx, tUs);
         if (ev >= 0) {
-            int st = m.state[ev] - LevelLineMap.COUNT_ONE;
+            int ec = LevelLineMap.CELL * ev;
+            int st = cell[ec] - LevelLineMap.COUNT_ONE;
             if (st < LevelLineMap.COUNT_ONE) {
-                if (m.label[ev] != LevelLineMap.NONE) pool.detach(ev, tUs);
+                if (cell[ec + 1] != LevelLineMap.NONE) pool.detach(ev, tUs);
                 st &= ~LevelLineMap.HAS_ANGLE;
             }
-            m.state[ev] = st;
+            cell[ec] = st;
         }
+        // one cell holds all of the pixel's state: [state, label, cos 2ω, sin 2ω, weight, next, prev]
+        int c = LevelLineMap.CELL * idx;
         int pol = on ? LevelLineMap.POLARITY : 0;
-        int state = m.state[idx] + LevelLineMap.COUNT_ONE;
-        m.state[idx] = state;
-        float[] o = m.orient;
-        int oi = 4 * idx;
-        boolean gradient = surface.gradient(x, y, on, tUs, maxAgeUs, sobelSize) != 0;
-        double gx = surface.gx(), gy = surface.gy();
+        int state = cell[c] + LevelLineMap.COUNT_ONE;
+        cell[c] = state;
+        TimestampSurface sf = surface;
+        boolean gradient = sf.gradient(x, y, on, tUs, maxAgeUs, sobelSize) != 0;
+        // the gradient times an integer scale: the orientation needs no division, the weight one
+        double gx = sf.scaledGx(), gy = sf.scaledGy();
+        long scale = sf.gradientScale();
         double r2 = gx * gx + gy * gy;
-        int lab = m.label[idx];
+        int lab = cell[c + 1];
         if (lab != LevelLineMap.NONE) {
             SupportRegion r = pool.get(lab);
             if (gradient && r2 > 0 && (!guardedMerges || (state & LevelLineMap.POLARITY) == pol)) {
@@ -130,12 +135,13 @@ public final class ElisedDetector {
                 float fx = (float) gx, fy = (float) gy;
                 float c2 = (fy * fy - fx * fx) * inv, s2 = -2 * fx * fy * inv;
                 if (accepts(r, c2, s2)) {
-                    float w = compensated ? weight(tUs, r2) : 1f;
-                    r.retime(x, y, m.timeUs[idx], tUs, c2 - o[oi], s2 - o[oi + 1], o[oi + 2], w);
+                    float w = compensated ? weight(tUs, r2, scale) : 1f;
+                    r.retime(x, y, m.timeUs[idx], tUs, c2 - Float.intBitsToFloat(cell[c + 2]),
+                            s2 - Float.intBitsToFloat(cell[c + 3]), Float.intBitsToFloat(cell[c + 4]), w);
                     m.timeUs[idx] = tUs;
-                    o[oi] = c2;
-                    o[oi + 1] = s2;
-                    o[oi + 2] = w;
+                    cell[c + 2] = Float.floatToRawIntBits(c2);
+                    cell[c + 3] = Float.floatToRawIntBits(s2);
+                    cell[c + 4] = Float.floatToRawIntBits(w);
                     if (r.needsRecompute()) r.recompute(m);
                     return;
                 }
@@ -143,9 +149,9 @@ public final class ElisedDetector {
             pool.detach(idx, x, y, tUs);
         }
         m.timeUs[idx] = tUs;
-        m.state[idx] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE)) | pol;
+        cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE)) | pol;
         if (!gradient || !m.setAngleFromGradient(idx, gx, gy)) return;
-        o[oi + 2] = compensated ? weight(tUs, r2) : 1f;
+        m.setWeight(idx, compensated ? weight(tUs, r2, scale) : 1f);
         cluster(idx, x, y, tUs);
     }
 
@@ -155,13 +161,21 @@ public final class ElisedDetector {
      * speed × span of them across the edge); where it moves slowly (near the centre of a rotation)
      * only one. Weighting each pixel by 1 / max(1, speed × span) makes every stretch of the edge
      * count the same in the moments, so the segment's extent (√12·σ along the line) and centre
-     * are those of the edge rather than of the smear.
+     * are those of the edge rather than of the smear. The gradient comes times {@code scale}.
      */
-    private float weight(long tUs, double gradient2) {
+    private float weight(long tUs, double scaledGradient2, long scale) {
         long spanUs = tUs - buffer.oldestTimeUs();
         if (spanUs <= 0) return 1f;
-        float slowness = (float) Math.sqrt((float) gradient2);
-        return Math.max(1e-3f, Math.min(1f, slowness / spanUs));
+        float slowness = (float) Math.sqrt((float) scaledGradient2);
+        // 1/scale from a table: one division per event instead of two
+        float invScale = scale < INV.length ? INV[(int) scale] : 1f / scale;
+        return Math.max(1e-3f, Math.min(1f, slowness * invScale / spanUs));
+    }
+
+    /** 1/n for the gradient scales of the 3×3 and 5×5 kernels (products of two tap norms). */
+    private static final float[] INV = new float[1025];
+    static {
+        for (int i = 1; i < INV.length; i++) INV[i] = 1f / i;
     }
 
     /** True when orientation (c2, s2) is within ρ of the region's mean orientation. */
@@ -176,11 +190,10 @@ public final class ElisedDetector {
 
     private void cluster(int idx, int x, int y, long tUs) {
         LevelLineMap m = map;
-        float[] o = m.orient;
-        float c2 = o[4 * idx], s2 = o[4 * idx + 1];
+        float c2 = m.c2(idx), s2 = m.s2(idx);
         // a neighbour needs buffered events and an angle; aerkit: also the event's polarity
         int mask = guardedMerges ? LevelLineMap.HAS_ANGLE | LevelLineMap.POLARITY : LevelLineMap.HAS_ANGLE;
-        int want = LevelLineMap.HAS_ANGLE | (m.state[idx] & mask & LevelLineMap.POLARITY);
+        int want = LevelLineMap.HAS_ANGLE | (m.state(idx) & mask & LevelLineMap.POLARITY);
         double thr = cos2Tolerance;
         int nc = 0;
         SupportRegion best = null;
@@ -192,11 +205,11 @@ public final class ElisedDetector {
             for (int dx = x0; dx <= x1; dx++) {
                 if ((dx | dy) == 0) continue;
                 int q = idx + dy * width + dx;
-                int st = m.state[q];
+                int st = m.state(q);
                 if (st < LevelLineMap.COUNT_ONE || (st & mask) != want) continue;
-                int lab = m.label[q];
+                int lab = m.label(q);
                 if (lab == LevelLineMap.NONE) {
-                    if (c2 * o[4 * q] + s2 * o[4 * q + 1] < thr) continue;
+                    if (c2 * m.c2(q) + s2 * m.s2(q) < thr) continue;
                 } else {
                     // a region is joined on its own orientation, so a stray pixel cannot pull in a region at a corner
                     SupportRegion r = pool.get(lab);
@@ -218,7 +231,7 @@ public final class ElisedDetector {
         }
         for (int i = 0; i < nc; i++) {
             int q = candidates[i];
-            int lab = m.label[q];
+            int lab = m.label(q);
             if (lab == best.index) continue;
             if (lab == LevelLineMap.NONE) {
                 pool.attach(q, candX[i], candY[i], best);

@@ -6,7 +6,7 @@ import java.util.Arrays;
  * The level-line pixel map: for every pixel with buffered events, the number of its events in the
  * buffer, the time of its latest event, its level-line orientation as a doubled-angle unit vector
  * (cos 2ω, sin 2ω) and the support region it belongs to. Members of one support are chained in a
- * doubly linked list through {@link #next}/{@link #prev}, so a support can visit its pixels
+ * doubly linked list through {@link #next(int)}/{@link #prev(int)}, so a support can visit its pixels
  * without a per-support collection.
  *
  * <p>Orientations are stored doubled because a line's orientation is defined modulo 180°: the
@@ -21,22 +21,20 @@ public final class LevelLineMap {
 
     final int width;
     final int height;
-    /**
-     * Per pixel, packed so that one read answers the clustering test: bit 0 the polarity of the
-     * latest event (1 ON), bit 1 "has an angle", bits 2.. the number of its events in the buffer.
-     */
-    final int[] state;
     /** Time of the pixel's latest event, µs. */
     final long[] timeUs;
     /**
-     * Per pixel, 4 floats (one 16-byte group, so one cache line holds all of a pixel's):
-     * cos 2ω, sin 2ω of the level line, the pixel's weight in its region's moments, unused.
+     * Per pixel, one 32-byte group of {@value #CELL} ints, so the per-event path finds all of a
+     * pixel's state in one cache line instead of one line per array: the packed state (bit 0
+     * the polarity of the latest event (1 ON), bit 1 "has an angle", bits 2.. the number of its
+     * events in the buffer), the support label, cos 2ω and sin 2ω of the level line and the
+     * pixel's weight in its region's moments (float bits), the next and previous member of its
+     * support's list.
      */
-    final float[] orient;
-    /** Support index (into the support pool) or {@link #NONE}. */
-    final int[] label;
-    final int[] next;
-    final int[] prev;
+    final int[] cell;
+
+    static final int CELL = 8;
+    private static final int STATE = 0, LABEL = 1, C2 = 2, S2 = 3, W = 4, NEXT = 5, PREV = 6;
 
     static final int POLARITY = 1;
     static final int HAS_ANGLE = 2;
@@ -46,36 +44,50 @@ public final class LevelLineMap {
         this.width = width;
         this.height = height;
         int n = width * height;
-        state = new int[n];
         timeUs = new long[n];
-        orient = new float[4 * n];
-        label = new int[n];
-        next = new int[n];
-        prev = new int[n];
+        cell = new int[CELL * n];
         clear();
     }
 
     public void clear() {
-        Arrays.fill(state, 0);
-        Arrays.fill(label, NONE);
-        Arrays.fill(next, NONE);
-        Arrays.fill(prev, NONE);
+        Arrays.fill(cell, 0);
+        for (int i = 0; i < cell.length; i += CELL) {
+            cell[i + LABEL] = NONE;
+            cell[i + NEXT] = NONE;
+            cell[i + PREV] = NONE;
+        }
     }
+
+    int state(int p) { return cell[CELL * p + STATE]; }
+    void setState(int p, int st) { cell[CELL * p + STATE] = st; }
+    void setLabel(int p, int l) { cell[CELL * p + LABEL] = l; }
+    float c2(int p) { return Float.intBitsToFloat(cell[CELL * p + C2]); }
+    float s2(int p) { return Float.intBitsToFloat(cell[CELL * p + S2]); }
+    float weight(int p) { return Float.intBitsToFloat(cell[CELL * p + W]); }
+    void setOrientation(int p, float c2, float s2) {
+        cell[CELL * p + C2] = Float.floatToRawIntBits(c2);
+        cell[CELL * p + S2] = Float.floatToRawIntBits(s2);
+    }
+    void setWeight(int p, float w) { cell[CELL * p + W] = Float.floatToRawIntBits(w); }
+    int next(int p) { return cell[CELL * p + NEXT]; }
+    void setNext(int p, int q) { cell[CELL * p + NEXT] = q; }
+    int prev(int p) { return cell[CELL * p + PREV]; }
+    void setPrev(int p, int q) { cell[CELL * p + PREV] = q; }
 
     public int width() { return width; }
     public int height() { return height; }
-    public int count(int pixel) { return state[pixel] >>> 2; }
+    public int count(int pixel) { return state(pixel) >>> 2; }
     public long timeUs(int pixel) { return timeUs[pixel]; }
-    public int label(int pixel) { return label[pixel]; }
-    public boolean hasAngle(int pixel) { return (state[pixel] & HAS_ANGLE) != 0; }
+    public int label(int pixel) { return cell[CELL * pixel + LABEL]; }
+    public boolean hasAngle(int pixel) { return (state(pixel) & HAS_ANGLE) != 0; }
 
     /** Polarity of the pixel's latest event. */
-    public boolean on(int pixel) { return (state[pixel] & POLARITY) != 0; }
+    public boolean on(int pixel) { return (state(pixel) & POLARITY) != 0; }
 
     /** Level-line orientation of a pixel in degrees, in [0, 180), or NaN without one. */
     public double angleDeg(int pixel) {
         if (!hasAngle(pixel)) return Double.NaN;
-        double a = Math.toDegrees(0.5 * Math.atan2(orient[4 * pixel + 1], orient[4 * pixel]));
+        double a = Math.toDegrees(0.5 * Math.atan2(s2(pixel), c2(pixel)));
         return a < 0 ? a + 180 : a;
     }
 
@@ -88,13 +100,12 @@ public final class LevelLineMap {
     boolean setAngleFromGradient(int pixel, double gx, double gy) {
         double r2 = gx * gx + gy * gy;
         if (!(r2 > 0)) {
-            state[pixel] &= ~HAS_ANGLE;
+            cell[CELL * pixel + STATE] &= ~HAS_ANGLE;
             return false;
         }
         double inv = 1 / r2;
-        orient[4 * pixel] = (float) ((gy * gy - gx * gx) * inv);
-        orient[4 * pixel + 1] = (float) (-2 * gx * gy * inv);
-        state[pixel] |= HAS_ANGLE;
+        setOrientation(pixel, (float) ((gy * gy - gx * gx) * inv), (float) (-2 * gx * gy * inv));
+        cell[CELL * pixel + STATE] |= HAS_ANGLE;
         return true;
     }
 }

@@ -96,13 +96,13 @@ public final class SupportPool {
     /** Adds pixel p = (x, y) to r (coordinates passed in: the division is costly per event). */
     void attach(int p, int x, int y, SupportRegion r) {
         LevelLineMap m = map;
-        m.label[p] = r.index;
-        m.prev[p] = LevelLineMap.NONE;
-        m.next[p] = r.head;
-        if (r.head != LevelLineMap.NONE) m.prev[r.head] = p;
+        m.setLabel(p, r.index);
+        m.setPrev(p, LevelLineMap.NONE);
+        m.setNext(p, r.head);
+        if (r.head != LevelLineMap.NONE) m.setPrev(r.head, p);
         r.head = p;
         long t = m.timeUs[p];
-        r.accumulate(x, y, t, m.orient[4 * p], m.orient[4 * p + 1], m.orient[4 * p + 2], 1);
+        r.accumulate(x, y, t, m.c2(p), m.s2(p), m.weight(p), 1);
         if (t > r.lastUs) r.lastUs = t;
         if (r.needsRecompute()) r.recompute(m);
     }
@@ -114,13 +114,14 @@ public final class SupportPool {
 
     void detach(int p, int x, int y, long tUs) {
         LevelLineMap m = map;
-        SupportRegion r = regions[m.label[p]];
-        r.accumulate(x, y, m.timeUs[p], m.orient[4 * p], m.orient[4 * p + 1], m.orient[4 * p + 2], -1);
-        int pr = m.prev[p], nx = m.next[p];
-        if (pr != LevelLineMap.NONE) m.next[pr] = nx; else r.head = nx;
-        if (nx != LevelLineMap.NONE) m.prev[nx] = pr;
-        m.label[p] = LevelLineMap.NONE;
-        m.next[p] = m.prev[p] = LevelLineMap.NONE;
+        SupportRegion r = regions[m.label(p)];
+        r.accumulate(x, y, m.timeUs[p], m.c2(p), m.s2(p), m.weight(p), -1);
+        int pr = m.prev(p), nx = m.next(p);
+        if (pr != LevelLineMap.NONE) m.setNext(pr, nx); else r.head = nx;
+        if (nx != LevelLineMap.NONE) m.setPrev(nx, pr);
+        m.setLabel(p, LevelLineMap.NONE);
+        m.setNext(p, LevelLineMap.NONE);
+        m.setPrev(p, LevelLineMap.NONE);
         if (r.count == 0) kill(r, tUs);
         else if (r.needsRecompute()) r.recompute(m);
     }
@@ -133,7 +134,7 @@ public final class SupportPool {
         long birth = Math.min(a.birthUs, b.birthUs);
         int p = small.head;
         while (p != LevelLineMap.NONE) {
-            int nx = map.next[p];
+            int nx = map.next(p);
             detach(p, tUs);
             attach(p, big);
             p = nx;

@@ -140,7 +140,6 @@ public final class SupportRegion {
     /** Recomputes every sum exactly from the member list, with the origin at the centroid. */
     void recompute(LevelLineMap map) {
         int w = map.width;
-        float[] o = map.orient;
         if (m00 > 0) {
             ox += (int) Math.floorDiv(m10, m00);
             oy += (int) Math.floorDiv(m01, m00);
@@ -153,9 +152,9 @@ public final class SupportRegion {
         a0 = a1 = a2 = a3 = a4 = a5 = 0;
         b0 = b1 = b2 = b3 = b4 = b5 = 0;
         cos2Sum = sin2Sum = 0;
-        for (int p = head; p != LevelLineMap.NONE; p = map.next[p]) {
+        for (int p = head; p != LevelLineMap.NONE; p = map.next(p)) {
             int y = p / w;
-            accumulate(p - y * w, y, map.timeUs[p], o[4 * p], o[4 * p + 1], o[4 * p + 2], 1);
+            accumulate(p - y * w, y, map.timeUs[p], map.c2(p), map.s2(p), map.weight(p), 1);
         }
         updatesSinceRecompute = 0;
     }

@@ -17,8 +17,18 @@ import java.util.Arrays;
  * <p>Not thread-safe. No allocation after construction.
  */
 public final class TimestampSurface {
-    /** Time stored in cells that never fired (far in the past, no overflow in differences). */
+    /** Time returned for cells that never fired (far in the past, no overflow in differences). */
     public static final long NEVER = Long.MIN_VALUE / 4;
+
+    /**
+     * Cells hold int µs relative to {@link #epochUs} (half the memory of longs, so a 3×3 window
+     * touches fewer cache lines; exact, as a range of ±2³⁰ µs ≈ ±18 min around the epoch is
+     * kept by moving the epoch when an event falls outside it). A cell that never fired, or
+     * whose time fell out of the range on such a move (18 minutes older than the event, far
+     * beyond any maxAgeUs), holds this.
+     */
+    private static final int NEVER_REL = Integer.MIN_VALUE;
+    private static final long RANGE = 1L << 30;
 
     /** Derivative taps for |dx| = 0, 1, 2 of the 5×5 Sobel kernel: [-1 -2 0 2 1]. */
     private static final int[] DERIV5 = {0, 2, 1};
@@ -31,17 +41,18 @@ public final class TimestampSurface {
     private final int width;
     private final int height;
     private final int stride;
-    private final long[] onUs;
-    private final long[] offUs;
-    private double gx;
-    private double gy;
+    private final int[] onUs;
+    private final int[] offUs;
+    private long epochUs;
+    /** The last gradient as Σ w·dt and Σ w·dx per axis (the divisions are left to who needs them). */
+    private long sumX, normX, sumY, normY;
 
     public TimestampSurface(int width, int height) {
         this.width = width;
         this.height = height;
         stride = width + 2 * PAD;
-        onUs = new long[stride * (height + 2 * PAD)];
-        offUs = new long[stride * (height + 2 * PAD)];
+        onUs = new int[stride * (height + 2 * PAD)];
+        offUs = new int[stride * (height + 2 * PAD)];
         clear();
     }
 
@@ -49,18 +60,38 @@ public final class TimestampSurface {
     public int height() { return height; }
 
     public void clear() {
-        Arrays.fill(onUs, NEVER);
-        Arrays.fill(offUs, NEVER);
+        Arrays.fill(onUs, NEVER_REL);
+        Arrays.fill(offUs, NEVER_REL);
+        epochUs = 0;
     }
 
     /** Stamps an event's time into its polarity's surface. */
     public void update(int x, int y, boolean on, long tUs) {
-        (on ? onUs : offUs)[(y + PAD) * stride + x + PAD] = tUs;
+        long rel = tUs - epochUs;
+        if (rel >= RANGE || rel <= -RANGE) {
+            rebase(tUs);
+            rel = 0;
+        }
+        (on ? onUs : offUs)[(y + PAD) * stride + x + PAD] = (int) rel;
+    }
+
+    /** Moves the epoch to {@code tUs}, re-expressing every cell (O(pixels), once per 18 min of event time at most). */
+    private void rebase(long tUs) {
+        long shift = tUs - epochUs;
+        for (int[] s : new int[][] {onUs, offUs}) {
+            for (int i = 0; i < s.length; i++) {
+                if (s[i] == NEVER_REL) continue;
+                long v = s[i] - shift;
+                s[i] = v <= -RANGE || v >= RANGE ? NEVER_REL : (int) v;
+            }
+        }
+        epochUs = tUs;
     }
 
     /** Latest time at a pixel of one polarity ({@link #NEVER} when it never fired). */
     public long time(int x, int y, boolean on) {
-        return (on ? onUs : offUs)[(y + PAD) * stride + x + PAD];
+        int v = (on ? onUs : offUs)[(y + PAD) * stride + x + PAD];
+        return v == NEVER_REL ? NEVER : epochUs + v;
     }
 
     /**
@@ -71,8 +102,10 @@ public final class TimestampSurface {
      * @return the number of neighbour taps used (0: no gradient; {@link #gx()}, {@link #gy()} are 0)
      */
     public int gradient(int x, int y, boolean on, long tUs, long maxAgeUs, int kernel) {
-        long[] s = on ? onUs : offUs;
+        int[] s = on ? onUs : offUs;
         int c = (y + PAD) * stride + x + PAD;
+        // in epoch-relative time, widened to long: no overflow whatever maxAgeUs
+        tUs -= epochUs;
         long oldest = tUs - maxAgeUs;
         if (kernel != 5) return gradient3(s, c, tUs, oldest);
         long sumX = 0, normX = 0, sumY = 0, normY = 0;
@@ -102,40 +135,50 @@ public final class TimestampSurface {
     /**
      * The 3×3 Sobel, unrolled and branch-free (whether a neighbour is recent enough is data, not
      * control flow: mispredicted branches cost more than the arithmetic here). For each tap, m is
-     * all ones when oldest ≤ t ≤ tUs, else 0; wx = dx·(2 − |dy|), wy = dy·(2 − |dx|).
+     * -1 (all ones) when oldest ≤ t ≤ tUs, else 0, and d the masked time difference; wx = dx·(2 − |dy|),
+     * wy = dy·(2 − |dx|), so the corners weigh 1 on both axes and the sides 2 on one: the norms are
+     * the used corners plus twice the used sides of each axis.
      */
-    private int gradient3(long[] s, int c, long tUs, long oldest) {
+    private int gradient3(int[] s, int c, long tUs, long oldest) {
         int st = stride;
-        long t, d, m;
-        long sumX = 0, normX = 0, sumY = 0, normY = 0, used = 0;
-        t = s[c - st - 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
-        sumX -= d; sumY -= d; normX += m & 1; normY += m & 1; used += m & 1;
-        t = s[c - st]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
-        sumY -= 2 * d; normY += m & 2; used += m & 1;
-        t = s[c - st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
-        sumX += d; sumY -= d; normX += m & 1; normY += m & 1; used += m & 1;
-        t = s[c - 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
-        sumX -= 2 * d; normX += m & 2; used += m & 1;
-        t = s[c + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
-        sumX += 2 * d; normX += m & 2; used += m & 1;
-        t = s[c + st - 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
-        sumX -= d; sumY += d; normX += m & 1; normY += m & 1; used += m & 1;
-        t = s[c + st]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
-        sumY += 2 * d; normY += m & 2; used += m & 1;
-        t = s[c + st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m;
-        sumX += d; sumY += d; normX += m & 1; normY += m & 1; used += m & 1;
-        return finish(sumX, normX, sumY, normY, (int) used);
+        long t, m, nw, n, ne, w, e, sw, so, se, mc, mx, my;
+        t = s[c - st - 1]; mc = ~(((t - oldest) | (tUs - t)) >> 63); nw = (t - tUs) & mc;
+        t = s[c - st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); ne = (t - tUs) & m; mc += m;
+        t = s[c + st - 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); sw = (t - tUs) & m; mc += m;
+        t = s[c + st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); se = (t - tUs) & m; mc += m;
+        t = s[c - 1]; mx = ~(((t - oldest) | (tUs - t)) >> 63); w = (t - tUs) & mx;
+        t = s[c + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); e = (t - tUs) & m; mx += m;
+        t = s[c - st]; my = ~(((t - oldest) | (tUs - t)) >> 63); n = (t - tUs) & my;
+        t = s[c + st]; m = ~(((t - oldest) | (tUs - t)) >> 63); so = (t - tUs) & m; my += m;
+        // the masks are 0 or -1, so their sums are minus the counts of used taps
+        long cross = (se - nw);
+        long sumX = cross + (ne - sw) + 2 * (e - w);
+        long sumY = cross + (sw - ne) + 2 * (so - n);
+        return finish(sumX, -mc - 2 * mx, sumY, -mc - 2 * my, (int) -(mc + mx + my));
     }
 
     private int finish(long sumX, long normX, long sumY, long normY, int used) {
-        gx = normX > 0 ? (double) sumX / normX : 0;
-        gy = normY > 0 ? (double) sumY / normY : 0;
-        return gx == 0 && gy == 0 ? 0 : used;
+        this.sumX = sumX;
+        this.normX = normX;
+        this.sumY = sumY;
+        this.normY = normY;
+        return (sumX | sumY) == 0 ? 0 : used;
     }
 
     /** x component of the last gradient, µs/px. */
-    public double gx() { return gx; }
+    public double gx() { return normX > 0 ? (double) sumX / normX : 0; }
 
     /** y component of the last gradient, µs/px. */
-    public double gy() { return gy; }
+    public double gy() { return normY > 0 ? (double) sumY / normY : 0; }
+
+    /**
+     * The last gradient times {@link #gradientScale()}: the same direction without a division
+     * (the per-event path needs the direction and the length, and divides once for both).
+     */
+    long scaledGx() { return sumX * (normY > 0 ? normY : 1); }
+
+    long scaledGy() { return sumY * (normX > 0 ? normX : 1); }
+
+    /** gx() = scaledGx() / gradientScale(), and likewise for y; at least 1. */
+    long gradientScale() { return (normX > 0 ? normX : 1) * (normY > 0 ? normY : 1); }
 }

@@ -21,14 +21,14 @@ final class WidthSplit {
     void apply(SupportRegion r, SegmentFitter fitter, SupportPool pool, long tUs) {
         LevelLineMap m = map;
         int neg = 0, pos = 0;
-        for (int p = r.head; p != LevelLineMap.NONE; p = m.next[p]) {
+        for (int p = r.head; p != LevelLineMap.NONE; p = m.next(p)) {
             int y = p / width;
             if (fitter.residual(p - y * width, y, m.timeUs[p]) < 0) scratch[neg++] = p; else pos++;
         }
         if (neg == 0 || pos == 0) return;
         int k = 0;
         if (neg > pos) {
-            for (int p = r.head; p != LevelLineMap.NONE; p = m.next[p]) {
+            for (int p = r.head; p != LevelLineMap.NONE; p = m.next(p)) {
                 int y = p / width;
                 if (fitter.residual(p - y * width, y, m.timeUs[p]) >= 0) scratch[k++] = p;
             }
