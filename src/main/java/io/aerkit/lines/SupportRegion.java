@@ -112,14 +112,17 @@ public final class SupportRegion {
         long lx = x - ox;
         long ly = y - oy;
         double xx = (double) (lx * lx), xy = (double) (lx * ly), yy = (double) (ly * ly);
+        double fx = lx, fy = ly;
         double dw = (double) newW - oldW;
-        if (dw != 0) {
-            w00 += dw; w10 += dw * lx; w01 += dw * ly; w20 += dw * xx; w11 += dw * xy; w02 += dw * yy;
-        }
+        // fused multiply-adds (one instruction each, and one rounding instead of two)
+        w00 += dw; w10 = Math.fma(dw, fx, w10); w01 = Math.fma(dw, fy, w01);
+        w20 = Math.fma(dw, xx, w20); w11 = Math.fma(dw, xy, w11); w02 = Math.fma(dw, yy, w02);
         double to = oldUs - tRefUs, tn = newUs - tRefUs;
-        double d1 = tn - to, d2 = tn * tn - to * to;
-        a0 += d1; a1 += d1 * lx; a2 += d1 * ly; a3 += d1 * xx; a4 += d1 * xy; a5 += d1 * yy;
-        b0 += d2; b1 += d2 * lx; b2 += d2 * ly; b3 += d2 * xx; b4 += d2 * xy; b5 += d2 * yy;
+        double d1 = tn - to, d2 = (tn - to) * (tn + to);
+        a0 += d1; a1 = Math.fma(d1, fx, a1); a2 = Math.fma(d1, fy, a2);
+        a3 = Math.fma(d1, xx, a3); a4 = Math.fma(d1, xy, a4); a5 = Math.fma(d1, yy, a5);
+        b0 += d2; b1 = Math.fma(d2, fx, b1); b2 = Math.fma(d2, fy, b2);
+        b3 = Math.fma(d2, xx, b3); b4 = Math.fma(d2, xy, b4); b5 = Math.fma(d2, yy, b5);
         cos2Sum += dc2;
         sin2Sum += ds2;
         if (newUs > lastUs) lastUs = newUs;
