@@ -50,6 +50,9 @@ public final class ElisedDetector {
     private double mergeGapPx = 6;
     private boolean guardedMerges = true;
     private int[] emitOrder = new int[64];
+    /** Members with a pending re-firing (see {@link #flush}); a pixel appears at most once while pending. */
+    private final int[] dirty;
+    private int dirtyCount;
 
     public ElisedDetector(int width, int height, int bufferSize) {
         this.width = width;
@@ -57,6 +60,7 @@ public final class ElisedDetector {
         surface = new TimestampSurface(width, height);
         buffer = new EventRingBuffer(bufferSize);
         map = new LevelLineMap(width, height);
+        dirty = new int[Math.max(1024, Math.min(width * height, 1 << 16))];
         pool = new SupportPool(map);
         widthSplit = new WidthSplit(map);
         collinearMerge = new CollinearMerge(new CollinearMerge.Fit() {
@@ -97,6 +101,7 @@ public final class ElisedDetector {
         buffer.clear();
         map.clear();
         pool.clear();
+        dirtyCount = 0;
     }
 
     /** Processes one event; (x, y) must be inside the sensor. */
@@ -111,7 +116,7 @@ public final class ElisedDetector {
             int st = cell[ec] - LevelLineMap.COUNT_ONE;
             if (st < LevelLineMap.COUNT_ONE) {
                 if (cell[ec + 1] != LevelLineMap.NONE) pool.detach(ev, tUs);
-                st &= ~LevelLineMap.HAS_ANGLE;
+                st &= ~(LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY);
             }
             cell[ec] = st;
         }
@@ -135,24 +140,60 @@ public final class ElisedDetector {
                 float fx = (float) gx, fy = (float) gy;
                 float c2 = (fy * fy - fx * fx) * inv, s2 = -2 * fx * fy * inv;
                 if (accepts(r, c2, s2)) {
-                    float w = compensated ? weight(tUs, r2, scale) : 1f;
-                    r.retime(x, y, m.timeUs[idx], tUs, c2 - Float.intBitsToFloat(cell[c + 2]),
-                            s2 - Float.intBitsToFloat(cell[c + 3]), Float.intBitsToFloat(cell[c + 4]), w);
+                    // the orientation sums are updated now (the clustering test reads them per
+                    // event); the time and weight moments only at the next flush (see flush())
+                    r.cos2Sum += c2 - Float.intBitsToFloat(cell[c + 2]);
+                    r.sin2Sum += s2 - Float.intBitsToFloat(cell[c + 3]);
+                    if (tUs > r.lastUs) r.lastUs = tUs;
                     m.timeUs[idx] = tUs;
                     cell[c + 2] = Float.floatToRawIntBits(c2);
                     cell[c + 3] = Float.floatToRawIntBits(s2);
-                    cell[c + 4] = Float.floatToRawIntBits(w);
-                    if (r.needsRecompute()) r.recompute(m);
+                    cell[c + LevelLineMap.PENDING_W] = Float.floatToRawIntBits(compensated ? weight(tUs, r2, scale) : 1f);
+                    if ((state & LevelLineMap.DIRTY) == 0) {
+                        cell[c] = state | LevelLineMap.DIRTY;
+                        dirty[dirtyCount++] = idx;
+                        if (dirtyCount == dirty.length) flush();
+                    }
                     return;
                 }
             }
             pool.detach(idx, x, y, tUs);
         }
         m.timeUs[idx] = tUs;
-        cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE)) | pol;
+        cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY)) | pol;
         if (!gradient || !m.setAngleFromGradient(idx, gx, gy)) return;
         m.setWeight(idx, compensated ? weight(tUs, r2, scale) : 1f);
         cluster(idx, x, y, tUs);
+    }
+
+    /**
+     * Brings the time and weight moments up to date with the members that fired again since the
+     * last flush. A member typically fires several events while an edge crosses it (one per
+     * contrast step), each of which used to move its contribution in 18 moment sums; now its
+     * latest time and weight are kept in the pixel map and its contribution is moved once, from
+     * the time and weight its region holds to the latest ones, here: at every snapshot (the only
+     * reader of those moments), when the list is full, and, for one pixel, when it leaves its
+     * region. The result is the same sums (up to rounding) at a fraction of the per-event work.
+     */
+    private void flush() {
+        LevelLineMap m = map;
+        int[] cell = m.cell;
+        int w = width;
+        for (int i = 0; i < dirtyCount; i++) {
+            int p = dirty[i];
+            int c = LevelLineMap.CELL * p;
+            int st = cell[c];
+            if ((st & LevelLineMap.DIRTY) == 0) continue;
+            cell[c] = st & ~LevelLineMap.DIRTY;
+            SupportRegion r = pool.get(cell[c + 1]);
+            int y = p / w;
+            float newW = Float.intBitsToFloat(cell[c + LevelLineMap.PENDING_W]);
+            r.retime(p - y * w, y, m.accountedUs[p], m.timeUs[p], 0f, 0f, Float.intBitsToFloat(cell[c + 4]), newW);
+            m.accountedUs[p] = m.timeUs[p];
+            cell[c + 4] = Float.floatToRawIntBits(newW);
+            if (r.needsRecompute()) r.recompute(m);
+        }
+        dirtyCount = 0;
     }
 
     /**
@@ -268,6 +309,7 @@ public final class ElisedDetector {
      * {@code tUs}, in order of id ({@code sink} null: split and merge only).
      */
     public void snapshot(long tUs, SegmentSink sink) {
+        flush();
         for (int i = 0; i < pool.activeCount(); i++) {
             SupportRegion r = pool.active(i);
             if (r.size() < Math.max(3, minNeighbours + 1) || !fit(r, tUs)) continue;

@@ -24,27 +24,36 @@ public final class LevelLineMap {
     /** Time of the pixel's latest event, µs. */
     final long[] timeUs;
     /**
+     * Time of the pixel's event its region's moments hold, µs: equal to {@link #timeUs} except
+     * for a member whose re-firing is pending ({@link #DIRTY}; see {@link ElisedDetector}).
+     */
+    final long[] accountedUs;
+    /**
      * Per pixel, one 32-byte group of {@value #CELL} ints, so the per-event path finds all of a
      * pixel's state in one cache line instead of one line per array: the packed state (bit 0
-     * the polarity of the latest event (1 ON), bit 1 "has an angle", bits 2.. the number of its
+     * the polarity of the latest event (1 ON), bit 1 "has an angle", bit 2 DIRTY, bits 3.. the number of its
      * events in the buffer), the support label, cos 2ω and sin 2ω of the level line and the
      * pixel's weight in its region's moments (float bits), the next and previous member of its
-     * support's list.
+     * support's list, and the weight of a pending re-firing (float bits, valid while DIRTY).
      */
     final int[] cell;
 
     static final int CELL = 8;
     private static final int STATE = 0, LABEL = 1, C2 = 2, S2 = 3, W = 4, NEXT = 5, PREV = 6;
+    static final int PENDING_W = 7;
 
     static final int POLARITY = 1;
     static final int HAS_ANGLE = 2;
-    static final int COUNT_ONE = 4;
+    /** A member fired again and its region's moments do not hold that yet (pending re-time). */
+    static final int DIRTY = 4;
+    static final int COUNT_ONE = 8;
 
     public LevelLineMap(int width, int height) {
         this.width = width;
         this.height = height;
         int n = width * height;
         timeUs = new long[n];
+        accountedUs = new long[n];
         cell = new int[CELL * n];
         clear();
     }
@@ -76,7 +85,7 @@ public final class LevelLineMap {
 
     public int width() { return width; }
     public int height() { return height; }
-    public int count(int pixel) { return state(pixel) >>> 2; }
+    public int count(int pixel) { return state(pixel) >>> 3; }
     public long timeUs(int pixel) { return timeUs[pixel]; }
     public int label(int pixel) { return cell[CELL * pixel + LABEL]; }
     public boolean hasAngle(int pixel) { return (state(pixel) & HAS_ANGLE) != 0; }

@@ -102,6 +102,7 @@ public final class SupportPool {
         if (r.head != LevelLineMap.NONE) m.setPrev(r.head, p);
         r.head = p;
         long t = m.timeUs[p];
+        m.accountedUs[p] = t;
         r.accumulate(x, y, t, m.c2(p), m.s2(p), m.weight(p), 1);
         if (t > r.lastUs) r.lastUs = t;
         if (r.needsRecompute()) r.recompute(m);
@@ -115,7 +116,13 @@ public final class SupportPool {
     void detach(int p, int x, int y, long tUs) {
         LevelLineMap m = map;
         SupportRegion r = regions[m.label(p)];
-        r.accumulate(x, y, m.timeUs[p], m.c2(p), m.s2(p), m.weight(p), -1);
+        r.accumulate(x, y, m.accountedUs[p], m.c2(p), m.s2(p), m.weight(p), -1);
+        int st = m.state(p);
+        if ((st & LevelLineMap.DIRTY) != 0) {
+            // a pending re-firing settles: the pixel leaves with its latest time and weight
+            m.setState(p, st & ~LevelLineMap.DIRTY);
+            m.setWeight(p, Float.intBitsToFloat(m.cell[LevelLineMap.CELL * p + LevelLineMap.PENDING_W]));
+        }
         int pr = m.prev(p), nx = m.next(p);
         if (pr != LevelLineMap.NONE) m.setNext(pr, nx); else r.head = nx;
         if (nx != LevelLineMap.NONE) m.setPrev(nx, pr);

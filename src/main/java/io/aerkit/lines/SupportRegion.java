@@ -140,7 +140,10 @@ public final class SupportRegion {
         return updatesSinceRecompute > 4 * count + 1024;
     }
 
-    /** Recomputes every sum exactly from the member list, with the origin at the centroid. */
+    /**
+     * Recomputes every sum exactly from the member list, with the origin at the centroid (from
+     * the members' accounted times and weights: a pending re-firing stays pending).
+     */
     void recompute(LevelLineMap map) {
         int w = map.width;
         if (m00 > 0) {
@@ -157,7 +160,7 @@ public final class SupportRegion {
         cos2Sum = sin2Sum = 0;
         for (int p = head; p != LevelLineMap.NONE; p = map.next(p)) {
             int y = p / w;
-            accumulate(p - y * w, y, map.timeUs[p], map.c2(p), map.s2(p), map.weight(p), 1);
+            accumulate(p - y * w, y, map.accountedUs[p], map.c2(p), map.s2(p), map.weight(p), 1);
         }
         updatesSinceRecompute = 0;
     }
