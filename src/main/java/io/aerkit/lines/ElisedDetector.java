@@ -50,6 +50,9 @@ public final class ElisedDetector {
     private double mergeGapPx = 6;
     private boolean guardedMerges = true;
     private int[] emitOrder = new int[64];
+    /** Members with a pending re-firing (see {@link #flush}); a pixel appears at most once while pending. */
+    private final int[] dirty;
+    private int dirtyCount;
 
     public ElisedDetector(int width, int height, int bufferSize) {
         this.width = width;
@@ -57,6 +60,7 @@ public final class ElisedDetector {
         surface = new TimestampSurface(width, height);
         buffer = new EventRingBuffer(bufferSize);
         map = new LevelLineMap(width, height);
+        dirty = new int[Math.max(1024, Math.min(width * height, 1 << 16))];
         pool = new SupportPool(map);
         widthSplit = new WidthSplit(map);
         collinearMerge = new CollinearMerge(new CollinearMerge.Fit() {
@@ -97,31 +101,37 @@ public final class ElisedDetector {
         buffer.clear();
         map.clear();
         pool.clear();
+        dirtyCount = 0;
     }
 
     /** Processes one event; (x, y) must be inside the sensor. */
     public void addEvent(long tUs, int x, int y, boolean on) {
         int idx = y * width + x;
         LevelLineMap m = map;
+        int[] cell = m.cell;
         surface.update(x, y, on, tUs);
         int ev = buffer.push(idx, tUs);
         if (ev >= 0) {
-            int st = m.state[ev] - LevelLineMap.COUNT_ONE;
+            int ec = LevelLineMap.CELL * ev;
+            int st = cell[ec] - LevelLineMap.COUNT_ONE;
             if (st < LevelLineMap.COUNT_ONE) {
-                if (m.label[ev] != LevelLineMap.NONE) pool.detach(ev, tUs);
-                st &= ~LevelLineMap.HAS_ANGLE;
+                if (cell[ec + 1] != LevelLineMap.NONE) pool.detach(ev, tUs);
+                st &= ~(LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY);
             }
-            m.state[ev] = st;
+            cell[ec] = st;
         }
+        // one cell holds all of the pixel's state: [state, label, cos 2ω, sin 2ω, weight, next, prev]
+        int c = LevelLineMap.CELL * idx;
         int pol = on ? LevelLineMap.POLARITY : 0;
-        int state = m.state[idx] + LevelLineMap.COUNT_ONE;
-        m.state[idx] = state;
-        float[] o = m.orient;
-        int oi = 4 * idx;
-        boolean gradient = surface.gradient(x, y, on, tUs, maxAgeUs, sobelSize) != 0;
-        double gx = surface.gx(), gy = surface.gy();
+        int state = cell[c] + LevelLineMap.COUNT_ONE;
+        cell[c] = state;
+        TimestampSurface sf = surface;
+        boolean gradient = sf.gradient(x, y, on, tUs, maxAgeUs, sobelSize) != 0;
+        // the gradient times an integer scale: the orientation needs no division, the weight one
+        double gx = sf.scaledGx(), gy = sf.scaledGy();
+        long scale = sf.gradientScale();
         double r2 = gx * gx + gy * gy;
-        int lab = m.label[idx];
+        int lab = cell[c + 1];
         if (lab != LevelLineMap.NONE) {
             SupportRegion r = pool.get(lab);
             if (gradient && r2 > 0 && (!guardedMerges || (state & LevelLineMap.POLARITY) == pol)) {
@@ -130,23 +140,60 @@ public final class ElisedDetector {
                 float fx = (float) gx, fy = (float) gy;
                 float c2 = (fy * fy - fx * fx) * inv, s2 = -2 * fx * fy * inv;
                 if (accepts(r, c2, s2)) {
-                    float w = compensated ? weight(tUs, r2) : 1f;
-                    r.retime(x, y, m.timeUs[idx], tUs, c2 - o[oi], s2 - o[oi + 1], o[oi + 2], w);
+                    // the orientation sums are updated now (the clustering test reads them per
+                    // event); the time and weight moments only at the next flush (see flush())
+                    r.cos2Sum += c2 - Float.intBitsToFloat(cell[c + 2]);
+                    r.sin2Sum += s2 - Float.intBitsToFloat(cell[c + 3]);
+                    if (tUs > r.lastUs) r.lastUs = tUs;
                     m.timeUs[idx] = tUs;
-                    o[oi] = c2;
-                    o[oi + 1] = s2;
-                    o[oi + 2] = w;
-                    if (r.needsRecompute()) r.recompute(m);
+                    cell[c + 2] = Float.floatToRawIntBits(c2);
+                    cell[c + 3] = Float.floatToRawIntBits(s2);
+                    cell[c + LevelLineMap.PENDING_W] = Float.floatToRawIntBits(compensated ? weight(tUs, r2, scale) : 1f);
+                    if ((state & LevelLineMap.DIRTY) == 0) {
+                        cell[c] = state | LevelLineMap.DIRTY;
+                        dirty[dirtyCount++] = idx;
+                        if (dirtyCount == dirty.length) flush();
+                    }
                     return;
                 }
             }
             pool.detach(idx, x, y, tUs);
         }
         m.timeUs[idx] = tUs;
-        m.state[idx] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE)) | pol;
+        cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY)) | pol;
         if (!gradient || !m.setAngleFromGradient(idx, gx, gy)) return;
-        o[oi + 2] = compensated ? weight(tUs, r2) : 1f;
+        m.setWeight(idx, compensated ? weight(tUs, r2, scale) : 1f);
         cluster(idx, x, y, tUs);
+    }
+
+    /**
+     * Brings the time and weight moments up to date with the members that fired again since the
+     * last flush. A member typically fires several events while an edge crosses it (one per
+     * contrast step), each of which used to move its contribution in 18 moment sums; now its
+     * latest time and weight are kept in the pixel map and its contribution is moved once, from
+     * the time and weight its region holds to the latest ones, here: at every snapshot (the only
+     * reader of those moments), when the list is full, and, for one pixel, when it leaves its
+     * region. The result is the same sums (up to rounding) at a fraction of the per-event work.
+     */
+    private void flush() {
+        LevelLineMap m = map;
+        int[] cell = m.cell;
+        int w = width;
+        for (int i = 0; i < dirtyCount; i++) {
+            int p = dirty[i];
+            int c = LevelLineMap.CELL * p;
+            int st = cell[c];
+            if ((st & LevelLineMap.DIRTY) == 0) continue;
+            cell[c] = st & ~LevelLineMap.DIRTY;
+            SupportRegion r = pool.get(cell[c + 1]);
+            int y = p / w;
+            float newW = Float.intBitsToFloat(cell[c + LevelLineMap.PENDING_W]);
+            r.retime(p - y * w, y, m.accountedUs[p], m.timeUs[p], 0f, 0f, Float.intBitsToFloat(cell[c + 4]), newW);
+            m.accountedUs[p] = m.timeUs[p];
+            cell[c + 4] = Float.floatToRawIntBits(newW);
+            if (r.needsRecompute()) r.recompute(m);
+        }
+        dirtyCount = 0;
     }
 
     /**
@@ -155,13 +202,21 @@ public final class ElisedDetector {
      * speed × span of them across the edge); where it moves slowly (near the centre of a rotation)
      * only one. Weighting each pixel by 1 / max(1, speed × span) makes every stretch of the edge
      * count the same in the moments, so the segment's extent (√12·σ along the line) and centre
-     * are those of the edge rather than of the smear.
+     * are those of the edge rather than of the smear. The gradient comes times {@code scale}.
      */
-    private float weight(long tUs, double gradient2) {
+    private float weight(long tUs, double scaledGradient2, long scale) {
         long spanUs = tUs - buffer.oldestTimeUs();
         if (spanUs <= 0) return 1f;
-        float slowness = (float) Math.sqrt((float) gradient2);
-        return Math.max(1e-3f, Math.min(1f, slowness / spanUs));
+        float slowness = (float) Math.sqrt((float) scaledGradient2);
+        // 1/scale from a table: one division per event instead of two
+        float invScale = scale < INV.length ? INV[(int) scale] : 1f / scale;
+        return Math.max(1e-3f, Math.min(1f, slowness * invScale / spanUs));
+    }
+
+    /** 1/n for the gradient scales of the 3×3 and 5×5 kernels (products of two tap norms). */
+    private static final float[] INV = new float[1025];
+    static {
+        for (int i = 1; i < INV.length; i++) INV[i] = 1f / i;
     }
 
     /** True when orientation (c2, s2) is within ρ of the region's mean orientation. */
@@ -176,11 +231,10 @@ public final class ElisedDetector {
 
     private void cluster(int idx, int x, int y, long tUs) {
         LevelLineMap m = map;
-        float[] o = m.orient;
-        float c2 = o[4 * idx], s2 = o[4 * idx + 1];
+        float c2 = m.c2(idx), s2 = m.s2(idx);
         // a neighbour needs buffered events and an angle; aerkit: also the event's polarity
         int mask = guardedMerges ? LevelLineMap.HAS_ANGLE | LevelLineMap.POLARITY : LevelLineMap.HAS_ANGLE;
-        int want = LevelLineMap.HAS_ANGLE | (m.state[idx] & mask & LevelLineMap.POLARITY);
+        int want = LevelLineMap.HAS_ANGLE | (m.state(idx) & mask & LevelLineMap.POLARITY);
         double thr = cos2Tolerance;
         int nc = 0;
         SupportRegion best = null;
@@ -192,11 +246,11 @@ public final class ElisedDetector {
             for (int dx = x0; dx <= x1; dx++) {
                 if ((dx | dy) == 0) continue;
                 int q = idx + dy * width + dx;
-                int st = m.state[q];
+                int st = m.state(q);
                 if (st < LevelLineMap.COUNT_ONE || (st & mask) != want) continue;
-                int lab = m.label[q];
+                int lab = m.label(q);
                 if (lab == LevelLineMap.NONE) {
-                    if (c2 * o[4 * q] + s2 * o[4 * q + 1] < thr) continue;
+                    if (c2 * m.c2(q) + s2 * m.s2(q) < thr) continue;
                 } else {
                     // a region is joined on its own orientation, so a stray pixel cannot pull in a region at a corner
                     SupportRegion r = pool.get(lab);
@@ -218,7 +272,7 @@ public final class ElisedDetector {
         }
         for (int i = 0; i < nc; i++) {
             int q = candidates[i];
-            int lab = m.label[q];
+            int lab = m.label(q);
             if (lab == best.index) continue;
             if (lab == LevelLineMap.NONE) {
                 pool.attach(q, candX[i], candY[i], best);
@@ -255,6 +309,7 @@ public final class ElisedDetector {
      * {@code tUs}, in order of id ({@code sink} null: split and merge only).
      */
     public void snapshot(long tUs, SegmentSink sink) {
+        flush();
         for (int i = 0; i < pool.activeCount(); i++) {
             SupportRegion r = pool.active(i);
             if (r.size() < Math.max(3, minNeighbours + 1) || !fit(r, tUs)) continue;
