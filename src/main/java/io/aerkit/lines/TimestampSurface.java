@@ -78,14 +78,17 @@ public final class TimestampSurface {
     /** Moves the epoch to {@code tUs}, re-expressing every cell (O(pixels), once per 18 min of event time at most). */
     private void rebase(long tUs) {
         long shift = tUs - epochUs;
-        for (int[] s : new int[][] {onUs, offUs}) {
-            for (int i = 0; i < s.length; i++) {
-                if (s[i] == NEVER_REL) continue;
-                long v = s[i] - shift;
-                s[i] = v <= -RANGE || v >= RANGE ? NEVER_REL : (int) v;
-            }
-        }
+        shift(onUs, shift);
+        shift(offUs, shift);
         epochUs = tUs;
+    }
+
+    private static void shift(int[] s, long shift) {
+        for (int i = 0; i < s.length; i++) {
+            if (s[i] == NEVER_REL) continue;
+            long v = s[i] - shift;
+            s[i] = v <= -RANGE || v >= RANGE ? NEVER_REL : (int) v;
+        }
     }
 
     /** Latest time at a pixel of one polarity ({@link #NEVER} when it never fired). */
