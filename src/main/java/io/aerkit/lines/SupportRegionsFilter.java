@@ -1,0 +1,149 @@
+package io.aerkit.lines;
+
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.pipeline.AbstractEventFilter;
+import io.aerkit.pipeline.Parameter.ChoiceParam;
+import io.aerkit.pipeline.Parameter.DoubleParam;
+import io.aerkit.pipeline.Parameter.IntParam;
+import io.aerkit.pipeline.Parameter.LongParam;
+
+import java.util.Arrays;
+import java.util.List;
+
+/**
+ * The {@code support-regions} filter: ELiSeD's clustering on its own. The last {@code bufferSize}
+ * events ({@link EventRingBuffer}) are grouped into 8-connected support regions of similar
+ * level-line orientation ({@link ElisedDetector}: timestamp-surface Sobel, {@link LevelLineMap},
+ * {@link SupportRegion}s with incremental moments, width split and merges at each snapshot), and
+ * every {@code snapshotUs} of event time each region of at least {@code minSupport} pixels is
+ * published as its moment ellipse ({@link RegionSnapshot}: centroid, orientation of the major
+ * axis, length √(12·λmax) and width √(12·λmin) from the exact spatial moments, support). No
+ * segment fit and no lag compensation: the ellipse is the region's pixels as they are in the
+ * buffer. An analyser: every event passes; events outside the sensor are not analysed and are
+ * counted as "outside_sensor".
+ */
+public final class SupportRegionsFilter extends AbstractEventFilter {
+    private final IntParam bufferSize = params.intParam("bufferSize", 8000, 16, 4_000_000, "events",
+            "Events kept in the count-based buffer");
+    private final DoubleParam toleranceDeg = params.doubleParam("toleranceDeg", 22.5, 1, 90, "°",
+            "Angle tolerance for joining a neighbour or region");
+    private final ChoiceParam sobelSize = params.choiceParam("sobelSize", "3", List.of("3", "5"),
+            "Sobel kernel for the level-line angle");
+    private final LongParam maxAgeUs = params.longParam("maxAgeUs", 40_000, 1, 60_000_000, "µs",
+            "Neighbours older than this are ignored in the gradient");
+    private final IntParam minNeighbours = params.intParam("minNeighbours", 2, 1, 8, "px",
+            "Candidate neighbours needed to found a new region");
+    private final IntParam minSupport = params.intParam("minSupport", 10, 3, 1_000_000, "px",
+            "Pixels a region needs to be published");
+    private final DoubleParam widthToSplitPx = params.doubleParam("widthToSplitPx", 15, 1, 10_000, "px",
+            "Regions wider than this (residual width of a line fit) are split along their line");
+    private final ChoiceParam clustering = params.choiceParam("clustering", "aerkit", List.of("aerkit", "paper"),
+            "aerkit: polarity-aware, guarded and collinear merges; paper: all candidates join the oldest");
+    private final LongParam snapshotUs = params.longParam("snapshotUs", 5000, 1, 60_000_000, "µs",
+            "Event time between two published snapshots of the regions");
+
+    private ElisedDetector detector;
+    private long nextSnapshotUs;
+    private boolean started;
+
+    public SupportRegionsFilter() {
+        super("support-regions", "ELiSeD support regions (level-line clusters of buffered events) as moment ellipses; passes events");
+        results.declare(RegionSnapshot.KIND);
+    }
+
+    @Override
+    protected void onInitialize(SensorGeometry g) {
+        detector = null;
+        reset();
+    }
+
+    @Override
+    public void reset() {
+        if (!isInitialized()) return;
+        if (detector == null || detector.bufferSize() != bufferSize.get()) {
+            detector = new ElisedDetector(geometry().width(), geometry().height(), bufferSize.get());
+        }
+        detector.clear();
+        started = false;
+    }
+
+    @Override
+    public EventPacket filterPacket(EventPacket in) {
+        if (detector == null) throw new IllegalStateException("support-regions was not initialised with a sensor geometry");
+        int n = in.size();
+        if (n == 0) return in;
+        if (detector.bufferSize() != bufferSize.get()) reset();
+        ElisedDetector d = detector;
+        d.setToleranceDeg(toleranceDeg.get());
+        d.setSobelSize(Integer.parseInt(sobelSize.get()));
+        d.setMaxAgeUs(maxAgeUs.get());
+        d.setMinNeighbours(minNeighbours.get());
+        d.setMinSupport(minSupport.get());
+        d.setWidthToSplitPx(widthToSplitPx.get());
+        d.setGuardedMerges(clustering.get().equals("aerkit"));
+        // the width split measures the plain (buffer) width: these are the buffer's regions
+        d.setCompensated(false);
+        long period = snapshotUs.get();
+        long[] t = in.timestamps();
+        short[] xs = in.xs();
+        short[] ys = in.ys();
+        byte[] ps = in.polarities();
+        int w = geometry().width(), h = geometry().height();
+        int outside = 0;
+        long next = nextSnapshotUs;
+        for (int i = in.offset(), end = i + n; i < end; i++) {
+            long ti = t[i];
+            if (!started) {
+                next = (Math.floorDiv(ti, period) + 1) * period;
+                started = true;
+            }
+            if (ti >= next) {
+                snapshot(next);
+                next = ti >= next + period ? (Math.floorDiv(ti, period) + 1) * period : next + period;
+            }
+            int x = xs[i] & 0xFFFF, y = ys[i] & 0xFFFF;
+            if (x >= w || y >= h) { outside++; continue; }
+            d.addEvent(ti, x, y, ps[i] != 0);
+        }
+        nextSnapshotUs = next;
+        if (outside > 0) drops.add("outside_sensor", outside);
+        return in;
+    }
+
+    /** Splits and merges (as ELiSeD does at its snapshots), then publishes the regions' ellipses by id. */
+    private void snapshot(long tUs) {
+        ElisedDetector d = detector;
+        d.snapshot(tUs, null);
+        if (!results.hasListeners(RegionSnapshot.KIND)) return;
+        SupportPool pool = d.regions();
+        int min = minSupport.get();
+        int k = 0;
+        SupportRegion[] live = new SupportRegion[pool.activeCount()];
+        for (int i = 0; i < pool.activeCount(); i++) {
+            SupportRegion r = pool.active(i);
+            if (r.size() >= min) live[k++] = r;
+        }
+        live = Arrays.copyOf(live, k);
+        Arrays.sort(live, (a, b) -> Long.compare(a.id(), b.id()));
+        long[] ids = new long[k];
+        double[] geom = new double[5 * k];
+        int[] support = new int[k];
+        for (int i = 0; i < k; i++) {
+            SupportRegion r = live[i];
+            ids[i] = r.id();
+            support[i] = r.size();
+            double m00 = r.m00;
+            double mx = r.m10 / m00, my = r.m01 / m00;
+            double cxx = r.m20 / m00 - mx * mx, cxy = r.m11 / m00 - mx * my, cyy = r.m02 / m00 - my * my;
+            double half = 0.5 * (cxx + cyy), root = Math.sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
+            double angle = Math.toDegrees(0.5 * Math.atan2(2 * cxy, cxx - cyy));
+            geom[5 * i] = r.centroidX();
+            geom[5 * i + 1] = r.centroidY();
+            geom[5 * i + 2] = angle < 0 ? angle + 180 : angle;
+            geom[5 * i + 3] = Math.sqrt(12 * (half + root));
+            geom[5 * i + 4] = Math.sqrt(12 * Math.max(0, half - root));
+        }
+        results.publish(RegionSnapshot.KIND, new RegionSnapshot(tUs, ids, geom, support));
+    }
+}
