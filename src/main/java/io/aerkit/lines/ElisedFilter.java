@@ -47,8 +47,9 @@ public final class ElisedFilter extends AbstractEventFilter {
             "Collinear regions with at most this gap along the line are merged (0: never)");
 
     private ElisedDetector detector;
-    private long nextSnapshotUs;
-    private boolean started;
+    private final SnapshotFeeder feeder = new SnapshotFeeder();
+    /** Cached, so that feeding a packet allocates no lambda. */
+    private final java.util.function.LongConsumer snapshotSink = this::snapshot;
     private final Collector collector = new Collector();
 
     public ElisedFilter() {
@@ -69,7 +70,7 @@ public final class ElisedFilter extends AbstractEventFilter {
             detector = new ElisedDetector(geometry().width(), geometry().height(), bufferSize.get());
         }
         detector.clear();
-        started = false;
+        feeder.reset();
     }
 
     /** The detector (for tests and tools that want the regions themselves). */
@@ -97,28 +98,7 @@ public final class ElisedFilter extends AbstractEventFilter {
         applyParameters();
         ElisedDetector d = detector;
         long period = snapshotUs.get();
-        long[] t = in.timestamps();
-        short[] xs = in.xs();
-        short[] ys = in.ys();
-        byte[] ps = in.polarities();
-        int w = geometry().width(), h = geometry().height();
-        int outside = 0;
-        long next = nextSnapshotUs;
-        for (int i = in.offset(), end = i + n; i < end; i++) {
-            long ti = t[i];
-            if (!started) {
-                next = (Math.floorDiv(ti, period) + 1) * period;
-                started = true;
-            }
-            if (ti >= next) {
-                snapshot(next);
-                next = ti >= next + period ? (Math.floorDiv(ti, period) + 1) * period : next + period;
-            }
-            int x = xs[i] & 0xFFFF, y = ys[i] & 0xFFFF;
-            if (x >= w || y >= h) { outside++; continue; }
-            d.addEvent(ti, x, y, ps[i] != 0);
-        }
-        nextSnapshotUs = next;
+        int outside = feeder.feed(in, geometry().width(), geometry().height(), period, d, snapshotSink);
         if (outside > 0) drops.add("outside_sensor", outside);
         return in;
     }

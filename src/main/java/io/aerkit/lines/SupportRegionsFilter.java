@@ -44,8 +44,9 @@ public final class SupportRegionsFilter extends AbstractEventFilter {
             "Event time between two published snapshots of the regions");
 
     private ElisedDetector detector;
-    private long nextSnapshotUs;
-    private boolean started;
+    private final SnapshotFeeder feeder = new SnapshotFeeder();
+    /** Cached, so that feeding a packet allocates no lambda. */
+    private final java.util.function.LongConsumer snapshotSink = this::snapshot;
 
     public SupportRegionsFilter() {
         super("support-regions", "ELiSeD support regions (level-line clusters of buffered events) as moment ellipses; passes events");
@@ -65,7 +66,7 @@ public final class SupportRegionsFilter extends AbstractEventFilter {
             detector = new ElisedDetector(geometry().width(), geometry().height(), bufferSize.get());
         }
         detector.clear();
-        started = false;
+        feeder.reset();
     }
 
     @Override
@@ -85,28 +86,7 @@ public final class SupportRegionsFilter extends AbstractEventFilter {
         // the width split measures the plain (buffer) width: these are the buffer's regions
         d.setCompensated(false);
         long period = snapshotUs.get();
-        long[] t = in.timestamps();
-        short[] xs = in.xs();
-        short[] ys = in.ys();
-        byte[] ps = in.polarities();
-        int w = geometry().width(), h = geometry().height();
-        int outside = 0;
-        long next = nextSnapshotUs;
-        for (int i = in.offset(), end = i + n; i < end; i++) {
-            long ti = t[i];
-            if (!started) {
-                next = (Math.floorDiv(ti, period) + 1) * period;
-                started = true;
-            }
-            if (ti >= next) {
-                snapshot(next);
-                next = ti >= next + period ? (Math.floorDiv(ti, period) + 1) * period : next + period;
-            }
-            int x = xs[i] & 0xFFFF, y = ys[i] & 0xFFFF;
-            if (x >= w || y >= h) { outside++; continue; }
-            d.addEvent(ti, x, y, ps[i] != 0);
-        }
-        nextSnapshotUs = next;
+        int outside = feeder.feed(in, geometry().width(), geometry().height(), period, d, snapshotSink);
         if (outside > 0) drops.add("outside_sensor", outside);
         return in;
     }

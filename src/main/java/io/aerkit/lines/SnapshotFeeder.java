@@ -1,0 +1,54 @@
+package io.aerkit.lines;
+
+import io.aerkit.event.EventPacket;
+
+import java.util.function.LongConsumer;
+
+/**
+ * Feeds a packet's events to an {@link ElisedDetector} and asks for a snapshot at every multiple
+ * of the period of event time that the stream passes (one only across a gap with no events), so
+ * snapshots depend on event time alone, never on how the stream is cut into packets. Shared by
+ * the filters built on the detector.
+ */
+final class SnapshotFeeder {
+    private long nextUs;
+    private boolean started;
+
+    /** Forgets the snapshot clock (the next event starts it again). */
+    void reset() { started = false; }
+
+    /**
+     * Adds every event of {@code in} inside the {@code width × height} sensor to {@code d}, calling
+     * {@code snapshot} with each snapshot time before the first event at or after it.
+     *
+     * @return the number of events outside the sensor (not analysed)
+     */
+    int feed(EventPacket in, int width, int height, long periodUs, ElisedDetector d, LongConsumer snapshot) {
+        long[] t = in.timestamps();
+        short[] xs = in.xs();
+        short[] ys = in.ys();
+        byte[] ps = in.polarities();
+        int outside = 0;
+        long next = nextUs;
+        for (int i = in.offset(), end = i + in.size(); i < end; i++) {
+            long ti = t[i];
+            if (!started) {
+                next = (Math.floorDiv(ti, periodUs) + 1) * periodUs;
+                started = true;
+            }
+            if (ti >= next) {
+                snapshot.accept(next);
+                next = ti >= next + periodUs ? (Math.floorDiv(ti, periodUs) + 1) * periodUs : next + periodUs;
+            }
+            int x = xs[i] & 0xFFFF;
+            int y = ys[i] & 0xFFFF;
+            if (x >= width || y >= height) {
+                outside++;
+                continue;
+            }
+            d.addEvent(ti, x, y, ps[i] != 0);
+        }
+        nextUs = next;
+        return outside;
+    }
+}
