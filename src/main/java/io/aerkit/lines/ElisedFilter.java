@@ -5,7 +5,6 @@ import io.aerkit.event.SensorGeometry;
 import io.aerkit.pipeline.AbstractEventFilter;
 import io.aerkit.pipeline.Parameter.ChoiceParam;
 import io.aerkit.pipeline.Parameter.DoubleParam;
-import io.aerkit.pipeline.Parameter.IntParam;
 import io.aerkit.pipeline.Parameter.LongParam;
 
 import java.util.List;
@@ -20,27 +19,12 @@ import java.util.List;
  * <p>Parameters take effect at the next packet; a new {@code bufferSize} clears the detector.
  */
 public final class ElisedFilter extends AbstractEventFilter {
-    private final IntParam bufferSize = params.intParam("bufferSize", 8000, 16, 4_000_000, "events",
-            "Events kept in the count-based buffer (paper 2500-8000)");
-    private final DoubleParam toleranceDeg = params.doubleParam("toleranceDeg", 22.5, 1, 90, "°",
-            "Angle tolerance rho for joining a neighbour or region (paper 23, jAER 22.5)");
-    private final ChoiceParam sobelSize = params.choiceParam("sobelSize", "3", List.of("3", "5"),
-            "Sobel kernel for the level-line angle: 3 (paper) or 5 (jAER), normalised by the taps used");
-    private final LongParam maxAgeUs = params.longParam("maxAgeUs", 40_000, 1, 60_000_000, "µs",
-            "Neighbours older than this are ignored in the gradient (jAER 40 ms)");
-    private final IntParam minNeighbours = params.intParam("minNeighbours", 2, 1, 8, "px",
-            "Candidate neighbours needed to found a new support region");
-    private final IntParam minSupport = params.intParam("minSupport", 10, 3, 1_000_000, "px",
-            "Support pixels a region needs before its segment is reported");
-    private final DoubleParam widthToSplitPx = params.doubleParam("widthToSplitPx", 4, 1, 10_000, "px",
-            "Regions wider than this are split along their line (residual width of the fit; the paper used 15 with the plain fit)");
+    private final DetectorParameters common = new DetectorParameters(params, 4);
     private final LongParam snapshotUs = params.longParam("snapshotUs", 1000, 1, 60_000_000, "µs",
             "Event time between two snapshots of the current segments");
     private final ChoiceParam fit = params.choiceParam("fit", "compensated", List.of("compensated", "plain"),
             "compensated: the edge at the snapshot time (moving-line fit); plain: the paper's moment fit over the buffer");
 
-    private final ChoiceParam clustering = params.choiceParam("clustering", "aerkit", List.of("aerkit", "paper"),
-            "aerkit: established regions merge only when on one line, collinear regions join; paper: all candidates join the oldest");
     private final DoubleParam mergeDistancePx = params.doubleParam("mergeDistancePx", 3.5, 0, 1000, "px",
             "Regions are on one line when within this distance of each other's line (jAER maxDistance)");
     private final DoubleParam mergeGapPx = params.doubleParam("mergeGapPx", 6, 0, 10_000, "px",
@@ -59,15 +43,15 @@ public final class ElisedFilter extends AbstractEventFilter {
 
     @Override
     protected void onInitialize(SensorGeometry g) {
-        detector = new ElisedDetector(g.width(), g.height(), bufferSize.get());
+        detector = new ElisedDetector(g.width(), g.height(), common.bufferSize.get());
         reset();
     }
 
     @Override
     public void reset() {
         if (detector == null) return;
-        if (detector.bufferSize() != bufferSize.get()) {
-            detector = new ElisedDetector(geometry().width(), geometry().height(), bufferSize.get());
+        if (detector.bufferSize() != common.bufferSize.get()) {
+            detector = new ElisedDetector(geometry().width(), geometry().height(), common.bufferSize.get());
         }
         detector.clear();
         feeder.reset();
@@ -77,15 +61,9 @@ public final class ElisedFilter extends AbstractEventFilter {
     public ElisedDetector detector() { return detector; }
 
     private void applyParameters() {
-        if (detector.bufferSize() != bufferSize.get()) reset();
-        detector.setToleranceDeg(toleranceDeg.get());
-        detector.setSobelSize(Integer.parseInt(sobelSize.get()));
-        detector.setMaxAgeUs(maxAgeUs.get());
-        detector.setMinNeighbours(minNeighbours.get());
-        detector.setMinSupport(minSupport.get());
-        detector.setWidthToSplitPx(widthToSplitPx.get());
+        if (detector.bufferSize() != common.bufferSize.get()) reset();
+        common.applyTo(detector);
         detector.setCompensated(fit.get().equals("compensated"));
-        detector.setGuardedMerges(clustering.get().equals("aerkit"));
         detector.setMergeDistancePx(mergeDistancePx.get());
         detector.setMergeGapPx(mergeGapPx.get());
     }

@@ -3,13 +3,9 @@ package io.aerkit.lines;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.pipeline.AbstractEventFilter;
-import io.aerkit.pipeline.Parameter.ChoiceParam;
-import io.aerkit.pipeline.Parameter.DoubleParam;
-import io.aerkit.pipeline.Parameter.IntParam;
 import io.aerkit.pipeline.Parameter.LongParam;
 
 import java.util.Arrays;
-import java.util.List;
 
 /**
  * The {@code support-regions} filter: ELiSeD's clustering on its own. The last {@code bufferSize}
@@ -24,22 +20,7 @@ import java.util.List;
  * counted as "outside_sensor".
  */
 public final class SupportRegionsFilter extends AbstractEventFilter {
-    private final IntParam bufferSize = params.intParam("bufferSize", 8000, 16, 4_000_000, "events",
-            "Events kept in the count-based buffer");
-    private final DoubleParam toleranceDeg = params.doubleParam("toleranceDeg", 22.5, 1, 90, "°",
-            "Angle tolerance for joining a neighbour or region");
-    private final ChoiceParam sobelSize = params.choiceParam("sobelSize", "3", List.of("3", "5"),
-            "Sobel kernel for the level-line angle");
-    private final LongParam maxAgeUs = params.longParam("maxAgeUs", 40_000, 1, 60_000_000, "µs",
-            "Neighbours older than this are ignored in the gradient");
-    private final IntParam minNeighbours = params.intParam("minNeighbours", 2, 1, 8, "px",
-            "Candidate neighbours needed to found a new region");
-    private final IntParam minSupport = params.intParam("minSupport", 10, 3, 1_000_000, "px",
-            "Pixels a region needs to be published");
-    private final DoubleParam widthToSplitPx = params.doubleParam("widthToSplitPx", 15, 1, 10_000, "px",
-            "Regions wider than this (residual width of a line fit) are split along their line");
-    private final ChoiceParam clustering = params.choiceParam("clustering", "aerkit", List.of("aerkit", "paper"),
-            "aerkit: polarity-aware, guarded and collinear merges; paper: all candidates join the oldest");
+    private final DetectorParameters common = new DetectorParameters(params, 15);
     private final LongParam snapshotUs = params.longParam("snapshotUs", 5000, 1, 60_000_000, "µs",
             "Event time between two published snapshots of the regions");
 
@@ -62,8 +43,8 @@ public final class SupportRegionsFilter extends AbstractEventFilter {
     @Override
     public void reset() {
         if (!isInitialized()) return;
-        if (detector == null || detector.bufferSize() != bufferSize.get()) {
-            detector = new ElisedDetector(geometry().width(), geometry().height(), bufferSize.get());
+        if (detector == null || detector.bufferSize() != common.bufferSize.get()) {
+            detector = new ElisedDetector(geometry().width(), geometry().height(), common.bufferSize.get());
         }
         detector.clear();
         feeder.reset();
@@ -74,15 +55,9 @@ public final class SupportRegionsFilter extends AbstractEventFilter {
         if (detector == null) throw new IllegalStateException("support-regions was not initialised with a sensor geometry");
         int n = in.size();
         if (n == 0) return in;
-        if (detector.bufferSize() != bufferSize.get()) reset();
+        if (detector.bufferSize() != common.bufferSize.get()) reset();
         ElisedDetector d = detector;
-        d.setToleranceDeg(toleranceDeg.get());
-        d.setSobelSize(Integer.parseInt(sobelSize.get()));
-        d.setMaxAgeUs(maxAgeUs.get());
-        d.setMinNeighbours(minNeighbours.get());
-        d.setMinSupport(minSupport.get());
-        d.setWidthToSplitPx(widthToSplitPx.get());
-        d.setGuardedMerges(clustering.get().equals("aerkit"));
+        common.applyTo(d);
         // the width split measures the plain (buffer) width: these are the buffer's regions
         d.setCompensated(false);
         long period = snapshotUs.get();
@@ -97,7 +72,7 @@ public final class SupportRegionsFilter extends AbstractEventFilter {
         d.snapshot(tUs, null);
         if (!results.hasListeners(RegionSnapshot.KIND)) return;
         SupportPool pool = d.regions();
-        int min = minSupport.get();
+        int min = common.minSupport.get();
         int k = 0;
         SupportRegion[] live = new SupportRegion[pool.activeCount()];
         for (int i = 0; i < pool.activeCount(); i++) {

@@ -1,0 +1,56 @@
+package io.aerkit.lines;
+
+import io.aerkit.pipeline.Parameter.ChoiceParam;
+import io.aerkit.pipeline.Parameter.DoubleParam;
+import io.aerkit.pipeline.Parameter.IntParam;
+import io.aerkit.pipeline.Parameter.LongParam;
+import io.aerkit.pipeline.Parameters;
+
+import java.util.List;
+
+/**
+ * The parameters of an {@link ElisedDetector} that every filter built on it offers (buffer,
+ * gradient, clustering, split), declared once on the filter's {@link Parameters} and applied to
+ * the detector at each packet.
+ */
+final class DetectorParameters {
+    final IntParam bufferSize;
+    final DoubleParam toleranceDeg;
+    final ChoiceParam sobelSize;
+    final LongParam maxAgeUs;
+    final IntParam minNeighbours;
+    final IntParam minSupport;
+    final DoubleParam widthToSplitPx;
+    final ChoiceParam clustering;
+
+    /** @param widthToSplitDefaultPx the filter's default split width (depends on what it measures) */
+    DetectorParameters(Parameters params, double widthToSplitDefaultPx) {
+        bufferSize = params.intParam("bufferSize", 8000, 16, 4_000_000, "events",
+                "Events kept in the count-based buffer (paper 2500-8000)");
+        toleranceDeg = params.doubleParam("toleranceDeg", 22.5, 1, 90, "°",
+                "Angle tolerance rho for joining a neighbour or region (paper 23, jAER 22.5)");
+        sobelSize = params.choiceParam("sobelSize", "3", List.of("3", "5"),
+                "Sobel kernel for the level-line angle: 3 (paper) or 5 (jAER), normalised by the taps used");
+        maxAgeUs = params.longParam("maxAgeUs", 40_000, 1, 60_000_000, "µs",
+                "Neighbours older than this are ignored in the gradient (jAER 40 ms)");
+        minNeighbours = params.intParam("minNeighbours", 2, 1, 8, "px",
+                "Candidate neighbours needed to found a new support region");
+        minSupport = params.intParam("minSupport", 10, 3, 1_000_000, "px",
+                "Support pixels a region needs before it is reported");
+        widthToSplitPx = params.doubleParam("widthToSplitPx", widthToSplitDefaultPx, 1, 10_000, "px",
+                "Regions wider than this (residual width of a line fit) are split along their line (paper 15)");
+        clustering = params.choiceParam("clustering", "aerkit", List.of("aerkit", "paper"),
+                "aerkit: polarity-aware, established regions merge only when on one line; paper: all candidates join the oldest");
+    }
+
+    /** Sets the current values on {@code d} (the buffer size is the caller's: it needs a new detector). */
+    void applyTo(ElisedDetector d) {
+        d.setToleranceDeg(toleranceDeg.get());
+        d.setSobelSize(Integer.parseInt(sobelSize.get()));
+        d.setMaxAgeUs(maxAgeUs.get());
+        d.setMinNeighbours(minNeighbours.get());
+        d.setMinSupport(minSupport.get());
+        d.setWidthToSplitPx(widthToSplitPx.get());
+        d.setGuardedMerges(clustering.get().equals("aerkit"));
+    }
+}
