@@ -67,9 +67,11 @@ final class ConvertCommand implements Callable<Integer> {
         long triggers = 0;
         String source;
         String dropped;
+        RecordingWriter writer;
         try (RecordingReader r = Formats.open(in, formatOptions.apply(ReadOptions.byCount(1 << 16)));
              RecordingWriter w = target.openWriter(out, new WriteOptions(r.geometry(), c, formatOptions.map()))) {
             source = r.format();
+            writer = w;
             Batch b = new Batch();
             while (r.read(b)) {
                 w.write(b);
@@ -80,10 +82,12 @@ final class ConvertCommand implements Callable<Integer> {
             }
             dropped = r.dropped().asMap().isEmpty() ? "" : "; the reader dropped " + r.dropped();
         }
+        // what the output format cannot hold (e.g. triggers in an ECD folder) is reported, not lost quietly
+        String skipped = writer.skipped().asMap().isEmpty() ? "" : "; " + target.name() + " cannot hold " + writer.skipped();
         PrintWriter o = spec.commandLine().getOut();
-        o.printf(Locale.ROOT, "%s (%s) -> %s (%s%s): %,d events, %,d frames, %,d IMU samples, %,d triggers%s%n",
+        o.printf(Locale.ROOT, "%s (%s) -> %s (%s%s): %,d events, %,d frames, %,d IMU samples, %,d triggers%s%s%n",
                 in, source, out, target.name(), target.name().equals("AEDAT4.0") ? ", " + c : "",
-                events, frames, imu, triggers, dropped);
+                events, frames, imu, triggers, dropped, skipped);
         return 0;
     }
 }

@@ -85,6 +85,15 @@ class CliTest {
     }
 
     @Test
+    void convertReportsWhatTheTargetFormatCannotHold(@org.junit.jupiter.api.io.TempDir java.nio.file.Path tmp) {
+        java.nio.file.Path real = java.nio.file.Path.of("../shared/data/real/aestream_davis.aedat4");
+        org.junit.jupiter.api.Assumptions.assumeTrue(java.nio.file.Files.exists(real), "skipped: ../shared/data is absent");
+        Out r = cli("convert", real.toString(), tmp.resolve("ecd").toString(), "--format", "ECD");
+        assertEquals(0, r.code(), r.err());
+        assertTrue(r.out().contains("15 triggers") && r.out().contains("ECD cannot hold") && r.out().contains("triggers=15"), r.out());
+    }
+
+    @Test
     void unknownOptionIsUsageError() {
         Out r = cli("run", "--bogus");
         assertEquals(2, r.code());
