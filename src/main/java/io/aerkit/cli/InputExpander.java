@@ -93,14 +93,14 @@ final class InputExpander {
         for (FormatProvider f : Formats.providers()) {
             for (String e : f.extensions()) if (n.endsWith("." + e)) return true;
         }
-        return n.endsWith(".aedat") || n.endsWith(".aedat4") || n.endsWith(".dat") || n.endsWith(".raw");
+        return false;
     }
 
     /** True when some reader recognises the path (directories: only formats that are folders). */
     static boolean isRecording(Path p) {
         try {
-            FormatProvider f = Formats.detect(p);
-            return f != null;
+            Formats.detect(p);
+            return true;
         } catch (IOException e) {
             return false;
         }

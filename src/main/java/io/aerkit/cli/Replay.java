@@ -58,6 +58,8 @@ final class Replay {
         Map<String, Object> readerInfo = new LinkedHashMap<>();
         List<Path> files;
         List<String> renders = new ArrayList<>();
+        List<String> plotFiles = List.of();
+        Map<String, Object> histograms = Map.of();
         try (RecordingReader reader = Formats.open(input, options)) {
             SensorGeometry g = reader.geometry();
             chain.initialize(g);
@@ -88,8 +90,8 @@ final class Replay {
             }
             if (r != null) renders.addAll(r.written);
             if (plots != null && !plots.isEmpty()) {
-                readerInfo.put("plots", plots.write(outDir, input.getFileName().toString()));
-                readerInfo.put("segment_length_histograms", plots.data());
+                plotFiles = plots.write(outDir, input.getFileName().toString());
+                histograms = plots.data();
             }
             readerInfo.put("format", reader.format());
             readerInfo.put("camera", g.camera());
@@ -103,9 +105,7 @@ final class Replay {
         s.put("input", input.toString());
         s.put("status", "ok");
         s.putAll(fingerprint);
-        for (Map.Entry<String, Object> e : readerInfo.entrySet()) {
-            if (!e.getKey().equals("plots") && !e.getKey().equals("segment_length_histograms")) s.put(e.getKey(), e.getValue());
-        }
+        s.putAll(readerInfo);
         s.put("events", counts[0]);
         s.put("frames", counts[2]);
         s.put("imu", counts[3]);
@@ -132,9 +132,8 @@ final class Replay {
         s.put("filters", stages);
         s.put("outputs", ResultFiles.describe(outDir, files));
         if (!renders.isEmpty()) s.put("renders", renders);
-        for (String k : List.of("plots", "segment_length_histograms")) {
-            if (readerInfo.containsKey(k)) s.put(k, readerInfo.remove(k));
-        }
+        if (!plotFiles.isEmpty()) s.put("plots", plotFiles);
+        if (!histograms.isEmpty()) s.put("segment_length_histograms", histograms);
         Files.writeString(outDir.resolve("summary.json"), Json.write(s) + "\n");
         return s;
     }

@@ -12,7 +12,10 @@ public interface FormatProvider {
     /** The name {@code aerkit info} reports (AEDAT4.0, EVT2, ...). */
     String name();
 
-    /** File extensions (lower-case, no dot) used to choose a writer for an output path. */
+    /**
+     * File extensions (lower-case, no dot) the format's files usually have: used to choose a writer
+     * for an output path, and by batch replay to tell an unreadable recording from an unrelated file.
+     */
     default java.util.List<String> extensions() { return java.util.List.of(); }
 
     /**

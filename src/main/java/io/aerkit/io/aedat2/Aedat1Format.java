@@ -20,6 +20,9 @@ public class Aedat1Format implements FormatProvider {
     }
 
     @Override
+    public java.util.List<String> extensions() { return java.util.List.of("dat"); }
+
+    @Override
     public java.util.List<String> optionKeys() { return java.util.List.of("aedat2.flipX", "aedat2.flipY", "aedat2.swapXY", "aedat2.onBit", "aedat2.chip"); }
 
     @Override

@@ -22,6 +22,9 @@ public class Aedat3Format implements FormatProvider {
     }
 
     @Override
+    public java.util.List<String> extensions() { return java.util.List.of("aedat"); }
+
+    @Override
     public java.util.List<String> optionKeys() { return java.util.List.of("aedat3.size"); }
 
     @Override

@@ -69,6 +69,7 @@ abstract class PropheseeFormat implements FormatProvider {
     /** EVT 3.0 RAW files. */
     public static final class Evt3 extends PropheseeFormat {
         @Override public String name() { return "EVT3"; }
+        @Override public List<String> extensions() { return List.of("raw"); }
 
         @Override
         public int probe(Path path, byte[] head) {
@@ -89,6 +90,7 @@ abstract class PropheseeFormat implements FormatProvider {
     /** DAT files: header, one type byte, one size byte, then 8-byte records. */
     public static final class Dat extends PropheseeFormat {
         @Override public String name() { return "DAT"; }
+        @Override public List<String> extensions() { return List.of("dat"); }
 
         @Override
         public int probe(Path path, byte[] head) {

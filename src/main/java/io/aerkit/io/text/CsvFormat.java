@@ -125,7 +125,7 @@ public final class CsvFormat implements FormatProvider {
 
         /** Frames, IMU samples and triggers given to the writer, which CSV does not hold. */
         @Override
-    public DropCounts skipped() { return skipped; }
+        public DropCounts skipped() { return skipped; }
 
         @Override
         public void write(Batch batch) throws IOException {
