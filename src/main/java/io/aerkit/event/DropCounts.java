@@ -14,6 +14,13 @@ public final class DropCounts {
 
     public void increment(String reason) { add(reason, 1); }
 
+    /** Adds every count of {@code other}. */
+    public void addAll(DropCounts other) {
+        for (Map.Entry<String, Long> e : other.counts.entrySet()) add(e.getKey(), e.getValue());
+    }
+
+    public void clear() { counts.clear(); }
+
     public long get(String reason) { return counts.getOrDefault(reason, 0L); }
 
     public long total() {

@@ -28,7 +28,7 @@ public final class Aedat4FormatProvider implements FormatProvider {
     }
 
     @Override
-    public java.util.List<String> optionKeys() { return java.util.List.of("aedat4.lanes"); }
+    public java.util.List<String> optionKeys() { return java.util.List.of(PacketLanes.LANES_OPTION, PacketLanes.MAP_OPTION); }
 
     @Override
     public RecordingReader openReader(Path path, ReadOptions options) throws IOException {

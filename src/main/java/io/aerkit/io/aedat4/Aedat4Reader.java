@@ -5,11 +5,8 @@ import io.aerkit.event.SensorGeometry;
 import io.aerkit.io.AbstractRecordingReader;
 import io.aerkit.io.FileWindow;
 import io.aerkit.io.ReadOptions;
-import io.aerkit.io.RecordingFormatException;
-import io.aerkit.io.aedat4.Aedat4Schema.FbException;
 
 import java.io.IOException;
-import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.channels.FileChannel;
 import java.nio.file.StandardOpenOption;
@@ -20,8 +17,9 @@ import java.util.Map;
  * Reads AEDAT 4.0 (DV, dv-processing, faery, aestream): the IOHeader, then packets
  * {@code int32 streamId, int32 size, payload} until the data table. EVTS, FRME, IMUS and TRIG
  * streams are decoded (the first stream of each type); packets of other streams are skipped and
- * counted as {@code stream_<TYPE>_packets}. Packets are read and decompressed a few ahead on a worker
- * thread ({@link PacketPrefetcher}); memory is bounded by a few packets, whatever the file size.
+ * counted as {@code stream_<TYPE>_packets}. Packets are read, decompressed and decoded ahead on
+ * worker threads ({@link PacketLanes}); memory is bounded by a few parts of about a batch each,
+ * whatever the file size.
  * Seeks by time through the file data table (or, without one, by decoding from the start).
  */
 public final class Aedat4Reader extends AbstractRecordingReader {
@@ -30,11 +28,11 @@ public final class Aedat4Reader extends AbstractRecordingReader {
 
     private final FileWindow window;
     private final FileChannel channel;
-    private final PacketPrefetcher prefetcher;
-    /** File offset of the next packet header. */
+    private final PacketLanes lanes;
+    /** File offset of the packet header where decoding (re)starts. */
     private long position;
-    /** Most events seen in one packet so far (to stop gathering before a chunk outgrows a batch). */
-    private int largestPacketEvents = 1;
+    /** Elements before this time are skipped (after a seek). */
+    private long skipBeforeUs = Long.MIN_VALUE;
     private boolean reachedEnd;
     private final Aedat4Header header;
     private final PacketDecoder decoder;
@@ -61,16 +59,25 @@ public final class Aedat4Reader extends AbstractRecordingReader {
         SensorGeometry g = header.geometry();
         decoder = new PacketDecoder(g.width(), g.height(), dropped);
         position = header.firstPacket();
-        int lanes;
+        int laneCount;
+        String lanesText = options.formatOption(PacketLanes.LANES_OPTION, Integer.toString(PacketLanes.defaultLanes())).trim();
         try {
-            lanes = Integer.parseInt(options.formatOption(PacketPrefetcher.LANES_OPTION, "1").trim());
+            laneCount = Integer.parseInt(lanesText);
         } catch (NumberFormatException e) {
-            throw new IllegalArgumentException(PacketPrefetcher.LANES_OPTION + " must be a whole number 1..8");
+            laneCount = 0;
         }
-        prefetcher = new PacketPrefetcher(path, channel, header.compression(), lanes, new PacketPrefetcher.Layout() {
+        if (laneCount < 1 || laneCount > 8) throw new IllegalArgumentException(PacketLanes.LANES_OPTION + " must be a whole number 1..8, not '" + lanesText + "'");
+        String mapText = options.formatOption(PacketLanes.MAP_OPTION, "true").trim();
+        if (!mapText.equals("true") && !mapText.equals("false")) throw new IllegalArgumentException(PacketLanes.MAP_OPTION + " must be true or false, not '" + mapText + "'");
+        lanes = new PacketLanes(path, channel, header.compression(), laneCount, mapText.equals("true"), options.maxEvents(), new PacketLanes.Layout() {
             @Override public long packetsEnd() { return header.packetsEnd(); }
             @Override public boolean hasTable() { return header.hasTable(); }
-            @Override public boolean decoded(int streamId) { return decodes(streamId); }
+            @Override public int kind(int streamId) { return kindOf(streamId); }
+            @Override public String skippedReason(int streamId) {
+                StreamInfo s = header.streams().get(streamId);
+                return s == null ? "stream_undeclared_packets" : "stream_" + s.type() + "_packets";
+            }
+            @Override public PacketDecoder newDecoder() { return new PacketDecoder(g.width(), g.height(), null); }
         });
     }
 
@@ -92,67 +99,45 @@ public final class Aedat4Reader extends AbstractRecordingReader {
             header.failIfTableBroken(path);
             return false;
         }
-        if (!prefetcher.running()) prefetcher.start(position);
-        boolean decoded = false;
+        if (!lanes.running()) lanes.start(position, skipBeforeUs);
         while (true) {
-            PacketPrefetcher.Packet p = prefetcher.next();
-            try {
-                if (p.error != null) {
-                    if (p.error instanceof IOException e) throw e;
-                    if (p.error instanceof RuntimeException e) throw e;
-                    throw (Error) p.error;
+            PacketLanes.Part p = lanes.next();
+            if (p.packets > 0) {
+                if (decoder.follows(p.decoder)) {
+                    // the part decoded in parallel is what a sequential decoder gives: take it whole
+                    chunk.events().swapContents(p.batch.events());
+                    chunk.frames().addAll(p.batch.frames());
+                    chunk.imu().addAll(p.batch.imu());
+                    chunk.triggers().addAll(p.batch.triggers());
+                    dropped.addAll(p.drops);
+                    decoder.continueAfter(p.decoder);
+                } else {
+                    // elements older than ones before the part (a file out of order): decode the
+                    // part again here, in sequence, so the drops are exactly a sequential reader's
+                    lanes.redecode(p, decoder, chunk, dropped);
                 }
-                if (p.end) {
-                    reachedEnd = true;
-                    if (decoded) return true;
-                    header.failIfTableBroken(path);
-                    return false;
-                }
-                position = p.at + 8 + p.size;
-                if (!p.decode) {
-                    StreamInfo s = header.streams().get(p.streamId);
-                    dropped.increment(s == null ? "stream_undeclared_packets" : "stream_" + s.type() + "_packets");
-                    continue;
-                }
-                int before = chunk.events().size();
-                decodePacket(chunk, kindOf(p.streamId), p.at, p.data, p.len);
-                decoded = true;
-                // gather packets up to the batch size, so the base class can hand the chunk over whole
-                largestPacketEvents = Math.max(largestPacketEvents, chunk.events().size() - before);
-                if (chunk.events().size() + largestPacketEvents > options.maxEvents()) return true;
-            } finally {
-                prefetcher.recycle(p);
             }
+            position = p.next;
+            if (p.error != null) {
+                IOException e = p.error instanceof IOException io ? io : new IOException(p.error.getMessage(), p.error);
+                if (p.error instanceof RuntimeException r) throw r;
+                if (chunk.isEmpty()) throw e;
+                failAfterPending(e);
+                return true;
+            }
+            if (p.end) {
+                reachedEnd = true;
+                if (!chunk.isEmpty()) return true;
+                header.failIfTableBroken(path);
+                return false;
+            }
+            if (!chunk.isEmpty()) return true;
         }
     }
 
     private int kindOf(int streamId) {
-        return streamId == eventsStream ? 0 : streamId == framesStream ? 1 : streamId == imuStream ? 2 : 3;
-    }
-
-    private boolean decodes(int streamId) {
-        return streamId == eventsStream || streamId == framesStream || streamId == imuStream || streamId == triggersStream;
-    }
-
-    private void decodePacket(Batch chunk, int kind, long at, ByteBuffer bb, int len) throws IOException {
-        try {
-            switch (kind) {
-                case 0 -> decoder.events(bb, 0, len, chunk.events());
-                case 1 -> decoder.frame(bb, 0, len, chunk.frames());
-                case 2 -> decoder.imu(bb, 0, len, chunk.imu());
-                default -> decoder.triggers(bb, 0, len, chunk.triggers());
-            }
-        } catch (FbException e) {
-            throw corrupt(at, e.at, e.getMessage());
-        } catch (IndexOutOfBoundsException | IllegalArgumentException e) {
-            throw corrupt(at, 0, "offset outside the packet (" + e.getMessage() + ")");
-        }
-    }
-
-    private RecordingFormatException corrupt(long at, int inner, String msg) {
-        String where = header.compression() == Compression.NONE ? "" : " (offset " + inner + " after decompression)";
-        long off = header.compression() == Compression.NONE ? at + 8 + inner : at;
-        return new RecordingFormatException(path, off, "corrupt packet FlatBuffer at byte " + at + where + ": " + msg);
+        return streamId == eventsStream ? 0 : streamId == framesStream ? 1 : streamId == imuStream ? 2
+                : streamId == triggersStream ? 3 : -1;
     }
 
     @Override public boolean canSeek() { return true; }
@@ -161,14 +146,15 @@ public final class Aedat4Reader extends AbstractRecordingReader {
     public void seek(long timeUs) throws IOException {
         discardPending();
         decoder.restart(timeUs);
+        skipBeforeUs = timeUs;
         position = header.seekOffset(timeUs, window, eventsStream, framesStream, imuStream, triggersStream);
         reachedEnd = false;
-        prefetcher.start(position);
+        lanes.start(position, skipBeforeUs);
     }
 
     @Override
     public void close() throws IOException {
-        prefetcher.close();
+        lanes.close();
         channel.close();
         window.close();
     }

@@ -20,6 +20,10 @@ import static io.aerkit.io.aedat4.Aedat4Schema.*;
  * reader's policies: events outside the sensor are dropped ("outside_sensor"); an element older
  * than the previous one of its stream is dropped ("out_of_order", "imu_out_of_order", ...) so
  * every stream stays sorted; after a seek, elements before the target are skipped (not counted).
+ * It also keeps, per stream, the smallest time of the elements it did not skip since the last
+ * {@link #restart}: a run of packets decoded from a fresh state decodes exactly as it would have
+ * after earlier packets when that smallest time is not older than their last kept element
+ * ({@link #follows}), which lets the reader's lanes decode runs of packets in parallel.
  * Not thread-safe.
  */
 final class PacketDecoder {
@@ -29,11 +33,15 @@ final class PacketDecoder {
     private final FbTable frameTable = new FbTable();
     private final int width;
     private final int height;
-    private final DropCounts drops;
+    private DropCounts drops;
     private long lastEventT;
     private long lastImuT;
     private long lastTriggerT;
     private long lastFrameT;
+    private long minEventT;
+    private long minImuT;
+    private long minTriggerT;
+    private long minFrameT;
     private long skipBeforeUs;
 
     PacketDecoder(int width, int height, DropCounts drops) {
@@ -47,6 +55,29 @@ final class PacketDecoder {
     void restart(long fromUs) {
         skipBeforeUs = fromUs;
         lastEventT = lastImuT = lastTriggerT = lastFrameT = Long.MIN_VALUE;
+        minEventT = minImuT = minTriggerT = minFrameT = Long.MAX_VALUE;
+    }
+
+    /** Where the drop counts go from now on. */
+    void countDropsInto(DropCounts d) { drops = d; }
+
+    /**
+     * Whether what {@code run}, a fresh-state decoder ({@link #restart} with this decoder's skip
+     * time), decoded is exactly what this decoder would have decoded from the same packets: true
+     * when no element it kept or dropped is older than the last element this one kept, stream by
+     * stream. (Then every comparison with this decoder's last times comes out as the fresh state's.)
+     */
+    boolean follows(PacketDecoder run) {
+        return run.skipBeforeUs == skipBeforeUs && run.minEventT >= lastEventT && run.minImuT >= lastImuT
+                && run.minTriggerT >= lastTriggerT && run.minFrameT >= lastFrameT;
+    }
+
+    /** Takes over the ordering state after {@code run}, which {@link #follows} this one. */
+    void continueAfter(PacketDecoder run) {
+        lastEventT = Math.max(lastEventT, run.lastEventT);
+        lastImuT = Math.max(lastImuT, run.lastImuT);
+        lastTriggerT = Math.max(lastTriggerT, run.lastTriggerT);
+        lastFrameT = Math.max(lastFrameT, run.lastFrameT);
     }
 
     /** Appends the events of an EVTS FlatBuffer at {@code [start, start+len)} of {@code bb}. */
@@ -68,6 +99,8 @@ final class PacketDecoder {
         if (!decodeValid(bb.array(), bb.arrayOffset() + p, n, ts, xs, ys, ps, k, last)) {
             k = decodeFiltered(bb, p, n, ts, xs, ys, ps, k, last);
         } else {
+            // sorted and none before the skip time: the first is the packet's smallest
+            if (ts[k] < minEventT) minEventT = ts[k];
             k += n;
         }
         out.setSize(k);
@@ -112,8 +145,10 @@ final class PacketDecoder {
         int h = height;
         int outside = 0;
         int late = 0;
+        long min = minEventT;
         for (int i = 0; i < n; i++, p += EVENT_BYTES) {
             long t = bb.getLong(p);
+            if (t >= skipBeforeUs && t < min) min = t;
             int x = bb.getShort(p + 8);
             int y = bb.getShort(p + 10);
             // one unsigned compare per axis also rejects negative coordinates
@@ -129,6 +164,7 @@ final class PacketDecoder {
             last = t;
             k++;
         }
+        minEventT = min;
         drops.add("outside_sensor", outside);
         drops.add("out_of_order", late);
         return k;
@@ -147,6 +183,7 @@ final class PacketDecoder {
             e.at(table.tableInVector(v, i), bb);
             long t = e.getLong(IMU_T, 0);
             if (t < skipBeforeUs) continue;
+            if (t < minImuT) minImuT = t;
             if (t < lastImuT) {
                 drops.increment("imu_out_of_order");
                 continue;
@@ -171,6 +208,7 @@ final class PacketDecoder {
             e.at(table.tableInVector(v, i), bb);
             long t = e.getLong(TRIG_T, 0);
             if (t < skipBeforeUs) continue;
+            if (t < minTriggerT) minTriggerT = t;
             if (t < lastTriggerT) {
                 drops.increment("trigger_out_of_order");
                 continue;
@@ -186,6 +224,7 @@ final class PacketDecoder {
         FbTable f = frameTable.at(sizePrefixedRoot(bb, start, len, "FRME"), bb);
         long t = f.getLong(FR_T, 0);
         if (t < skipBeforeUs) return;
+        if (t < minFrameT) minFrameT = t;
         if (t < lastFrameT) {
             drops.increment("frame_out_of_order");
             return;

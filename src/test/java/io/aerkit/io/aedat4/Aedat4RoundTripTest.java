@@ -140,7 +140,7 @@ class Aedat4RoundTripTest {
         Path cut = tmp.resolve("lanes_cut_" + c + ".aedat4");
         java.nio.file.Files.write(cut, java.util.Arrays.copyOf(all, all.length * 2 / 3));
         Aedat4BadInputTest.Outcome oneLane = Aedat4BadInputTest.readUntilError(cut, ReadOptions.byCount(1000));
-        ReadOptions three = ReadOptions.byCount(1000).withFormatOptions(java.util.Map.of(PacketPrefetcher.LANES_OPTION, "3"));
+        ReadOptions three = ReadOptions.byCount(1000).withFormatOptions(java.util.Map.of(PacketLanes.LANES_OPTION, "3"));
         src.assertSameContent(Recorded.read(f, three));
         Aedat4BadInputTest.Outcome threeLanes = Aedat4BadInputTest.readUntilError(cut, three);
         assertTrue(oneLane.events().contentEquals(threeLanes.events()));

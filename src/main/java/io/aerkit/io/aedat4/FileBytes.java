@@ -1,0 +1,130 @@
+package io.aerkit.io.aedat4;
+
+import io.aerkit.io.RecordingFormatException;
+
+import java.io.IOException;
+import java.lang.invoke.MethodHandle;
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.MethodType;
+import java.lang.reflect.Field;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.MappedByteBuffer;
+import java.nio.channels.FileChannel;
+import java.nio.file.Path;
+
+/**
+ * Copies byte ranges of a file, read front to back, into heap arrays for one thread. Where the JVM
+ * lets a mapping be released at once, it reads through a read-only memory mapping of a window of
+ * {@value #WINDOW_BYTES} bytes that moves forward with the reads and is unmapped as soon as it is
+ * left; otherwise with positional reads.
+ *
+ * <p>Why a mapping: a positional read into a heap array goes through a JDK buffer (kernel → direct
+ * buffer → array), and on this 2-core machine two threads doing that per 64 KiB packet were
+ * memory-bound at about 240 M events/s, against 300–400 copying from a mapping (docs/performance.md).
+ * Why the explicit unmap: Java 17 has no public way to release a mapping; left to the garbage
+ * collector, mappings of a long file would pile up (their pages counted as the process's resident
+ * memory) because the small buffer objects rarely trigger a collection. The release is
+ * {@code sun.misc.Unsafe.invokeCleaner} (module jdk.unsupported), the method the JDK keeps for
+ * exactly this; the window is touched only by the owning thread and never after release.
+ */
+final class FileBytes implements AutoCloseable {
+    static final int WINDOW_BYTES = 16 << 20;
+    private static final MethodHandle UNMAP = findUnmap();
+
+    private final Path path;
+    private final FileChannel channel;
+    private final long fileEnd;
+    private final boolean mapped;
+    private MappedByteBuffer window;
+    private long windowStart;
+    private long windowEnd;
+    private final ByteBuffer header = ByteBuffer.allocate(8).order(ByteOrder.LITTLE_ENDIAN);
+
+    /** Reads of {@code [0, fileEnd)} of the file; {@code map} false forces positional reads. */
+    FileBytes(Path path, FileChannel channel, long fileEnd, boolean map) {
+        this.path = path;
+        this.channel = channel;
+        this.fileEnd = fileEnd;
+        this.mapped = map && UNMAP != null;
+    }
+
+    /** The little-endian int32 pair at {@code offset} (a packet header): stream id, then size. */
+    long header(long offset) throws IOException {
+        if (mapped) {
+            ByteBuffer w = cover(offset, 8);
+            int at = (int) (offset - windowStart);
+            return ((long) w.getInt(at) << 32) | (w.getInt(at + 4) & 0xFFFFFFFFL);
+        }
+        header.clear();
+        while (header.hasRemaining()) {
+            if (channel.read(header, offset + header.position()) < 0) throw shorter(offset + header.position());
+        }
+        return ((long) header.getInt(0) << 32) | (header.getInt(4) & 0xFFFFFFFFL);
+    }
+
+    /** Copies {@code n} bytes at {@code offset} into {@code into} from index 0. */
+    void read(long offset, int n, GrowableBytes into) throws IOException {
+        into.ensure(n);
+        if (mapped) {
+            ByteBuffer w = cover(offset, n);
+            try {
+                w.get((int) (offset - windowStart), into.array(), 0, n);
+            } catch (InternalError e) {
+                // the JVM's answer to a fault in a mapping: the file shrank after it was opened
+                throw shorter(offset);
+            }
+            return;
+        }
+        ByteBuffer b = ByteBuffer.wrap(into.array(), 0, n);
+        while (b.hasRemaining()) {
+            if (channel.read(b, offset + b.position()) < 0) throw shorter(offset + b.position());
+        }
+    }
+
+    private RecordingFormatException shorter(long at) {
+        return new RecordingFormatException(path, at, "file ended while reading (was it truncated during the read?)");
+    }
+
+    /** The window, moved so that it holds {@code [offset, offset + n)}. */
+    private ByteBuffer cover(long offset, int n) throws IOException {
+        if (window != null && offset >= windowStart && offset + n <= windowEnd) return window;
+        release();
+        long len = Math.min(fileEnd - offset, Math.max(WINDOW_BYTES, n));
+        if (len < n) throw shorter(offset + len);
+        window = channel.map(FileChannel.MapMode.READ_ONLY, offset, len);
+        window.order(ByteOrder.LITTLE_ENDIAN);
+        windowStart = offset;
+        windowEnd = offset + len;
+        return window;
+    }
+
+    private void release() {
+        MappedByteBuffer w = window;
+        window = null;
+        if (w == null) return;
+        try {
+            UNMAP.invokeExact((ByteBuffer) w);
+        } catch (Throwable e) {
+            // cannot happen for a mapped buffer that was not released before; the mapping then
+            // stays until the garbage collector frees it
+        }
+    }
+
+    @Override
+    public void close() { release(); }
+
+    private static MethodHandle findUnmap() {
+        try {
+            Class<?> unsafeClass = Class.forName("sun.misc.Unsafe");
+            Field f = unsafeClass.getDeclaredField("theUnsafe");
+            f.setAccessible(true);
+            Object unsafe = f.get(null);
+            MethodHandle m = MethodHandles.lookup().findVirtual(unsafeClass, "invokeCleaner",
+                    MethodType.methodType(void.class, ByteBuffer.class));
+            return m.bindTo(unsafe);
+        } catch (ReflectiveOperationException | RuntimeException e) {
+            return null;
+        }
+    }
+}

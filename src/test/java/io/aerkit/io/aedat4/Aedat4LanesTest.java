@@ -1,0 +1,146 @@
+package io.aerkit.io.aedat4;
+
+import io.aerkit.event.Batch;
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.ImuPacket;
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.event.TriggerPacket;
+import io.aerkit.io.Formats;
+import io.aerkit.io.ReadOptions;
+import io.aerkit.io.RecordingReader;
+import io.aerkit.io.RecordingWriter;
+import io.aerkit.io.WriteOptions;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Random;
+import java.util.TreeMap;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+/**
+ * The lanes decode parts of a file in parallel, each from a fresh ordering state; the reader must
+ * still return exactly what one sequential decoder would, drops and their reasons included. The
+ * file written here goes back in time across packet (and so part) boundaries, has events outside
+ * the sensor right at such boundaries, and IMU samples and triggers that go back too; the expected
+ * result comes from the documented policy applied in sequence, in this test.
+ */
+class Aedat4LanesTest {
+    @TempDir Path tmp;
+
+    private static final SensorGeometry G = SensorGeometry.DAVIS346;
+
+    @ParameterizedTest(name = "lanes={0} map={1} batch={2}")
+    @CsvSource({"1,true,700", "2,true,700", "3,true,700", "2,false,700", "2,true,65536", "8,true,300"})
+    void partsDecodedInParallelEqualOneSequentialDecoder(int lanes, boolean map, int batch) throws IOException {
+        Path file = tmp.resolve("disorder.aedat4");
+        Random rnd = new Random(7);
+        List<long[]> written = new ArrayList<>(); // t, x, y, p
+        List<Long> imuT = new ArrayList<>();
+        List<Long> trigT = new ArrayList<>();
+        long t = 1_000;
+        try (RecordingWriter w = Formats.byName("AEDAT4.0").openWriter(file, new WriteOptions(G, "NONE"))) {
+            for (int packet = 0; packet < 120; packet++) {
+                Batch b = new Batch();
+                int n = 200 + rnd.nextInt(900);
+                // every few packets the time steps back, by less or more than one packet's span
+                if (packet % 4 == 3) t -= 50 + rnd.nextInt(3000);
+                for (int i = 0; i < n; i++) {
+                    t += rnd.nextInt(3);
+                    if (rnd.nextInt(500) == 0) t -= 20; // a little disorder inside packets too
+                    int x = rnd.nextInt(G.width());
+                    int y = rnd.nextInt(G.height());
+                    long te = t;
+                    // outside, first of its packet; sometimes also older than the events before it,
+                    // which makes it a late event (late counts before outside)
+                    if (i == 0 && packet % 5 == 2) x = G.width() + 3;
+                    if (i == 0 && packet % 8 == 5) {
+                        x = G.width() + 3;
+                        te = t - 5000;
+                    }
+                    if (rnd.nextInt(300) == 0) y = -1;
+                    boolean on = rnd.nextBoolean();
+                    b.events().add(te, x, y, on);
+                    written.add(new long[] {te, x, y, on ? 1 : 0});
+                }
+                w.write(b);
+                if (packet % 3 == 0) {
+                    Batch aux = new Batch();
+                    long ti = t - (packet % 9 == 0 ? 4000 : 0);
+                    aux.imu().add(ti, 1, 2, 3, 4, 5, 6, 30);
+                    aux.triggers().add(ti + 1, 2);
+                    imuT.add(ti);
+                    trigT.add(ti + 1);
+                    w.write(aux);
+                }
+            }
+        }
+
+        // the policy, applied in sequence
+        List<long[]> expected = new ArrayList<>();
+        Map<String, Long> expectedDrops = new TreeMap<>();
+        long last = Long.MIN_VALUE;
+        for (long[] e : written) {
+            boolean inside = e[1] >= 0 && e[1] < G.width() && e[2] >= 0 && e[2] < G.height();
+            if (!inside || e[0] < last) {
+                expectedDrops.merge(e[0] < last ? "out_of_order" : "outside_sensor", 1L, Long::sum);
+                continue;
+            }
+            expected.add(e);
+            last = e[0];
+        }
+        List<Long> expectedImu = keptInOrder(imuT, "imu_out_of_order", expectedDrops);
+        List<Long> expectedTrig = keptInOrder(trigT, "trigger_out_of_order", expectedDrops);
+
+        ReadOptions opts = ReadOptions.byCount(batch).withFormatOptions(Map.of(
+                PacketLanes.LANES_OPTION, Integer.toString(lanes), PacketLanes.MAP_OPTION, Boolean.toString(map)));
+        EventPacket got = new EventPacket(1024);
+        ImuPacket imu = new ImuPacket();
+        TriggerPacket trig = new TriggerPacket();
+        Map<String, Long> drops;
+        try (RecordingReader r = Formats.open(file, opts)) {
+            Batch b = new Batch();
+            while (r.read(b)) {
+                got.addAll(b.events());
+                imu.addAll(b.imu());
+                trig.addAll(b.triggers());
+            }
+            drops = new TreeMap<>(r.dropped().asMap());
+        }
+        assertEquals(expectedDrops, drops);
+        assertEquals(expected.size(), got.size());
+        for (int i = 0; i < got.size(); i++) {
+            long[] e = expected.get(i);
+            assertArrayEquals(e, new long[] {got.t(i), got.x(i), got.y(i), got.on(i) ? 1 : 0}, "event " + i);
+        }
+        assertEquals(expectedImu, times(imu.size(), imu::t));
+        assertEquals(expectedTrig, times(trig.size(), trig::t));
+    }
+
+    private static List<Long> keptInOrder(List<Long> ts, String reason, Map<String, Long> drops) {
+        List<Long> kept = new ArrayList<>();
+        long last = Long.MIN_VALUE;
+        for (long t : ts) {
+            if (t < last) {
+                drops.merge(reason, 1L, Long::sum);
+                continue;
+            }
+            kept.add(t);
+            last = t;
+        }
+        return kept;
+    }
+
+    private static List<Long> times(int n, java.util.function.IntToLongFunction f) {
+        List<Long> l = new ArrayList<>();
+        for (int i = 0; i < n; i++) l.add(f.applyAsLong(i));
+        return l;
+    }
+}
