@@ -49,9 +49,13 @@ final class FileBytes implements AutoCloseable {
         this.mapped = map && UNMAP != null;
     }
 
-    /** The little-endian int32 pair at {@code offset} (a packet header): stream id, then size. */
-    long header(long offset) throws IOException {
-        if (mapped) {
+    /**
+     * The little-endian int32 pair at {@code offset} (a packet header): stream id, then size.
+     * {@code peek} reads it with a positional read even when mapped: for a header whose packet is
+     * only stepped over, so that its pages are not faulted into this thread's mapping.
+     */
+    long header(long offset, boolean peek) throws IOException {
+        if (mapped && !peek) {
             ByteBuffer w = cover(offset, 8);
             int at = (int) (offset - windowStart);
             return ((long) w.getInt(at) << 32) | (w.getInt(at + 4) & 0xFFFFFFFFL);

@@ -169,7 +169,7 @@ final class PacketLanes implements AutoCloseable {
         decoder.countDropsInto(drops);
         long pos = part.start;
         for (int i = 0; i < part.packets; i++) {
-            long h = sequential.src.header(pos);
+            long h = sequential.src.header(pos, false);
             int size = (int) h;
             sequential.decode(into, decoder, drops, pos, (int) (h >>> 32), size);
             pos += 8 + size;
@@ -256,7 +256,8 @@ final class PacketLanes implements AutoCloseable {
                             break;
                         }
                         if (end - pos < 8) throw new RecordingFormatException(path, pos, "file ends inside a packet header (" + (end - pos) + " of 8 bytes)");
-                        long h = work.src.header(pos);
+                        // another lane's packet is only stepped over: its header is peeked at, not mapped in
+                        long h = work.src.header(pos, !mine);
                         int streamId = (int) (h >>> 32);
                         int size = (int) h;
                         checkSize(pos, streamId, size, end);
