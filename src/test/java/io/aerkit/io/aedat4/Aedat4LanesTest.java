@@ -24,6 +24,7 @@ import java.util.TreeMap;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /**
  * The lanes decode parts of a file in parallel, each from a fresh ordering state; the reader must
@@ -122,6 +123,51 @@ class Aedat4LanesTest {
         }
         assertEquals(expectedImu, times(imu.size(), imu::t));
         assertEquals(expectedTrig, times(trig.size(), trig::t));
+    }
+
+    /**
+     * A file cut short by another program while it is read (mapped or not) ends in the reader's own
+     * error, after the events read before the cut, and never in a JVM crash or an InternalError.
+     */
+    @ParameterizedTest(name = "map={0}")
+    @CsvSource({"true", "false"})
+    void aFileThatShrinksWhileReadEndsInAFormatError(boolean map) throws IOException {
+        Path file = tmp.resolve("shrinks.aedat4");
+        long t = 0;
+        try (RecordingWriter w = Formats.byName("AEDAT4.0").openWriter(file, new WriteOptions(G, "NONE"))) {
+            Batch b = new Batch();
+            for (int packet = 0; packet < 2000; packet++) {
+                b.clear();
+                for (int i = 0; i < 1000; i++) b.events().add(t++, i % G.width(), i % G.height(), true);
+                w.write(b);
+            }
+        }
+        ReadOptions opts = ReadOptions.byCount(1000).withFormatOptions(Map.of(PacketLanes.MAP_OPTION, Boolean.toString(map)));
+        long read = 0;
+        IOException error = null;
+        try (RecordingReader r = Formats.open(file, opts)) {
+            Batch b = new Batch();
+            assertTrue(r.read(b));
+            read = checkPrefix(b.events(), read);
+            try (java.nio.channels.FileChannel ch = java.nio.channels.FileChannel.open(file, java.nio.file.StandardOpenOption.WRITE)) {
+                ch.truncate(ch.size() / 3);
+            }
+            try {
+                while (r.read(b)) read = checkPrefix(b.events(), read);
+            } catch (IOException e) {
+                error = e;
+            }
+        }
+        assertTrue(error instanceof io.aerkit.io.RecordingFormatException, "error: " + error);
+        assertTrue(read >= 1000 && read < 2_000_000, "read " + read);
+        // "file ended while reading (was it truncated ...)" or, mapped, "the file changed while it was read"
+        assertTrue(error.getMessage().contains("while"), error.getMessage());
+    }
+
+    /** The events are the next ones written (t equal to the index); returns the new count. */
+    private static long checkPrefix(EventPacket ev, long from) {
+        for (int i = 0; i < ev.size(); i++) assertEquals(from + i, ev.t(i));
+        return from + ev.size();
     }
 
     private static List<Long> keptInOrder(List<Long> ts, String reason, Map<String, Long> drops) {
