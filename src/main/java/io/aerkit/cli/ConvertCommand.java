@@ -80,7 +80,8 @@ final class ConvertCommand implements Callable<Integer> {
                 imu += b.imu().size();
                 triggers += b.triggers().size();
             }
-            dropped = r.dropped().asMap().isEmpty() ? "" : "; the reader dropped " + r.dropped();
+            dropped = (r.dropped().asMap().isEmpty() ? "" : "; the reader dropped " + r.dropped())
+                    + (r.adjusted().asMap().isEmpty() ? "" : "; the reader adjusted " + r.adjusted());
         }
         // what the output format cannot hold (e.g. triggers in an ECD folder) is reported, not lost quietly
         String skipped = writer.skipped().asMap().isEmpty() ? "" : "; " + target.name() + " cannot hold " + writer.skipped();

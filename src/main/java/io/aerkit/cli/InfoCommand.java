@@ -43,6 +43,7 @@ final class InfoCommand implements Callable<Integer> {
     public Integer call() throws Exception {
         Map<String, Object> s = new LinkedHashMap<>();
         IOException damage = null;
+        Map<String, Long> adjusted = Map.of();
         try (RecordingReader r = Formats.open(file, formatOptions.apply(ReadOptions.byCount(1 << 16)))) {
             SensorGeometry g = r.geometry();
             long events = 0;
@@ -81,16 +82,17 @@ final class InfoCommand implements Callable<Integer> {
             s.put("t_first_us", events > 0 ? first : null);
             s.put("t_last_us", events > 0 ? last : null);
             s.put("dropped", new LinkedHashMap<>(r.dropped().asMap()));
+            adjusted = new LinkedHashMap<>(r.adjusted().asMap());
         }
         PrintWriter o = spec.commandLine().getOut();
         if (json) o.println(Json.writeLine(s));
-        else printSummary(o, s, damage != null);
+        else printSummary(o, s, adjusted, damage != null);
         o.flush();
         if (damage != null) throw damage;
         return 0;
     }
 
-    private void printSummary(PrintWriter o, Map<String, Object> s, boolean partial) {
+    private void printSummary(PrintWriter o, Map<String, Object> s, Map<String, Long> adjusted, boolean partial) {
         long events = (Long) s.get("events");
         long on = (Long) s.get("on_events");
         o.printf(Locale.ROOT, "file:      %s%s%n", file, partial ? "  (damaged: counts up to the damage)" : "");
@@ -106,10 +108,16 @@ final class InfoCommand implements Callable<Integer> {
         o.printf(Locale.ROOT, "frames:    %,d%nimu:       %,d%ntriggers:  %,d%n", s.get("frames"), s.get("imu"), s.get("triggers"));
         @SuppressWarnings("unchecked")
         Map<String, Long> d = (Map<String, Long>) s.get("dropped");
+        o.printf(Locale.ROOT, "dropped:   %s%n", d.isEmpty() ? "none" : counts(d));
+        // kept but changed (e.g. Prophesee time that went back): not a key of --json, whose keys are fixed
+        if (!adjusted.isEmpty()) o.printf(Locale.ROOT, "adjusted:  %s%n", counts(adjusted));
+    }
+
+    private static String counts(Map<String, Long> d) {
         StringBuilder sb = new StringBuilder();
         for (Map.Entry<String, Long> e : d.entrySet()) {
             sb.append(sb.length() > 0 ? ", " : "").append(e.getKey()).append(' ').append(String.format(Locale.ROOT, "%,d", e.getValue()));
         }
-        o.printf(Locale.ROOT, "dropped:   %s%n", d.isEmpty() ? "none" : sb);
+        return sb.toString();
     }
 }

@@ -98,6 +98,7 @@ final class Replay {
             readerInfo.put("width", g.width());
             readerInfo.put("height", g.height());
             readerInfo.put("dropped", reader.dropped().asMap());
+            if (!reader.adjusted().asMap().isEmpty()) readerInfo.put("adjusted", reader.adjusted().asMap());
         }
         double wall = (System.nanoTime() - t0) / 1e9;
 

@@ -33,6 +33,13 @@ public interface RecordingReader extends AutoCloseable {
     /** What was discarded so far, by reason. */
     DropCounts dropped();
 
+    /**
+     * Records kept but changed so far to fit the reader's policy, by reason (for example
+     * {@code time_clamped}: a timestamp older than its predecessor's, returned with the
+     * predecessor's time). Empty for readers that change nothing.
+     */
+    default DropCounts adjusted() { return new DropCounts(); }
+
     /** True when {@link #seek} is supported. */
     default boolean canSeek() { return false; }
 

@@ -53,7 +53,7 @@ final class PacketLanes implements AutoCloseable {
     /** Consecutive packets, decoded: what travels from a lane to the consumer. */
     static final class Part {
         final int lane;
-        final Batch batch = new Batch();
+        final Batch batch;
         final DropCounts drops = new DropCounts();
         /** Offset of the first packet's header, and of the header after the last complete packet. */
         long start;
@@ -66,8 +66,9 @@ final class PacketLanes implements AutoCloseable {
         /** The decoder of this part, which decodes it from a fresh state (the consumer reads its state). */
         final PacketDecoder decoder;
 
-        Part(int lane, PacketDecoder decoder) {
+        Part(int lane, PacketDecoder decoder, int capacity) {
             this.lane = lane;
+            batch = new Batch(new io.aerkit.event.EventPacket(capacity));
             this.decoder = decoder;
             decoder.countDropsInto(drops);
         }
@@ -117,7 +118,9 @@ final class PacketLanes implements AutoCloseable {
         for (int l = 0; l < this.lanes; l++) {
             full[l] = new ArrayBlockingQueue<>(DEPTH);
             free[l] = new ArrayBlockingQueue<>(DEPTH);
-            for (int i = 0; i < DEPTH; i++) free[l].add(new Part(l, layout.newDecoder()));
+            // sized for a part's events up front (at most 64 Ki events), so that arrays do not
+            // grow part by part after every open or seek
+            for (int i = 0; i < DEPTH; i++) free[l].add(new Part(l, layout.newDecoder(), Math.max(1024, Math.min(batchEvents, 1 << 16))));
         }
     }
 

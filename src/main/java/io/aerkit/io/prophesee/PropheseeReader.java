@@ -78,6 +78,13 @@ public final class PropheseeReader extends AbstractRecordingReader {
      */
     public long timeClamped() { return clamped; }
 
+    @Override
+    public DropCounts adjusted() {
+        DropCounts d = new DropCounts();
+        d.add("time_clamped", clamped);
+        return d;
+    }
+
     /** The parsed {@code %} header. */
     public PropheseeHeader header() { return header; }
 

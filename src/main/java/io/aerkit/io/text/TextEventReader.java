@@ -1,6 +1,7 @@
 package io.aerkit.io.text;
 
 import io.aerkit.event.Batch;
+import io.aerkit.event.DropCounts;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.io.AbstractRecordingReader;
@@ -87,6 +88,13 @@ public abstract class TextEventReader extends AbstractRecordingReader {
 
     /** Events whose time was before their predecessor's and were given the predecessor's time. */
     public long timeClamped() { return clamped; }
+
+    @Override
+    public DropCounts adjusted() {
+        DropCounts d = new DropCounts();
+        d.add("time_clamped", clamped);
+        return d;
+    }
 
     /** Called after each chunk of events: append frames, IMU samples, ... with t ≤ {@code upToUs} (all when done). */
     protected void appendAux(Batch chunk, long upToUs, boolean done) throws IOException { }

@@ -170,7 +170,14 @@ class PropheseeBadInputTest {
             assertEquals((0xFFFL << 12) | 0x100, e.t(1));
             assertEquals((1L << 24) + (1 << 12) + 2, e.t(2));
             assertEquals(1, r.timeClamped());
+            assertEquals(1, r.adjusted().get("time_clamped"));
         }
+        // and `aerkit info` reports it (not as a drop: the events are kept)
+        java.io.StringWriter out = new java.io.StringWriter();
+        int code = io.aerkit.cli.Main.execute(new String[] {"info", f.toString()}, new java.io.PrintWriter(out), new java.io.PrintWriter(new java.io.StringWriter()));
+        assertEquals(0, code);
+        assertTrue(out.toString().contains("adjusted:  time_clamped 1"), out.toString());
+        assertTrue(out.toString().contains("dropped:   none"), out.toString());
     }
 
     private Path evt2File(String header, byte[] data) throws Exception {
