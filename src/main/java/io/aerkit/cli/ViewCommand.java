@@ -59,6 +59,9 @@ final class ViewCommand implements Callable<Integer> {
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
+    @picocli.CommandLine.Mixin
+    FormatOptions formatOptions = new FormatOptions();
+
     @Override
     public Integer call() throws Exception {
         if (chain != null && chainFile != null) throw new CommandLine.ParameterException(spec.commandLine(), "give --chain or --chain-file, not both");
@@ -72,7 +75,7 @@ final class ViewCommand implements Callable<Integer> {
         if (atSeconds < 0) throw new CommandLine.ParameterException(spec.commandLine(), "--at must be >= 0");
         Viewer.Options o = new Viewer.Options(file, chain, chainFile, settings, screenshot, atSeconds, parseSize(), parseSpeed(),
                 playToEnd, null, new Viewer.Display(windowMs, surface, frames));
-        return Viewer.run(o, spec.commandLine().getOut());
+        return Viewer.run(o, spec.commandLine().getOut(), formatOptions.map());
     }
 
     private Dimension parseSize() {

@@ -19,6 +19,13 @@ final class Sources implements Opener {
     static final String SIM_PREFIX = "sim:";
     static final long SIM_SECONDS = 10;
 
+    /** Format options for every file opened ({@code -O key=value}), possibly empty. */
+    private final java.util.Map<String, String> formatOptions;
+
+    Sources() { this(java.util.Map.of()); }
+
+    Sources(java.util.Map<String, String> formatOptions) { this.formatOptions = java.util.Map.copyOf(formatOptions); }
+
     static boolean isSimulation(Path p) { return p.toString().startsWith(SIM_PREFIX); }
 
     @Override
@@ -31,7 +38,7 @@ final class Sources implements Opener {
                 throw new IOException(file + ": " + e.getMessage(), e);
             }
         }
-        return Formats.open(file, options);
+        return Formats.open(file, formatOptions.isEmpty() ? options : options.withFormatOptions(formatOptions));
     }
 
     @Override

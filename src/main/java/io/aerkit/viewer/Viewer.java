@@ -59,7 +59,12 @@ public final class Viewer {
 
     /** Runs the viewer; returns the exit code. */
     public static int run(Options o, PrintWriter out) throws Exception {
-        return run(o, out, FilterRegistry.discover(), new Sources());
+        return run(o, out, java.util.Map.of());
+    }
+
+    /** Runs the viewer, opening files with these format options ({@code -O key=value}). */
+    public static int run(Options o, PrintWriter out, java.util.Map<String, String> formatOptions) throws Exception {
+        return run(o, out, FilterRegistry.discover(), new Sources(formatOptions));
     }
 
     /** Runs with a given filter registry and reader source (tests). */

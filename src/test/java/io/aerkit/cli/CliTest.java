@@ -52,6 +52,13 @@ class CliTest {
     }
 
     @Test
+    void viewTakesFormatOptionsAndRefusesUnknownOnes() {
+        Out r = cli("view", "test-data/default.aedat4", "-O", "aedat4.bogus=1", "--play-to-end");
+        assertNotEquals(0, r.code(), r.err());
+        assertTrue(r.err().contains("aedat4.bogus") && r.err().contains("aedat4.lanes"), r.err());
+    }
+
+    @Test
     void badSettingIsOneLine() {
         Out r = cli("run", "--input", "pom.xml", "--chain", "refractory", "--set", "refractory.periodUs=-1", "--out", "target/cli-bad");
         assertNotEquals(0, r.code());
