@@ -119,8 +119,9 @@ public final class Aedat4Reader extends AbstractRecordingReader {
             }
             position = p.next;
             if (p.error != null) {
-                IOException e = p.error instanceof IOException io ? io : new IOException(p.error.getMessage(), p.error);
                 if (p.error instanceof RuntimeException r) throw r;
+                if (p.error instanceof Error r) throw r;
+                IOException e = p.error instanceof IOException io ? io : new IOException(p.error.getMessage(), p.error);
                 if (chunk.isEmpty()) throw e;
                 failAfterPending(e);
                 return true;

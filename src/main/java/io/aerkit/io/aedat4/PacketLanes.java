@@ -61,8 +61,8 @@ final class PacketLanes implements AutoCloseable {
         int packets;
         /** The packets end after this part. */
         boolean end;
-        /** Damage met after the complete packets of the part. */
-        Exception error;
+        /** Damage met after the complete packets of the part (or an Error of the lane, rethrown by the reader). */
+        Throwable error;
         /** The decoder of this part, which decodes it from a fresh state (the consumer reads its state). */
         final PacketDecoder decoder;
 
@@ -250,7 +250,7 @@ final class PacketLanes implements AutoCloseable {
                     part.reset(pos, skipBeforeUs);
                 }
                 boolean last = false;
-                Exception error = null;
+                Throwable error = null;
                 long bytes = 0;
                 try {
                     while (true) {
@@ -278,6 +278,10 @@ final class PacketLanes implements AutoCloseable {
                 } catch (InternalError e) {
                     // a fault in a mapping: the file shrank while it was read
                     error = new RecordingFormatException(path, pos, "the file changed while it was read (" + e.getMessage() + ")");
+                    last = true;
+                } catch (Error e) {
+                    // e.g. out of memory: the reader rethrows it rather than waiting for this lane
+                    error = e;
                     last = true;
                 }
                 if (!mine && last) {
