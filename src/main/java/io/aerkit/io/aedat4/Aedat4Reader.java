@@ -119,6 +119,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
             }
             position = p.next;
             if (p.error != null) {
+                reachedEnd = true; // nothing is read after damage
                 if (p.error instanceof RuntimeException r) throw r;
                 if (p.error instanceof Error r) throw r;
                 IOException e = p.error instanceof IOException io ? io : new IOException(p.error.getMessage(), p.error);

@@ -96,6 +96,13 @@ final class FileBytes implements AutoCloseable {
         release();
         long len = Math.min(fileEnd - offset, Math.max(WINDOW_BYTES, n));
         if (len < n) throw shorter(offset + len);
+        // mapping past the end would try to extend the file: a file that shrank since it was opened
+        // is reported as such
+        long now = channel.size();
+        if (offset + len > now) {
+            if (offset + n > now) throw shorter(Math.max(offset, now));
+            len = now - offset;
+        }
         window = channel.map(FileChannel.MapMode.READ_ONLY, offset, len);
         window.order(ByteOrder.LITTLE_ENDIAN);
         windowStart = offset;

@@ -9,17 +9,20 @@ import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.channels.FileChannel;
 import java.nio.file.Path;
+import java.util.Arrays;
 import java.util.concurrent.ArrayBlockingQueue;
 import java.util.concurrent.TimeUnit;
 
 /**
  * Reads, decompresses and decodes the packets of one AEDAT 4.0 file on worker threads ("lanes"),
- * ahead of the reader. The packets are grouped into parts of consecutive packets (about a batch of
- * events each, decided from the packet headers alone, so every lane cuts the file the same way);
- * lane k decodes parts k, k + lanes, ... into a {@link Batch} of its own, skipping over the other
- * lanes' packets by their headers. The consumer takes the parts in file order.
+ * ahead of the reader. The packets are grouped into parts of consecutive packets of about a batch of
+ * events. A free lane claims the next part: under a lock it reads the headers of the part's packets
+ * (positional reads of 8 bytes, so the claim is short), then it reads, decompresses and decodes the
+ * packets into a {@link Batch} of the part's own, outside the lock. The consumer takes the parts in
+ * file order. Parts are claimed, not dealt out in turn, so a lane the operating system holds back
+ * (on a busy machine) delays one part, not every other one.
  *
- * <p>Each lane decodes a part from a fresh ordering state. The consumer checks with
+ * <p>Each part is decoded from a fresh ordering state. The consumer checks with
  * {@link PacketDecoder#follows} that this changes nothing (no element of the part is older than the
  * last one kept before it, which holds for every sorted file) and otherwise decodes the part again
  * itself, in sequence ({@link #redecode}), so the result is always that of one sequential decoder.
@@ -52,12 +55,18 @@ final class PacketLanes implements AutoCloseable {
 
     /** Consecutive packets, decoded: what travels from a lane to the consumer. */
     static final class Part {
-        final int lane;
         final Batch batch;
         final DropCounts drops = new DropCounts();
+        /** Position of the part in the file's sequence of parts. */
+        long index;
         /** Offset of the first packet's header, and of the header after the last complete packet. */
         long start;
         long next;
+        /** The part's packets: header offset, stream and size; the first {@code packets} are decoded. */
+        long[] offsets = new long[32];
+        int[] streams = new int[32];
+        int[] sizes = new int[32];
+        int count;
         int packets;
         /** The packets end after this part. */
         boolean end;
@@ -66,21 +75,32 @@ final class PacketLanes implements AutoCloseable {
         /** The decoder of this part, which decodes it from a fresh state (the consumer reads its state). */
         final PacketDecoder decoder;
 
-        Part(int lane, PacketDecoder decoder, int capacity) {
-            this.lane = lane;
-            batch = new Batch(new io.aerkit.event.EventPacket(capacity));
+        Part(PacketDecoder decoder, int capacity) {
             this.decoder = decoder;
+            batch = new Batch(new io.aerkit.event.EventPacket(capacity));
             decoder.countDropsInto(drops);
         }
 
-        private void reset(long at, long skipBeforeUs) {
+        private void reset(long index, long at, long skipBeforeUs) {
             decoder.restart(skipBeforeUs);
             batch.clear();
             drops.clear();
+            this.index = index;
             start = next = at;
-            packets = 0;
+            count = packets = 0;
             end = false;
             error = null;
+        }
+
+        private void add(long at, int streamId, int size) {
+            if (count == offsets.length) {
+                offsets = Arrays.copyOf(offsets, count * 2);
+                streams = Arrays.copyOf(streams, count * 2);
+                sizes = Arrays.copyOf(sizes, count * 2);
+            }
+            offsets[count] = at;
+            streams[count] = streamId;
+            sizes[count++] = size;
         }
     }
 
@@ -92,15 +112,26 @@ final class PacketLanes implements AutoCloseable {
     private final boolean map;
     /** Stored bytes of packets per part (the first packet of a part always belongs to it). */
     private final long partBytes;
-    private final ArrayBlockingQueue<Part>[] full;
-    private final ArrayBlockingQueue<Part>[] free;
+    private final ArrayBlockingQueue<Part> free;
+    private final int partCapacity;
+    /** Parts made so far (at most ready.length); guarded by free. */
+    private int partsMade;
+    /** Decoded parts waiting for the consumer, part i in slot i % length (guarded by itself). */
+    private final Part[] ready;
     private final Thread[] workers;
+    /** Guards the claim state: the next part's index and first packet, and whether the packets ended. */
+    private final Object claimLock = new Object();
+    private long claimIndex;
+    private long claimPos;
+    private boolean claimedAll;
+    private long skipBeforeUs;
+    /** Reads the headers while claiming (positional reads; used under claimLock only). */
+    private FileBytes claimSrc;
     private long nextIndex;
     private Part current;
     private Work sequential;
     private volatile boolean stop;
 
-    @SuppressWarnings("unchecked")
     PacketLanes(Path path, FileChannel channel, Compression compression, int lanes, boolean map, int batchEvents, Layout layout) {
         this.path = path;
         this.channel = channel;
@@ -112,16 +143,14 @@ final class PacketLanes implements AutoCloseable {
         // compressed (DV's LZ4 and ZSTD files hold 2–3.5× less); at most a few MiB per part
         long perEvent = compression == Compression.NONE ? Aedat4Schema.EVENT_BYTES : 5;
         partBytes = Math.max(1 << 14, Math.min(4L << 20, (long) batchEvents * perEvent));
-        full = new ArrayBlockingQueue[this.lanes];
-        free = new ArrayBlockingQueue[this.lanes];
+        int parts = DEPTH * this.lanes;
+        free = new ArrayBlockingQueue<>(parts);
+        ready = new Part[parts];
+        // sized for a part's events up front (at most 64 Ki events), so that arrays do not grow
+        // part by part; made by the lanes when first needed, so that opening a file stays cheap
+        partCapacity = Math.max(1024, Math.min(batchEvents, 1 << 16));
         workers = new Thread[this.lanes];
-        for (int l = 0; l < this.lanes; l++) {
-            full[l] = new ArrayBlockingQueue<>(DEPTH);
-            free[l] = new ArrayBlockingQueue<>(DEPTH);
-            // sized for a part's events up front (at most 64 Ki events), so that arrays do not
-            // grow part by part after every open or seek
-            for (int i = 0; i < DEPTH; i++) free[l].add(new Part(l, layout.newDecoder(), Math.max(1024, Math.min(batchEvents, 1 << 16))));
-        }
+        claimSrc = new FileBytes(path, channel, layout.packetsEnd(), false);
     }
 
     /** The default number of lanes: two where there are two cores, else one. */
@@ -133,15 +162,24 @@ final class PacketLanes implements AutoCloseable {
      */
     void start(long position, long skipBeforeUs) {
         stopWorkers();
-        if (current != null) {
-            free[current.lane].add(current);
-            current = null;
+        if (current != null) free.add(current);
+        current = null;
+        synchronized (ready) {
+            for (int i = 0; i < ready.length; i++) {
+                if (ready[i] != null) free.add(ready[i]);
+                ready[i] = null;
+            }
+        }
+        synchronized (claimLock) {
+            claimIndex = 0;
+            claimPos = position;
+            claimedAll = false;
+            this.skipBeforeUs = skipBeforeUs;
         }
         stop = false;
         nextIndex = 0;
         for (int l = 0; l < lanes; l++) {
-            int lane = l;
-            workers[l] = new Thread(() -> run(lane, position, skipBeforeUs), "aerkit-aedat4-lane-" + l);
+            workers[l] = new Thread(this::run, "aerkit-aedat4-lane-" + l);
             workers[l].setDaemon(true);
             workers[l].start();
         }
@@ -151,10 +189,16 @@ final class PacketLanes implements AutoCloseable {
 
     /** The next part in file order; valid until the following call. */
     Part next() throws IOException {
-        if (current != null) free[current.lane].add(current);
+        if (current != null) free.add(current);
         current = null;
+        int slot = (int) (nextIndex % ready.length);
         try {
-            current = full[(int) (nextIndex % lanes)].take();
+            synchronized (ready) {
+                Part p;
+                while ((p = ready[slot]) == null || p.index != nextIndex) ready.wait();
+                ready[slot] = null;
+                current = p;
+            }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new java.io.InterruptedIOException("interrupted while reading " + path);
@@ -170,12 +214,8 @@ final class PacketLanes implements AutoCloseable {
     void redecode(Part part, PacketDecoder decoder, Batch into, DropCounts drops) throws IOException {
         if (sequential == null) sequential = new Work();
         decoder.countDropsInto(drops);
-        long pos = part.start;
         for (int i = 0; i < part.packets; i++) {
-            long h = sequential.src.header(pos, false);
-            int size = (int) h;
-            sequential.decode(into, decoder, drops, pos, (int) (h >>> 32), size);
-            pos += 8 + size;
+            sequential.decode(into, decoder, drops, part.offsets[i], part.streams[i], part.sizes[i]);
         }
     }
 
@@ -237,90 +277,99 @@ final class PacketLanes implements AutoCloseable {
         return new RecordingFormatException(path, plain ? at + 8 + inner : at, "corrupt packet FlatBuffer at byte " + at + where + ": " + msg);
     }
 
-    private void run(int lane, long position, long skipBeforeUs) {
+    private void run() {
         try (Work work = new Work()) {
-            long end = layout.packetsEnd();
-            long pos = position;
-            for (long index = 0; !stop; index++) {
-                boolean mine = index % lanes == lane;
-                Part part = null;
-                if (mine) {
-                    part = takeFree(lane);
-                    if (part == null) return;
-                    part.reset(pos, skipBeforeUs);
+            while (!stop) {
+                Part part = takeFree();
+                if (part == null) return;
+                if (!claim(part)) {
+                    free.add(part);
+                    return;
                 }
-                boolean last = false;
-                Throwable error = null;
-                long bytes = 0;
-                try {
-                    while (true) {
-                        if (pos >= end) {
-                            last = true;
-                            break;
-                        }
-                        if (end - pos < 8) throw new RecordingFormatException(path, pos, "file ends inside a packet header (" + (end - pos) + " of 8 bytes)");
-                        // another lane's packet is only stepped over: its header is peeked at, not mapped in
-                        long h = work.src.header(pos, !mine);
-                        int streamId = (int) (h >>> 32);
-                        int size = (int) h;
-                        checkSize(pos, streamId, size, end);
-                        if (bytes > 0 && bytes + 8 + size > partBytes) break; // it starts the next part
-                        if (mine) {
-                            work.decode(part.batch, part.decoder, part.drops, pos, streamId, size);
-                            part.packets++;
-                        }
-                        pos += 8 + size;
-                        bytes += 8 + size;
-                    }
-                } catch (IOException | RuntimeException e) {
-                    error = e;
-                    last = true;
-                } catch (InternalError e) {
-                    // a fault in a mapping: the file shrank while it was read
-                    error = new RecordingFormatException(path, pos, "the file changed while it was read (" + e.getMessage() + ")");
-                    last = true;
-                } catch (Error e) {
-                    // e.g. out of memory: the reader rethrows it rather than waiting for this lane
-                    error = e;
-                    last = true;
+                decode(part, work);
+                synchronized (ready) {
+                    ready[(int) (part.index % ready.length)] = part;
+                    ready.notifyAll();
                 }
-                if (!mine && last) {
-                    // another lane's part holds the end or the damage and that lane reports it; this
-                    // lane ends its own next part the same way, so the consumer never waits for a
-                    // part that will not come (it stops at the first end it meets)
-                    part = takeFree(lane);
-                    if (part == null) return;
-                    part.reset(pos, skipBeforeUs);
-                    mine = true;
-                }
-                if (mine) {
-                    part.next = pos;
-                    part.end = last && error == null;
-                    part.error = error;
-                    if (!offerFull(lane, part)) return;
-                }
-                if (last) return;
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }
     }
 
-    private Part takeFree(int lane) throws InterruptedException {
-        Part p = null;
-        while (!stop && (p = free[lane].poll(20, TimeUnit.MILLISECONDS)) == null) {
-            // every part of this lane is with the consumer: wait
+    /**
+     * Makes {@code part} the next part of the file: reads the headers of its packets, up to
+     * {@link #partBytes}, the end of the packets or damage. False when nothing is left to claim.
+     */
+    private boolean claim(Part part) {
+        synchronized (claimLock) {
+            if (claimedAll || stop) return false;
+            long pos = claimPos;
+            part.reset(claimIndex++, pos, skipBeforeUs);
+            long end = layout.packetsEnd();
+            long bytes = 0;
+            try {
+                while (true) {
+                    if (pos >= end) {
+                        part.end = true;
+                        claimedAll = true;
+                        break;
+                    }
+                    if (end - pos < 8) throw new RecordingFormatException(path, pos, "file ends inside a packet header (" + (end - pos) + " of 8 bytes)");
+                    long h = claimSrc.header(pos, true);
+                    int streamId = (int) (h >>> 32);
+                    int size = (int) h;
+                    checkSize(pos, streamId, size, end);
+                    if (bytes > 0 && bytes + 8 + size > partBytes) break; // it starts the next part
+                    part.add(pos, streamId, size);
+                    pos += 8 + size;
+                    bytes += 8 + size;
+                }
+            } catch (IOException | RuntimeException | Error e) {
+                // an Error too: the part is claimed, so it must reach the consumer, which rethrows it
+                part.error = e;
+                claimedAll = true;
+            }
+            claimPos = pos;
+            part.next = pos;
+            return true;
         }
-        return p;
     }
 
-    private boolean offerFull(int lane, Part p) throws InterruptedException {
-        while (!stop) {
-            if (full[lane].offer(p, 20, TimeUnit.MILLISECONDS)) return true;
-            // the consumer is behind: wait
+    /** Decodes the claimed packets of {@code part}; damage ends the part there. */
+    private void decode(Part part, Work work) {
+        int i = 0;
+        try {
+            for (; i < part.count; i++) {
+                work.decode(part.batch, part.decoder, part.drops, part.offsets[i], part.streams[i], part.sizes[i]);
+                part.packets++;
+            }
+            return;
+        } catch (IOException | RuntimeException e) {
+            part.error = e;
+        } catch (InternalError e) {
+            // a fault in a mapping: the file shrank while it was read
+            part.error = new RecordingFormatException(path, part.offsets[i], "the file changed while it was read (" + e.getMessage() + ")");
+        } catch (Error e) {
+            // e.g. out of memory: the reader rethrows it rather than waiting for this lane
+            part.error = e;
         }
-        free[lane].add(p);
-        return false;
+        part.next = part.offsets[i];
+        part.end = false;
+    }
+
+    private Part takeFree() throws InterruptedException {
+        synchronized (free) {
+            if (free.isEmpty() && partsMade < ready.length) {
+                partsMade++;
+                return new Part(layout.newDecoder(), partCapacity);
+            }
+        }
+        Part p = null;
+        while (!stop && (p = free.poll(20, TimeUnit.MILLISECONDS)) == null) {
+            // every part is decoded and waiting for the consumer: wait
+        }
+        return p;
     }
 
     private void checkSize(long at, int streamId, int size, long end) throws RecordingFormatException {
@@ -340,22 +389,15 @@ final class PacketLanes implements AutoCloseable {
         boolean interrupted = false;
         for (int l = 0; l < lanes; l++) {
             while (workers[l].isAlive()) {
-                drain(l);
                 try {
                     workers[l].join(20);
                 } catch (InterruptedException e) {
                     interrupted = true;
                 }
             }
-            drain(l);
             workers[l] = null;
         }
         if (interrupted) Thread.currentThread().interrupt();
-    }
-
-    private void drain(int lane) {
-        Part p;
-        while ((p = full[lane].poll()) != null) free[lane].add(p);
     }
 
     @Override
@@ -364,5 +406,6 @@ final class PacketLanes implements AutoCloseable {
         current = null;
         if (sequential != null) sequential.close();
         sequential = null;
+        claimSrc.close();
     }
 }
