@@ -117,7 +117,6 @@ public final class Aedat4Reader extends AbstractRecordingReader {
                     lanes.redecode(p, decoder, chunk, dropped);
                 }
             }
-            position = p.next;
             if (p.error != null) {
                 reachedEnd = true; // nothing is read after damage
                 if (p.error instanceof RuntimeException r) throw r;

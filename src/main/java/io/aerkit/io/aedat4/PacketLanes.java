@@ -59,9 +59,6 @@ final class PacketLanes implements AutoCloseable {
         final DropCounts drops = new DropCounts();
         /** Position of the part in the file's sequence of parts. */
         long index;
-        /** Offset of the first packet's header, and of the header after the last complete packet. */
-        long start;
-        long next;
         /** The part's packets: header offset, stream and size; the first {@code packets} are decoded. */
         long[] offsets = new long[32];
         int[] streams = new int[32];
@@ -81,12 +78,11 @@ final class PacketLanes implements AutoCloseable {
             decoder.countDropsInto(drops);
         }
 
-        private void reset(long index, long at, long skipBeforeUs) {
+        private void reset(long index, long skipBeforeUs) {
             decoder.restart(skipBeforeUs);
             batch.clear();
             drops.clear();
             this.index = index;
-            start = next = at;
             count = packets = 0;
             end = false;
             error = null;
@@ -305,7 +301,7 @@ final class PacketLanes implements AutoCloseable {
         synchronized (claimLock) {
             if (claimedAll || stop) return false;
             long pos = claimPos;
-            part.reset(claimIndex++, pos, skipBeforeUs);
+            part.reset(claimIndex++, skipBeforeUs);
             long end = layout.packetsEnd();
             long bytes = 0;
             try {
@@ -331,7 +327,6 @@ final class PacketLanes implements AutoCloseable {
                 claimedAll = true;
             }
             claimPos = pos;
-            part.next = pos;
             return true;
         }
     }
@@ -354,7 +349,6 @@ final class PacketLanes implements AutoCloseable {
             // e.g. out of memory: the reader rethrows it rather than waiting for this lane
             part.error = e;
         }
-        part.next = part.offsets[i];
         part.end = false;
     }
 
