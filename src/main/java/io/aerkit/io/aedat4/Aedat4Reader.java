@@ -1,6 +1,7 @@
 package io.aerkit.io.aedat4;
 
 import io.aerkit.event.Batch;
+import io.aerkit.event.DropCounts;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.io.AbstractRecordingReader;
 import io.aerkit.io.FileWindow;
@@ -77,7 +78,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
                 StreamInfo s = header.streams().get(streamId);
                 return s == null ? "stream_undeclared_packets" : "stream_" + s.type() + "_packets";
             }
-            @Override public PacketDecoder newDecoder() { return new PacketDecoder(g.width(), g.height(), null); }
+            @Override public PacketDecoder newDecoder(DropCounts drops) { return new PacketDecoder(g.width(), g.height(), drops); }
         });
     }
 

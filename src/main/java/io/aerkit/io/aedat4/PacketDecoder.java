@@ -33,7 +33,7 @@ final class PacketDecoder {
     private final FbTable frameTable = new FbTable();
     private final int width;
     private final int height;
-    private DropCounts drops;
+    private final DropCounts drops;
     private long lastEventT;
     private long lastImuT;
     private long lastTriggerT;
@@ -57,9 +57,6 @@ final class PacketDecoder {
         lastEventT = lastImuT = lastTriggerT = lastFrameT = Long.MIN_VALUE;
         minEventT = minImuT = minTriggerT = minFrameT = Long.MAX_VALUE;
     }
-
-    /** Where the drop counts go from now on. */
-    void countDropsInto(DropCounts d) { drops = d; }
 
     /**
      * Whether what {@code run}, a fresh-state decoder ({@link #restart} with this decoder's skip

@@ -50,7 +50,8 @@ final class PacketLanes implements AutoCloseable {
         int kind(int streamId);
         /** The drop reason of a packet of a stream that is not decoded. */
         String skippedReason(int streamId);
-        PacketDecoder newDecoder();
+        /** A decoder of this file's sensor that counts its drops into {@code drops}. */
+        PacketDecoder newDecoder(DropCounts drops);
     }
 
     /** Consecutive packets, decoded: what travels from a lane to the consumer. */
@@ -72,10 +73,9 @@ final class PacketLanes implements AutoCloseable {
         /** The decoder of this part, which decodes it from a fresh state (the consumer reads its state). */
         final PacketDecoder decoder;
 
-        Part(PacketDecoder decoder, int capacity) {
-            this.decoder = decoder;
+        Part(Layout layout, int capacity) {
+            decoder = layout.newDecoder(drops);
             batch = new Batch(new io.aerkit.event.EventPacket(capacity));
-            decoder.countDropsInto(drops);
         }
 
         private void reset(long index, long skipBeforeUs) {
@@ -205,11 +205,11 @@ final class PacketLanes implements AutoCloseable {
 
     /**
      * Decodes the complete packets of {@code part} again on this thread with {@code decoder} (the
-     * consumer's, in sequence), appending to {@code into} and counting into {@code drops}.
+     * consumer's, in sequence), appending to {@code into}; packets of skipped streams are counted
+     * into {@code drops} (the decoder counts its own drops where it was made to).
      */
     void redecode(Part part, PacketDecoder decoder, Batch into, DropCounts drops) throws IOException {
         if (sequential == null) sequential = new Work();
-        decoder.countDropsInto(drops);
         for (int i = 0; i < part.packets; i++) {
             sequential.decode(into, decoder, drops, part.offsets[i], part.streams[i], part.sizes[i]);
         }
@@ -356,7 +356,7 @@ final class PacketLanes implements AutoCloseable {
         synchronized (free) {
             if (free.isEmpty() && partsMade < ready.length) {
                 partsMade++;
-                return new Part(layout.newDecoder(), partCapacity);
+                return new Part(layout, partCapacity);
             }
         }
         Part p = null;
