@@ -53,6 +53,8 @@ public final class ElisedDetector {
     /** Members with a pending re-firing (see {@link #flush}); a pixel appears at most once while pending. */
     private final int[] dirty;
     private int dirtyCount;
+    /** Changes with the parameters of the width check, so that every region is checked again. */
+    private int splitStamp;
 
     public ElisedDetector(int width, int height, int bufferSize) {
         this.width = width;
@@ -75,9 +77,15 @@ public final class ElisedDetector {
         sobelSize = size;
     }
     public void setMaxAgeUs(long us) { maxAgeUs = us; }
-    public void setMinNeighbours(int n) { minNeighbours = n; }
+    public void setMinNeighbours(int n) {
+        if (n != minNeighbours) splitStamp++;
+        minNeighbours = n;
+    }
     public void setMinSupport(int n) { minSupport = n; }
-    public void setWidthToSplitPx(double px) { widthToSplitPx = px; }
+    public void setWidthToSplitPx(double px) {
+        if (px != widthToSplitPx) splitStamp++;
+        widthToSplitPx = px;
+    }
     /** Collinear regions merge when each one's endpoints are this close to the other's line (jAER maxDistance). */
     public void setMergeDistancePx(double px) { mergeDistancePx = px; }
     /** ... and the gap between them along the line is at most this (0 disables merging). */
@@ -88,7 +96,10 @@ public final class ElisedDetector {
      */
     public void setGuardedMerges(boolean g) { guardedMerges = g; }
     /** True: lag-compensated segment fit; false: the paper's plain moment fit. */
-    public void setCompensated(boolean c) { compensated = c; }
+    public void setCompensated(boolean c) {
+        if (c != compensated) splitStamp++;
+        compensated = c;
+    }
 
     public int bufferSize() { return buffer.capacity(); }
     public SupportPool regions() { return pool; }
@@ -148,7 +159,7 @@ public final class ElisedDetector {
                     m.timeUs[idx] = tUs;
                     cell[c + 2] = Float.floatToRawIntBits(c2);
                     cell[c + 3] = Float.floatToRawIntBits(s2);
-                    cell[c + LevelLineMap.PENDING_W] = Float.floatToRawIntBits(compensated ? weight(tUs, r2, scale) : 1f);
+                    cell[c + LevelLineMap.PENDING_W] = compensated ? weightBits(tUs, r2, scale) : ONE_BITS;
                     if ((state & LevelLineMap.DIRTY) == 0) {
                         cell[c] = state | LevelLineMap.DIRTY;
                         dirty[dirtyCount++] = idx;
@@ -205,13 +216,25 @@ public final class ElisedDetector {
      * are those of the edge rather than of the smear. The gradient comes times {@code scale}.
      */
     private float weight(long tUs, double scaledGradient2, long scale) {
+        return Float.intBitsToFloat(weightBits(tUs, scaledGradient2, scale));
+    }
+
+    /** {@link #weight} as raw float bits (how the pixel map stores it). */
+    private int weightBits(long tUs, double scaledGradient2, long scale) {
         long spanUs = tUs - buffer.oldestTimeUs();
-        if (spanUs <= 0) return 1f;
+        if (spanUs <= 0) return ONE_BITS;
         float slowness = (float) Math.sqrt((float) scaledGradient2);
         // 1/scale from a table: one division per event instead of two
         float invScale = scale < INV.length ? INV[(int) scale] : 1f / scale;
-        return Math.max(1e-3f, Math.min(1f, slowness * invScale / spanUs));
+        // clamped to [1e-3, 1] on the bits: the value is never negative or NaN, and the bits of
+        // non-negative floats order like ints (two cmovs; Math.min/max on floats compile to a
+        // chain of blends for NaN and -0.0)
+        int bits = Float.floatToRawIntBits(slowness * invScale / spanUs);
+        return Math.min(ONE_BITS, Math.max(MIN_BITS, bits));
     }
+
+    private static final int ONE_BITS = Float.floatToRawIntBits(1f);
+    private static final int MIN_BITS = Float.floatToRawIntBits(1e-3f);
 
     /** 1/n for the gradient scales of the 3×3 and 5×5 kernels (products of two tap norms). */
     private static final float[] INV = new float[1025];
@@ -310,9 +333,21 @@ public final class ElisedDetector {
      */
     public void snapshot(long tUs, SegmentSink sink) {
         flush();
+        int stamp = splitStamp;
         for (int i = 0; i < pool.activeCount(); i++) {
             SupportRegion r = pool.active(i);
-            if (r.size() < Math.max(3, minNeighbours + 1) || !fit(r, tUs)) continue;
+            if (r.size() < Math.max(3, minNeighbours + 1)) continue;
+            // only regions that changed since their last check: on a real recording most of the
+            // hundreds of live regions are small and idle between two snapshots, and fitting all
+            // of them every snapshot was most of the time spent
+            if (r.checkedVersion == r.version && r.checkedStamp == stamp) continue;
+            r.checkedVersion = r.version;
+            r.checkedStamp = stamp;
+            // exact: a region whose pixels span less than the threshold in every direction cannot
+            // be wider (the margin covers rounding)
+            if (SegmentFitter.widthBoundPx(r) < widthToSplitPx * (1 - 1e-9)) continue;
+            // a fresh fit: the split needs the fitter's model, not only the cached endpoints
+            if (!fitFresh(r, tUs)) continue;
             if (fitter.widthPx > widthToSplitPx) widthSplit.apply(r, fitter, pool, tUs);
         }
         if (guardedMerges && mergeGapPx > 0) {
@@ -340,8 +375,34 @@ public final class ElisedDetector {
         }
     }
 
+    /**
+     * Fits r for tUs into the fitter's endpoints, width and length; the fit of a region that has
+     * not changed since it was last fitted for the same time and mode is taken from the region
+     * (a snapshot fits a region up to three times: width check, collinear merge, output).
+     * {@link SegmentFitter#residual} is valid only after {@link #fitFresh}.
+     */
     private boolean fit(SupportRegion r, long tUs) {
-        return compensated ? fitter.fitCompensated(r, tUs) : fitter.fitPlain(r);
+        if (r.fitVersion != r.version || r.fitUs != tUs || r.fitCompensated != compensated) return fitFresh(r, tUs);
+        if (r.fitOk) {
+            SegmentFitter f = fitter;
+            f.x1 = r.fitX1; f.y1 = r.fitY1; f.x2 = r.fitX2; f.y2 = r.fitY2;
+            f.widthPx = r.fitWidthPx; f.lengthPx = r.fitLengthPx;
+        }
+        return r.fitOk;
+    }
+
+    private boolean fitFresh(SupportRegion r, long tUs) {
+        SegmentFitter f = fitter;
+        boolean ok = compensated ? f.fitCompensated(r, tUs) : f.fitPlain(r);
+        r.fitVersion = r.version;
+        r.fitUs = tUs;
+        r.fitCompensated = compensated;
+        r.fitOk = ok;
+        if (ok) {
+            r.fitX1 = f.x1; r.fitY1 = f.y1; r.fitX2 = f.x2; r.fitY2 = f.y2;
+            r.fitWidthPx = f.widthPx; r.fitLengthPx = f.lengthPx;
+        }
+        return ok;
     }
 
     /** The segment fitter (its fields hold the last fit). */

@@ -45,6 +45,22 @@ public final class SegmentFitter {
     private long fTRef;
     private int fox, foy;
 
+    /**
+     * An upper bound on the width either fit can give r: √(12·λmax) of its pixels' spatial
+     * covariance. The compensated width is the residual of a least-squares model that includes a
+     * constant across the line, so it is at most the pixels' variance across any line, which is
+     * at most λmax; the plain width is √(12·λmin). Cheap (the exact integer moments), so regions
+     * that cannot be too wide need no fit for the width check.
+     */
+    public static double widthBoundPx(SupportRegion r) {
+        if (r.count < 2) return 0;
+        double n = r.m00;
+        double mx = r.m10 / n, my = r.m01 / n;
+        double cxx = r.m20 / n - mx * mx, cxy = r.m11 / n - mx * my, cyy = r.m02 / n - my * my;
+        double root = Math.sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
+        return Math.sqrt(12 * Math.max(0, 0.5 * (cxx + cyy) + root));
+    }
+
     /** Plain moment fit (the paper's). Returns false for regions of fewer than 2 pixels. */
     public boolean fitPlain(SupportRegion r) {
         if (r.count < 2) return false;
@@ -89,10 +105,17 @@ public final class SegmentFitter {
         double sigma = timed ? Math.sqrt(varT) : 1;
         double te = timed ? Math.min(3.0, (tEvalUs - r.tRefUs - mt) / sigma) : 0;
         double cx = m0[1], cy = m0[2];
-        double phi = 0.5 * Math.atan2(r.sin2Sum, r.cos2Sum);
-        double ux = 0, uy = 0, nx, ny, aNow = 0, bNow = 0, res = 0;
+        // the line direction without trigonometry (a fit is made for every changed region at
+        // every snapshot, and sin, cos and atan were most of its time): the half angle of the
+        // mean doubled-angle vector, then turned by atan(b) as a rotation by (1, b)/√(1 + b²)
+        double len2 = Math.sqrt(r.cos2Sum * r.cos2Sum + r.sin2Sum * r.sin2Sum);
+        double ux = 1, uy = 0, nx, ny, aNow = 0, bNow = 0, res = 0;
+        if (len2 > 0) {
+            double c = r.cos2Sum / len2;
+            ux = Math.sqrt(Math.max(0, (1 + c) / 2));
+            uy = Math.copySign(Math.sqrt(Math.max(0, (1 - c) / 2)), r.sin2Sum);
+        }
         for (int iter = 0; iter < 3; iter++) {
-            ux = Math.cos(phi); uy = Math.sin(phi);
             nx = -uy; ny = ux;
             double s0 = -(ux * cx + uy * cy), d0 = -(nx * cx + ny * cy);
             double aS = q(m0, 1, 0, 0, s0, ux, uy);
@@ -120,7 +143,11 @@ public final class SegmentFitter {
             double dd = q(m0, d0, nx, ny, d0, nx, ny);
             res = dd;
             for (int j = 0; j < k; j++) res -= beta[j] * rhs[j];
-            if (iter < 2) phi += Math.atan(bNow);
+            if (iter < 2) {
+                double norm = 1 / Math.sqrt(1 + bNow * bNow), sx = ux, sy = uy;
+                ux = (sx - sy * bNow) * norm;
+                uy = (sy + sx * bNow) * norm;
+            }
         }
         nx = -uy; ny = ux;
         // extent along the line from the pixel-weighted moments (uniform along the edge)

@@ -43,6 +43,22 @@ public final class SupportRegion {
     double cos2Sum;
     double sin2Sum;
     int updatesSinceRecompute;
+    /**
+     * Bumped by every change of the sums (start, add, remove, re-time; a recompute re-adds), so a
+     * fit of this version is still valid. The per-event orientation update of a re-firing member
+     * changes the orientation sums directly, but always leaves the pixel pending, and the pending
+     * re-time runs (and bumps this) before any fit (see ElisedDetector.flush).
+     */
+    long version;
+    /** {@link #version} at the last width check, and the detector's split-parameter stamp then. */
+    long checkedVersion = -1;
+    int checkedStamp;
+    /** The last fit, valid for (fitVersion, fitUs, fitCompensated): its outcome and results. */
+    long fitVersion = -1;
+    long fitUs;
+    boolean fitCompensated;
+    boolean fitOk;
+    double fitX1, fitY1, fitX2, fitY2, fitWidthPx, fitLengthPx;
 
     SupportRegion(int index) {
         this.index = index;
@@ -73,6 +89,7 @@ public final class SupportRegion {
         b0 = b1 = b2 = b3 = b4 = b5 = 0;
         cos2Sum = sin2Sum = 0;
         updatesSinceRecompute = 0;
+        version++;
     }
 
     /** Adds (sign +1) or removes (sign -1) one pixel's contribution, of weight {@code w}. */
@@ -101,6 +118,7 @@ public final class SupportRegion {
         cos2Sum += sign * c2;
         sin2Sum += sign * s2;
         updatesSinceRecompute++;
+        version++;
     }
 
     /**
@@ -127,6 +145,7 @@ public final class SupportRegion {
         sin2Sum += ds2;
         if (newUs > lastUs) lastUs = newUs;
         updatesSinceRecompute++;
+        version++;
     }
 
     /** Copies Σ τ·{…} into t1 and Σ τ²·{…} into t2 (6 each). */
@@ -163,6 +182,7 @@ public final class SupportRegion {
             accumulate(p - y * w, y, map.accountedUs[p], map.c2(p), map.s2(p), map.weight(p), 1);
         }
         updatesSinceRecompute = 0;
+        version++;
     }
 
     /** Mean doubled-angle vector length, in [0, 1]: 1 when all members share one orientation. */
