@@ -117,64 +117,108 @@ public final class ElisedDetector {
 
     /** Processes one event; (x, y) must be inside the sensor. */
     public void addEvent(long tUs, int x, int y, boolean on) {
-        int idx = y * width + x;
-        LevelLineMap m = map;
-        int[] cell = m.cell;
-        surface.update(x, y, on, tUs);
-        int ev = buffer.push(idx, tUs);
-        if (ev >= 0) {
-            int ec = LevelLineMap.CELL * ev;
-            int st = cell[ec] - LevelLineMap.COUNT_ONE;
-            if (st < LevelLineMap.COUNT_ONE) {
-                if (cell[ec + 1] != LevelLineMap.NONE) pool.detach(ev, tUs);
-                st &= ~(LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY);
+        oneT[0] = tUs;
+        oneX[0] = (short) x;
+        oneY[0] = (short) y;
+        oneP[0] = (byte) (on ? 1 : 0);
+        addRun(oneT, oneX, oneY, oneP, 0, 1, Long.MAX_VALUE);
+    }
+
+    private final long[] oneT = new long[1];
+    private final short[] oneX = new short[1];
+    private final short[] oneY = new short[1];
+    private final byte[] oneP = new byte[1];
+    /** Events outside the sensor skipped by the last {@link #addRun}. */
+    int runOutside;
+
+    /**
+     * Processes events {@code from, to} of a packet's arrays (x, y unsigned) up to the first one
+     * at or after {@code limitUs}, and returns its index ({@code to} when none is). Events outside
+     * the sensor are skipped and counted in {@link #runOutside}. The loop over events lives here,
+     * not in the caller, so the per-event path is one compiled unit: a call per event cost its
+     * own time and made the JIT spill and reload the loop's state around it.
+     */
+    int addRun(long[] ts, short[] xs, short[] ys, byte[] ps, int from, int to, long limitUs) {
+        final int w = width, h = height;
+        final LevelLineMap m = map;
+        final int[] cell = m.cell;
+        final long[] mapTime = m.timeUs;
+        final TimestampSurface sf = surface;
+        final EventRingBuffer buf = buffer;
+        final SupportPool pl = pool;
+        final long maxAge = maxAgeUs;
+        final int kernel = sobelSize;
+        final boolean guarded = guardedMerges, comp = compensated;
+        int outside = 0;
+        int i = from;
+        for (; i < to; i++) {
+            long tUs = ts[i];
+            if (tUs >= limitUs) break;
+            int x = xs[i] & 0xFFFF;
+            int y = ys[i] & 0xFFFF;
+            if (x >= w || y >= h) {
+                outside++;
+                continue;
             }
-            cell[ec] = st;
-        }
-        // one cell holds all of the pixel's state: [state, label, cos 2ω, sin 2ω, weight, next, prev]
-        int c = LevelLineMap.CELL * idx;
-        int pol = on ? LevelLineMap.POLARITY : 0;
-        int state = cell[c] + LevelLineMap.COUNT_ONE;
-        cell[c] = state;
-        TimestampSurface sf = surface;
-        boolean gradient = sf.gradient(x, y, on, tUs, maxAgeUs, sobelSize) != 0;
-        // the gradient times an integer scale: the orientation needs no division, the weight one
-        double gx = sf.scaledGx(), gy = sf.scaledGy();
-        long scale = sf.gradientScale();
-        double r2 = gx * gx + gy * gy;
-        int lab = cell[c + 1];
-        if (lab != LevelLineMap.NONE) {
-            SupportRegion r = pool.get(lab);
-            if (gradient && r2 > 0 && (!guardedMerges || (state & LevelLineMap.POLARITY) == pol)) {
-                // fast path: a member fires again with an orientation its region still accepts
-                float inv = (float) (1 / r2);
-                float fx = (float) gx, fy = (float) gy;
-                float c2 = (fy * fy - fx * fx) * inv, s2 = -2 * fx * fy * inv;
-                if (accepts(r, c2, s2)) {
-                    // the orientation sums are updated now (the clustering test reads them per
-                    // event); the time and weight moments only at the next flush (see flush())
-                    r.cos2Sum += c2 - Float.intBitsToFloat(cell[c + 2]);
-                    r.sin2Sum += s2 - Float.intBitsToFloat(cell[c + 3]);
-                    if (tUs > r.lastUs) r.lastUs = tUs;
-                    m.timeUs[idx] = tUs;
-                    cell[c + 2] = Float.floatToRawIntBits(c2);
-                    cell[c + 3] = Float.floatToRawIntBits(s2);
-                    cell[c + LevelLineMap.PENDING_W] = compensated ? weightBits(tUs, r2, scale) : ONE_BITS;
-                    if ((state & LevelLineMap.DIRTY) == 0) {
-                        cell[c] = state | LevelLineMap.DIRTY;
-                        dirty[dirtyCount++] = idx;
-                        if (dirtyCount == dirty.length) flush();
-                    }
-                    return;
+            boolean on = ps[i] != 0;
+            int idx = y * w + x;
+            sf.update(x, y, on, tUs);
+            int ev = buf.push(idx, tUs);
+            if (ev >= 0) {
+                int ec = LevelLineMap.CELL * ev;
+                int st = cell[ec] - LevelLineMap.COUNT_ONE;
+                if (st < LevelLineMap.COUNT_ONE) {
+                    if (cell[ec + 1] != LevelLineMap.NONE) pl.detach(ev, tUs);
+                    st &= ~(LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY);
                 }
+                cell[ec] = st;
             }
-            pool.detach(idx, x, y, tUs);
+            // one cell holds all of the pixel's state: [state, label, cos 2ω, sin 2ω, weight, next, prev]
+            int c = LevelLineMap.CELL * idx;
+            int pol = on ? LevelLineMap.POLARITY : 0;
+            int state = cell[c] + LevelLineMap.COUNT_ONE;
+            cell[c] = state;
+            boolean gradient = sf.gradient(x, y, on, tUs, maxAge, kernel) != 0;
+            // the gradient times an integer scale: the orientation needs no division, the weight one
+            double gx = sf.scaledGx(), gy = sf.scaledGy();
+            long scale = sf.gradientScale();
+            double r2 = gx * gx + gy * gy;
+            int lab = cell[c + 1];
+            if (lab != LevelLineMap.NONE) {
+                SupportRegion r = pl.get(lab);
+                if (gradient && r2 > 0 && (!guarded || (state & LevelLineMap.POLARITY) == pol)) {
+                    // fast path: a member fires again with an orientation its region still accepts
+                    float inv = (float) (1 / r2);
+                    float fx = (float) gx, fy = (float) gy;
+                    float c2 = (fy * fy - fx * fx) * inv, s2 = -2 * fx * fy * inv;
+                    if (accepts(r, c2, s2)) {
+                        // the orientation sums are updated now (the clustering test reads them per
+                        // event); the time and weight moments only at the next flush (see flush())
+                        r.cos2Sum += c2 - Float.intBitsToFloat(cell[c + 2]);
+                        r.sin2Sum += s2 - Float.intBitsToFloat(cell[c + 3]);
+                        if (tUs > r.lastUs) r.lastUs = tUs;
+                        mapTime[idx] = tUs;
+                        cell[c + 2] = Float.floatToRawIntBits(c2);
+                        cell[c + 3] = Float.floatToRawIntBits(s2);
+                        cell[c + LevelLineMap.PENDING_W] = comp ? weightBits(tUs, r2, scale) : ONE_BITS;
+                        if ((state & LevelLineMap.DIRTY) == 0) {
+                            cell[c] = state | LevelLineMap.DIRTY;
+                            dirty[dirtyCount++] = idx;
+                            if (dirtyCount == dirty.length) flush();
+                        }
+                        continue;
+                    }
+                }
+                pl.detach(idx, x, y, tUs);
+            }
+            mapTime[idx] = tUs;
+            cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY)) | pol;
+            if (!gradient || !m.setAngleFromGradient(idx, gx, gy)) continue;
+            m.setWeight(idx, comp ? weight(tUs, r2, scale) : 1f);
+            cluster(idx, x, y, tUs);
         }
-        m.timeUs[idx] = tUs;
-        cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY)) | pol;
-        if (!gradient || !m.setAngleFromGradient(idx, gx, gy)) return;
-        m.setWeight(idx, compensated ? weight(tUs, r2, scale) : 1f);
-        cluster(idx, x, y, tUs);
+        runOutside = outside;
+        return i;
     }
 
     /**

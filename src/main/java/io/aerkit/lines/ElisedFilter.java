@@ -76,7 +76,7 @@ public final class ElisedFilter extends AbstractEventFilter {
         applyParameters();
         ElisedDetector d = detector;
         long period = snapshotUs.get();
-        int outside = feeder.feed(in, geometry().width(), geometry().height(), period, d, snapshotSink);
+        int outside = feeder.feed(in, period, d, snapshotSink);
         if (outside > 0) drops.add("outside_sensor", outside);
         return in;
     }

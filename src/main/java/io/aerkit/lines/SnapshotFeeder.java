@@ -18,19 +18,20 @@ final class SnapshotFeeder {
     void reset() { started = false; }
 
     /**
-     * Adds every event of {@code in} inside the {@code width × height} sensor to {@code d}, calling
+     * Adds every event of {@code in} inside the detector's sensor to {@code d}, calling
      * {@code snapshot} with each snapshot time before the first event at or after it.
      *
      * @return the number of events outside the sensor (not analysed)
      */
-    int feed(EventPacket in, int width, int height, long periodUs, ElisedDetector d, LongConsumer snapshot) {
+    int feed(EventPacket in, long periodUs, ElisedDetector d, LongConsumer snapshot) {
         long[] t = in.timestamps();
         short[] xs = in.xs();
         short[] ys = in.ys();
         byte[] ps = in.polarities();
         int outside = 0;
         long next = nextUs;
-        for (int i = in.offset(), end = i + in.size(); i < end; i++) {
+        int i = in.offset(), end = i + in.size();
+        while (i < end) {
             long ti = t[i];
             if (!started) {
                 next = (Math.floorDiv(ti, periodUs) + 1) * periodUs;
@@ -38,15 +39,11 @@ final class SnapshotFeeder {
             }
             if (ti >= next) {
                 snapshot.accept(next);
+                // past ti: the event is processed next
                 next = ti >= next + periodUs ? (Math.floorDiv(ti, periodUs) + 1) * periodUs : next + periodUs;
             }
-            int x = xs[i] & 0xFFFF;
-            int y = ys[i] & 0xFFFF;
-            if (x >= width || y >= height) {
-                outside++;
-                continue;
-            }
-            d.addEvent(ti, x, y, ps[i] != 0);
+            i = d.addRun(t, xs, ys, ps, i, end, next);
+            outside += d.runOutside;
         }
         nextUs = next;
         return outside;

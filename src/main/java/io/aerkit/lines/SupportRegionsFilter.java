@@ -61,7 +61,7 @@ public final class SupportRegionsFilter extends AbstractEventFilter {
         // the width split measures the plain (buffer) width: these are the buffer's regions
         d.setCompensated(false);
         long period = snapshotUs.get();
-        int outside = feeder.feed(in, geometry().width(), geometry().height(), period, d, snapshotSink);
+        int outside = feeder.feed(in, period, d, snapshotSink);
         if (outside > 0) drops.add("outside_sensor", outside);
         return in;
     }

@@ -143,22 +143,42 @@ public final class TimestampSurface {
      * the used corners plus twice the used sides of each axis.
      */
     private int gradient3(int[] s, int c, long tUs, long oldest) {
+        // in two halves, each small enough for the JIT to inline into the per-event path (one
+        // method was too large, and the call spilled every live register of that path)
+        corners3(s, c, tUs, oldest);
+        return sides3(s, c, tUs, oldest);
+    }
+
+    /** The corner taps of the 3×3 window: se − nw, ne − sw and the mask sum, into fields. */
+    private void corners3(int[] s, int c, long tUs, long oldest) {
         int st = stride;
-        long t, m, nw, n, ne, w, e, sw, so, se, mc, mx, my;
-        t = s[c - st - 1]; mc = ~(((t - oldest) | (tUs - t)) >> 63); nw = (t - tUs) & mc;
-        t = s[c - st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); ne = (t - tUs) & m; mc += m;
-        t = s[c + st - 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); sw = (t - tUs) & m; mc += m;
-        t = s[c + st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); se = (t - tUs) & m; mc += m;
-        t = s[c - 1]; mx = ~(((t - oldest) | (tUs - t)) >> 63); w = (t - tUs) & mx;
-        t = s[c + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); e = (t - tUs) & m; mx += m;
-        t = s[c - st]; my = ~(((t - oldest) | (tUs - t)) >> 63); n = (t - tUs) & my;
-        t = s[c + st]; m = ~(((t - oldest) | (tUs - t)) >> 63); so = (t - tUs) & m; my += m;
+        long t, m, mc;
+        t = s[c - st - 1]; mc = ~(((t - oldest) | (tUs - t)) >> 63); long nw = (t - tUs) & mc;
+        t = s[c - st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); long ne = (t - tUs) & m; mc += m;
+        t = s[c + st - 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); long sw = (t - tUs) & m; mc += m;
+        t = s[c + st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); long se = (t - tUs) & m; mc += m;
+        cornerCross = se - nw;
+        cornerAnti = ne - sw;
+        cornerMask = mc;
+    }
+
+    /** The side taps, combined with the corners into the gradient ({@link #finish}). */
+    private int sides3(int[] s, int c, long tUs, long oldest) {
+        int st = stride;
+        long t, m, mx, my;
+        t = s[c - 1]; mx = ~(((t - oldest) | (tUs - t)) >> 63); long w = (t - tUs) & mx;
+        t = s[c + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); long e = (t - tUs) & m; mx += m;
+        t = s[c - st]; my = ~(((t - oldest) | (tUs - t)) >> 63); long n = (t - tUs) & my;
+        t = s[c + st]; m = ~(((t - oldest) | (tUs - t)) >> 63); long so = (t - tUs) & m; my += m;
         // the masks are 0 or -1, so their sums are minus the counts of used taps
-        long cross = (se - nw);
-        long sumX = cross + (ne - sw) + 2 * (e - w);
-        long sumY = cross + (sw - ne) + 2 * (so - n);
+        long cross = cornerCross, anti = cornerAnti, mc = cornerMask;
+        long sumX = cross + anti + 2 * (e - w);
+        long sumY = cross - anti + 2 * (so - n);
         return finish(sumX, -mc - 2 * mx, sumY, -mc - 2 * my, (int) -(mc + mx + my));
     }
+
+    /** Partial results of {@link #corners3} for {@link #sides3}. */
+    private long cornerCross, cornerAnti, cornerMask;
 
     private int finish(long sumX, long normX, long sumY, long normY, int used) {
         this.sumX = sumX;
