@@ -142,7 +142,6 @@ public final class ElisedDetector {
         final int w = width, h = height;
         final LevelLineMap m = map;
         final int[] cell = m.cell;
-        final long[] mapTime = m.timeUs;
         final TimestampSurface sf = surface;
         final EventRingBuffer buf = buffer;
         final SupportPool pl = pool;
@@ -173,7 +172,7 @@ public final class ElisedDetector {
                 }
                 cell[ec] = st;
             }
-            // one cell holds all of the pixel's state: [state, label, cos 2ω, sin 2ω, weight, next, prev]
+            // one cell holds all of the pixel's state the per-event path needs (LevelLineMap.cell)
             int c = LevelLineMap.CELL * idx;
             int pol = on ? LevelLineMap.POLARITY : 0;
             int state = cell[c] + LevelLineMap.COUNT_ONE;
@@ -197,7 +196,8 @@ public final class ElisedDetector {
                         r.cos2Sum += c2 - Float.intBitsToFloat(cell[c + 2]);
                         r.sin2Sum += s2 - Float.intBitsToFloat(cell[c + 3]);
                         if (tUs > r.lastUs) r.lastUs = tUs;
-                        mapTime[idx] = tUs;
+                        cell[c + LevelLineMap.TIME_LO] = (int) tUs;
+                        cell[c + LevelLineMap.TIME_HI] = (int) (tUs >>> 32);
                         cell[c + 2] = Float.floatToRawIntBits(c2);
                         cell[c + 3] = Float.floatToRawIntBits(s2);
                         cell[c + LevelLineMap.PENDING_W] = comp ? weightBits(tUs, r2, scale) : ONE_BITS;
@@ -211,7 +211,7 @@ public final class ElisedDetector {
                 }
                 pl.detach(idx, x, y, tUs);
             }
-            mapTime[idx] = tUs;
+            m.setTime(idx, tUs);
             cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY)) | pol;
             if (!gradient || !m.setAngleFromGradient(idx, gx, gy)) continue;
             m.setWeight(idx, comp ? weight(tUs, r2, scale) : 1f);
@@ -243,9 +243,10 @@ public final class ElisedDetector {
             SupportRegion r = pool.get(cell[c + 1]);
             int y = p / w;
             float newW = Float.intBitsToFloat(cell[c + LevelLineMap.PENDING_W]);
-            r.retime(p - y * w, y, m.accountedUs[p], m.timeUs[p], 0f, 0f, Float.intBitsToFloat(cell[c + 4]), newW);
-            m.accountedUs[p] = m.timeUs[p];
-            cell[c + 4] = Float.floatToRawIntBits(newW);
+            long t = m.timeUs(p);
+            r.retime(p - y * w, y, m.accountedUs[p], t, 0f, 0f, Float.intBitsToFloat(cell[c + LevelLineMap.W]), newW);
+            m.accountedUs[p] = t;
+            cell[c + LevelLineMap.W] = Float.floatToRawIntBits(newW);
             if (r.needsRecompute()) r.recompute(m);
         }
         dirtyCount = 0;

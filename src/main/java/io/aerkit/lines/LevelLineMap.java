@@ -21,10 +21,8 @@ public final class LevelLineMap {
 
     final int width;
     final int height;
-    /** Time of the pixel's latest event, µs. */
-    final long[] timeUs;
     /**
-     * Time of the pixel's event its region's moments hold, µs: equal to {@link #timeUs} except
+     * Time of the pixel's event its region's moments hold, µs: equal to {@link #timeUs(int)} except
      * for a member whose re-firing is pending ({@link #DIRTY}; see {@link ElisedDetector}).
      */
     final long[] accountedUs;
@@ -32,15 +30,16 @@ public final class LevelLineMap {
      * Per pixel, one 32-byte group of {@value #CELL} ints, so the per-event path finds all of a
      * pixel's state in one cache line instead of one line per array: the packed state (bit 0
      * the polarity of the latest event (1 ON), bit 1 "has an angle", bit 2 DIRTY, bits 3.. the number of its
-     * events in the buffer), the support label, cos 2ω and sin 2ω of the level line and the
-     * pixel's weight in its region's moments (float bits), the next and previous member of its
-     * support's list, and the weight of a pending re-firing (float bits, valid while DIRTY).
+     * events in the buffer), the support label, cos 2ω and sin 2ω of the level line, the
+     * pixel's weight in its region's moments and the weight of a pending re-firing (float bits,
+     * valid while DIRTY), and the time of its latest event (µs, low and high int).
      */
     final int[] cell;
+    /** Per pixel, the next and the previous member of its support's list (only membership changes use them). */
+    final int[] links;
 
     static final int CELL = 8;
-    private static final int STATE = 0, LABEL = 1, C2 = 2, S2 = 3, W = 4, NEXT = 5, PREV = 6;
-    static final int PENDING_W = 7;
+    static final int STATE = 0, LABEL = 1, C2 = 2, S2 = 3, W = 4, PENDING_W = 5, TIME_LO = 6, TIME_HI = 7;
 
     static final int POLARITY = 1;
     static final int HAS_ANGLE = 2;
@@ -52,7 +51,7 @@ public final class LevelLineMap {
         this.width = width;
         this.height = height;
         int n = width * height;
-        timeUs = new long[n];
+        links = new int[2 * n];
         accountedUs = new long[n];
         cell = new int[CELL * n];
         clear();
@@ -62,9 +61,8 @@ public final class LevelLineMap {
         Arrays.fill(cell, 0);
         for (int i = 0; i < cell.length; i += CELL) {
             cell[i + LABEL] = NONE;
-            cell[i + NEXT] = NONE;
-            cell[i + PREV] = NONE;
         }
+        Arrays.fill(links, NONE);
     }
 
     int state(int p) { return cell[CELL * p + STATE]; }
@@ -78,15 +76,25 @@ public final class LevelLineMap {
         cell[CELL * p + S2] = Float.floatToRawIntBits(s2);
     }
     void setWeight(int p, float w) { cell[CELL * p + W] = Float.floatToRawIntBits(w); }
-    int next(int p) { return cell[CELL * p + NEXT]; }
-    void setNext(int p, int q) { cell[CELL * p + NEXT] = q; }
-    int prev(int p) { return cell[CELL * p + PREV]; }
-    void setPrev(int p, int q) { cell[CELL * p + PREV] = q; }
+    int next(int p) { return links[2 * p]; }
+    void setNext(int p, int q) { links[2 * p] = q; }
+    int prev(int p) { return links[2 * p + 1]; }
+    void setPrev(int p, int q) { links[2 * p + 1] = q; }
+    /** Sets the time of the pixel's latest event. */
+    void setTime(int p, long tUs) {
+        int c = CELL * p;
+        cell[c + TIME_LO] = (int) tUs;
+        cell[c + TIME_HI] = (int) (tUs >>> 32);
+    }
 
     public int width() { return width; }
     public int height() { return height; }
     public int count(int pixel) { return state(pixel) >>> 3; }
-    public long timeUs(int pixel) { return timeUs[pixel]; }
+    /** Time of the pixel's latest event, µs. */
+    public long timeUs(int pixel) {
+        int c = CELL * pixel;
+        return ((long) cell[c + TIME_HI] << 32) | (cell[c + TIME_LO] & 0xFFFFFFFFL);
+    }
     public int label(int pixel) { return cell[CELL * pixel + LABEL]; }
     public boolean hasAngle(int pixel) { return (state(pixel) & HAS_ANGLE) != 0; }
 

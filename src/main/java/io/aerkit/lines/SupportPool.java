@@ -101,7 +101,7 @@ public final class SupportPool {
         m.setNext(p, r.head);
         if (r.head != LevelLineMap.NONE) m.setPrev(r.head, p);
         r.head = p;
-        long t = m.timeUs[p];
+        long t = m.timeUs(p);
         m.accountedUs[p] = t;
         r.accumulate(x, y, t, m.c2(p), m.s2(p), m.weight(p), 1);
         if (t > r.lastUs) r.lastUs = t;

@@ -24,6 +24,13 @@ public final class SupportRegion {
     long deathUs;
     /** Time of the latest pixel added. */
     long lastUs;
+    /**
+     * Σ cos 2ω, Σ sin 2ω of the members (declared next to lastUs: the per-event path reads and
+     * writes these three, and HotSpot lays fields of one size out in declaration order, so they
+     * share a cache line).
+     */
+    double cos2Sum;
+    double sin2Sum;
     /** First pixel of the member list, or {@link LevelLineMap#NONE}. */
     int head = LevelLineMap.NONE;
 
@@ -40,8 +47,6 @@ public final class SupportRegion {
     double a0, a1, a2, a3, a4, a5;
     /** Σ τ²·{1, x, y, xx, xy, yy}. */
     double b0, b1, b2, b3, b4, b5;
-    double cos2Sum;
-    double sin2Sum;
     int updatesSinceRecompute;
     /**
      * Bumped by every change of the sums (start, add, remove, re-time; a recompute re-adds), so a

@@ -23,14 +23,14 @@ final class WidthSplit {
         int neg = 0, pos = 0;
         for (int p = r.head; p != LevelLineMap.NONE; p = m.next(p)) {
             int y = p / width;
-            if (fitter.residual(p - y * width, y, m.timeUs[p]) < 0) scratch[neg++] = p; else pos++;
+            if (fitter.residual(p - y * width, y, m.timeUs(p)) < 0) scratch[neg++] = p; else pos++;
         }
         if (neg == 0 || pos == 0) return;
         int k = 0;
         if (neg > pos) {
             for (int p = r.head; p != LevelLineMap.NONE; p = m.next(p)) {
                 int y = p / width;
-                if (fitter.residual(p - y * width, y, m.timeUs[p]) >= 0) scratch[k++] = p;
+                if (fitter.residual(p - y * width, y, m.timeUs(p)) >= 0) scratch[k++] = p;
             }
         } else {
             k = neg;

@@ -145,9 +145,9 @@ class ElisedPartsTest {
             for (int s = 20; s < 90; s++) {
                 int x = (int) Math.round(100 + s * Math.cos(a)), y = (int) Math.round(100 + s * Math.sin(a));
                 int p = y * 200 + x;
-                if (seen[p]) r.accumulate(x, y, map.timeUs[p], 0, 0, 1f, -1);
+                if (seen[p]) r.accumulate(x, y, map.timeUs(p), 0, 0, 1f, -1);
                 seen[p] = true;
-                map.timeUs[p] = t;
+                map.setTime(p, t);
                 r.accumulate(x, y, t, 0, 0, 1f, 1);
             }
         }
