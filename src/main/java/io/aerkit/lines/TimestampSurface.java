@@ -149,36 +149,38 @@ public final class TimestampSurface {
         return sides3(s, c, tUs, oldest);
     }
 
-    /** The corner taps of the 3×3 window: se − nw, ne − sw and the mask sum, into fields. */
+    /**
+     * The corner taps of the 3×3 window (weight ±1 on both axes), summed into fields as they are
+     * read, so few values are alive at once (the per-event path around it is short of registers).
+     */
     private void corners3(int[] s, int c, long tUs, long oldest) {
         int st = stride;
-        long t, m, mc;
-        t = s[c - st - 1]; mc = ~(((t - oldest) | (tUs - t)) >> 63); long nw = (t - tUs) & mc;
-        t = s[c - st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); long ne = (t - tUs) & m; mc += m;
-        t = s[c + st - 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); long sw = (t - tUs) & m; mc += m;
-        t = s[c + st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); long se = (t - tUs) & m; mc += m;
-        cornerCross = se - nw;
-        cornerAnti = ne - sw;
+        long t, m, d, gx, gy, mc;
+        t = s[c - st - 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx = -d; gy = -d; mc = m;
+        t = s[c - st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx += d; gy -= d; mc += m;
+        t = s[c + st - 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx -= d; gy += d; mc += m;
+        t = s[c + st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx += d; gy += d; mc += m;
+        cornerX = gx;
+        cornerY = gy;
         cornerMask = mc;
     }
 
-    /** The side taps, combined with the corners into the gradient ({@link #finish}). */
+    /** The side taps (weight ±2 on one axis), added to the corners' sums ({@link #finish}). */
     private int sides3(int[] s, int c, long tUs, long oldest) {
         int st = stride;
-        long t, m, mx, my;
-        t = s[c - 1]; mx = ~(((t - oldest) | (tUs - t)) >> 63); long w = (t - tUs) & mx;
-        t = s[c + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); long e = (t - tUs) & m; mx += m;
-        t = s[c - st]; my = ~(((t - oldest) | (tUs - t)) >> 63); long n = (t - tUs) & my;
-        t = s[c + st]; m = ~(((t - oldest) | (tUs - t)) >> 63); long so = (t - tUs) & m; my += m;
+        long t, m, d, mx, my;
+        long gx = cornerX, gy = cornerY;
+        t = s[c - 1]; mx = ~(((t - oldest) | (tUs - t)) >> 63); gx -= 2 * ((t - tUs) & mx);
+        t = s[c + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); gx += 2 * ((t - tUs) & m); mx += m;
+        t = s[c - st]; my = ~(((t - oldest) | (tUs - t)) >> 63); gy -= 2 * ((t - tUs) & my);
+        t = s[c + st]; m = ~(((t - oldest) | (tUs - t)) >> 63); gy += 2 * ((t - tUs) & m); my += m;
         // the masks are 0 or -1, so their sums are minus the counts of used taps
-        long cross = cornerCross, anti = cornerAnti, mc = cornerMask;
-        long sumX = cross + anti + 2 * (e - w);
-        long sumY = cross - anti + 2 * (so - n);
-        return finish(sumX, -mc - 2 * mx, sumY, -mc - 2 * my, (int) -(mc + mx + my));
+        long mc = cornerMask;
+        return finish(gx, -mc - 2 * mx, gy, -mc - 2 * my, (int) -(mc + mx + my));
     }
 
     /** Partial results of {@link #corners3} for {@link #sides3}. */
-    private long cornerCross, cornerAnti, cornerMask;
+    private long cornerX, cornerY, cornerMask;
 
     private int finish(long sumX, long normX, long sumY, long normY, int used) {
         this.sumX = sumX;
