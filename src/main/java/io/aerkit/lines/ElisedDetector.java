@@ -167,7 +167,7 @@ public final class ElisedDetector {
                 int ec = LevelLineMap.CELL * ev;
                 int st = cell[ec] - LevelLineMap.COUNT_ONE;
                 if (st < LevelLineMap.COUNT_ONE) {
-                    if (cell[ec + 1] != LevelLineMap.NONE) pl.detach(ev, tUs);
+                    if (cell[ec + LevelLineMap.LABEL] != LevelLineMap.NONE) pl.detach(ev, tUs);
                     st &= ~(LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY);
                 }
                 cell[ec] = st;
@@ -182,7 +182,7 @@ public final class ElisedDetector {
             double gx = sf.scaledGx(), gy = sf.scaledGy();
             long scale = sf.gradientScale();
             double r2 = gx * gx + gy * gy;
-            int lab = cell[c + 1];
+            int lab = cell[c + LevelLineMap.LABEL];
             if (lab != LevelLineMap.NONE) {
                 SupportRegion r = pl.get(lab);
                 if (gradient && r2 > 0 && (!guarded || (state & LevelLineMap.POLARITY) == pol)) {
@@ -193,13 +193,12 @@ public final class ElisedDetector {
                     if (accepts(r, c2, s2)) {
                         // the orientation sums are updated now (the clustering test reads them per
                         // event); the time and weight moments only at the next flush (see flush())
-                        r.cos2Sum += c2 - Float.intBitsToFloat(cell[c + 2]);
-                        r.sin2Sum += s2 - Float.intBitsToFloat(cell[c + 3]);
+                        r.cos2Sum += c2 - Float.intBitsToFloat(cell[c + LevelLineMap.C2]);
+                        r.sin2Sum += s2 - Float.intBitsToFloat(cell[c + LevelLineMap.S2]);
                         if (tUs > r.lastUs) r.lastUs = tUs;
-                        cell[c + LevelLineMap.TIME_LO] = (int) tUs;
-                        cell[c + LevelLineMap.TIME_HI] = (int) (tUs >>> 32);
-                        cell[c + 2] = Float.floatToRawIntBits(c2);
-                        cell[c + 3] = Float.floatToRawIntBits(s2);
+                        m.setTime(idx, tUs);
+                        cell[c + LevelLineMap.C2] = Float.floatToRawIntBits(c2);
+                        cell[c + LevelLineMap.S2] = Float.floatToRawIntBits(s2);
                         cell[c + LevelLineMap.PENDING_W] = comp ? weightBits(tUs, r2, scale) : ONE_BITS;
                         if ((state & LevelLineMap.DIRTY) == 0) {
                             cell[c] = state | LevelLineMap.DIRTY;
@@ -214,7 +213,7 @@ public final class ElisedDetector {
             m.setTime(idx, tUs);
             cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY)) | pol;
             if (!gradient || !m.setAngleFromGradient(idx, gx, gy)) continue;
-            m.setWeight(idx, comp ? weight(tUs, r2, scale) : 1f);
+            cell[c + LevelLineMap.W] = comp ? weightBits(tUs, r2, scale) : ONE_BITS;
             cluster(idx, x, y, tUs);
         }
         runOutside = outside;
@@ -240,7 +239,7 @@ public final class ElisedDetector {
             int st = cell[c];
             if ((st & LevelLineMap.DIRTY) == 0) continue;
             cell[c] = st & ~LevelLineMap.DIRTY;
-            SupportRegion r = pool.get(cell[c + 1]);
+            SupportRegion r = pool.get(cell[c + LevelLineMap.LABEL]);
             int y = p / w;
             float newW = Float.intBitsToFloat(cell[c + LevelLineMap.PENDING_W]);
             long t = m.timeUs(p);
@@ -259,12 +258,8 @@ public final class ElisedDetector {
      * only one. Weighting each pixel by 1 / max(1, speed × span) makes every stretch of the edge
      * count the same in the moments, so the segment's extent (√12·σ along the line) and centre
      * are those of the edge rather than of the smear. The gradient comes times {@code scale}.
+     * Returned as raw float bits, how the pixel map stores it.
      */
-    private float weight(long tUs, double scaledGradient2, long scale) {
-        return Float.intBitsToFloat(weightBits(tUs, scaledGradient2, scale));
-    }
-
-    /** {@link #weight} as raw float bits (how the pixel map stores it). */
     private int weightBits(long tUs, double scaledGradient2, long scale) {
         long spanUs = tUs - buffer.oldestTimeUs();
         if (spanUs <= 0) return ONE_BITS;
@@ -390,7 +385,7 @@ public final class ElisedDetector {
             r.checkedStamp = stamp;
             // exact: a region whose pixels span less than the threshold in every direction cannot
             // be wider (the margin covers rounding)
-            if (SegmentFitter.widthBoundPx(r) < widthToSplitPx * (1 - 1e-9)) continue;
+            if (fitter.widthBoundPx(r) < widthToSplitPx * (1 - 1e-9)) continue;
             // a fresh fit: the split needs the fitter's model, not only the cached endpoints
             if (!fitFresh(r, tUs)) continue;
             if (fitter.widthPx > widthToSplitPx) widthSplit.apply(r, fitter, pool, tUs);

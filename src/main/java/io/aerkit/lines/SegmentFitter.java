@@ -29,6 +29,7 @@ public final class SegmentFitter {
     /** Width and length of the fitted segment, px. */
     public double widthPx, lengthPx;
 
+    private final MomentEllipse ellipse = new MomentEllipse();
     private final double[] m0 = new double[6];
     private final double[] c1 = new double[6];
     private final double[] t1 = new double[6];
@@ -50,28 +51,20 @@ public final class SegmentFitter {
      * covariance. The compensated width is the residual of a least-squares model that includes a
      * constant across the line, so it is at most the pixels' variance across any line, which is
      * at most λmax; the plain width is √(12·λmin). Cheap (the exact integer moments), so regions
-     * that cannot be too wide need no fit for the width check.
+     * that cannot be too wide need no fit for the width check. Leaves the last fit as it was.
      */
-    public static double widthBoundPx(SupportRegion r) {
-        if (r.count < 2) return 0;
-        double n = r.m00;
-        double mx = r.m10 / n, my = r.m01 / n;
-        double cxx = r.m20 / n - mx * mx, cxy = r.m11 / n - mx * my, cyy = r.m02 / n - my * my;
-        double root = Math.sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
-        return Math.sqrt(12 * Math.max(0, 0.5 * (cxx + cyy) + root));
+    public double widthBoundPx(SupportRegion r) {
+        return r.count < 2 ? 0 : ellipse.set(r).lengthPx();
     }
 
     /** Plain moment fit (the paper's). Returns false for regions of fewer than 2 pixels. */
     public boolean fitPlain(SupportRegion r) {
         if (r.count < 2) return false;
-        double n = r.m00;
-        double mx = r.m10 / n, my = r.m01 / n;
-        double cxx = r.m20 / n - mx * mx, cxy = r.m11 / n - mx * my, cyy = r.m02 / n - my * my;
-        double theta = 0.5 * Math.atan2(2 * cxy, cxx - cyy);
-        double half = 0.5 * (cxx + cyy);
-        double root = Math.sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
-        lengthPx = Math.sqrt(12 * Math.max(0, half + root));
-        widthPx = Math.sqrt(12 * Math.max(0, half - root));
+        MomentEllipse e = ellipse.set(r);
+        double mx = e.mx, my = e.my;
+        double theta = e.angleRad();
+        lengthPx = e.lengthPx();
+        widthPx = e.widthPx();
         double ux = Math.cos(theta), uy = Math.sin(theta);
         double px = r.ox + mx + 0.5, py = r.oy + my + 0.5;
         x1 = px - ux * lengthPx / 2;

@@ -26,6 +26,7 @@ public final class SupportRegionsFilter extends AbstractEventFilter {
 
     private ElisedDetector detector;
     private final SnapshotFeeder feeder = new SnapshotFeeder();
+    private final MomentEllipse ellipse = new MomentEllipse();
     /** Cached, so that feeding a packet allocates no lambda. */
     private final java.util.function.LongConsumer snapshotSink = this::snapshot;
 
@@ -88,16 +89,13 @@ public final class SupportRegionsFilter extends AbstractEventFilter {
             SupportRegion r = live[i];
             ids[i] = r.id();
             support[i] = r.size();
-            double m00 = r.m00;
-            double mx = r.m10 / m00, my = r.m01 / m00;
-            double cxx = r.m20 / m00 - mx * mx, cxy = r.m11 / m00 - mx * my, cyy = r.m02 / m00 - my * my;
-            double half = 0.5 * (cxx + cyy), root = Math.sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
-            double angle = Math.toDegrees(0.5 * Math.atan2(2 * cxy, cxx - cyy));
+            MomentEllipse e = ellipse.set(r);
+            double angle = Math.toDegrees(e.angleRad());
             geom[5 * i] = r.centroidX();
             geom[5 * i + 1] = r.centroidY();
             geom[5 * i + 2] = angle < 0 ? angle + 180 : angle;
-            geom[5 * i + 3] = Math.sqrt(12 * (half + root));
-            geom[5 * i + 4] = Math.sqrt(12 * Math.max(0, half - root));
+            geom[5 * i + 3] = e.lengthPx();
+            geom[5 * i + 4] = e.widthPx();
         }
         results.publish(RegionSnapshot.KIND, new RegionSnapshot(tUs, ids, geom, support));
     }
