@@ -1,10 +1,7 @@
 package io.aerkit.lines;
 
-import io.aerkit.event.Batch;
 import io.aerkit.event.EventPacket;
-import io.aerkit.sim.Scene;
-import io.aerkit.sim.Scenes;
-import io.aerkit.sim.Simulator;
+import java.util.Map;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 
@@ -23,15 +20,8 @@ class ElisedAllocationTest {
         java.lang.management.ThreadMXBean mx = ManagementFactory.getThreadMXBean();
         Assumptions.assumeTrue(mx instanceof com.sun.management.ThreadMXBean, "skipped: no allocation counter in this JVM");
         com.sun.management.ThreadMXBean bean = (com.sun.management.ThreadMXBean) mx;
-        Scene scene = Scenes.create("rotating-bar");
-        scene.parameters().set("speedDegPerS", "720");
-        Simulator sim = new Simulator(scene);
-        sim.parameters().set("frameRateHz", "0");
-        sim.parameters().set("imuRateHz", "0");
-        sim.start(null, 100_000);
-        EventPacket all = new EventPacket(1 << 18);
-        Batch b = new Batch();
-        while (sim.next(b)) all.addAll(b.events());
+        SimRun.Simulated sim = SimRun.simulate("rotating-bar", Map.of("speedDegPerS", "720"), Map.of(), 100_000);
+        EventPacket all = sim.events();
         long tid = Thread.currentThread().getId();
         for (boolean listen : new boolean[]{false, true}) {
             ElisedFilter f = new ElisedFilter();

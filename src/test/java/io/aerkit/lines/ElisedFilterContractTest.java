@@ -1,17 +1,14 @@
 package io.aerkit.lines;
 
-import io.aerkit.event.Batch;
 import io.aerkit.event.EventPacket;
 import io.aerkit.pipeline.EventFilter;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.pipeline.EventFilterContractTest;
 import io.aerkit.pipeline.FilterConformance;
+import java.util.Map;
 import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import io.aerkit.sim.Scene;
-import io.aerkit.sim.Scenes;
-import io.aerkit.sim.Simulator;
 
 /** The conformance suite on a stream that makes ELiSeD build, merge, split and report segments. */
 class ElisedFilterContractTest extends EventFilterContractTest {
@@ -23,17 +20,8 @@ class ElisedFilterContractTest extends EventFilterContractTest {
     @Override
     protected synchronized EventPacket stream() {
         if (stream == null) {
-            Scene scene = Scenes.create("rotating-bar");
-            scene.parameters().set("speedDegPerS", "720");
-            Simulator sim = new Simulator(scene);
-            sim.parameters().set("frameRateHz", "0");
-            sim.parameters().set("imuRateHz", "0");
-            sim.parameters().set("noiseRateHz", "2");
-            sim.start(null, 40_000);
-            EventPacket all = new EventPacket(1 << 16);
-            Batch b = new Batch();
-            while (sim.next(b)) all.addAll(b.events());
-            stream = all;
+            stream = SimRun.simulate("rotating-bar", Map.of("speedDegPerS", "720"), Map.of("noiseRateHz", "2"), 40_000)
+                    .events();
         }
         return stream;
     }

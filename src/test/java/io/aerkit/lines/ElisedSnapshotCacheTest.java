@@ -1,15 +1,13 @@
 package io.aerkit.lines;
 
-import io.aerkit.event.Batch;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.io.Formats;
 import io.aerkit.io.RecordingReader;
 import io.aerkit.io.TestData;
-import io.aerkit.sim.Scene;
-import io.aerkit.sim.Scenes;
-import io.aerkit.sim.Simulator;
 import org.junit.jupiter.api.Test;
+
+import java.util.Map;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -41,16 +39,8 @@ class ElisedSnapshotCacheTest {
 
     @Test
     void reportedSegmentsEqualFreshFitsOnAGeneratorScene() {
-        Scene scene = Scenes.create("translating-bars");
-        scene.parameters().set("speedPxPerS", "1300");
-        Simulator sim = new Simulator(scene);
-        sim.parameters().set("frameRateHz", "0");
-        sim.parameters().set("imuRateHz", "0");
-        sim.start(null, 150_000);
-        EventPacket all = new EventPacket(1 << 16);
-        Batch b = new Batch();
-        while (sim.next(b)) all.addAll(b.events());
-        int segments = check(all, sim.geometry(), "compensated");
+        SimRun.Simulated sim = SimRun.simulate("translating-bars", Map.of("speedPxPerS", "1300"), Map.of(), 150_000);
+        int segments = check(sim.events(), sim.geometry(), "compensated");
         assertTrue(segments > 100, "only " + segments + " segments compared");
     }
 

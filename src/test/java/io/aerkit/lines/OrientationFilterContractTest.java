@@ -19,7 +19,7 @@ class OrientationFilterContractTest extends EventFilterContractTest {
 
     @Override
     protected synchronized EventPacket stream() {
-        if (stream == null) stream = (EventPacket) OrientationFilterTest.scene(40_000)[0];
+        if (stream == null) stream = OrientationFilterTest.scene(40_000).events();
         return stream;
     }
 

@@ -1,12 +1,8 @@
 package io.aerkit.lines;
 
-import io.aerkit.event.Batch;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.sim.EdgeTruth;
-import io.aerkit.sim.Scene;
-import io.aerkit.sim.Scenes;
-import io.aerkit.sim.Simulator;
 import io.aerkit.sim.TrueSegment;
 import org.junit.jupiter.api.Test;
 
@@ -27,18 +23,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
  */
 class OrientationFilterTest {
     /** Generator stream of the scene (no frames, no IMU) and the scene for its truth. */
-    static Object[] scene(long durationUs) {
-        Scene scene = Scenes.create("translating-bars");
-        scene.parameters().set("speedPxPerS", "400");
-        scene.parameters().set("directionDeg", "60");
-        Simulator sim = new Simulator(scene);
-        sim.parameters().set("frameRateHz", "0");
-        sim.parameters().set("imuRateHz", "0");
-        sim.start(null, durationUs);
-        EventPacket all = new EventPacket(1 << 16);
-        Batch b = new Batch();
-        while (sim.next(b)) all.addAll(b.events());
-        return new Object[]{all, scene, sim.geometry()};
+    static SimRun.Simulated scene(long durationUs) {
+        return SimRun.simulate("translating-bars", Map.of("speedPxPerS", "400", "directionDeg", "60"), Map.of(), durationUs);
     }
 
     /**
@@ -66,13 +52,13 @@ class OrientationFilterTest {
     /** The published field: each edge pixel's orientation equals its true edge's, horizontal and vertical. */
     @Test
     void orientationOfEdgeEventsMatchesTheTrueEdgeAngle() {
-        Object[] s = scene(150_000);
-        EventPacket all = (EventPacket) s[0];
-        EdgeTruth truth = (EdgeTruth) s[1];
+        SimRun.Simulated s = scene(150_000);
+        EventPacket all = s.events();
+        EdgeTruth truth = s.truth();
         OrientationFilter f = new OrientationFilter();
         f.parameters().set("toleranceDeg", "90");
         f.parameters().set("snapshotUs", "5000");
-        f.initialize((SensorGeometry) s[2]);
+        f.initialize(s.geometry());
         List<OrientationField> fields = new ArrayList<>();
         f.results().subscribe(OrientationField.KIND, fields::add);
         f.filterPacket(all);
@@ -108,14 +94,14 @@ class OrientationFilterTest {
     /** A band around 0° keeps the horizontal edges' events and drops the vertical ends'; around 90° the reverse. */
     @Test
     void bandPassSelectsEdgesByOrientation() {
-        Object[] s = scene(150_000);
-        EventPacket all = (EventPacket) s[0];
-        EdgeTruth truth = (EdgeTruth) s[1];
+        SimRun.Simulated s = scene(150_000);
+        EventPacket all = s.events();
+        EdgeTruth truth = s.truth();
         for (double center : new double[]{0, 90}) {
             OrientationFilter f = new OrientationFilter();
             f.parameters().set("centerDeg", Double.toString(center));
             f.parameters().set("toleranceDeg", "20");
-            f.initialize((SensorGeometry) s[2]);
+            f.initialize(s.geometry());
             EventPacket out = f.filterPacket(all);
             // count events per (time, pixel) so the input's edge events can be classified as passed or not
             Set<String> passed = new HashSet<>();

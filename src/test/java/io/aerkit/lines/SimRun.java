@@ -2,6 +2,8 @@ package io.aerkit.lines;
 
 import io.aerkit.eval.LinesEvaluator;
 import io.aerkit.event.Batch;
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.SensorGeometry;
 import io.aerkit.sim.EdgeTruth;
 import io.aerkit.sim.Scene;
 import io.aerkit.sim.Scenes;
@@ -26,9 +28,7 @@ final class SimRun {
                       long durationUs, long skipUs) {
         Scene scene = Scenes.create(sceneName);
         sceneParams.forEach(scene.parameters()::set);
-        Simulator sim = new Simulator(scene);
-        sim.parameters().set("frameRateHz", "0");
-        sim.parameters().set("imuRateHz", "0");
+        Simulator sim = eventsOnly(scene);
         ElisedFilter f = new ElisedFilter();
         filterParams.forEach(f.parameters()::set);
         SimRun r = new SimRun();
@@ -45,6 +45,36 @@ final class SimRun {
             f.filterPacket(b.events());
         }
         return r;
+    }
+
+    /** A generator scene simulated into one packet, events only. */
+    record Simulated(EventPacket events, Scene scene, SensorGeometry geometry) {
+        EdgeTruth truth() { return (EdgeTruth) scene; }
+    }
+
+    /**
+     * Simulates a scene (its parameters, then the simulator's, e.g. noiseRateHz) for
+     * {@code durationUs} into one packet.
+     */
+    static Simulated simulate(String sceneName, Map<String, String> sceneParams, Map<String, String> simParams,
+                              long durationUs) {
+        Scene scene = Scenes.create(sceneName);
+        sceneParams.forEach(scene.parameters()::set);
+        Simulator sim = eventsOnly(scene);
+        simParams.forEach(sim.parameters()::set);
+        sim.start(null, durationUs);
+        EventPacket all = new EventPacket(1 << 16);
+        Batch b = new Batch();
+        while (sim.next(b)) all.addAll(b.events());
+        return new Simulated(all, scene, sim.geometry());
+    }
+
+    /** A simulator of the scene with no frames and no IMU. */
+    private static Simulator eventsOnly(Scene scene) {
+        Simulator sim = new Simulator(scene);
+        sim.parameters().set("frameRateHz", "0");
+        sim.parameters().set("imuRateHz", "0");
+        return sim;
     }
 
     public static void main(String[] a) {

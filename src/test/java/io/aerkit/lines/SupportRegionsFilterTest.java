@@ -1,15 +1,11 @@
 package io.aerkit.lines;
 
-import io.aerkit.event.Batch;
 import io.aerkit.event.EventPacket;
-import io.aerkit.event.SensorGeometry;
 import io.aerkit.pipeline.EventFilter;
 import io.aerkit.pipeline.EventFilterContractTest;
 import io.aerkit.sim.EdgeTruth;
-import io.aerkit.sim.Scene;
-import io.aerkit.sim.Scenes;
-import io.aerkit.sim.Simulator;
 import io.aerkit.sim.TrueSegment;
+import java.util.Map;
 import org.junit.jupiter.api.Test;
 
 import java.util.ArrayList;
@@ -24,37 +20,26 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
  * the conformance suite on that stream.
  */
 class SupportRegionsFilterTest extends EventFilterContractTest {
-    private static Object[] run;
+    private static SimRun.Simulated run;
 
-    static synchronized Object[] scene() {
-        if (run == null) {
-            Scene scene = Scenes.create("translating-bars");
-            scene.parameters().set("speedPxPerS", "400");
-            Simulator sim = new Simulator(scene);
-            sim.parameters().set("frameRateHz", "0");
-            sim.parameters().set("imuRateHz", "0");
-            sim.start(null, 150_000);
-            EventPacket all = new EventPacket(1 << 16);
-            Batch b = new Batch();
-            while (sim.next(b)) all.addAll(b.events());
-            run = new Object[]{all, scene, sim.geometry()};
-        }
+    static synchronized SimRun.Simulated scene() {
+        if (run == null) run = SimRun.simulate("translating-bars", Map.of("speedPxPerS", "400"), Map.of(), 150_000);
         return run;
     }
 
     @Override protected EventFilter newFilter() { return new SupportRegionsFilter(); }
 
-    @Override protected EventPacket stream() { return (EventPacket) scene()[0]; }
+    @Override protected EventPacket stream() { return scene().events(); }
 
     @Test
     void regionsLieOnTheTrueEdgesWithTheirOrientationAndLength() {
-        Object[] s = scene();
-        EdgeTruth truth = (EdgeTruth) s[1];
+        SimRun.Simulated s = scene();
+        EdgeTruth truth = s.truth();
         SupportRegionsFilter f = new SupportRegionsFilter();
-        f.initialize((SensorGeometry) s[2]);
+        f.initialize(s.geometry());
         List<RegionSnapshot> snaps = new ArrayList<>();
         f.results().subscribe(RegionSnapshot.KIND, snaps::add);
-        EventPacket all = (EventPacket) s[0];
+        EventPacket all = s.events();
         assertEquals(all.size(), f.filterPacket(all).size(), "an analyser passes every event");
         int regions = 0, onEdge = 0, longRegions = 0, longOk = 0;
         for (RegionSnapshot r : snaps) {
