@@ -35,6 +35,33 @@ final class Aedat4Header {
     Map<Integer, StreamInfo> streams() { return streams; }
     SensorGeometry geometry() { return geometry; }
     long firstPacket() { return firstPacket; }
+
+    /**
+     * The packet headers the data table lists, as header offsets (ascending) and the header
+     * {@code streamId << 32 | size} at each; empty without a usable table. The table's offsets
+     * are taken to point at headers or at payloads (DV), whichever its first entry's points at the
+     * first packet's real header; the lanes still check every header they take from here against
+     * the file ({@link PacketLanes}).
+     */
+    long[][] tableHeaders(FileWindow w) throws IOException {
+        long[][] none = {new long[0], new long[0]};
+        if (table == null || table.size() == 0 || firstPacket + 8 > packetsEnd) return none;
+        ByteBuffer first = w.readAt(firstPacket, 8);
+        long shift;
+        if (table.byteOffset(0) == firstPacket) shift = 0;
+        else if (table.byteOffset(0) == firstPacket + 8) shift = 8;
+        else return none;
+        if (table.stream(0) != first.getInt(0) || table.packetSize(0) != first.getInt(4)) return none;
+        int n = table.size();
+        long[] at = new long[n];
+        long[] hdr = new long[n];
+        for (int i = 0; i < n; i++) {
+            at[i] = table.byteOffset(i) - shift;
+            if (i > 0 && at[i] <= at[i - 1]) return none; // not in file order: not an index of the packets
+            hdr[i] = ((long) table.stream(i) << 32) | (table.packetSize(i) & 0xFFFFFFFFL);
+        }
+        return new long[][] {at, hdr};
+    }
     long packetsEnd() { return packetsEnd; }
     boolean hasTable() { return table != null; }
     DataTable table() { return table; }

@@ -70,6 +70,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
         if (laneCount < 1 || laneCount > 8) throw new IllegalArgumentException(PacketLanes.LANES_OPTION + " must be a whole number 1..8, not '" + lanesText + "'");
         String mapText = options.formatOption(PacketLanes.MAP_OPTION, "true").trim();
         if (!mapText.equals("true") && !mapText.equals("false")) throw new IllegalArgumentException(PacketLanes.MAP_OPTION + " must be true or false, not '" + mapText + "'");
+        long[][] known = header.tableHeaders(window);
         lanes = new PacketLanes(path, channel, header.compression(), laneCount, mapText.equals("true"), options.maxEvents(), new PacketLanes.Layout() {
             @Override public long packetsEnd() { return header.packetsEnd(); }
             @Override public boolean hasTable() { return header.hasTable(); }
@@ -79,6 +80,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
                 return s == null ? "stream_undeclared_packets" : "stream_" + s.type() + "_packets";
             }
             @Override public PacketDecoder newDecoder(DropCounts drops) { return new PacketDecoder(g.width(), g.height(), drops); }
+            @Override public long[][] knownHeaders() { return known; }
         });
     }
 

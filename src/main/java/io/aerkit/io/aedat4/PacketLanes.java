@@ -11,16 +11,29 @@ import java.nio.channels.FileChannel;
 import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.concurrent.ArrayBlockingQueue;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Future;
+import java.util.concurrent.SynchronousQueue;
+import java.util.concurrent.ThreadPoolExecutor;
 import java.util.concurrent.TimeUnit;
 
 /**
- * Reads, decompresses and decodes the packets of one AEDAT 4.0 file on worker threads ("lanes"),
- * ahead of the reader. The packets are grouped into parts of consecutive packets of about a batch of
- * events. A free lane claims the next part: under a lock it reads the headers of the part's packets
- * (positional reads of 8 bytes, so the claim is short), then it reads, decompresses and decodes the
- * packets into a {@link Batch} of the part's own, outside the lock. The consumer takes the parts in
- * file order. Parts are claimed, not dealt out in turn, so a lane the operating system holds back
- * (on a busy machine) delays one part, not every other one.
+ * Reads, decompresses and decodes the packets of one AEDAT 4.0 file in "lanes": background threads
+ * working ahead of the reader, and the reader's own thread, which decodes a part itself whenever the
+ * part it needs next is not ready yet (rather than wait for it). {@code aedat4.lanes} counts both:
+ * 2, the default on two cores, is the reader's thread and one background thread; 1 is the reader's
+ * thread alone, with no other thread.
+ *
+ * <p>The packets are grouped into parts of consecutive packets of about a batch of events. A lane
+ * claims the next part under a lock: it takes the headers of the part's packets from the file's
+ * data table where the table lists them (no I/O; each such header is checked against the file
+ * when its packet is read, and the first that disagrees sends the claims back to that packet,
+ * reading headers from the file from there on), and otherwise with positional reads of 8 bytes.
+ * Then, outside the lock, it reads, decompresses and decodes the packets into a {@link Batch} of
+ * the part's own. The reader takes the parts in file order. Parts are claimed, not dealt out in
+ * turn, so a lane the operating system holds back (on a busy machine) delays one part, not every
+ * other one.
  *
  * <p>Each part is decoded from a fresh ordering state. The consumer checks with
  * {@link PacketDecoder#follows} that this changes nothing (no element of the part is older than the
@@ -30,13 +43,27 @@ import java.util.concurrent.TimeUnit;
  * <p>Why lanes: uncompressed, one thread decoding while another only read the file was bound by
  * the memory traffic of the extra copy and the per-packet hand-off (110–160 M events/s); two
  * threads each copying a packet from a mapping into a cache-sized array and decoding it there
- * reach 300 and more (docs/performance.md). Compressed, the lanes decompress in parallel.
+ * do far better (docs/performance.md). Why the reader's thread is a lane: on two cores, two
+ * background lanes and a waiting reader made three threads for two cores, and every hand-off a
+ * wake-up; and a reader that decodes when it would wait never waits for a lane to be scheduled.
+ * Compressed, the lanes decompress in parallel.
  *
  * <p>An error (damage, truncation) arrives in the part where it happened, after the complete
  * packets before it. Memory: {@value #DEPTH} parts per lane. Used by one consumer thread.
  */
 final class PacketLanes implements AutoCloseable {
     private static final int DEPTH = 3;
+    /**
+     * The background lanes' threads, shared by every reader: a reader's lanes run on threads that
+     * already exist (a new thread took 0.3–1 ms to start on this 2-core VM, and a seek restarts
+     * the lanes); a thread idle for 30 s ends.
+     */
+    private static final ExecutorService POOL = new ThreadPoolExecutor(0, Integer.MAX_VALUE, 30, TimeUnit.SECONDS,
+            new SynchronousQueue<>(), r -> {
+                Thread t = new Thread(r, "aerkit-aedat4-lane");
+                t.setDaemon(true);
+                return t;
+            });
     /** Format option: number of lanes (1..8). */
     static final String LANES_OPTION = "aedat4.lanes";
     /** Format option: false reads with positional reads instead of a memory mapping. */
@@ -52,6 +79,11 @@ final class PacketLanes implements AutoCloseable {
         String skippedReason(int streamId);
         /** A decoder of this file's sensor that counts its drops into {@code drops}. */
         PacketDecoder newDecoder(DropCounts drops);
+        /**
+         * Packet headers known without reading them (the data table's): header offsets,
+         * ascending, and {@code streamId << 32 | size} at each; two empty arrays when none.
+         */
+        long[][] knownHeaders();
     }
 
     /** Consecutive packets, decoded: what travels from a lane to the consumer. */
@@ -64,6 +96,10 @@ final class PacketLanes implements AutoCloseable {
         long[] offsets = new long[32];
         int[] streams = new int[32];
         int[] sizes = new int[32];
+        /** Whether the header of each packet came from the known headers and is still to be checked. */
+        boolean[] unchecked = new boolean[32];
+        /** Where a known header disagreed with the file: decoding goes on from there reading headers; -1 if none. */
+        long resumeAt;
         int count;
         int packets;
         /** The packets end after this part. */
@@ -86,16 +122,19 @@ final class PacketLanes implements AutoCloseable {
             count = packets = 0;
             end = false;
             error = null;
+            resumeAt = -1;
         }
 
-        private void add(long at, int streamId, int size) {
+        private void add(long at, int streamId, int size, boolean known) {
             if (count == offsets.length) {
                 offsets = Arrays.copyOf(offsets, count * 2);
                 streams = Arrays.copyOf(streams, count * 2);
                 sizes = Arrays.copyOf(sizes, count * 2);
+                unchecked = Arrays.copyOf(unchecked, count * 2);
             }
             offsets[count] = at;
             streams[count] = streamId;
+            unchecked[count] = known;
             sizes[count++] = size;
         }
     }
@@ -114,7 +153,9 @@ final class PacketLanes implements AutoCloseable {
     private int partsMade;
     /** Decoded parts waiting for the consumer, part i in slot i % length (guarded by itself). */
     private final Part[] ready;
-    private final Thread[] workers;
+    /** The background lanes' runs on {@link #POOL} (lanes − 1 of them). */
+    private final Future<?>[] workers;
+    private boolean started;
     /** Guards the claim state: the next part's index and first packet, and whether the packets ended. */
     private final Object claimLock = new Object();
     private long claimIndex;
@@ -123,6 +164,13 @@ final class PacketLanes implements AutoCloseable {
     private long skipBeforeUs;
     /** Reads the headers while claiming (positional reads; used under claimLock only). */
     private FileBytes claimSrc;
+    /** The known headers (see {@link Layout#knownHeaders}); used while {@link #useKnown}. */
+    private final long[] knownAt;
+    private final long[] knownHeader;
+    /** Cleared for good once a known header disagrees with the file; guarded by claimLock. */
+    private boolean useKnown;
+    /** The first known header not before the claim position; guarded by claimLock. */
+    private int knownNext;
     private long nextIndex;
     private Part current;
     private Work sequential;
@@ -145,11 +193,15 @@ final class PacketLanes implements AutoCloseable {
         // sized for a part's events up front (at most 64 Ki events), so that arrays do not grow
         // part by part; made by the lanes when first needed, so that opening a file stays cheap
         partCapacity = Math.max(1024, Math.min(batchEvents, 1 << 16));
-        workers = new Thread[this.lanes];
+        workers = new Future<?>[this.lanes - 1];
         claimSrc = new FileBytes(path, channel, layout.packetsEnd(), false);
+        long[][] known = layout.knownHeaders();
+        knownAt = known[0];
+        knownHeader = known[1];
+        useKnown = knownAt.length > 0;
     }
 
-    /** The default number of lanes: two where there are two cores, else one. */
+    /** The default number of lanes: two (the reader's thread and one other) where there are two cores, else one. */
     static int defaultLanes() { return Math.min(2, Runtime.getRuntime().availableProcessors()); }
 
     /**
@@ -170,18 +222,42 @@ final class PacketLanes implements AutoCloseable {
             claimIndex = 0;
             claimPos = position;
             claimedAll = false;
+            knownNext = 0;
             this.skipBeforeUs = skipBeforeUs;
         }
-        stop = false;
         nextIndex = 0;
-        for (int l = 0; l < lanes; l++) {
-            workers[l] = new Thread(this::run, "aerkit-aedat4-lane-" + l);
-            workers[l].setDaemon(true);
-            workers[l].start();
-        }
+        startWorkers();
     }
 
-    boolean running() { return workers[0] != null; }
+    private void startWorkers() {
+        stop = false;
+        started = true;
+        for (int l = 0; l < workers.length; l++) workers[l] = POOL.submit(this::run);
+    }
+
+    /**
+     * A known header disagreed with the file inside {@code part} (which ends before that
+     * packet): parts claimed after it are dropped, and claiming goes on from that packet reading
+     * every header from the file.
+     */
+    private void resumeAfter(Part part) {
+        stopWorkers();
+        synchronized (ready) {
+            for (int i = 0; i < ready.length; i++) {
+                if (ready[i] != null) free.add(ready[i]);
+                ready[i] = null;
+            }
+        }
+        synchronized (claimLock) {
+            useKnown = false;
+            claimIndex = part.index + 1;
+            claimPos = part.resumeAt;
+            claimedAll = false;
+        }
+        startWorkers();
+    }
+
+    boolean running() { return started; }
 
     /** The next part in file order; valid until the following call. */
     Part next() throws IOException {
@@ -189,16 +265,29 @@ final class PacketLanes implements AutoCloseable {
         current = null;
         int slot = (int) (nextIndex % ready.length);
         try {
-            synchronized (ready) {
-                Part p;
-                while ((p = ready[slot]) == null || p.index != nextIndex) ready.wait();
-                ready[slot] = null;
-                current = p;
+            while (current == null) {
+                synchronized (ready) {
+                    Part p = ready[slot];
+                    if (p != null && p.index == nextIndex) {
+                        ready[slot] = null;
+                        current = p;
+                        break;
+                    }
+                }
+                // not decoded yet: decode a part here rather than wait, if one is left to claim
+                if (help()) continue;
+                synchronized (ready) {
+                    Part p;
+                    while ((p = ready[slot]) == null || p.index != nextIndex) ready.wait();
+                    ready[slot] = null;
+                    current = p;
+                }
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new java.io.InterruptedIOException("interrupted while reading " + path);
         }
+        if (current.resumeAt >= 0) resumeAfter(current);
         nextIndex++;
         return current;
     }
@@ -209,9 +298,42 @@ final class PacketLanes implements AutoCloseable {
      * into {@code drops} (the decoder counts its own drops where it was made to).
      */
     void redecode(Part part, PacketDecoder decoder, Batch into, DropCounts drops) throws IOException {
+        try {
+            // these packets were decoded (and their headers checked) once already
+            for (int i = 0; i < part.packets; i++) {
+                own().decode(into, decoder, drops, part.offsets[i], part.streams[i], part.sizes[i], false);
+            }
+        } catch (KnownHeaderMismatch e) {
+            throw new AssertionError("no header is checked when decoding again", e);
+        }
+    }
+
+    /**
+     * On the consumer's thread: claims the next unclaimed part and decodes it here, as a lane
+     * would. False when every part is claimed or none is free.
+     */
+    private boolean help() {
+        Part part = freePart();
+        if (part == null) return false;
+        if (!claim(part)) {
+            free.add(part);
+            return false;
+        }
+        decode(part, own());
+        publish(part);
+        return true;
+    }
+
+    /** The consumer's own means of reading packets (for {@link #help} and {@link #redecode}). */
+    private Work own() {
         if (sequential == null) sequential = new Work();
-        for (int i = 0; i < part.packets; i++) {
-            sequential.decode(into, decoder, drops, part.offsets[i], part.streams[i], part.sizes[i]);
+        return sequential;
+    }
+
+    private void publish(Part part) {
+        synchronized (ready) {
+            ready[(int) (part.index % ready.length)] = part;
+            ready.notifyAll();
         }
     }
 
@@ -222,8 +344,14 @@ final class PacketLanes implements AutoCloseable {
         final GrowableBytes raw = new GrowableBytes(1 << 16);
         final GrowableBytes unpacked = new GrowableBytes(1 << 16);
 
-        /** Decodes the packet at {@code at} (header included) into {@code into}. */
-        void decode(Batch into, PacketDecoder decoder, DropCounts drops, long at, int streamId, int size) throws IOException {
+        /**
+         * Decodes the packet at {@code at} (header included) into {@code into}; with {@code check},
+         * first checks that the header in the file is {@code streamId, size}.
+         */
+        void decode(Batch into, PacketDecoder decoder, DropCounts drops, long at, int streamId, int size, boolean check)
+                throws IOException, KnownHeaderMismatch {
+            // through the mapping, in the page the payload's copy faults in anyway
+            if (check && src.header(at, false) != (((long) streamId << 32) | (size & 0xFFFFFFFFL))) throw new KnownHeaderMismatch();
             int kind = layout.kind(streamId);
             if (kind < 0) {
                 drops.increment(layout.skippedReason(streamId));
@@ -267,6 +395,11 @@ final class PacketLanes implements AutoCloseable {
         }
     }
 
+    /** A header the data table gave is not the one in the file. */
+    private static final class KnownHeaderMismatch extends Exception {
+        KnownHeaderMismatch() { super(null, null, false, false); }
+    }
+
     private RecordingFormatException corrupt(long at, int inner, String msg) {
         boolean plain = compression == Compression.NONE;
         String where = plain ? "" : " (offset " + inner + " after decompression)";
@@ -283,10 +416,7 @@ final class PacketLanes implements AutoCloseable {
                     return;
                 }
                 decode(part, work);
-                synchronized (ready) {
-                    ready[(int) (part.index % ready.length)] = part;
-                    ready.notifyAll();
-                }
+                publish(part);
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
@@ -312,12 +442,23 @@ final class PacketLanes implements AutoCloseable {
                         break;
                     }
                     if (end - pos < 8) throw new RecordingFormatException(path, pos, "file ends inside a packet header (" + (end - pos) + " of 8 bytes)");
-                    long h = claimSrc.header(pos, true);
+                    long h = 0;
+                    boolean known = false;
+                    if (useKnown) {
+                        // the data table's header for this position, if it lists one that fits
+                        while (knownNext < knownAt.length && knownAt[knownNext] < pos) knownNext++;
+                        if (knownNext < knownAt.length && knownAt[knownNext] == pos) {
+                            int size = (int) knownHeader[knownNext];
+                            known = size >= 0 && size <= Codec.MAX_PACKET_BYTES && size <= end - pos - 8;
+                            h = knownHeader[knownNext];
+                        }
+                    }
+                    if (!known) h = claimSrc.header(pos, true);
                     int streamId = (int) (h >>> 32);
                     int size = (int) h;
                     checkSize(pos, streamId, size, end);
                     if (bytes > 0 && bytes + 8 + size > partBytes) break; // it starts the next part
-                    part.add(pos, streamId, size);
+                    part.add(pos, streamId, size, known);
                     pos += 8 + size;
                     bytes += 8 + size;
                 }
@@ -336,10 +477,14 @@ final class PacketLanes implements AutoCloseable {
         int i = 0;
         try {
             for (; i < part.count; i++) {
-                work.decode(part.batch, part.decoder, part.drops, part.offsets[i], part.streams[i], part.sizes[i]);
+                work.decode(part.batch, part.decoder, part.drops, part.offsets[i], part.streams[i], part.sizes[i], part.unchecked[i]);
                 part.packets++;
             }
             return;
+        } catch (KnownHeaderMismatch e) {
+            // what the claim read after this packet (even damage) followed the wrong header
+            part.resumeAt = part.offsets[i];
+            part.error = null;
         } catch (IOException | RuntimeException e) {
             part.error = e;
         } catch (InternalError e) {
@@ -352,14 +497,20 @@ final class PacketLanes implements AutoCloseable {
         part.end = false;
     }
 
-    private Part takeFree() throws InterruptedException {
+    /** A free part, made if fewer than the limit exist; null when none is free now. */
+    private Part freePart() {
         synchronized (free) {
             if (free.isEmpty() && partsMade < ready.length) {
                 partsMade++;
                 return new Part(layout, partCapacity);
             }
         }
-        Part p = null;
+        return free.poll();
+    }
+
+    private Part takeFree() throws InterruptedException {
+        Part p = freePart();
+        if (p != null) return p;
         while (!stop && (p = free.poll(20, TimeUnit.MILLISECONDS)) == null) {
             // every part is decoded and waiting for the consumer: wait
         }
@@ -378,15 +529,19 @@ final class PacketLanes implements AutoCloseable {
     }
 
     private void stopWorkers() {
-        if (workers[0] == null) return;
+        if (!started) return;
+        started = false;
         stop = true;
         boolean interrupted = false;
-        for (int l = 0; l < lanes; l++) {
-            while (workers[l].isAlive()) {
+        for (int l = 0; l < workers.length; l++) {
+            while (true) {
                 try {
-                    workers[l].join(20);
+                    workers[l].get();
+                    break;
                 } catch (InterruptedException e) {
                     interrupted = true;
+                } catch (ExecutionException e) {
+                    break; // run() keeps every failure in its part; nothing else is thrown
                 }
             }
             workers[l] = null;

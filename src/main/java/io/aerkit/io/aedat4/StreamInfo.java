@@ -20,16 +20,29 @@ import java.util.Map;
  */
 record StreamInfo(int id, String type, String name, int sizeX, int sizeY, String source) {
 
-    /** Parses the infoNode; throws IllegalArgumentException with the reason when it is not usable. */
-    static Map<Integer, StreamInfo> parse(String xml) {
-        Document doc;
+    /**
+     * One parser per thread, made once: making a factory and a builder for each file took about
+     * 1 ms, as long as reading a million events (a builder is not thread-safe; reset before use).
+     */
+    private static final ThreadLocal<DocumentBuilder> BUILDER = ThreadLocal.withInitial(() -> {
         try {
             DocumentBuilderFactory f = DocumentBuilderFactory.newInstance();
             // the XML comes from the file: no DTDs, no external entities
             f.setFeature("http://apache.org/xml/features/disallow-doctype-decl", true);
             f.setFeature(XMLConstants.FEATURE_SECURE_PROCESSING, true);
             f.setExpandEntityReferences(false);
-            DocumentBuilder b = f.newDocumentBuilder();
+            return f.newDocumentBuilder();
+        } catch (javax.xml.parsers.ParserConfigurationException e) {
+            throw new IllegalStateException("the JDK's XML parser cannot be configured safely", e);
+        }
+    });
+
+    /** Parses the infoNode; throws IllegalArgumentException with the reason when it is not usable. */
+    static Map<Integer, StreamInfo> parse(String xml) {
+        Document doc;
+        try {
+            DocumentBuilder b = BUILDER.get();
+            b.reset();
             b.setErrorHandler(null);
             doc = b.parse(new InputSource(new StringReader(xml)));
         } catch (Exception e) {

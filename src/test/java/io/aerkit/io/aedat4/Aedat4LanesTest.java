@@ -164,6 +164,71 @@ class Aedat4LanesTest {
         assertTrue(error.getMessage().contains("while"), error.getMessage());
     }
 
+    /**
+     * The lanes take packet headers from the data table but check each against the file: a table
+     * that gives a wrong size or stream for some packets, or leaves packets out, changes nothing
+     * that is read (headers are then read from the file from the first wrong one on).
+     */
+    @ParameterizedTest(name = "lanes={0} damage={1}")
+    @CsvSource({"1,size", "2,size", "3,size", "2,stream", "2,missing", "3,all"})
+    void aDataTableThatDisagreesWithThePacketsIsNotTrusted(int lanes, String damage) throws IOException {
+        Path file = tmp.resolve("table.aedat4");
+        Random rnd = new Random(11);
+        long t = 0;
+        List<long[]> written = new ArrayList<>();
+        try (RecordingWriter w = Formats.byName("AEDAT4.0").openWriter(file, new WriteOptions(G, "NONE"))) {
+            for (int packet = 0; packet < 90; packet++) {
+                Batch b = new Batch();
+                int n = 100 + rnd.nextInt(700);
+                for (int i = 0; i < n; i++) {
+                    t += rnd.nextInt(3);
+                    int x = rnd.nextInt(G.width());
+                    int y = rnd.nextInt(G.height());
+                    b.events().add(t, x, y, (i & 1) == 0);
+                    written.add(new long[] {t, x, y, (i & 1) == 0 ? 1 : 0});
+                }
+                w.write(b);
+            }
+        }
+        byte[] bytes = java.nio.file.Files.readAllBytes(file);
+        long tablePos;
+        DataTable table;
+        try (Aedat4Reader r = new Aedat4Reader(file, ReadOptions.DEFAULT)) {
+            Aedat4Header h = Aedat4BadInputTest.headerOf(r);
+            tablePos = h.packetsEnd();
+            table = h.table();
+        }
+        assertEquals(90, table.size());
+        DataTable bad = new DataTable();
+        for (int i = 0; i < table.size(); i++) {
+            int sid = table.stream(i);
+            int size = table.packetSize(i);
+            boolean hit = i % 13 == 5;
+            if (hit && (damage.equals("size") || damage.equals("all"))) size += 16;
+            if (hit && (damage.equals("stream") || damage.equals("all"))) sid += 7;
+            if (hit && (damage.equals("missing") || damage.equals("all")) && i % 2 == 1) continue;
+            bad.add(table.byteOffset(i), sid, size, table.elements(i), table.timestampStart(i), table.timestampEnd(i));
+        }
+        java.nio.ByteBuffer tb = bad.write(new com.google.flatbuffers.FlatBufferBuilder(1024));
+        byte[] tableBytes = new byte[tb.remaining()];
+        tb.get(tableBytes);
+        byte[] damaged = java.util.Arrays.copyOf(bytes, (int) tablePos + tableBytes.length);
+        System.arraycopy(tableBytes, 0, damaged, (int) tablePos, tableBytes.length);
+        java.nio.file.Files.write(file, damaged);
+
+        ReadOptions opts = ReadOptions.byCount(700).withFormatOptions(Map.of(PacketLanes.LANES_OPTION, Integer.toString(lanes)));
+        EventPacket got = new EventPacket(1024);
+        try (RecordingReader r = Formats.open(file, opts)) {
+            Batch b = new Batch();
+            while (r.read(b)) got.addAll(b.events());
+            assertEquals(Map.of(), r.dropped().asMap());
+        }
+        assertEquals(written.size(), got.size());
+        for (int i = 0; i < got.size(); i++) {
+            assertArrayEquals(written.get(i), new long[] {got.t(i), got.x(i), got.y(i), got.on(i) ? 1 : 0}, "event " + i);
+        }
+    }
+
     /** The events are the next ones written (t equal to the index); returns the new count. */
     private static long checkPrefix(EventPacket ev, long from) {
         for (int i = 0; i < ev.size(); i++) assertEquals(from + i, ev.t(i));
