@@ -10,7 +10,7 @@ import java.nio.ByteBuffer;
 import java.nio.channels.FileChannel;
 import java.nio.file.Path;
 import java.util.Arrays;
-import java.util.concurrent.ArrayBlockingQueue;
+import java.util.ArrayDeque;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Future;
@@ -147,7 +147,8 @@ final class PacketLanes implements AutoCloseable {
     private final boolean map;
     /** Stored bytes of packets per part (the first packet of a part always belongs to it). */
     private final long partBytes;
-    private final ArrayBlockingQueue<Part> free;
+    /** Parts not in use (guarded by itself; lanes wait on it for one). */
+    private final ArrayDeque<Part> free;
     private final int partCapacity;
     /** Parts made so far (at most ready.length); guarded by free. */
     private int partsMade;
@@ -188,7 +189,7 @@ final class PacketLanes implements AutoCloseable {
         long perEvent = compression == Compression.NONE ? Aedat4Schema.EVENT_BYTES : 5;
         partBytes = Math.max(1 << 14, Math.min(4L << 20, (long) batchEvents * perEvent));
         int parts = DEPTH * this.lanes;
-        free = new ArrayBlockingQueue<>(parts);
+        free = new ArrayDeque<>(parts);
         ready = new Part[parts];
         // sized for a part's events up front (at most 64 Ki events), so that arrays do not grow
         // part by part; made by the lanes when first needed, so that opening a file stays cheap
@@ -210,11 +211,11 @@ final class PacketLanes implements AutoCloseable {
      */
     void start(long position, long skipBeforeUs) {
         stopWorkers();
-        if (current != null) free.add(current);
+        if (current != null) release(current);
         current = null;
         synchronized (ready) {
             for (int i = 0; i < ready.length; i++) {
-                if (ready[i] != null) free.add(ready[i]);
+                if (ready[i] != null) release(ready[i]);
                 ready[i] = null;
             }
         }
@@ -244,7 +245,7 @@ final class PacketLanes implements AutoCloseable {
         stopWorkers();
         synchronized (ready) {
             for (int i = 0; i < ready.length; i++) {
-                if (ready[i] != null) free.add(ready[i]);
+                if (ready[i] != null) release(ready[i]);
                 ready[i] = null;
             }
         }
@@ -261,7 +262,7 @@ final class PacketLanes implements AutoCloseable {
 
     /** The next part in file order; valid until the following call. */
     Part next() throws IOException {
-        if (current != null) free.add(current);
+        if (current != null) release(current);
         current = null;
         int slot = (int) (nextIndex % ready.length);
         try {
@@ -316,7 +317,7 @@ final class PacketLanes implements AutoCloseable {
         Part part = freePart();
         if (part == null) return false;
         if (!claim(part)) {
-            free.add(part);
+            release(part);
             return false;
         }
         decode(part, own());
@@ -412,7 +413,7 @@ final class PacketLanes implements AutoCloseable {
                 Part part = takeFree();
                 if (part == null) return;
                 if (!claim(part)) {
-                    free.add(part);
+                    release(part);
                     return;
                 }
                 decode(part, work);
@@ -500,21 +501,32 @@ final class PacketLanes implements AutoCloseable {
     /** A free part, made if fewer than the limit exist; null when none is free now. */
     private Part freePart() {
         synchronized (free) {
-            if (free.isEmpty() && partsMade < ready.length) {
+            Part p = free.poll();
+            if (p == null && partsMade < ready.length) {
                 partsMade++;
-                return new Part(layout, partCapacity);
+                p = new Part(layout, partCapacity);
             }
+            return p;
         }
-        return free.poll();
     }
 
-    private Part takeFree() throws InterruptedException {
-        Part p = freePart();
-        if (p != null) return p;
-        while (!stop && (p = free.poll(20, TimeUnit.MILLISECONDS)) == null) {
-            // every part is decoded and waiting for the consumer: wait
+    private void release(Part p) {
+        synchronized (free) {
+            free.add(p);
+            free.notifyAll();
         }
-        return p;
+    }
+
+    /** A free part, waiting while every part is decoded and waits for the consumer; null once stopped. */
+    private Part takeFree() throws InterruptedException {
+        synchronized (free) {
+            while (!stop) {
+                Part p = freePart();
+                if (p != null) return p;
+                free.wait();
+            }
+            return null;
+        }
     }
 
     private void checkSize(long at, int streamId, int size, long end) throws RecordingFormatException {
@@ -532,6 +544,9 @@ final class PacketLanes implements AutoCloseable {
         if (!started) return;
         started = false;
         stop = true;
+        synchronized (free) {
+            free.notifyAll(); // lanes waiting for a free part
+        }
         boolean interrupted = false;
         for (int l = 0; l < workers.length; l++) {
             while (true) {
