@@ -45,13 +45,15 @@ public final class Aedat4Reader extends AbstractRecordingReader {
     public Aedat4Reader(Path path, ReadOptions options) throws IOException {
         super(path, options);
         window = new FileWindow(path, WINDOW_BYTES, ByteOrder.LITTLE_ENDIAN);
+        final long[][] known;
         try {
             header = Aedat4Header.read(path, window);
+            known = header.tableHeaders(window);
+            channel = FileChannel.open(path, StandardOpenOption.READ);
         } catch (IOException | RuntimeException e) {
             window.close();
             throw e;
         }
-        channel = FileChannel.open(path, StandardOpenOption.READ);
         Map<Integer, StreamInfo> streams = header.streams();
         eventsStream = firstOf(streams, "EVTS");
         framesStream = firstOf(streams, "FRME");
@@ -60,6 +62,17 @@ public final class Aedat4Reader extends AbstractRecordingReader {
         SensorGeometry g = header.geometry();
         decoder = new PacketDecoder(g.width(), g.height(), dropped);
         position = header.firstPacket();
+        try {
+            lanes = openLanes(options, g, known);
+        } catch (RuntimeException e) {
+            // a refused format option: nothing stays open
+            channel.close();
+            window.close();
+            throw e;
+        }
+    }
+
+    private PacketLanes openLanes(ReadOptions options, SensorGeometry g, long[][] known) {
         int laneCount;
         String lanesText = options.formatOption(PacketLanes.LANES_OPTION, Integer.toString(PacketLanes.defaultLanes())).trim();
         try {
@@ -70,8 +83,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
         if (laneCount < 1 || laneCount > 8) throw new IllegalArgumentException(PacketLanes.LANES_OPTION + " must be a whole number 1..8, not '" + lanesText + "'");
         String mapText = options.formatOption(PacketLanes.MAP_OPTION, "true").trim();
         if (!mapText.equals("true") && !mapText.equals("false")) throw new IllegalArgumentException(PacketLanes.MAP_OPTION + " must be true or false, not '" + mapText + "'");
-        long[][] known = header.tableHeaders(window);
-        lanes = new PacketLanes(path, channel, header.compression(), laneCount, mapText.equals("true"), options.maxEvents(), new PacketLanes.Layout() {
+        return new PacketLanes(path, channel, header.compression(), laneCount, mapText.equals("true"), options.maxEvents(), new PacketLanes.Layout() {
             @Override public long packetsEnd() { return header.packetsEnd(); }
             @Override public boolean hasTable() { return header.hasTable(); }
             @Override public int kind(int streamId) { return kindOf(streamId); }
