@@ -50,8 +50,9 @@ final class BenchCommand implements Runnable {
         if (json) {
             o.println(Json.writeLine(r));
         } else {
-            o.printf(Locale.ROOT, "%s: %,d events in %.4f s (median of %s runs) = %.2f M events/s%n", what,
-                    (Long) r.get("events"), (Double) r.get("seconds"), r.get("runs"), (Double) r.get("mev_per_s"));
+            String warm = r.containsKey("warmup_runs") ? " after " + r.get("warmup_runs") + " warm-up runs" : "";
+            o.printf(Locale.ROOT, "%s: %,d events in %.4f s (median of %s runs%s) = %.2f M events/s%n", what,
+                    (Long) r.get("events"), (Double) r.get("seconds"), r.get("runs"), warm, (Double) r.get("mev_per_s"));
         }
     }
 

@@ -16,15 +16,24 @@ import java.util.concurrent.Callable;
 
 /**
  * {@code aerkit bench read FILE}: decode throughput of a reader, whole file from open to end,
- * median of the measured runs after warm-up runs (the OS file cache is warm after the first).
+ * median of the measured runs after warm-up runs, at least {@code --warmup} of them and for at
+ * least {@code --warmup-seconds} (the OS file cache is warm after the first).
  */
 @Command(name = "read", mixinStandardHelpOptions = true, description = "Events per second of reading a recording (any format).")
 final class ReadBench implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "FILE", description = "Recording.")
     Path file;
 
-    @Option(names = "--warmup", defaultValue = "3", description = "Warm-up runs (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--warmup", defaultValue = "3", description = "Warm-up runs, at least (default: ${DEFAULT-VALUE}).")
     int warmup;
+
+    /**
+     * Warm-up by time as well as by count: the JIT compiles a reader's paths over its first several
+     * reads of a file, and a 10 M-event file, read in about 50 ms, was still at 130–220 M events/s
+     * on its fourth and fifth reads and at 230–300 from about the eighth on (docs/performance.md).
+     */
+    @Option(names = "--warmup-seconds", defaultValue = "2", description = "Warm up for at least this long too (default: ${DEFAULT-VALUE} s).")
+    double warmupSeconds;
 
     @Option(names = "--runs", defaultValue = "5", description = "Measured runs (default: ${DEFAULT-VALUE}).")
     int runs;
@@ -43,19 +52,22 @@ final class ReadBench implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        if (runs < 1 || warmup < 0) throw new CommandLine.ParameterException(spec.commandLine(), "--runs must be >= 1 and --warmup >= 0");
+        if (runs < 1 || warmup < 0 || !(warmupSeconds >= 0)) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--runs must be >= 1, --warmup and --warmup-seconds >= 0");
+        }
         double[] secs = new double[runs];
         long events = 0;
         Batch b = new Batch();
-        for (int rep = -warmup; rep < runs; rep++) {
-            long n = 0;
+        int warmed = 0;
+        long warmStart = System.nanoTime();
+        while (warmed < warmup || (System.nanoTime() - warmStart) / 1e9 < warmupSeconds) {
+            events = readAll(b);
+            warmed++;
+        }
+        for (int rep = 0; rep < runs; rep++) {
             long t0 = System.nanoTime();
-            try (RecordingReader r = Formats.open(file, formatOptions.apply(ReadOptions.byCount(batchEvents)))) {
-                while (r.read(b)) n += b.events().size();
-            }
-            double s = (System.nanoTime() - t0) / 1e9;
-            if (rep >= 0) secs[rep] = s;
-            events = n;
+            events = readAll(b);
+            secs[rep] = (System.nanoTime() - t0) / 1e9;
         }
         double med = BenchCommand.median(secs);
         Map<String, Object> r = new LinkedHashMap<>();
@@ -63,8 +75,20 @@ final class ReadBench implements Callable<Integer> {
         r.put("events", events);
         r.put("seconds", med);
         r.put("mev_per_s", events / med / 1e6);
-        if (!json) r.put("runs", runs);
+        if (!json) {
+            r.put("runs", runs);
+            r.put("warmup_runs", warmed);
+        }
         BenchCommand.report(spec.commandLine().getOut(), json, r, "read " + file);
         return 0;
+    }
+
+    /** Reads the whole file once; returns the events read. */
+    private long readAll(Batch b) throws Exception {
+        long n = 0;
+        try (RecordingReader r = Formats.open(file, formatOptions.apply(ReadOptions.byCount(batchEvents)))) {
+            while (r.read(b)) n += b.events().size();
+        }
+        return n;
     }
 }

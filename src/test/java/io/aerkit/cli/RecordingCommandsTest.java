@@ -82,7 +82,7 @@ class RecordingCommandsTest {
     @Test
     void benchReadPrintsTheFourKeys() {
         assumeTrue(Files.exists(DAVIS), "skipped: ../shared/data is absent");
-        Run r = run("bench", "read", DAVIS.toString(), "--json", "--warmup", "0", "--runs", "1");
+        Run r = run("bench", "read", DAVIS.toString(), "--json", "--warmup", "0", "--warmup-seconds", "0", "--runs", "1");
         assertEquals(0, r.code(), r.err());
         assertTrue(r.out().trim().matches("\\{\"file\":\"[^\"]+\",\"events\":117667,\"seconds\":[0-9.e-]+,\"mev_per_s\":[0-9.e-]+}"), r.out());
     }
