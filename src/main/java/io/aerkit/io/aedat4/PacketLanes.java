@@ -64,7 +64,7 @@ final class PacketLanes implements AutoCloseable {
                 t.setDaemon(true);
                 return t;
             });
-    /** Format option: number of lanes (1..8). */
+    /** Format option: number of lanes (1..8), the reader's own thread included. */
     static final String LANES_OPTION = "aedat4.lanes";
     /** Format option: false reads with positional reads instead of a memory mapping. */
     static final String MAP_OPTION = "aedat4.map";
@@ -213,12 +213,7 @@ final class PacketLanes implements AutoCloseable {
         stopWorkers();
         if (current != null) release(current);
         current = null;
-        synchronized (ready) {
-            for (int i = 0; i < ready.length; i++) {
-                if (ready[i] != null) release(ready[i]);
-                ready[i] = null;
-            }
-        }
+        releaseReady();
         synchronized (claimLock) {
             claimIndex = 0;
             claimPos = position;
@@ -228,6 +223,16 @@ final class PacketLanes implements AutoCloseable {
         }
         nextIndex = 0;
         startWorkers();
+    }
+
+    /** Returns every decoded part still waiting for the consumer to the free parts (lanes stopped). */
+    private void releaseReady() {
+        synchronized (ready) {
+            for (int i = 0; i < ready.length; i++) {
+                if (ready[i] != null) release(ready[i]);
+                ready[i] = null;
+            }
+        }
     }
 
     private void startWorkers() {
@@ -243,12 +248,7 @@ final class PacketLanes implements AutoCloseable {
      */
     private void resumeAfter(Part part) {
         stopWorkers();
-        synchronized (ready) {
-            for (int i = 0; i < ready.length; i++) {
-                if (ready[i] != null) release(ready[i]);
-                ready[i] = null;
-            }
-        }
+        releaseReady();
         synchronized (claimLock) {
             useKnown = false;
             claimIndex = part.index + 1;
