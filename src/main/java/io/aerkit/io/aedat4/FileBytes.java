@@ -57,8 +57,12 @@ final class FileBytes implements AutoCloseable {
     long header(long offset, boolean peek) throws IOException {
         if (mapped && !peek) {
             ByteBuffer w = cover(offset, 8);
-            int at = (int) (offset - windowStart);
-            return ((long) w.getInt(at) << 32) | (w.getInt(at + 4) & 0xFFFFFFFFL);
+            try {
+                w.get((int) (offset - windowStart), header.array(), 0, 8);
+            } catch (InternalError e) {
+                throw shorter(offset); // as in read
+            }
+            return ((long) header.getInt(0) << 32) | (header.getInt(4) & 0xFFFFFFFFL);
         }
         header.clear();
         while (header.hasRemaining()) {
@@ -76,6 +80,7 @@ final class FileBytes implements AutoCloseable {
                 w.get((int) (offset - windowStart), into.array(), 0, n);
             } catch (InternalError e) {
                 // the JVM's answer to a fault in a mapping: the file shrank after it was opened
+                // (in compiled code the JVM throws it later instead: see PacketLanes.decode)
                 throw shorter(offset);
             }
             return;

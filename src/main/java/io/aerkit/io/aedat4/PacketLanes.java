@@ -327,7 +327,12 @@ final class PacketLanes implements AutoCloseable {
 
     /** The consumer's own means of reading packets (for {@link #help} and {@link #redecode}). */
     private Work own() {
-        if (sequential == null) sequential = new Work();
+        // Positional reads, never the mapping: a copy from a mapping that faults because the file
+        // shrank does not throw in compiled code but leaves an InternalError pending, which the JVM
+        // throws at some later point of the thread (seen in this class's Object.wait and monitor
+        // entries, and in the reader). On a lane that is inside run(), which turns it into the
+        // part's error; on the reader's thread it could reach the caller's code.
+        if (sequential == null) sequential = new Work(false);
         return sequential;
     }
 
@@ -340,10 +345,13 @@ final class PacketLanes implements AutoCloseable {
 
     /** One thread's means of reading and decoding packets. */
     private final class Work implements AutoCloseable {
-        final FileBytes src = new FileBytes(path, channel, layout.packetsEnd(), map);
+        final FileBytes src;
         final Codec codec = new Codec(compression);
         final GrowableBytes raw = new GrowableBytes(1 << 16);
         final GrowableBytes unpacked = new GrowableBytes(1 << 16);
+
+        /** {@code mapped}: copy from a mapping of the file where the JVM allows (else positional reads). */
+        Work(boolean mapped) { src = new FileBytes(path, channel, layout.packetsEnd(), mapped); }
 
         /**
          * Decodes the packet at {@code at} (header included) into {@code into}; with {@code check},
@@ -407,20 +415,63 @@ final class PacketLanes implements AutoCloseable {
         return new RecordingFormatException(path, plain ? at + 8 + inner : at, "corrupt packet FlatBuffer at byte " + at + where + ": " + msg);
     }
 
+    /**
+     * A lane. A copy from the mapping that faults because the file shrank does not throw in
+     * compiled code: the copy goes on with whatever the bytes read as, and the JVM throws the
+     * InternalError later, at one of the thread's next entries into the VM (a contended monitor, a
+     * wait). {@link #decode} therefore checks the file's size after each part and drops a part the
+     * file no longer holds whole; the late InternalError, wherever it comes, is then only retried
+     * past: at a monitor entry or a wait nothing has changed yet, and publishing twice is harmless.
+     */
     private void run() {
-        try (Work work = new Work()) {
+        try (Work work = new Work(map)) {
             while (!stop) {
-                Part part = takeFree();
+                Part part;
+                while (true) {
+                    try {
+                        part = takeFree();
+                        break;
+                    } catch (InternalError late) {
+                        // see above
+                    }
+                }
                 if (part == null) return;
-                if (!claim(part)) {
-                    release(part);
+                boolean claimed;
+                while (true) {
+                    try {
+                        claimed = claim(part);
+                        break;
+                    } catch (InternalError late) {
+                        // at the claim lock's entry: nothing claimed yet
+                    }
+                }
+                if (!claimed) {
+                    releaseSurely(part);
                     return;
                 }
                 decode(part, work);
-                publish(part);
+                while (true) {
+                    try {
+                        publish(part);
+                        break;
+                    } catch (InternalError late) {
+                        // before the part was stored, or at the notification after it
+                    }
+                }
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
+        }
+    }
+
+    private void releaseSurely(Part part) {
+        while (true) {
+            try {
+                release(part);
+                return;
+            } catch (InternalError late) {
+                // see run()
+            }
         }
     }
 
@@ -463,6 +514,9 @@ final class PacketLanes implements AutoCloseable {
                     pos += 8 + size;
                     bytes += 8 + size;
                 }
+            } catch (InternalError late) {
+                // a late fault of an earlier copy from the mapping (see run()): the claim itself is
+                // sound, so the part ends here and the next claim goes on from here
             } catch (IOException | RuntimeException | Error e) {
                 // an Error too: the part is claimed, so it must reach the consumer, which rethrows it
                 part.error = e;
@@ -481,6 +535,13 @@ final class PacketLanes implements AutoCloseable {
                 work.decode(part.batch, part.decoder, part.drops, part.offsets[i], part.streams[i], part.sizes[i], part.unchecked[i]);
                 part.packets++;
             }
+            if (map && part.count > 0) {
+                // a copy that faulted read past the end of a file that shrank (see run()): if the
+                // file no longer holds this part whole, none of the part is used
+                int last = part.count - 1;
+                long partEnd = part.offsets[last] + 8 + part.sizes[last];
+                if (channel.size() < partEnd) throw new InternalError("the file is now " + channel.size() + " bytes long");
+            }
             return;
         } catch (KnownHeaderMismatch e) {
             // what the claim read after this packet (even damage) followed the wrong header
@@ -489,8 +550,11 @@ final class PacketLanes implements AutoCloseable {
         } catch (IOException | RuntimeException e) {
             part.error = e;
         } catch (InternalError e) {
-            // a fault in a mapping: the file shrank while it was read
-            part.error = new RecordingFormatException(path, part.offsets[i], "the file changed while it was read (" + e.getMessage() + ")");
+            // a fault in a mapping: the file shrank while it was read; which packet faulted is not
+            // known (see run()), so none of the part is used
+            part.packets = 0;
+            part.resumeAt = -1;
+            part.error = new RecordingFormatException(path, part.offsets[0], "the file changed while it was read (" + e.getMessage() + ")");
         } catch (Error e) {
             // e.g. out of memory: the reader rethrows it rather than waiting for this lane
             part.error = e;
