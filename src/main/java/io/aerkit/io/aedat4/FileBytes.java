@@ -80,7 +80,7 @@ final class FileBytes implements AutoCloseable {
                 w.get((int) (offset - windowStart), into.array(), 0, n);
             } catch (InternalError e) {
                 // the JVM's answer to a fault in a mapping: the file shrank after it was opened
-                // (in compiled code the JVM throws it later instead: see PacketLanes.decode)
+                // (in compiled code the JVM throws it later instead: see surfaceFaults)
                 throw shorter(offset);
             }
             return;
@@ -88,6 +88,35 @@ final class FileBytes implements AutoCloseable {
         ByteBuffer b = ByteBuffer.wrap(into.array(), 0, n);
         while (b.hasRemaining()) {
             if (channel.read(b, offset + b.position()) < 0) throw shorter(offset + b.position());
+        }
+    }
+
+    private static final Object FAULT_LOCK = new Object();
+
+    /**
+     * Throws here, as an InternalError, a fault of a copy this thread made from a mapping since the
+     * last call (the file shrank after it was mapped). In compiled code the JVM does not throw it in
+     * the copy: the copy goes on with whatever the bytes read as, and the error is left pending
+     * until the thread next goes through the VM's exception dispatch or a few other VM entries,
+     * which could be anywhere later (it was seen in the reader's {@code Object.wait}, and a native
+     * method's return does not do: {@code FileChannel.size}, {@code Thread.holdsLock},
+     * {@code Thread.yield} and {@code LockSupport.parkNanos} were tried). An interrupted
+     * {@code Object.wait} throws at once, through that dispatch, which throws the pending fault
+     * instead; about 2 µs. The thread's own interrupt status is kept.
+     */
+    static void surfaceFaults() {
+        boolean interrupted = Thread.interrupted();
+        Thread.currentThread().interrupt();
+        synchronized (FAULT_LOCK) {
+            try {
+                FAULT_LOCK.wait();
+            } catch (InterruptedException expected) {
+                // the way out of the wait, having passed the dispatch
+            } finally {
+                // the fault, thrown instead, leaves this call's interrupt set: clear it either way
+                Thread.interrupted();
+                if (interrupted) Thread.currentThread().interrupt();
+            }
         }
     }
 

@@ -304,8 +304,11 @@ final class PacketLanes implements AutoCloseable {
             for (int i = 0; i < part.packets; i++) {
                 own().decode(into, decoder, drops, part.offsets[i], part.streams[i], part.sizes[i], false);
             }
+            checkNotShrunk(part.packets > 0 ? part.offsets[part.packets - 1] + 8 + part.sizes[part.packets - 1] : 0);
         } catch (KnownHeaderMismatch e) {
             throw new AssertionError("no header is checked when decoding again", e);
+        } catch (InternalError e) {
+            throw new RecordingFormatException(path, part.offsets[0], "the file changed while it was read (" + e.getMessage() + ")");
         }
     }
 
@@ -327,12 +330,7 @@ final class PacketLanes implements AutoCloseable {
 
     /** The consumer's own means of reading packets (for {@link #help} and {@link #redecode}). */
     private Work own() {
-        // Positional reads, never the mapping: a copy from a mapping that faults because the file
-        // shrank does not throw in compiled code but leaves an InternalError pending, which the JVM
-        // throws at some later point of the thread (seen in this class's Object.wait and monitor
-        // entries, and in the reader). On a lane that is inside run(), which turns it into the
-        // part's error; on the reader's thread it could reach the caller's code.
-        if (sequential == null) sequential = new Work(false);
+        if (sequential == null) sequential = new Work(map);
         return sequential;
     }
 
@@ -415,63 +413,20 @@ final class PacketLanes implements AutoCloseable {
         return new RecordingFormatException(path, plain ? at + 8 + inner : at, "corrupt packet FlatBuffer at byte " + at + where + ": " + msg);
     }
 
-    /**
-     * A lane. A copy from the mapping that faults because the file shrank does not throw in
-     * compiled code: the copy goes on with whatever the bytes read as, and the JVM throws the
-     * InternalError later, at one of the thread's next entries into the VM (a contended monitor, a
-     * wait). {@link #decode} therefore checks the file's size after each part and drops a part the
-     * file no longer holds whole; the late InternalError, wherever it comes, is then only retried
-     * past: at a monitor entry or a wait nothing has changed yet, and publishing twice is harmless.
-     */
     private void run() {
         try (Work work = new Work(map)) {
             while (!stop) {
-                Part part;
-                while (true) {
-                    try {
-                        part = takeFree();
-                        break;
-                    } catch (InternalError late) {
-                        // see above
-                    }
-                }
+                Part part = takeFree();
                 if (part == null) return;
-                boolean claimed;
-                while (true) {
-                    try {
-                        claimed = claim(part);
-                        break;
-                    } catch (InternalError late) {
-                        // at the claim lock's entry: nothing claimed yet
-                    }
-                }
-                if (!claimed) {
-                    releaseSurely(part);
+                if (!claim(part)) {
+                    release(part);
                     return;
                 }
                 decode(part, work);
-                while (true) {
-                    try {
-                        publish(part);
-                        break;
-                    } catch (InternalError late) {
-                        // before the part was stored, or at the notification after it
-                    }
-                }
+                publish(part);
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
-        }
-    }
-
-    private void releaseSurely(Part part) {
-        while (true) {
-            try {
-                release(part);
-                return;
-            } catch (InternalError late) {
-                // see run()
-            }
         }
     }
 
@@ -514,9 +469,6 @@ final class PacketLanes implements AutoCloseable {
                     pos += 8 + size;
                     bytes += 8 + size;
                 }
-            } catch (InternalError late) {
-                // a late fault of an earlier copy from the mapping (see run()): the claim itself is
-                // sound, so the part ends here and the next claim goes on from here
             } catch (IOException | RuntimeException | Error e) {
                 // an Error too: the part is claimed, so it must reach the consumer, which rethrows it
                 part.error = e;
@@ -535,13 +487,7 @@ final class PacketLanes implements AutoCloseable {
                 work.decode(part.batch, part.decoder, part.drops, part.offsets[i], part.streams[i], part.sizes[i], part.unchecked[i]);
                 part.packets++;
             }
-            if (map && part.count > 0) {
-                // a copy that faulted read past the end of a file that shrank (see run()): if the
-                // file no longer holds this part whole, none of the part is used
-                int last = part.count - 1;
-                long partEnd = part.offsets[last] + 8 + part.sizes[last];
-                if (channel.size() < partEnd) throw new InternalError("the file is now " + channel.size() + " bytes long");
-            }
+            checkNotShrunk(part.count > 0 ? part.offsets[part.count - 1] + 8 + part.sizes[part.count - 1] : 0);
             return;
         } catch (KnownHeaderMismatch e) {
             // what the claim read after this packet (even damage) followed the wrong header
@@ -551,7 +497,7 @@ final class PacketLanes implements AutoCloseable {
             part.error = e;
         } catch (InternalError e) {
             // a fault in a mapping: the file shrank while it was read; which packet faulted is not
-            // known (see run()), so none of the part is used
+            // known (FileBytes.surfaceFaults), so none of the part is used
             part.packets = 0;
             part.resumeAt = -1;
             part.error = new RecordingFormatException(path, part.offsets[0], "the file changed while it was read (" + e.getMessage() + ")");
@@ -560,6 +506,20 @@ final class PacketLanes implements AutoCloseable {
             part.error = e;
         }
         part.end = false;
+    }
+
+    /**
+     * After copies from the mapping up to file offset {@code end}: a copy can only have faulted
+     * (and read garbage, its InternalError left pending: {@link FileBytes#surfaceFaults}) if the
+     * file has since become shorter than that, so only then is the pending fault made to surface,
+     * and an InternalError is thrown either way. One {@code fstat} per part otherwise.
+     */
+    private void checkNotShrunk(long end) throws IOException {
+        if (!map) return;
+        long size = channel.size();
+        if (size >= end) return;
+        FileBytes.surfaceFaults();
+        throw new InternalError("the file is now " + size + " bytes long");
     }
 
     /** A free part, made if fewer than the limit exist; null when none is free now. */
