@@ -300,11 +300,15 @@ final class PacketLanes implements AutoCloseable {
      */
     void redecode(Part part, PacketDecoder decoder, Batch into, DropCounts drops) throws IOException {
         try {
-            // these packets were decoded (and their headers checked) once already
-            for (int i = 0; i < part.packets; i++) {
-                own().decode(into, decoder, drops, part.offsets[i], part.streams[i], part.sizes[i], false);
+            try {
+                // these packets were decoded (and their headers checked) once already
+                for (int i = 0; i < part.packets; i++) {
+                    own().decode(into, decoder, drops, part.offsets[i], part.streams[i], part.sizes[i], false);
+                }
+            } finally {
+                // however the loop ended, its copies may have faulted
+                checkNotShrunk(part.packets > 0 ? part.offsets[part.packets - 1] + 8 + part.sizes[part.packets - 1] : 0);
             }
-            checkNotShrunk(part.packets > 0 ? part.offsets[part.packets - 1] + 8 + part.sizes[part.packets - 1] : 0);
         } catch (KnownHeaderMismatch e) {
             throw new AssertionError("no header is checked when decoding again", e);
         } catch (InternalError e) {
@@ -482,30 +486,43 @@ final class PacketLanes implements AutoCloseable {
     /** Decodes the claimed packets of {@code part}; damage ends the part there. */
     private void decode(Part part, Work work) {
         int i = 0;
+        Throwable failure = null;
         try {
             for (; i < part.count; i++) {
                 work.decode(part.batch, part.decoder, part.drops, part.offsets[i], part.streams[i], part.sizes[i], part.unchecked[i]);
                 part.packets++;
             }
-            checkNotShrunk(part.count > 0 ? part.offsets[part.count - 1] + 8 + part.sizes[part.count - 1] : 0);
-            return;
         } catch (KnownHeaderMismatch e) {
             // what the claim read after this packet (even damage) followed the wrong header
             part.resumeAt = part.offsets[i];
             part.error = null;
-        } catch (IOException | RuntimeException e) {
-            part.error = e;
-        } catch (InternalError e) {
+            part.end = false;
+        } catch (IOException | RuntimeException | Error e) {
+            // Errors too (e.g. out of memory): the reader rethrows them rather than wait for this lane
+            failure = e;
+        }
+        // whatever ended the loop, the copies made so far (packet i included) may have faulted
+        if (part.count > 0) {
+            int last = Math.min(i, part.count - 1);
+            try {
+                checkNotShrunk(part.offsets[last] + 8 + part.sizes[last]);
+            } catch (IOException e) {
+                if (failure == null) failure = e;
+            } catch (InternalError e) {
+                failure = e;
+            }
+        }
+        if (failure instanceof InternalError e) {
             // a fault in a mapping: the file shrank while it was read; which packet faulted is not
             // known (FileBytes.surfaceFaults), so none of the part is used
             part.packets = 0;
             part.resumeAt = -1;
-            part.error = new RecordingFormatException(path, part.offsets[0], "the file changed while it was read (" + e.getMessage() + ")");
-        } catch (Error e) {
-            // e.g. out of memory: the reader rethrows it rather than waiting for this lane
-            part.error = e;
+            failure = new RecordingFormatException(path, part.offsets[0], "the file changed while it was read (" + e.getMessage() + ")");
         }
-        part.end = false;
+        if (failure != null) {
+            part.error = failure;
+            part.end = false;
+        }
     }
 
     /**
