@@ -312,7 +312,7 @@ final class PacketLanes implements AutoCloseable {
         } catch (KnownHeaderMismatch e) {
             throw new AssertionError("no header is checked when decoding again", e);
         } catch (InternalError e) {
-            throw new RecordingFormatException(path, part.offsets[0], "the file changed while it was read (" + e.getMessage() + ")");
+            throw changed(part, e);
         }
     }
 
@@ -409,6 +409,11 @@ final class PacketLanes implements AutoCloseable {
     /** A header the data table gave is not the one in the file. */
     private static final class KnownHeaderMismatch extends Exception {
         KnownHeaderMismatch() { super(null, null, false, false); }
+    }
+
+    /** The error of a part a fault in the mapping made unusable (the file shrank while it was read). */
+    private RecordingFormatException changed(Part part, InternalError e) {
+        return new RecordingFormatException(path, part.offsets[0], "the file changed while it was read (" + e.getMessage() + ")");
     }
 
     private RecordingFormatException corrupt(long at, int inner, String msg) {
@@ -517,7 +522,7 @@ final class PacketLanes implements AutoCloseable {
             // known (FileBytes.surfaceFaults), so none of the part is used
             part.packets = 0;
             part.resumeAt = -1;
-            failure = new RecordingFormatException(path, part.offsets[0], "the file changed while it was read (" + e.getMessage() + ")");
+            failure = changed(part, e);
         }
         if (failure != null) {
             part.error = failure;
