@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Times dv-processing reading every event of an AEDAT 4.0 file (median of runs after a warm-up),
+"""Times dv-processing reading every event of an AEDAT 4.0 file (median and best of runs after a warm-up),
 to compare with `aerkit bench read` on the same file and machine. Usage: bench_dvp.py FILE [RUNS]"""
 import statistics
 import sys
@@ -27,7 +27,8 @@ def main(path, runs=5):
         n = read_all(path)
         secs.append(time.perf_counter() - t0)
     med = statistics.median(secs)
-    print('{"file": "%s", "events": %d, "seconds": %.4f, "mev_per_s": %.2f}' % (path, n, med, n / med / 1e6))
+    print('{"file": "%s", "events": %d, "seconds": %.4f, "mev_per_s": %.2f, "best_mev_per_s": %.2f}'
+          % (path, n, med, n / med / 1e6, n / min(secs) / 1e6))
 
 
 if __name__ == "__main__":

@@ -51,8 +51,9 @@ final class BenchCommand implements Runnable {
             o.println(Json.writeLine(r));
         } else {
             String warm = r.containsKey("warmup_runs") ? " after " + r.get("warmup_runs") + " warm-up runs" : "";
-            o.printf(Locale.ROOT, "%s: %,d events in %.4f s (median of %s runs%s) = %.2f M events/s%n", what,
-                    (Long) r.get("events"), (Double) r.get("seconds"), r.get("runs"), warm, (Double) r.get("mev_per_s"));
+            String best = r.containsKey("best_mev_per_s") ? String.format(Locale.ROOT, " (best run %.2f)", (Double) r.get("best_mev_per_s")) : "";
+            o.printf(Locale.ROOT, "%s: %,d events in %.4f s (median of %s runs%s) = %.2f M events/s%s%n", what,
+                    (Long) r.get("events"), (Double) r.get("seconds"), r.get("runs"), warm, (Double) r.get("mev_per_s"), best);
         }
     }
 

@@ -10,13 +10,14 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 import java.nio.file.Path;
+import java.util.Arrays;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.concurrent.Callable;
 
 /**
  * {@code aerkit bench read FILE}: decode throughput of a reader, whole file from open to end,
- * median of the measured runs after warm-up runs, at least {@code --warmup} of them and for at
+ * median (and best) of the measured runs after warm-up runs, at least {@code --warmup} of them and for at
  * least {@code --warmup-seconds} (the OS file cache is warm after the first).
  */
 @Command(name = "read", mixinStandardHelpOptions = true, description = "Events per second of reading a recording (any format).")
@@ -70,11 +71,14 @@ final class ReadBench implements Callable<Integer> {
             secs[rep] = (System.nanoTime() - t0) / 1e9;
         }
         double med = BenchCommand.median(secs);
+        double best = Arrays.stream(secs).min().getAsDouble();
         Map<String, Object> r = new LinkedHashMap<>();
         r.put("file", file.toString());
         r.put("events", events);
         r.put("seconds", med);
         r.put("mev_per_s", events / med / 1e6);
+        // the fastest run as well: shared/docs/formats.md measured its reference readers as the best of 3
+        r.put("best_mev_per_s", events / best / 1e6);
         if (!json) {
             r.put("runs", runs);
             r.put("warmup_runs", warmed);
