@@ -42,8 +42,11 @@ final class ReadBench implements Callable<Integer> {
     @Option(names = "--batch-events", defaultValue = "65536", description = "Events per batch (default: ${DEFAULT-VALUE}).")
     int batchEvents;
 
-    @Option(names = "--json", description = "Print one JSON object.")
+    @Option(names = "--json", description = "Print one JSON object: file, events, seconds, mev_per_s (the median run).")
     boolean json;
+
+    @Option(names = "--best", description = "With --json, also best_mev_per_s, the fastest run (shared/docs/formats.md measured its reference readers as the best of 3).")
+    boolean best;
 
     @picocli.CommandLine.Mixin
     FormatOptions formatOptions = new FormatOptions();
@@ -71,14 +74,14 @@ final class ReadBench implements Callable<Integer> {
             secs[rep] = (System.nanoTime() - t0) / 1e9;
         }
         double med = BenchCommand.median(secs);
-        double best = Arrays.stream(secs).min().getAsDouble();
+        double fastest = Arrays.stream(secs).min().getAsDouble();
         Map<String, Object> r = new LinkedHashMap<>();
         r.put("file", file.toString());
         r.put("events", events);
         r.put("seconds", med);
         r.put("mev_per_s", events / med / 1e6);
         // the fastest run as well: shared/docs/formats.md measured its reference readers as the best of 3
-        r.put("best_mev_per_s", events / best / 1e6);
+        if (!json || best) r.put("best_mev_per_s", events / fastest / 1e6);
         if (!json) {
             r.put("runs", runs);
             r.put("warmup_runs", warmed);

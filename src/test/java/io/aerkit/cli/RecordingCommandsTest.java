@@ -85,5 +85,8 @@ class RecordingCommandsTest {
         Run r = run("bench", "read", DAVIS.toString(), "--json", "--warmup", "0", "--warmup-seconds", "0", "--runs", "1");
         assertEquals(0, r.code(), r.err());
         assertTrue(r.out().trim().matches("\\{\"file\":\"[^\"]+\",\"events\":117667,\"seconds\":[0-9.e-]+,\"mev_per_s\":[0-9.e-]+}"), r.out());
+        Run best = run("bench", "read", DAVIS.toString(), "--json", "--best", "--warmup", "0", "--warmup-seconds", "0", "--runs", "2");
+        assertEquals(0, best.code(), best.err());
+        assertTrue(best.out().trim().matches("\\{\"file\":\"[^\"]+\",\"events\":117667,\"seconds\":[0-9.e-]+,\"mev_per_s\":[0-9.e-]+,\"best_mev_per_s\":[0-9.e-]+}"), best.out());
     }
 }
