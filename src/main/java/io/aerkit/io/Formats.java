@@ -58,6 +58,11 @@ public final class Formats {
             if (s > bestScore) { bestScore = s; best = f; }
         }
         if (best == null) {
+            if (head.length == 0 && !Files.isDirectory(path)) throw new RecordingFormatException(path, 0, "empty file (0 bytes): no header and no events");
+            String aedat = aedatVersion(head);
+            if (aedat != null) {
+                throw new RecordingFormatException(path, 9, "AEDAT version '" + aedat + "' is not one aerkit reads (it reads 1.0, 2.0, 3.1 and 4.0)");
+            }
             throw new RecordingFormatException(path, 0, "not a recording format aerkit knows (no reader recognises its first bytes)");
         }
         return best;
@@ -67,6 +72,16 @@ public final class Formats {
 
     public static RecordingReader open(Path path, ReadOptions options) throws IOException {
         return detect(path).openReader(path, options);
+    }
+
+    /** The version after a leading "#!AER-DAT" (up to the line end, at most 16 characters), or null. */
+    private static String aedatVersion(byte[] head) {
+        byte[] magic = "#!AER-DAT".getBytes(java.nio.charset.StandardCharsets.US_ASCII);
+        if (head.length < magic.length) return null;
+        for (int i = 0; i < magic.length; i++) if (head[i] != magic[i]) return null;
+        int end = magic.length;
+        while (end < head.length && end < magic.length + 16 && head[end] >= 0x20 && head[end] < 0x7F) end++;
+        return new String(head, magic.length, end - magic.length, java.nio.charset.StandardCharsets.US_ASCII).strip();
     }
 
     private static byte[] readHead(Path path) throws IOException {

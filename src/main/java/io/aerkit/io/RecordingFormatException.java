@@ -30,4 +30,11 @@ public class RecordingFormatException extends IOException {
     public Path file() { return file; }
 
     public long offset() { return offset; }
+
+    /** "truncated: the file ends 3 bytes into an 8-byte record": the words of a cut record, singular or plural, "a" or "an". */
+    public static String endsInto(long left, int size, String what) {
+        String n = Integer.toString(size);
+        boolean an = n.startsWith("8") || n.equals("11") || n.equals("18");
+        return "truncated: the file ends " + left + (left == 1 ? " byte" : " bytes") + " into " + (an ? "an " : "a ") + n + "-byte " + what;
+    }
 }

@@ -88,7 +88,8 @@ public record Aedat2Header(long bytes, String version, String aeChip, int addres
 
     /**
      * Length of the '#' line at the window's position including its line end, or −1 when the line
-     * holds a NUL (then it is data, not header). A line running to the end of the file ends there.
+     * holds a NUL (then it is data, not header). A line of text running to the end of the file
+     * means the file was cut inside its header: an error.
      */
     private static int lineLength(Path path, FileWindow win, long lineStart) throws IOException {
         int scanned = 0;
@@ -106,7 +107,10 @@ public record Aedat2Header(long bytes, String version, String aeChip, int addres
                 throw new RecordingFormatException(path, lineStart, "corrupt header: a '#' line longer than " + MAX_LINE
                         + " bytes without a line end");
             }
-            if (!win.require(scanned + 1)) return scanned;
+            if (!win.require(scanned + 1)) {
+                throw new RecordingFormatException(path, lineStart + scanned, "truncated: the file ends inside its '#' header (the line at byte "
+                        + lineStart + " has no line end)");
+            }
         }
     }
 

@@ -155,9 +155,8 @@ public final class Aedat2Reader extends AbstractRecordingReader {
                 imu.finish(dropped, count);
                 return false;
             }
-            throw new RecordingFormatException(path, start, "truncated: the file ends " + left + " bytes into a "
-                    + recordBytes + "-byte record (big-endian int" + (recordBytes == 6 ? 16 : 32)
-                    + " address + int32 timestamp) after " + (start - header.bytes()) / recordBytes + " complete records");
+            throw new RecordingFormatException(path, start, RecordingFormatException.endsInto(left, recordBytes, "record")
+                    + " (big-endian int" + (recordBytes == 6 ? 16 : 32) + " address + int32 timestamp) after " + (start - header.bytes()) / recordBytes + " complete records");
         }
         boolean fresh = start == index.end();
         if (fresh) index.add(start, Math.max(Math.max(lastEv, lastImu), Math.max(lastFrame, lastTrig)),

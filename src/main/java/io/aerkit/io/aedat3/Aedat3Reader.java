@@ -80,7 +80,7 @@ public final class Aedat3Reader extends AbstractRecordingReader {
         if (!win.require(PACKET_HEADER)) {
             int left = win.buffer().remaining();
             if (left == 0) return null;
-            throw new RecordingFormatException(path, at, "truncated: the file ends " + left + " bytes into a 28-byte packet header");
+            throw new RecordingFormatException(path, at, RecordingFormatException.endsInto(left, 28, "packet header"));
         }
         ByteBuffer b = win.buffer();
         int p = b.position();

@@ -577,7 +577,7 @@ final class PacketLanes implements AutoCloseable {
 
     private void checkSize(long at, int streamId, int size, long end) throws RecordingFormatException {
         if (size < 0 || size > Codec.MAX_PACKET_BYTES) {
-            throw new RecordingFormatException(path, at + 4, "impossible packet size " + Integer.toUnsignedString(size) + " (stream " + streamId + ")");
+            throw new RecordingFormatException(path, at + 4, "impossible packet size " + size + (size < 0 ? " (negative)" : "") + " (stream " + streamId + ")");
         }
         if (size > end - at - 8) {
             throw new RecordingFormatException(path, at, "packet of stream " + streamId + " declares " + size

@@ -33,8 +33,30 @@ abstract class PropheseeFormat implements FormatProvider {
 
     static byte[] readHead(Path path) throws IOException {
         try (InputStream in = Files.newInputStream(path)) {
-            return in.readNBytes(PropheseeHeader.MAX_HEADER_BYTES + 2);
+            return in.readNBytes(HEAD_BYTES);
         }
+    }
+
+    private static final int HEAD_BYTES = PropheseeHeader.MAX_HEADER_BYTES + 2;
+
+    /** True when the file ends inside a '%' header line (the head read is the whole file). */
+    static boolean endsInHeader(byte[] head, PropheseeHeader h) {
+        return h.cutLineAt() >= 0 && head.length < HEAD_BYTES;
+    }
+
+    /** The header of a file, refused with a clear error when the file ends inside it. */
+    static PropheseeHeader completeHeader(Path path, byte[] head) throws RecordingFormatException {
+        PropheseeHeader h = header(head);
+        if (endsInHeader(head, h)) {
+            throw new RecordingFormatException(path, head.length, "truncated: the file ends inside its '%' header (the line at byte "
+                    + h.cutLineAt() + " has no newline)");
+        }
+        return h;
+    }
+
+    /** True for a header with DAT's own lines ({@code % Data file containing ...}, {@code % Version ...}) and no EVT version. */
+    static boolean datHeader(PropheseeHeader h) {
+        return h.evtVersion() == null && (h.fields().containsKey("data") || h.fields().containsKey("version"));
     }
 
     @Override
@@ -50,17 +72,23 @@ abstract class PropheseeFormat implements FormatProvider {
             PropheseeHeader h = header(head);
             String v = h.evtVersion();
             if ("2.0".equals(v)) return 100;
-            // EVT 2.1 is recognised only to say clearly that it is not supported
-            if ("2.1".equals(v)) return 10;
             if (v == null && h.lines() > 0 && h.camera().toLowerCase().contains("gen3") && !datTypeAndSize(head, h)) return 50;
+            // recognised only to say clearly what is wrong: EVT 2.1 and other EVT versions are not
+            // read, and a file cut inside a '%' header that names no format yet is truncated
+            if (v != null && !"3.0".equals(v)) return 10;
+            if (v == null && endsInHeader(head, h) && !datHeader(h)) return 5;
             return 0;
         }
 
         @Override
         public RecordingReader openReader(Path path, ReadOptions options) throws IOException {
-            PropheseeHeader h = header(readHead(path));
-            if ("2.1".equals(h.evtVersion())) {
+            PropheseeHeader h = completeHeader(path, readHead(path));
+            String v = h.evtVersion();
+            if ("2.1".equals(v)) {
                 throw new RecordingFormatException(path, 0, "EVT 2.1 (64-bit vectorised words) is not supported; only EVT 2.0 and 3.0");
+            }
+            if (!"2.0".equals(v) && v != null) {
+                throw new RecordingFormatException(path, 0, "EVT version '" + v + "' is not one aerkit reads (it reads EVT 2.0 and 3.0)");
             }
             return new PropheseeReader(path, options, name(), new Evt2Decoder(), h, h.length());
         }
@@ -82,7 +110,7 @@ abstract class PropheseeFormat implements FormatProvider {
 
         @Override
         public RecordingReader openReader(Path path, ReadOptions options) throws IOException {
-            PropheseeHeader h = header(readHead(path));
+            PropheseeHeader h = completeHeader(path, readHead(path));
             return new PropheseeReader(path, options, name(), new Evt3Decoder(), h, h.length());
         }
     }
@@ -95,14 +123,17 @@ abstract class PropheseeFormat implements FormatProvider {
         @Override
         public int probe(Path path, byte[] head) {
             PropheseeHeader h = header(head);
-            if (h.evtVersion() != null || !datTypeAndSize(head, h)) return 0;
-            return h.fields().containsKey("version") || h.fields().containsKey("data") ? 90 : 60;
+            if (h.evtVersion() != null) return 0;
+            if (datTypeAndSize(head, h)) return datHeader(h) ? 90 : 60;
+            // DAT's header with an impossible type or size byte after it (or cut short): recognised
+            // so that the reader says which
+            return datHeader(h) ? 40 : 0;
         }
 
         @Override
         public RecordingReader openReader(Path path, ReadOptions options) throws IOException {
             byte[] head = readHead(path);
-            PropheseeHeader h = header(head);
+            PropheseeHeader h = completeHeader(path, head);
             int at = h.length();
             if (at + 2 > head.length) {
                 throw new RecordingFormatException(path, at, "truncated: expected the DAT event type and size bytes after the header");

@@ -23,8 +23,12 @@ public final class PropheseeHeader {
     private static final int MAX_LINE_BYTES = 1 << 16;
 
     private final Map<String, String> fields = new LinkedHashMap<>();
+    /** Byte offset of the line each key came from, for error messages. */
+    private final Map<String, Integer> offsets = new LinkedHashMap<>();
     private final int length;
     private final int lines;
+    /** Start of a '%' text line that the end of the parsed bytes cut before its newline, or -1. */
+    private int cutLineAt = -1;
 
     private PropheseeHeader(int length, int lines) {
         this.length = length;
@@ -37,6 +41,12 @@ public final class PropheseeHeader {
     /** Number of header lines. */
     public int lines() { return lines; }
 
+    /**
+     * Start of a '%' line of text that runs to the end of the parsed bytes without a newline, or -1.
+     * When those bytes are the whole file, the file ends inside its header (it was cut there).
+     */
+    public int cutLineAt() { return cutLineAt; }
+
     /** Keys in lower case ({@code evt}, {@code format}, {@code geometry}, {@code t0}, {@code width}, ...) to their values. */
     public Map<String, String> fields() { return fields; }
 
@@ -47,24 +57,36 @@ public final class PropheseeHeader {
         int pos = 0;
         int count = 0;
         Map<String, String> f = new LinkedHashMap<>();
+        Map<String, Integer> at = new LinkedHashMap<>();
+        int cut = -1;
         while (pos < n && head[pos] == '%') {
             int end = lineEnd(head, pos, n);
+            if (end == CUT) cut = pos;
             if (end < 0) break;
             String line = new String(head, pos + 1, end - pos - 1, StandardCharsets.UTF_8).strip();
+            int lineAt = pos;
             pos = end + 1;
             count++;
             if (line.equalsIgnoreCase("end")) break;
             int sp = line.indexOf(' ');
             String key = (sp < 0 ? line : line.substring(0, sp)).toLowerCase(Locale.ROOT);
             String value = sp < 0 ? "" : line.substring(sp + 1).strip();
-            if (!key.isEmpty()) f.putIfAbsent(key, value);
+            if (!key.isEmpty() && f.putIfAbsent(key, value) == null) at.put(key, lineAt);
         }
         PropheseeHeader h = new PropheseeHeader(pos, count);
         h.fields.putAll(f);
+        h.offsets.putAll(at);
+        h.cutLineAt = cut;
         return h;
     }
 
-    /** Index of the newline ending a text line starting at {@code from}, or -1 when it is not a text line. */
+    /** {@link #lineEnd} of a line of text that the end of the bytes cuts before its newline. */
+    private static final int CUT = -2;
+
+    /**
+     * Index of the newline ending a text line starting at {@code from}; -1 when it is not a text
+     * line, {@link #CUT} when it is text up to the end of the bytes.
+     */
     private static int lineEnd(byte[] b, int from, int n) {
         int limit = Math.min(n, from + MAX_LINE_BYTES);
         for (int i = from + 1; i < limit; i++) {
@@ -73,7 +95,7 @@ public final class PropheseeHeader {
             if (c < 0x20 && c != '\t' && c != '\r') return -1;
             if (c == 0x7F) return -1;
         }
-        return -1;
+        return limit == n ? CUT : -1;
     }
 
     /** "2.0", "3.0" from {@code % evt} or {@code % format EVTn}, else null. */
@@ -85,6 +107,8 @@ public final class PropheseeHeader {
             String name = format.split(";", 2)[0].strip().toUpperCase(Locale.ROOT);
             if (name.equals("EVT2") || name.equals("EVT21")) return name.equals("EVT2") ? "2.0" : "2.1";
             if (name.equals("EVT3")) return "3.0";
+            // another EVT name: returned as it is, so that it is refused by name
+            if (name.startsWith("EVT")) return name;
         }
         return null;
     }
@@ -105,7 +129,7 @@ public final class PropheseeHeader {
         try {
             return Long.parseLong(v.strip());
         } catch (NumberFormatException e) {
-            throw new RecordingFormatException(file, 0, "corrupt header: '% t0 " + v + "' is not an integer of microseconds");
+            throw new RecordingFormatException(file, offsets.getOrDefault("t0", 0), "corrupt header: '% t0 " + v + "' is not an integer of microseconds");
         }
     }
 
@@ -151,7 +175,7 @@ public final class PropheseeHeader {
         return null;
     }
 
-    private static int parseDim(Path file, String line, String s) throws RecordingFormatException {
+    private int parseDim(Path file, String line, String s) throws RecordingFormatException {
         try {
             return Integer.parseInt(s.strip());
         } catch (NumberFormatException e) {
@@ -159,12 +183,15 @@ public final class PropheseeHeader {
         }
     }
 
-    private static SensorGeometry make(Path file, String line, int w, int h, String camera) throws RecordingFormatException {
+    private SensorGeometry make(Path file, String line, int w, int h, String camera) throws RecordingFormatException {
         if (w <= 0 || h <= 0 || w > 16384 || h > 16384) throw corrupt(file, line, "impossible sensor size " + w + "x" + h);
         return new SensorGeometry(w, h, camera);
     }
 
-    private static RecordingFormatException corrupt(Path file, String line, String problem) {
-        return new RecordingFormatException(file, 0, "corrupt header line '% " + line + "': " + problem);
+    /** An error at the header line of {@code line}'s key (its first word). */
+    private RecordingFormatException corrupt(Path file, String line, String problem) {
+        int sp = line.indexOf(' ');
+        String key = (sp < 0 ? line : line.substring(0, sp)).toLowerCase(Locale.ROOT);
+        return new RecordingFormatException(file, offsets.getOrDefault(key, 0), "corrupt header line '% " + line + "': " + problem);
     }
 }

@@ -168,4 +168,22 @@ class Aedat2RealFilesTest {
             assertFalse(r.read(new Batch()));
         }
     }
+
+    /** A file cut inside its '#' header is truncated (an error naming where), not a file with no events. */
+    @ParameterizedTest
+    @CsvSource({"dvs128_moving_dark_box_aedat2.aedat, 20", "dvs128_moving_dark_box_aedat2.aedat, 100",
+            "tonic_sample_aedat_header.aedat, 598", "dvs128_tmpdiff_2007_aedat1.dat, 40"})
+    void fileCutInsideItsHeaderIsTruncated(String name, int cut, @org.junit.jupiter.api.io.TempDir Path dir) throws IOException {
+        byte[] all = Files.readAllBytes(real(name));
+        Path broken = dir.resolve("cut" + name.substring(name.lastIndexOf('.')));
+        Files.write(broken, java.util.Arrays.copyOf(all, cut));
+        RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> {
+            try (RecordingReader r = Formats.open(broken)) {
+                Batch b = new Batch();
+                while (r.read(b)) { }
+            }
+        });
+        assertTrue(e.getMessage().contains("truncated: the file ends inside its '#' header"), e.getMessage());
+        assertEquals(cut, e.offset());
+    }
 }

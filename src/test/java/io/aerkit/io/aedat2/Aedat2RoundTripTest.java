@@ -211,7 +211,7 @@ class Aedat2RoundTripTest {
             long records = in.events().size() + in.triggers().size() - 1001;
             assertEquals(records, n + in.triggers().size());
             assertEquals(all.length - 8 * 1000 - 5 - 3, e.offset());
-            assertTrue(e.getMessage().contains(cut.toString()) && e.getMessage().contains("3 bytes into a 8-byte record"), e.getMessage());
+            assertTrue(e.getMessage().contains(cut.toString()) && e.getMessage().contains("3 bytes into an 8-byte record"), e.getMessage());
         }
     }
 

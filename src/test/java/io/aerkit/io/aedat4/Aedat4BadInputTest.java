@@ -174,6 +174,9 @@ class Aedat4BadInputTest {
         RecordingFormatException e = readUntilError(huge).error();
         assertTrue(e.getMessage().contains("impossible packet size 2147483632"), e.getMessage());
         assertEquals(first + 4, e.offset());
+        Path negative = copyWith(src, "negative.aedat4", b -> ByteBuffer.wrap(b).order(ByteOrder.LITTLE_ENDIAN).putInt((int) first + 4, -5));
+        e = readUntilError(negative).error();
+        assertTrue(e.getMessage().contains("impossible packet size -5 (negative)"), e.getMessage());
         Path past = copyWith(src, "past.aedat4", b -> ByteBuffer.wrap(b).order(ByteOrder.LITTLE_ENDIAN).putInt((int) first + 4, 1 << 20));
         e = readUntilError(past).error();
         assertTrue(e.getMessage().contains("declares 1048576 bytes but only"), e.getMessage());

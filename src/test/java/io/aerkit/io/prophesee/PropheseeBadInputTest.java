@@ -61,6 +61,29 @@ class PropheseeBadInputTest {
         Path f = evt2File("% evt 2.0\n% geometry 64xq\n", words(0x80000001, 0x10000000));
         RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> Formats.open(f).close());
         assertTrue(e.getMessage().contains("corrupt header line '% geometry 64xq'"), e.getMessage());
+        assertEquals(10, e.offset(), "the offset of the geometry line");
+    }
+
+    /** A file cut inside its '%' header is truncated, wherever the cut falls, and says so. */
+    @ParameterizedTest
+    @CsvSource({"real/expelliarmus_evt3_sample.raw, 5", "real/expelliarmus_evt3_sample.raw, 100", "real/expelliarmus_evt3_sample.raw, 165",
+            "real/faery_evt2.raw, 150", "conformance/faery_davis346_20k.evt3.raw, 60", "conformance/faery_davis346_20k.dat, 30"})
+    void fileCutInsideItsHeaderIsTruncated(String file, int cut) throws Exception {
+        byte[] all = Files.readAllBytes(TestData.file(file));
+        Path broken = dir.resolve("cut" + file.substring(file.lastIndexOf('.')));
+        Files.write(broken, Arrays.copyOf(all, cut));
+        RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> Formats.open(broken).close());
+        assertTrue(e.getMessage().contains("truncated: the file ends inside its '%' header"), e.getMessage());
+        assertEquals(cut, e.offset());
+    }
+
+    @Test
+    void otherEvtVersionsAreRefusedByName() throws Exception {
+        for (String line : new String[] {"% evt 290", "% format EVT4;width=64;height=48"}) {
+            Path f = evt2File(line + "\n% geometry 64x48\n", words(0x80000001, 0x10000000));
+            RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> Formats.open(f).close());
+            assertTrue(e.getMessage().contains("EVT version '" + (line.contains("290") ? "290" : "EVT4") + "' is not one aerkit reads"), e.getMessage());
+        }
     }
 
     @Test
@@ -104,14 +127,15 @@ class PropheseeBadInputTest {
     void datWithUnknownTypeOrImpossibleSize() throws Exception {
         Path typeBad = dir.resolve("t.dat");
         Files.write(typeBad, concat("% Version 2\n% Width 10\n% Height 10\n".getBytes(StandardCharsets.US_ASCII), new byte[] {7, 8}));
-        RecordingFormatException e = assertThrows(RecordingFormatException.class,
-                () -> Formats.byName("DAT").openReader(typeBad, io.aerkit.io.ReadOptions.DEFAULT).close());
+        // found by detection from DAT's header lines, so the reader names what is wrong
+        RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> Formats.open(typeBad).close());
         assertTrue(e.getMessage().contains("DAT event type 7"), e.getMessage());
         Path sizeBad = dir.resolve("s.dat");
-        Files.write(sizeBad, concat("% Version 2\n".getBytes(StandardCharsets.US_ASCII), new byte[] {12, 0}));
-        e = assertThrows(RecordingFormatException.class,
-                () -> Formats.byName("DAT").openReader(sizeBad, io.aerkit.io.ReadOptions.DEFAULT).close());
-        assertTrue(e.getMessage().contains("impossible DAT record size 0"), e.getMessage());
+        for (int size : new int[] {0, 7}) {
+            Files.write(sizeBad, concat("% Version 2\n".getBytes(StandardCharsets.US_ASCII), new byte[] {12, (byte) size}));
+            e = assertThrows(RecordingFormatException.class, () -> Formats.open(sizeBad).close());
+            assertTrue(e.getMessage().contains("impossible DAT record size " + size), e.getMessage());
+        }
     }
 
     /**
