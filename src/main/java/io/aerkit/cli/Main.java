@@ -17,7 +17,11 @@ import java.nio.file.NoSuchFileException;
         subcommands = {InfoCommand.class, RunCommand.class, ConvertCommand.class, SimulateCommand.class,
                 EvalCommand.class, BenchCommand.class, ViewCommand.class, CommandLine.HelpCommand.class})
 public final class Main implements Runnable {
+    /** Declared for the help and the parser; picocli resets it while parsing, so the handler reads {@link #debug}. */
     @Option(names = "--debug", scope = CommandLine.ScopeType.INHERIT, description = "Show stack traces of errors.")
+    static boolean debugOption;
+
+    /** True when the arguments hold {@code --debug} (found before parsing, wherever it stands). */
     static boolean debug;
 
     @CommandLine.Spec
@@ -60,7 +64,12 @@ public final class Main implements Runnable {
 
     /** One readable line for an exception. */
     static String message(Throwable t) {
-        if (t instanceof NoSuchFileException n) return n.getFile() + ": no such file";
+        if (t instanceof NoSuchFileException n) {
+            // an output in a folder that does not exist fails the same way: say which it is
+            java.nio.file.Path parent = n.getFile() == null ? null : java.nio.file.Path.of(n.getFile()).toAbsolutePath().getParent();
+            boolean noFolder = parent != null && !java.nio.file.Files.isDirectory(parent);
+            return n.getFile() + ": no such file" + (noFolder ? " (its folder " + parent + " does not exist)" : "");
+        }
         if (t instanceof java.nio.file.AccessDeniedException a) return a.getFile() + ": permission denied";
         String m = t.getMessage();
         if (m == null || m.isBlank()) m = t.getClass().getSimpleName();

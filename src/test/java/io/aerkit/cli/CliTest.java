@@ -52,6 +52,26 @@ class CliTest {
     }
 
     @Test
+    void debugAddsTheStackTraceWhereverItStands(@org.junit.jupiter.api.io.TempDir java.nio.file.Path tmp) throws Exception {
+        String empty = java.nio.file.Files.write(tmp.resolve("empty.aedat4"), new byte[0]).toString();
+        Out plain = cli("info", empty);
+        assertEquals(1, plain.code());
+        assertEquals(1, plain.err().strip().lines().count(), plain.err());
+        for (String[] args : new String[][] {{"info", empty, "--debug"}, {"--debug", "info", empty}}) {
+            Out d = cli(args);
+            assertEquals(1, d.code());
+            assertTrue(d.err().contains("\tat io.aerkit.io.Formats.detect"), d.err());
+        }
+    }
+
+    @Test
+    void anOutputInAMissingFolderSaysSo(@org.junit.jupiter.api.io.TempDir java.nio.file.Path tmp) {
+        Out r = cli("convert", "test-data/default.aedat4", tmp.resolve("no/such/folder/o.aedat4").toString());
+        assertEquals(1, r.code());
+        assertTrue(r.err().contains("does not exist") && r.err().contains("folder"), r.err());
+    }
+
+    @Test
     void viewTakesFormatOptionsAndRefusesUnknownOnes() {
         Out r = cli("view", "test-data/default.aedat4", "-O", "aedat4.bogus=1", "--play-to-end");
         assertNotEquals(0, r.code(), r.err());
