@@ -85,6 +85,11 @@ final class PacketDecoder {
         if (n == 0) return;
         int p = table.vectorStart(ELEMENTS);
         checkVector(p, n, EVENT_BYTES, end, "event");
+        decode(bb, p, n, out);
+    }
+
+    /** Appends the {@code n} events of the vector at {@code p} of {@code bb}. */
+    private void decode(ByteBuffer bb, int p, int n, EventPacket out) {
         int k = out.size();
         out.ensureCapacity(k + n);
         long[] ts = out.timestamps();
@@ -102,6 +107,28 @@ final class PacketDecoder {
         }
         out.setSize(k);
         if (k > 0) lastEventT = ts[k - 1];
+    }
+
+    /**
+     * Appends the complete events of an EVTS FlatBuffer of {@code declared} bytes of which only the
+     * first {@code len} are in the file (it was cut): those of its elements that lie wholly inside
+     * them, when its header, table and the start of its vector do. Anything else of it that is
+     * unreadable means no events; the reader reports the truncation either way.
+     */
+    void eventsOfCutPacket(ByteBuffer bb, int len, int declared, EventPacket out) {
+        try {
+            if (len < 12) return;
+            int size = bb.getInt(0);
+            if (size < 8 || size > declared - 4) return;
+            table.at(root(bb, 4, size, "EVTS"), bb);
+            int n = table.vectorLength(ELEMENTS);
+            int p = table.vectorStart(ELEMENTS);
+            if (n <= 0 || p < 0 || p > len) return;
+            int whole = Math.min(n, (len - p) / EVENT_BYTES);
+            if (whole > 0) decode(bb, p, whole, out);
+        } catch (FbException | IndexOutOfBoundsException | IllegalArgumentException e) {
+            // the part of the packet in the file does not reach its events
+        }
     }
 
     /**

@@ -100,6 +100,12 @@ final class PacketLanes implements AutoCloseable {
         boolean[] unchecked = new boolean[32];
         /** Where a known header disagreed with the file: decoding goes on from there reading headers; -1 if none. */
         long resumeAt;
+        /**
+         * The size the last packet declares when the file ends inside it (its {@link #sizes} entry is
+         * what is left of it), else -1: an uncompressed event packet cut short still has complete
+         * events, which are decoded before the part's truncation {@link #error}.
+         */
+        int cutDeclared = -1;
         int count;
         int packets;
         /** The packets end after this part. */
@@ -123,6 +129,7 @@ final class PacketLanes implements AutoCloseable {
             end = false;
             error = null;
             resumeAt = -1;
+            cutDeclared = -1;
         }
 
         private void add(long at, int streamId, int size, boolean known) {
@@ -303,7 +310,7 @@ final class PacketLanes implements AutoCloseable {
             try {
                 // these packets were decoded (and their headers checked) once already
                 for (int i = 0; i < part.packets; i++) {
-                    own().decode(into, decoder, drops, part.offsets[i], part.streams[i], part.sizes[i], false);
+                    own().decode(into, decoder, drops, part.offsets[i], part.streams[i], part.sizes[i], declared(part, i), false);
                 }
             } finally {
                 // however the loop ended, its copies may have faulted
@@ -359,7 +366,7 @@ final class PacketLanes implements AutoCloseable {
          * Decodes the packet at {@code at} (header included) into {@code into}; with {@code check},
          * first checks that the header in the file is {@code streamId, size}.
          */
-        void decode(Batch into, PacketDecoder decoder, DropCounts drops, long at, int streamId, int size, boolean check)
+        void decode(Batch into, PacketDecoder decoder, DropCounts drops, long at, int streamId, int size, int declared, boolean check)
                 throws IOException, KnownHeaderMismatch {
             // through the mapping, in the page the payload's copy faults in anyway
             if (check && src.header(at, false) != (((long) streamId << 32) | (size & 0xFFFFFFFFL))) throw new KnownHeaderMismatch();
@@ -369,6 +376,13 @@ final class PacketLanes implements AutoCloseable {
                 return;
             }
             src.read(at + 8, size, raw);
+            if (declared != size) {
+                // the first size bytes of an uncompressed event packet of declared bytes
+                ByteBuffer cut = raw.buffer();
+                cut.limit(size);
+                decoder.eventsOfCutPacket(cut, size, declared, into.events());
+                return;
+            }
             ByteBuffer bb;
             int len;
             if (compression == Compression.NONE) {
@@ -472,7 +486,16 @@ final class PacketLanes implements AutoCloseable {
                     if (!known) h = claimSrc.header(pos, true);
                     int streamId = (int) (h >>> 32);
                     int size = (int) h;
-                    checkSize(pos, streamId, size, end);
+                    long left = end - pos - 8;
+                    if (size > left && size <= Codec.MAX_PACKET_BYTES && left > 0 && compression == Compression.NONE && layout.kind(streamId) == 0) {
+                        // the file ends inside an uncompressed event packet: its complete events are
+                        // read (in the next part when this one is full), then the truncation error
+                        if (bytes > 0 && bytes + 8 + left > partBytes) break;
+                        part.add(pos, streamId, (int) left, false);
+                        part.cutDeclared = size;
+                        pos = end;
+                    }
+                    checkSize(pos == end ? part.offsets[part.count - 1] : pos, streamId, size, end);
                     if (bytes > 0 && bytes + 8 + size > partBytes) break; // it starts the next part
                     part.add(pos, streamId, size, known);
                     pos += 8 + size;
@@ -488,13 +511,18 @@ final class PacketLanes implements AutoCloseable {
         }
     }
 
+    /** The size packet {@code i} of {@code part} declares: its size, unless the file ends inside it. */
+    private static int declared(Part part, int i) {
+        return i == part.count - 1 && part.cutDeclared >= 0 ? part.cutDeclared : part.sizes[i];
+    }
+
     /** Decodes the claimed packets of {@code part}; damage ends the part there. */
     private void decode(Part part, Work work) {
         int i = 0;
         Throwable failure = null;
         try {
             for (; i < part.count; i++) {
-                work.decode(part.batch, part.decoder, part.drops, part.offsets[i], part.streams[i], part.sizes[i], part.unchecked[i]);
+                work.decode(part.batch, part.decoder, part.drops, part.offsets[i], part.streams[i], part.sizes[i], declared(part, i), part.unchecked[i]);
                 part.packets++;
             }
         } catch (KnownHeaderMismatch e) {

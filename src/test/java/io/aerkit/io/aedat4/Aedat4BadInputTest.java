@@ -62,9 +62,11 @@ class Aedat4BadInputTest {
         Recorded full = Recorded.read(src);
         DataTable table;
         long firstPacket;
+        boolean plain;
         try (Aedat4Reader r = new Aedat4Reader(src, ReadOptions.DEFAULT)) {
             table = headerOf(r).table();
             firstPacket = headerOf(r).firstPacket();
+            plain = headerOf(r).compression() == Compression.NONE;
         }
         int cuts = 60;
         for (int k = 0; k < cuts; k++) {
@@ -74,7 +76,15 @@ class Aedat4BadInputTest {
             Outcome o = readUntilError(p);
             long expected = 0;
             for (int i = 0; i < table.size(); i++) {
-                if (table.stream(i) == 0 && table.byteOffset(i) + table.packetSize(i) <= cut) expected += table.elements(i);
+                if (table.stream(i) != 0) continue;
+                long packetEnd = table.byteOffset(i) + table.packetSize(i);
+                if (packetEnd <= cut) {
+                    expected += table.elements(i);
+                } else if (plain && table.byteOffset(i) < cut) {
+                    // an uncompressed packet cut short: its events whose 16 bytes are all before the
+                    // cut (these writers put the event vector at the end of the packet)
+                    expected += Math.max(0, table.elements(i) - (packetEnd - cut + 15) / 16);
+                }
             }
             assertEquals(expected, o.events().size(), "complete events before a cut at " + cut);
             assertTrue(o.events().contentEquals(full.events().slice(0, o.events().size())), "events before the cut at " + cut);
@@ -85,6 +95,25 @@ class Aedat4BadInputTest {
             assertTrue(e.getMessage().startsWith(p + ": byte "), e.getMessage());
             assertTrue(e.getMessage().matches(".*(truncated|ends|exceeds|before).*"), e.getMessage());
         }
+    }
+
+    /** In an uncompressed event packet cut short, each further 16 bytes give exactly one more event. */
+    @Test
+    void aCutUncompressedPacketYieldsItsCompleteEvents() throws IOException {
+        Path src = Aedat4ConformanceTest.file("conformance/faery_davis346_20k_none.aedat4");
+        byte[] all = Files.readAllBytes(src);
+        Recorded full = Recorded.read(src);
+        long before = -1;
+        for (int cut = 100_000; cut < 100_000 + 16 * 40; cut += 16) {
+            Path p = tmp.resolve("step.aedat4");
+            Files.write(p, Arrays.copyOf(all, cut));
+            Outcome o = readUntilError(p);
+            assertTrue(o.error() != null && o.error().getMessage().contains("truncated file?"), String.valueOf(o.error()));
+            assertTrue(o.events().contentEquals(full.events().slice(0, o.events().size())), "events before the cut at " + cut);
+            if (before >= 0) assertEquals(before + 1, o.events().size(), "events before a cut at " + cut);
+            before = o.events().size();
+        }
+        assertTrue(before > 4096, "the cut packet's own events: " + before);
     }
 
     static Aedat4Header headerOf(Aedat4Reader r) {
