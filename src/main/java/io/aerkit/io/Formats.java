@@ -61,6 +61,11 @@ public final class Formats {
             if (head.length == 0 && !Files.isDirectory(path)) throw new RecordingFormatException(path, 0, "empty file (0 bytes): no header and no events");
             String aedat = aedatVersion(head);
             if (aedat != null) {
+                int end = 9 + aedat.length();
+                if (end >= head.length) {
+                    throw new RecordingFormatException(path, head.length, "truncated: the file ends inside its first line '#!AER-DAT" + aedat + "'");
+                }
+                if (aedat.isEmpty()) throw new RecordingFormatException(path, 9, "corrupt header: '#!AER-DAT' without a version");
                 throw new RecordingFormatException(path, 9, "AEDAT version '" + aedat + "' is not one aerkit reads (it reads 1.0, 2.0, 3.1 and 4.0)");
             }
             throw new RecordingFormatException(path, 0, "not a recording format aerkit knows (no reader recognises its first bytes)");
@@ -81,7 +86,7 @@ public final class Formats {
         for (int i = 0; i < magic.length; i++) if (head[i] != magic[i]) return null;
         int end = magic.length;
         while (end < head.length && end < magic.length + 16 && head[end] >= 0x20 && head[end] < 0x7F) end++;
-        return new String(head, magic.length, end - magic.length, java.nio.charset.StandardCharsets.US_ASCII).strip();
+        return new String(head, magic.length, end - magic.length, java.nio.charset.StandardCharsets.US_ASCII);
     }
 
     private static byte[] readHead(Path path) throws IOException {

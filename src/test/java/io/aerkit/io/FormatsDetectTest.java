@@ -33,6 +33,16 @@ class FormatsDetectTest {
     }
 
     @Test
+    void aFileCutInsideItsFirstLineIsTruncated() throws Exception {
+        Path f = Files.write(dir.resolve("m.aedat4"), "#!AER-DAT4.".getBytes(StandardCharsets.US_ASCII));
+        RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> Formats.open(f).close());
+        assertTrue(e.getMessage().contains("truncated: the file ends inside its first line '#!AER-DAT4.'"), e.getMessage());
+        Path g = Files.write(dir.resolve("m2.aedat"), "#!AER-DAT\r\n".getBytes(StandardCharsets.US_ASCII));
+        e = assertThrows(RecordingFormatException.class, () -> Formats.open(g).close());
+        assertTrue(e.getMessage().contains("'#!AER-DAT' without a version"), e.getMessage());
+    }
+
+    @Test
     void bytesOfNoKnownFormatGetTheGeneralMessage() throws Exception {
         Path f = Files.write(dir.resolve("x.raw"), new byte[] {1, 2, 3, 4, 5, 6, 7, 8});
         RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> Formats.open(f).close());

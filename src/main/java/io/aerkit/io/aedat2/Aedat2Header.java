@@ -88,11 +88,12 @@ public record Aedat2Header(long bytes, String version, String aeChip, int addres
 
     /**
      * Length of the '#' line at the window's position including its line end, or −1 when the line
-     * holds a NUL (then it is data, not header). A line of text running to the end of the file
-     * means the file was cut inside its header: an error.
+     * holds a NUL (then it is data, not header). A line of printable text running to the end of
+     * the file means the file was cut inside its header: an error.
      */
     private static int lineLength(Path path, FileWindow win, long lineStart) throws IOException {
         int scanned = 0;
+        boolean text = true;
         while (true) {
             ByteBuffer b = win.buffer();
             int p = b.position();
@@ -101,6 +102,7 @@ public record Aedat2Header(long bytes, String version, String aeChip, int addres
                 byte c = b.get(i);
                 if (c == '\n') return i - p + 1;
                 if (c == 0) return -1;
+                if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7F || c < 0) text = false;
             }
             scanned = lim - p;
             if (scanned >= MAX_LINE) {
@@ -108,6 +110,8 @@ public record Aedat2Header(long bytes, String version, String aeChip, int addres
                         + " bytes without a line end");
             }
             if (!win.require(scanned + 1)) {
+                // binary bytes to the end: a last record that starts with '#' (it is data)
+                if (!text) return -1;
                 throw new RecordingFormatException(path, lineStart + scanned, "truncated: the file ends inside its '#' header (the line at byte "
                         + lineStart + " has no line end)");
             }

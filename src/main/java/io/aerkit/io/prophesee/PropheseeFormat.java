@@ -38,16 +38,20 @@ abstract class PropheseeFormat implements FormatProvider {
     }
 
     private static final int HEAD_BYTES = PropheseeHeader.MAX_HEADER_BYTES + 2;
-
-    /** True when the file ends inside a '%' header line (the head read is the whole file). */
-    static boolean endsInHeader(byte[] head, PropheseeHeader h) {
-        return h.cutLineAt() >= 0 && head.length < HEAD_BYTES;
+    /** True when the file ends inside a '%' header line: a line runs to the end of the head, and the head is the whole file. */
+    static boolean endsInHeader(Path path, byte[] head, PropheseeHeader h) {
+        if (h.cutLineAt() < 0) return false;
+        try {
+            return Files.size(path) == head.length;
+        } catch (IOException e) {
+            return false;
+        }
     }
 
     /** The header of a file, refused with a clear error when the file ends inside it. */
     static PropheseeHeader completeHeader(Path path, byte[] head) throws RecordingFormatException {
         PropheseeHeader h = header(head);
-        if (endsInHeader(head, h)) {
+        if (endsInHeader(path, head, h)) {
             throw new RecordingFormatException(path, head.length, "truncated: the file ends inside its '%' header (the line at byte "
                     + h.cutLineAt() + " has no newline)");
         }
@@ -76,7 +80,7 @@ abstract class PropheseeFormat implements FormatProvider {
             // recognised only to say clearly what is wrong: EVT 2.1 and other EVT versions are not
             // read, and a file cut inside a '%' header that names no format yet is truncated
             if (v != null && !"3.0".equals(v)) return 10;
-            if (v == null && endsInHeader(head, h) && !datHeader(h)) return 5;
+            if (v == null && endsInHeader(path, head, h) && !datHeader(h)) return 5;
             return 0;
         }
 

@@ -85,23 +85,31 @@ public final class PropheseeHeader {
 
     /**
      * Index of the newline ending a text line starting at {@code from}; -1 when it is not a text
-     * line, {@link #CUT} when it is text up to the end of the bytes.
+     * line, {@link #CUT} when it is printable ASCII up to the end of the bytes. (Only ASCII: the
+     * word that holds the type of every defined EVT 2.0 word, and of the EVT 3.0 TIME_HIGH words a
+     * stream starts with, is a control or non-ASCII byte, so data cannot pass for a cut header line.)
      */
     private static int lineEnd(byte[] b, int from, int n) {
         int limit = Math.min(n, from + MAX_LINE_BYTES);
+        boolean ascii = true;
         for (int i = from + 1; i < limit; i++) {
             int c = b[i] & 0xFF;
             if (c == '\n') return i;
             if (c < 0x20 && c != '\t' && c != '\r') return -1;
             if (c == 0x7F) return -1;
+            if (c > 0x7F) ascii = false;
         }
-        return limit == n ? CUT : -1;
+        return limit == n && ascii ? CUT : -1;
     }
 
     /** "2.0", "3.0" from {@code % evt} or {@code % format EVTn}, else null. */
     public String evtVersion() {
         String evt = fields.get("evt");
-        if (evt != null) return evt.strip();
+        if (evt != null) {
+            String v = evt.strip();
+            // "% evt 3" for "% evt 3.0"
+            return v.equals("2") || v.equals("3") ? v + ".0" : v;
+        }
         String format = fields.get("format");
         if (format != null) {
             String name = format.split(";", 2)[0].strip().toUpperCase(Locale.ROOT);

@@ -77,6 +77,34 @@ class PropheseeBadInputTest {
         assertEquals(cut, e.offset());
     }
 
+    /** Data that starts with '%' is not taken for a cut header line when it holds bytes no header line has. */
+    @Test
+    void dataStartingWithAPercentByteIsStillData() throws Exception {
+        // an EVT2 CD word whose low byte is '%', then a TIME_HIGH word (high byte 0x80)
+        Path f = evt2File("% evt 2.0\n% geometry 1280x720\n", new byte[] {0x25, 0x25, 0x25, (byte) 0x80, 0x41, 0x2a, 0x49, 0x09});
+        try (RecordingReader r = Formats.open(f)) {
+            assertEquals(1, TestData.readAll(r).size());
+        }
+    }
+
+    /** A long text file of '%' lines is no recording, whatever its length (the probe sees only its start). */
+    @Test
+    void aLongTextFileOfPercentLinesIsNoRecording() throws Exception {
+        StringBuilder b = new StringBuilder();
+        for (int i = 0; i < 5000; i++) b.append("% comment line ").append(i).append('\n');
+        Path f = Files.writeString(dir.resolve("p.txt"), b);
+        RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> Formats.open(f).close());
+        assertTrue(e.getMessage().contains("not a recording format aerkit knows"), e.getMessage());
+    }
+
+    @Test
+    void evtVersionWithoutItsMinorDigitIsRead() throws Exception {
+        Path f = Files.write(dir.resolve("e3.raw"), "% evt 3\n% geometry 64x48\n".getBytes(StandardCharsets.US_ASCII));
+        try (RecordingReader r = Formats.open(f)) {
+            assertEquals("EVT3", r.format());
+        }
+    }
+
     @Test
     void otherEvtVersionsAreRefusedByName() throws Exception {
         for (String line : new String[] {"% evt 290", "% format EVT4;width=64;height=48"}) {
