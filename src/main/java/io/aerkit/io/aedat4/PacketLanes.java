@@ -486,6 +486,7 @@ final class PacketLanes implements AutoCloseable {
                     if (!known) h = claimSrc.header(pos, true);
                     int streamId = (int) (h >>> 32);
                     int size = (int) h;
+                    long at = pos;
                     long left = end - pos - 8;
                     if (size > left && size <= Codec.MAX_PACKET_BYTES && left > 0 && compression == Compression.NONE && layout.kind(streamId) == 0) {
                         // the file ends inside an uncompressed event packet: its complete events are
@@ -495,7 +496,7 @@ final class PacketLanes implements AutoCloseable {
                         part.cutDeclared = size;
                         pos = end;
                     }
-                    checkSize(pos == end ? part.offsets[part.count - 1] : pos, streamId, size, end);
+                    checkSize(at, streamId, size, end);
                     if (bytes > 0 && bytes + 8 + size > partBytes) break; // it starts the next part
                     part.add(pos, streamId, size, known);
                     pos += 8 + size;
