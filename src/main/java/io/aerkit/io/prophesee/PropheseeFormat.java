@@ -38,6 +38,7 @@ abstract class PropheseeFormat implements FormatProvider {
     }
 
     private static final int HEAD_BYTES = PropheseeHeader.MAX_HEADER_BYTES + 2;
+
     /** True when the file ends inside a '%' header line: a line runs to the end of the head, and the head is the whole file. */
     static boolean endsInHeader(Path path, byte[] head, PropheseeHeader h) {
         if (h.cutLineAt() < 0) return false;
