@@ -57,7 +57,14 @@ final class ConvertCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             throw new CommandLine.ParameterException(spec.commandLine(), e.getMessage());
         }
-        if (!target.canWrite()) throw new IllegalArgumentException("aerkit cannot write " + target.name());
+        if (!target.canWrite()) {
+            java.util.List<String> writable = new java.util.ArrayList<>();
+            for (FormatProvider f : Formats.providers()) if (f.canWrite()) writable.add(f.name());
+            throw new CommandLine.ParameterException(spec.commandLine(), "aerkit cannot write " + target.name() + " (it writes " + String.join(", ", writable) + ")");
+        }
+        if (compression != null && !target.name().equals("AEDAT4.0")) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--compression applies to AEDAT4.0 output only, not " + target.name());
+        }
         if (Files.exists(out) && Files.exists(in) && Files.isSameFile(in, out)) {
             throw new IllegalArgumentException(out + ": the output would overwrite the input");
         }

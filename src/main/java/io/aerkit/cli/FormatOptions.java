@@ -21,12 +21,12 @@ final class FormatOptions {
         Map<String, String> m = new TreeMap<>();
         for (String v : values) {
             int eq = v.indexOf('=');
-            if (eq <= 0) throw new IllegalArgumentException("--format-option '" + v + "' is not of the form key=value");
+            if (eq <= 0) throw new io.aerkit.io.FormatOptionException("--format-option '" + v + "' is not of the form key=value");
             String key = v.substring(0, eq).trim();
             java.util.Set<String> known = new java.util.TreeSet<>();
             for (io.aerkit.io.FormatProvider f : io.aerkit.io.Formats.providers()) known.addAll(f.optionKeys());
             if (!known.contains(key)) {
-                throw new IllegalArgumentException("--format-option: no format knows '" + key + "' (known: " + String.join(", ", known) + ")");
+                throw new io.aerkit.io.FormatOptionException("--format-option: no format knows '" + key + "' (known: " + String.join(", ", known) + ")");
             }
             m.put(key, v.substring(eq + 1).trim());
         }

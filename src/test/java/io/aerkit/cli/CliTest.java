@@ -72,6 +72,36 @@ class CliTest {
     }
 
     @Test
+    void formatsThatCannotBeWrittenAndMisplacedOptionsAreBadUsage(@org.junit.jupiter.api.io.TempDir java.nio.file.Path tmp) {
+        String in = "test-data/default.aedat4";
+        String[][] calls = {
+            {"convert", in, tmp.resolve("x.aedat4").toString(), "--format", "EVT2"},
+            {"convert", in, tmp.resolve("x.csv").toString(), "--compression", "ZSTD"},
+            {"info", in, "-O", "aedat4.lanes=99"},
+            {"info", in, "-O", "foo=bar"},
+            {"info", in, "-O", "noequals"},
+        };
+        for (String[] c : calls) {
+            Out r = cli(c);
+            assertEquals(2, r.code(), String.join(" ", c) + ": " + r.err());
+            assertFalse(r.err().contains("Exception"), r.err());
+        }
+    }
+
+    @Test
+    void anEcdFolderIsNotWrittenIntoAFolderThatHoldsFiles(@org.junit.jupiter.api.io.TempDir java.nio.file.Path tmp) throws Exception {
+        java.nio.file.Path out = tmp.resolve("ecd");
+        java.nio.file.Files.createDirectories(out);
+        java.nio.file.Files.writeString(out.resolve("calib.txt"), "1 2 3 4\n");
+        Out r = cli("convert", "test-data/default.aedat4", out.toString(), "--format", "ECD");
+        assertEquals(1, r.code());
+        assertTrue(r.err().contains("the folder is not empty"), r.err());
+        assertEquals(java.util.List.of(out.resolve("calib.txt")), java.nio.file.Files.list(out).toList(), "nothing written or removed");
+        Out fresh = cli("convert", "test-data/default.aedat4", tmp.resolve("fresh").toString(), "--format", "ECD");
+        assertEquals(0, fresh.code(), fresh.err());
+    }
+
+    @Test
     void viewTakesFormatOptionsAndRefusesUnknownOnes() {
         Out r = cli("view", "test-data/default.aedat4", "-O", "aedat4.bogus=1", "--play-to-end");
         assertNotEquals(0, r.code(), r.err());

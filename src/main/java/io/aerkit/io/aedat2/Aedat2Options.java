@@ -24,7 +24,13 @@ public record Aedat2Options(String chip, boolean flipX, boolean flipY, boolean s
 
     public Aedat2Options {
         if (onBitValue < -1 || onBitValue > 1) throw new IllegalArgumentException("onBitValue must be -1, 0 or 1, got " + onBitValue);
-        if (chip != null) JaerChip.byName(chip);
+        if (chip != null) {
+            try {
+                JaerChip.byName(chip);
+            } catch (IllegalArgumentException e) {
+                throw new io.aerkit.io.FormatOptionException("aedat2.chip: " + e.getMessage());
+            }
+        }
     }
 
     public Aedat2Options withChip(String c) { return new Aedat2Options(c, flipX, flipY, swapXY, onBitValue); }
@@ -50,7 +56,7 @@ public record Aedat2Options(String chip, boolean flipX, boolean flipY, boolean s
         try {
             onv = on == null ? -1 : Integer.parseInt(on.trim());
         } catch (NumberFormatException e) {
-            throw new IllegalArgumentException("aedat2.onBit must be 0 or 1, got '" + on + "'");
+            throw new io.aerkit.io.FormatOptionException("aedat2.onBit must be 0 or 1, got '" + on + "'");
         }
         return new Aedat2Options(chip == null || chip.isBlank() ? null : chip, fx, fy, sw, onv);
     }
@@ -61,7 +67,7 @@ public record Aedat2Options(String chip, boolean flipX, boolean flipY, boolean s
         return switch (v.trim().toLowerCase(Locale.ROOT)) {
             case "true", "1", "yes" -> true;
             case "false", "0", "no" -> false;
-            default -> throw new IllegalArgumentException(key + " must be true or false, got '" + v + "'");
+            default -> throw new io.aerkit.io.FormatOptionException(key + " must be true or false, got '" + v + "'");
         };
     }
 }

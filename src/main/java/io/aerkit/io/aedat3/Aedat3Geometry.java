@@ -28,7 +28,7 @@ final class Aedat3Geometry {
             try {
                 return new SensorGeometry(Integer.parseInt(wh[0]), Integer.parseInt(wh[1]), name);
             } catch (RuntimeException e) {
-                throw new IllegalArgumentException("aedat3.size must be WIDTHxHEIGHT, got '" + size + "'");
+                throw new io.aerkit.io.FormatOptionException("aedat3.size must be WIDTHxHEIGHT, got '" + size + "'");
             }
         }
         String s = h.source().toUpperCase(Locale.ROOT);

@@ -80,9 +80,9 @@ public final class Aedat4Reader extends AbstractRecordingReader {
         } catch (NumberFormatException e) {
             laneCount = 0;
         }
-        if (laneCount < 1 || laneCount > 8) throw new IllegalArgumentException(PacketLanes.LANES_OPTION + " must be a whole number 1..8, not '" + lanesText + "'");
+        if (laneCount < 1 || laneCount > 8) throw new io.aerkit.io.FormatOptionException(PacketLanes.LANES_OPTION + " must be a whole number 1..8, not '" + lanesText + "'");
         String mapText = options.formatOption(PacketLanes.MAP_OPTION, "true").trim();
-        if (!mapText.equals("true") && !mapText.equals("false")) throw new IllegalArgumentException(PacketLanes.MAP_OPTION + " must be true or false, not '" + mapText + "'");
+        if (!mapText.equals("true") && !mapText.equals("false")) throw new io.aerkit.io.FormatOptionException(PacketLanes.MAP_OPTION + " must be true or false, not '" + mapText + "'");
         return new PacketLanes(path, channel, header.compression(), laneCount, mapText.equals("true"), options.maxEvents(), new PacketLanes.Layout() {
             @Override public long packetsEnd() { return header.packetsEnd(); }
             @Override public boolean hasTable() { return header.hasTable(); }

@@ -94,7 +94,7 @@ public final class EcdAux {
                     c[n++] = s.nextDouble(' ', "a calibration value");
                 }
             }
-            if (n < 4) throw RecordingFormatException.atLine(file, s.lineNumber(), "expected at least fx fy cx cy, found " + n + " values");
+            if (n < 4) throw RecordingFormatException.atLine(file, Math.max(1, s.lineNumber()), "expected at least fx fy cx cy, found " + n + " values");
         }
         return Arrays.copyOf(c, n);
     }
@@ -127,7 +127,7 @@ public final class EcdAux {
                 if (w <= 0 || h <= 0 || w > 32767 || h > 32767) throw s.error("impossible sensor size " + w + "x" + h);
                 return new SensorGeometry((int) w, (int) h, s.rest());
             }
-            throw RecordingFormatException.atLine(file, s.lineNumber(), "expected 'width height [camera]'");
+            throw RecordingFormatException.atLine(file, Math.max(1, s.lineNumber()), "expected 'width height [camera]'" + (s.lineNumber() == 0 ? " (the file is empty)" : ""));
         }
     }
 }

@@ -94,10 +94,19 @@ public final class EcdReader extends TextEventReader {
 
     @Override
     protected void appendAux(Batch chunk, long upToUs, boolean done) throws IOException {
-        while (imagePos < imageT.length && (done || imageT[imagePos] <= upToUs)) chunk.frames().add(loadImage(imagePos++));
-        while (imuPos < imu.size() && (done || imu.t[imuPos] <= upToUs)) {
-            int i = imuPos++;
-            chunk.imu().add(imu.t[i], imu.ax[i], imu.ay[i], imu.az[i], imu.gx[i], imu.gy[i], imu.gz[i], Float.NaN);
+        // in time order across the two, so that an image that cannot be read ends the chunk after
+        // every IMU sample before it (an IMU sample at an image's time comes first)
+        while (true) {
+            boolean image = imagePos < imageT.length && (done || imageT[imagePos] <= upToUs);
+            boolean sample = imuPos < imu.size() && (done || imu.t[imuPos] <= upToUs);
+            if (sample && (!image || imu.t[imuPos] <= imageT[imagePos])) {
+                int i = imuPos++;
+                chunk.imu().add(imu.t[i], imu.ax[i], imu.ay[i], imu.az[i], imu.gx[i], imu.gy[i], imu.gz[i], Float.NaN);
+            } else if (image) {
+                chunk.frames().add(loadImage(imagePos++));
+            } else {
+                return;
+            }
         }
     }
 

@@ -37,6 +37,16 @@ public final class EcdWriter implements RecordingWriter {
 
     EcdWriter(Path dir, WriteOptions options) throws IOException {
         this.dir = dir;
+        // files left from another recording (images.txt, imu.txt, calib.txt, ...) would be read
+        // back as part of this one; deleting them is not this writer's to decide
+        if (Files.isDirectory(dir)) {
+            try (java.util.stream.Stream<Path> entries = Files.list(dir)) {
+                if (entries.findAny().isPresent()) {
+                    throw new java.nio.file.FileAlreadyExistsException(dir.toString(), null,
+                            "the folder is not empty (an Event Camera Dataset folder is written only into a new or empty folder, so that no file of another recording is mixed in)");
+                }
+            }
+        }
         Files.createDirectories(dir);
         SensorGeometry g = options.geometry();
         try (TextOut s = new TextOut(dir.resolve("sensor.txt"))) {

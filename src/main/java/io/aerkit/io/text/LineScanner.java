@@ -169,8 +169,9 @@ public final class LineScanner implements Closeable {
         long sec = 0;
         int digits = 0;
         while (pos < lineEnd && buf[pos] >= '0' && buf[pos] <= '9') {
-            if (digits++ >= 12) throw error(what + " is beyond 10^12 s");
-            sec = sec * 10 + (buf[pos++] - '0');
+            // more than 12 digits are beyond 10^12 s unless an exponent follows (decided below)
+            if (digits++ < 12) sec = sec * 10 + (buf[pos] - '0');
+            pos++;
         }
         long us = 0;
         int frac = 0;
@@ -188,6 +189,7 @@ public final class LineScanner implements Closeable {
         for (int f = frac; f < 6; f++) us *= 10;
         if (pos < lineEnd && (buf[pos] == 'e' || buf[pos] == 'E')) return exponent(start, what);
         if (pos < lineEnd && buf[pos] != ' ' && buf[pos] != '\t' && buf[pos] != ',') throw expected(what, start);
+        if (digits > 12) throw error(what + " is beyond 10^12 s");
         long v = sec * 1_000_000L + us + (roundUp ? 1 : 0);
         return neg ? -v : v;
     }

@@ -4,6 +4,7 @@ import io.aerkit.event.Batch;
 import io.aerkit.event.EventPacket;
 import io.aerkit.io.Formats;
 import io.aerkit.io.RecordingFormatException;
+import io.aerkit.io.TestData;
 import io.aerkit.io.RecordingReader;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -133,6 +134,54 @@ class EcdReaderTest {
             assertEquals(1, r.dropped().get("outside_sensor"));
             assertEquals(1, r.timeClamped());
         }
+    }
+
+    /** An image that cannot be read ends the stream after every IMU sample before it (frames and IMU in time order). */
+    @Test
+    void aMissingImageKeepsTheImuSamplesBeforeIt() throws Exception {
+        folder("0.1 1 2 1\n0.3 3 4 0\n0.7 5 6 1\n0.9 7 8 0\n");
+        Files.writeString(dir.resolve("sensor.txt"), "240 180\n");
+        BufferedImage img = new BufferedImage(240, 180, BufferedImage.TYPE_BYTE_GRAY);
+        Files.createDirectories(dir.resolve("images"));
+        ImageIO.write(img, "png", dir.resolve("images/a.png").toFile());
+        ImageIO.write(img, "png", dir.resolve("images/b.png").toFile());
+        Files.writeString(dir.resolve("images.txt"), "0.0 images/a.png\n0.5 images/b.png\n");
+        Files.writeString(dir.resolve("imu.txt"), "0.2 0 0 9.8 0 0 0\n0.4 0 0 9.8 0 0 0\n0.6 0 0 9.8 0 0 0\n");
+        try (var r = Formats.open(dir)) {
+            Files.delete(dir.resolve("images/b.png"));
+            Batch b = new Batch();
+            int frames = 0, imu = 0;
+            RecordingFormatException e = null;
+            try {
+                while (r.read(b)) {
+                    frames += b.frames().size();
+                    imu += b.imu().size();
+                }
+            } catch (RecordingFormatException x) {
+                e = x;
+            }
+            assertTrue(e != null && e.getMessage().contains("images.txt: line 2: image"), String.valueOf(e));
+            assertEquals(1, frames);
+            assertEquals(2, imu, "the IMU samples at 0.2 and 0.4 s, before the missing image at 0.5 s");
+        }
+    }
+
+    /** Exponent notation is read exactly whatever the mantissa's digits; without one, 13 integer digits are refused. */
+    @Test
+    void exponentNotationWithALongMantissa() throws Exception {
+        folder("1633953691027209e-6 1 2 1\n1633953691027.210e-3 1 2 1\n");
+        try (var r = Formats.open(dir)) {
+            EventPacket ev = TestData.readAll(r);
+            assertEquals(1633953691027209L, ev.t(0));
+            assertEquals(1633953691027210L, ev.t(1));
+        }
+        folder("1234567890123 1 2 1\n");
+        RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> {
+            try (var r = Formats.open(dir)) {
+                TestData.readAll(r);
+            }
+        });
+        assertTrue(e.getMessage().contains("beyond 10^12 s"), e.getMessage());
     }
 
     @Test
