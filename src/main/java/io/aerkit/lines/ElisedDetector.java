@@ -148,6 +148,10 @@ public final class ElisedDetector {
         final long maxAge = maxAgeUs;
         final int kernel = sobelSize;
         final boolean guarded = guardedMerges, comp = compensated;
+        // the surfaces in locals: the stamp and the 3×3 Sobel below work on them directly
+        final int[] onUs = sf.onUs, offUs = sf.offUs;
+        final int sst = sf.stride;
+        long epoch = sf.epochUs;
         int outside = 0;
         int i = from;
         for (; i < to; i++) {
@@ -161,7 +165,17 @@ public final class ElisedDetector {
             }
             boolean on = ps[i] != 0;
             int idx = y * w + x;
-            sf.update(x, y, on, tUs);
+            // the stamp (TimestampSurface.update), in epoch-relative time
+            int[] s = on ? onUs : offUs;
+            int sc = (y + TimestampSurface.PAD) * sst + x + TimestampSurface.PAD;
+            long rel = tUs - epoch;
+            if (rel >= TimestampSurface.RANGE || rel <= -TimestampSurface.RANGE) {
+                sf.update(x, y, on, tUs);
+                epoch = sf.epochUs;
+                rel = tUs - epoch;
+            } else {
+                s[sc] = (int) rel;
+            }
             int ev = buf.push(idx, tUs);
             if (ev >= 0) {
                 int ec = LevelLineMap.CELL * ev;
@@ -177,10 +191,38 @@ public final class ElisedDetector {
             int pol = on ? LevelLineMap.POLARITY : 0;
             int state = cell[c] + LevelLineMap.COUNT_ONE;
             cell[c] = state;
-            boolean gradient = sf.gradient(x, y, on, tUs, maxAge, kernel) != 0;
-            // the gradient times an integer scale: the orientation needs no division, the weight one
-            double gx = sf.scaledGx(), gy = sf.scaledGy();
-            long scale = sf.gradientScale();
+            boolean gradient;
+            double gx, gy;
+            long scale;
+            if (kernel == 3) {
+                // TimestampSurface's 3×3 Sobel (corners3, sides3, finish) with every partial sum
+                // in a local: through the surface's methods each event stored and reloaded them
+                // in the surface's fields, and recomputed the index and epoch-relative time
+                long oldest = rel - maxAge;
+                long t, k, d, sx, sy, mc, mx, my;
+                t = s[sc - sst - 1]; k = ~(((t - oldest) | (rel - t)) >> 63); d = (t - rel) & k; sx = -d; sy = -d; mc = k;
+                t = s[sc - sst + 1]; k = ~(((t - oldest) | (rel - t)) >> 63); d = (t - rel) & k; sx += d; sy -= d; mc += k;
+                t = s[sc + sst - 1]; k = ~(((t - oldest) | (rel - t)) >> 63); d = (t - rel) & k; sx -= d; sy += d; mc += k;
+                t = s[sc + sst + 1]; k = ~(((t - oldest) | (rel - t)) >> 63); d = (t - rel) & k; sx += d; sy += d; mc += k;
+                t = s[sc - 1]; mx = ~(((t - oldest) | (rel - t)) >> 63); sx -= 2 * ((t - rel) & mx);
+                t = s[sc + 1]; k = ~(((t - oldest) | (rel - t)) >> 63); sx += 2 * ((t - rel) & k); mx += k;
+                t = s[sc - sst]; my = ~(((t - oldest) | (rel - t)) >> 63); sy -= 2 * ((t - rel) & my);
+                t = s[sc + sst]; k = ~(((t - oldest) | (rel - t)) >> 63); sy += 2 * ((t - rel) & k); my += k;
+                // the masks are 0 or -1: their sums are minus the counts of used taps
+                long nx = -mc - 2 * mx, ny = -mc - 2 * my;
+                if (nx <= 0) nx = 1;
+                if (ny <= 0) ny = 1;
+                gradient = (sx | sy) != 0;
+                // the gradient times an integer scale: the orientation needs no division, the weight one
+                gx = sx * ny;
+                gy = sy * nx;
+                scale = nx * ny;
+            } else {
+                gradient = sf.gradient(x, y, on, tUs, maxAge, kernel) != 0;
+                gx = sf.scaledGx();
+                gy = sf.scaledGy();
+                scale = sf.gradientScale();
+            }
             double r2 = gx * gx + gy * gy;
             int lab = cell[c + LevelLineMap.LABEL];
             if (lab != LevelLineMap.NONE) {

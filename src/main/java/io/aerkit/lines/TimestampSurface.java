@@ -27,8 +27,8 @@ public final class TimestampSurface {
      * whose time fell out of the range on such a move (18 minutes older than the event, far
      * beyond any maxAgeUs), holds this.
      */
-    private static final int NEVER_REL = Integer.MIN_VALUE;
-    private static final long RANGE = 1L << 30;
+    static final int NEVER_REL = Integer.MIN_VALUE;
+    static final long RANGE = 1L << 30;
 
     /** Derivative taps for |dx| = 0, 1, 2 of the 5×5 Sobel kernel: [-1 -2 0 2 1]. */
     private static final int[] DERIV5 = {0, 2, 1};
@@ -36,14 +36,16 @@ public final class TimestampSurface {
     private static final int[] SMOOTH5 = {6, 4, 1};
 
     /** Border cells around the sensor (NEVER), so a 5×5 window needs no clipping. */
-    private static final int PAD = 2;
+    static final int PAD = 2;
 
     private final int width;
     private final int height;
-    private final int stride;
-    private final int[] onUs;
-    private final int[] offUs;
-    private long epochUs;
+    // package-private for ElisedDetector's per-event loop, which stamps and takes the 3×3 Sobel
+    // with these in locals (see ElisedDetector.addRun)
+    final int stride;
+    final int[] onUs;
+    final int[] offUs;
+    long epochUs;
     /** The last gradient as Σ w·dt and Σ w·dx per axis (the divisions are left to who needs them). */
     private long sumX, normX, sumY, normY;
 
