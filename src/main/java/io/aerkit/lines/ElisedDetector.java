@@ -152,6 +152,11 @@ public final class ElisedDetector {
         final int[] onUs = sf.onUs, offUs = sf.offUs;
         final int sst = sf.stride;
         long epoch = sf.epochUs;
+        // the ring buffer in locals too (EventRingBuffer.push), written back on return
+        final int[] rpix = buf.pixel;
+        final long[] rtime = buf.timeUs;
+        final int cap = rpix.length;
+        int head = buf.head, size = buf.size;
         int outside = 0;
         int i = from;
         for (; i < to; i++) {
@@ -176,7 +181,19 @@ public final class ElisedDetector {
             } else {
                 s[sc] = (int) rel;
             }
-            int ev = buf.push(idx, tUs);
+            int slot = head + size;
+            if (slot >= cap) slot -= cap;
+            int ev = -1;
+            if (size == cap) {
+                ev = rpix[head];
+                head = head + 1 == cap ? 0 : head + 1;
+            } else {
+                size++;
+            }
+            rpix[slot] = idx;
+            rtime[slot] = tUs;
+            // the buffer's time span, for the pixel weight
+            long spanUs = tUs - rtime[head];
             if (ev >= 0) {
                 int ec = LevelLineMap.CELL * ev;
                 int st = cell[ec] - LevelLineMap.COUNT_ONE;
@@ -241,7 +258,7 @@ public final class ElisedDetector {
                         m.setTime(idx, tUs);
                         cell[c + LevelLineMap.C2] = Float.floatToRawIntBits(c2);
                         cell[c + LevelLineMap.S2] = Float.floatToRawIntBits(s2);
-                        cell[c + LevelLineMap.PENDING_W] = comp ? weightBits(tUs, r2, scale) : ONE_BITS;
+                        cell[c + LevelLineMap.PENDING_W] = comp ? weightBits(spanUs, r2, scale) : ONE_BITS;
                         if ((state & LevelLineMap.DIRTY) == 0) {
                             cell[c] = state | LevelLineMap.DIRTY;
                             dirty[dirtyCount++] = idx;
@@ -255,9 +272,11 @@ public final class ElisedDetector {
             m.setTime(idx, tUs);
             cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY)) | pol;
             if (!gradient || !m.setAngleFromGradient(idx, gx, gy)) continue;
-            cell[c + LevelLineMap.W] = comp ? weightBits(tUs, r2, scale) : ONE_BITS;
+            cell[c + LevelLineMap.W] = comp ? weightBits(spanUs, r2, scale) : ONE_BITS;
             cluster(idx, x, y, tUs);
         }
+        buf.head = head;
+        buf.size = size;
         runOutside = outside;
         return i;
     }
@@ -302,8 +321,7 @@ public final class ElisedDetector {
      * are those of the edge rather than of the smear. The gradient comes times {@code scale}.
      * Returned as raw float bits, how the pixel map stores it.
      */
-    private int weightBits(long tUs, double scaledGradient2, long scale) {
-        long spanUs = tUs - buffer.oldestTimeUs();
+    private static int weightBits(long spanUs, double scaledGradient2, long scale) {
         if (spanUs <= 0) return ONE_BITS;
         float slowness = (float) Math.sqrt((float) scaledGradient2);
         // 1/scale from a table: one division per event instead of two

@@ -9,10 +9,12 @@ package io.aerkit.lines;
  * <p>Not thread-safe. No allocation after construction.
  */
 public final class EventRingBuffer {
-    private final int[] pixel;
-    private final long[] timeUs;
-    private int head;
-    private int size;
+    // package-private for ElisedDetector's per-event loop, which pushes with these in locals
+    // (see ElisedDetector.addRun; it writes head and size back before returning)
+    final int[] pixel;
+    final long[] timeUs;
+    int head;
+    int size;
     private long evictedTimeUs;
 
     public EventRingBuffer(int capacity) {
