@@ -134,23 +134,30 @@ public final class SupportRegion {
     void retime(int x, int y, long oldUs, long newUs, float dc2, float ds2, float oldW, float newW) {
         long lx = x - ox;
         long ly = y - oy;
-        double xx = (double) (lx * lx), xy = (double) (lx * ly), yy = (double) (ly * ly);
-        double fx = lx, fy = ly;
-        double dw = (double) newW - oldW;
-        // fused multiply-adds (one instruction each, and one rounding instead of two)
-        w00 += dw; w10 = Math.fma(dw, fx, w10); w01 = Math.fma(dw, fy, w01);
-        w20 = Math.fma(dw, xx, w20); w11 = Math.fma(dw, xy, w11); w02 = Math.fma(dw, yy, w02);
         double to = oldUs - tRefUs, tn = newUs - tRefUs;
-        double d1 = tn - to, d2 = (tn - to) * (tn + to);
-        a0 += d1; a1 = Math.fma(d1, fx, a1); a2 = Math.fma(d1, fy, a2);
-        a3 = Math.fma(d1, xx, a3); a4 = Math.fma(d1, xy, a4); a5 = Math.fma(d1, yy, a5);
-        b0 += d2; b1 = Math.fma(d2, fx, b1); b2 = Math.fma(d2, fy, b2);
-        b3 = Math.fma(d2, xx, b3); b4 = Math.fma(d2, xy, b4); b5 = Math.fma(d2, yy, b5);
+        moveMoments(lx, ly, (double) (lx * lx), (double) (lx * ly), (double) (ly * ly), (double) newW - oldW,
+                tn - to, (tn - to) * (tn + to));
         cos2Sum += dc2;
         sin2Sum += ds2;
         if (newUs > lastUs) lastUs = newUs;
         updatesSinceRecompute++;
         version++;
+    }
+
+    /**
+     * The 18 double sums' part of {@link #retime}: weight change dw, Δτ d1 and Δτ² d2 times
+     * {1, x, y, xx, xy, yy}. A method of its own so that both halves are small enough for the
+     * JIT to inline into the snapshot's flush (one method was not, and the call per re-time
+     * spilled the flush's loop around it).
+     */
+    private void moveMoments(double fx, double fy, double xx, double xy, double yy, double dw, double d1, double d2) {
+        // fused multiply-adds (one instruction each, and one rounding instead of two)
+        w00 += dw; w10 = Math.fma(dw, fx, w10); w01 = Math.fma(dw, fy, w01);
+        w20 = Math.fma(dw, xx, w20); w11 = Math.fma(dw, xy, w11); w02 = Math.fma(dw, yy, w02);
+        a0 += d1; a1 = Math.fma(d1, fx, a1); a2 = Math.fma(d1, fy, a2);
+        a3 = Math.fma(d1, xx, a3); a4 = Math.fma(d1, xy, a4); a5 = Math.fma(d1, yy, a5);
+        b0 += d2; b1 = Math.fma(d2, fx, b1); b2 = Math.fma(d2, fy, b2);
+        b3 = Math.fma(d2, xx, b3); b4 = Math.fma(d2, xy, b4); b5 = Math.fma(d2, yy, b5);
     }
 
     /** Copies Σ τ·{…} into t1 and Σ τ²·{…} into t2 (6 each). */
