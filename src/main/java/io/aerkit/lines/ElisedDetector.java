@@ -291,25 +291,44 @@ public final class ElisedDetector {
      * region. The result is the same sums (up to rounding) at a fraction of the per-event work.
      */
     private void flush() {
+        int n = dirtyCount;
+        // the re-times run in a loop without calls, which stops at a region due for a recompute
+        // (rare) and is resumed after it: a call in the loop made the JIT keep the loop's values
+        // on the stack
+        for (int i = retimeRun(0, n); i < n; i = retimeRun(i + 1, n)) {
+            SupportRegion r = pool.get(map.label(dirty[i]));
+            r.recompute(map);
+        }
+        dirtyCount = 0;
+    }
+
+    /**
+     * Re-times the pending members dirty[from, to) in order, and returns the index of the first
+     * whose region then needs a recompute ({@code to} when none does).
+     */
+    private int retimeRun(int from, int to) {
         LevelLineMap m = map;
         int[] cell = m.cell;
+        long[] accounted = m.accountedUs;
+        int[] list = dirty;
+        SupportPool pl = pool;
         int w = width;
-        for (int i = 0; i < dirtyCount; i++) {
-            int p = dirty[i];
+        for (int i = from; i < to; i++) {
+            int p = list[i];
             int c = LevelLineMap.CELL * p;
             int st = cell[c];
             if ((st & LevelLineMap.DIRTY) == 0) continue;
             cell[c] = st & ~LevelLineMap.DIRTY;
-            SupportRegion r = pool.get(cell[c + LevelLineMap.LABEL]);
+            SupportRegion r = pl.get(cell[c + LevelLineMap.LABEL]);
             int y = p / w;
             float newW = Float.intBitsToFloat(cell[c + LevelLineMap.PENDING_W]);
             long t = m.timeUs(p);
-            r.retime(p - y * w, y, m.accountedUs[p], t, 0f, 0f, Float.intBitsToFloat(cell[c + LevelLineMap.W]), newW);
-            m.accountedUs[p] = t;
+            r.retime(p - y * w, y, accounted[p], t, 0f, 0f, Float.intBitsToFloat(cell[c + LevelLineMap.W]), newW);
+            accounted[p] = t;
             cell[c + LevelLineMap.W] = Float.floatToRawIntBits(newW);
-            if (r.needsRecompute()) r.recompute(m);
+            if (r.needsRecompute()) return i;
         }
-        dirtyCount = 0;
+        return to;
     }
 
     /**
