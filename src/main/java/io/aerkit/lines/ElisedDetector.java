@@ -104,6 +104,11 @@ public final class ElisedDetector {
     public int bufferSize() { return buffer.capacity(); }
     public SupportPool regions() { return pool; }
     public LevelLineMap pixelMap() { return map; }
+    /**
+     * The detector's timestamp surfaces (their stamps; with the 3×3 kernel the detector takes the
+     * Sobel in its own loop, so the surface's last-gradient accessors such as {@code gx()} do not
+     * describe its events).
+     */
     public TimestampSurface surface() { return surface; }
 
     /** Back to the state after construction (parameters kept). */
@@ -152,7 +157,10 @@ public final class ElisedDetector {
         final int[] onUs = sf.onUs, offUs = sf.offUs;
         final int sst = sf.stride;
         long epoch = sf.epochUs;
-        // the ring buffer in locals too (EventRingBuffer.push), written back on return
+        // the ring buffer in locals too (EventRingBuffer.push), written back on return (its
+        // evictedTimeUs is not kept: nothing reads it of the detector's buffer; an exception out
+        // of this loop, which only running out of memory could cause, leaves the buffer's head
+        // and size behind its slots)
         final int[] rpix = buf.pixel;
         final long[] rtime = buf.timeUs;
         final int cap = rpix.length;

@@ -10,7 +10,8 @@ package io.aerkit.lines;
  */
 public final class EventRingBuffer {
     // package-private for ElisedDetector's per-event loop, which pushes with these in locals
-    // (see ElisedDetector.addRun; it writes head and size back before returning)
+    // (see ElisedDetector.addRun; it writes head and size back before returning, and does not
+    // keep evictedTimeUs)
     final int[] pixel;
     final long[] timeUs;
     int head;
