@@ -30,7 +30,8 @@ public final class EventRingBuffer {
 
     /**
      * Appends an event; when the buffer was full, the oldest event leaves and its pixel index is
-     * returned (its time is then {@link #evictedTimeUs()}), else -1.
+     * returned (its time is then {@link #evictedTimeUs()}), else -1. ElisedDetector.addRun repeats
+     * this in its own loop: a change here belongs there too.
      */
     public int push(int pixelIndex, long tUs) {
         int cap = pixel.length;

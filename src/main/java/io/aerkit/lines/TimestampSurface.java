@@ -142,7 +142,9 @@ public final class TimestampSurface {
      * control flow: mispredicted branches cost more than the arithmetic here). For each tap, m is
      * -1 (all ones) when oldest ≤ t ≤ tUs, else 0, and d the masked time difference; wx = dx·(2 − |dy|),
      * wy = dy·(2 − |dx|), so the corners weigh 1 on both axes and the sides 2 on one: the norms are
-     * the used corners plus twice the used sides of each axis.
+     * the used corners plus twice the used sides of each axis. ElisedDetector.addRun repeats these
+     * sums in its own loop (for speed; ElisedEpochTest and the byte-identical segments of
+     * docs/performance.md's sixth look tie the two): a change here belongs there too.
      */
     private int gradient3(int[] s, int c, long tUs, long oldest) {
         // in two halves, each small enough for the JIT to inline into the per-event path (one
