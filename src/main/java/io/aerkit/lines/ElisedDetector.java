@@ -200,8 +200,6 @@ public final class ElisedDetector {
             }
             rpix[slot] = idx;
             rtime[slot] = tUs;
-            // the buffer's time span, for the pixel weight
-            long spanUs = tUs - rtime[head];
             if (ev >= 0) {
                 int ec = LevelLineMap.CELL * ev;
                 int st = cell[ec] - LevelLineMap.COUNT_ONE;
@@ -266,7 +264,7 @@ public final class ElisedDetector {
                         m.setTime(idx, tUs);
                         cell[c + LevelLineMap.C2] = Float.floatToRawIntBits(c2);
                         cell[c + LevelLineMap.S2] = Float.floatToRawIntBits(s2);
-                        cell[c + LevelLineMap.PENDING_W] = comp ? weightBits(spanUs, r2, scale) : ONE_BITS;
+                        cell[c + LevelLineMap.PENDING_W] = comp ? weightBits(tUs - rtime[head], r2, scale) : ONE_BITS;
                         if ((state & LevelLineMap.DIRTY) == 0) {
                             cell[c] = state | LevelLineMap.DIRTY;
                             dirty[dirtyCount++] = idx;
@@ -280,7 +278,7 @@ public final class ElisedDetector {
             m.setTime(idx, tUs);
             cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY)) | pol;
             if (!gradient || !m.setAngleFromGradient(idx, gx, gy)) continue;
-            cell[c + LevelLineMap.W] = comp ? weightBits(spanUs, r2, scale) : ONE_BITS;
+            cell[c + LevelLineMap.W] = comp ? weightBits(tUs - rtime[head], r2, scale) : ONE_BITS;
             cluster(idx, x, y, tUs);
         }
         buf.head = head;
@@ -349,6 +347,7 @@ public final class ElisedDetector {
      * Returned as raw float bits, how the pixel map stores it.
      */
     private static int weightBits(long spanUs, double scaledGradient2, long scale) {
+        // spanUs: the event's time less the oldest buffered one's (the event pushed)
         if (spanUs <= 0) return ONE_BITS;
         float slowness = (float) Math.sqrt((float) scaledGradient2);
         // 1/scale from a table: one division per event instead of two

@@ -10,7 +10,12 @@ import io.aerkit.pipeline.FilterRegistry;
 import java.lang.management.ManagementFactory;
 import java.nio.file.Path;
 
-/** Throughput by thread CPU time as well as wall time (the shared machine is often overloaded). */
+/**
+ * Throughput by thread CPU time as well as wall time (the shared machine is often overloaded).
+ * Usage: {@code CpuBench FILTER FILE [param=value ...]}; {@code -Dpasses=N} (default 8) sets the
+ * number of passes, e.g. many for counting instructions under valgrind (docs/performance.md,
+ * ELiSeD, sixth look), where the timings mean nothing.
+ */
 final class CpuBench {
     public static void main(String[] a) throws Exception {
         EventFilter f = FilterRegistry.discover().create(a[0]);
@@ -27,7 +32,8 @@ final class CpuBench {
         }
         f.initialize(g);
         var mx = ManagementFactory.getThreadMXBean();
-        for (int rep = 0; rep < 8; rep++) {
+        int passes = Integer.getInteger("passes", 8);
+        for (int rep = 0; rep < passes; rep++) {
             f.reset();
             long w0 = System.nanoTime(), c0 = mx.getCurrentThreadCpuTime();
             for (int i = 0; i < all.size(); i += 65536) f.filterPacket(all.slice(i, Math.min(all.size(), i + 65536)));
