@@ -153,9 +153,10 @@ public final class ElisedDetector {
         final long maxAge = maxAgeUs;
         final int kernel = sobelSize;
         final boolean guarded = guardedMerges, comp = compensated;
-        // the surfaces in locals: the stamp and the 3×3 Sobel below work on them directly
-        final int[] onUs = sf.onUs, offUs = sf.offUs;
-        final int sst = sf.stride;
+        // the surfaces in locals: the stamp and the 3×3 Sobel below work on them directly (one
+        // array, the polarities interleaved: TimestampSurface.us)
+        final int[] s = sf.us;
+        final int sst = sf.stride, row = 2 * sst;
         long epoch = sf.epochUs;
         // the ring buffer in locals too (EventRingBuffer.push), written back on return (its
         // evictedTimeUs is not kept: nothing reads it of the detector's buffer; an exception out
@@ -179,8 +180,7 @@ public final class ElisedDetector {
             boolean on = ps[i] != 0;
             int idx = y * w + x;
             // the stamp (TimestampSurface.update), in epoch-relative time
-            int[] s = on ? onUs : offUs;
-            int sc = (y + TimestampSurface.PAD) * sst + x + TimestampSurface.PAD;
+            int sc = 2 * ((y + TimestampSurface.PAD) * sst + x + TimestampSurface.PAD) + (on ? 1 : 0);
             long rel = tUs - epoch;
             if (rel >= TimestampSurface.RANGE || rel <= -TimestampSurface.RANGE) {
                 sf.update(x, y, on, tUs);
@@ -203,11 +203,12 @@ public final class ElisedDetector {
             if (ev >= 0) {
                 int ec = LevelLineMap.CELL * ev;
                 int st = cell[ec] - LevelLineMap.COUNT_ONE;
-                if (st < LevelLineMap.COUNT_ONE) {
-                    if (cell[ec + LevelLineMap.LABEL] != LevelLineMap.NONE) pl.detach(ev, tUs);
-                    st &= ~(LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY);
-                }
-                cell[ec] = st;
+                // gone: -1 when that was the pixel's last buffered event (it loses its angle and
+                // leaves its region), else 0; one branch, taken only for a member that leaves
+                // (whether a pixel's last event went is data, badly predicted as a branch)
+                int gone = (st - LevelLineMap.COUNT_ONE) >> 31;
+                if ((gone & ~cell[ec + LevelLineMap.LABEL]) < 0) pl.detach(ev, tUs);
+                cell[ec] = st & ~(gone & (LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY));
             }
             // one cell holds all of the pixel's state the per-event path needs (LevelLineMap.cell)
             int c = LevelLineMap.CELL * idx;
@@ -221,18 +222,22 @@ public final class ElisedDetector {
                 // TimestampSurface's 3×3 Sobel (corners3, sides3, finish) with every partial sum
                 // in a local: through the surface's methods each event stored and reloaded them
                 // in the surface's fields, and recomputed the index and epoch-relative time
-                long oldest = rel - maxAge;
-                long t, k, d, sx, sy, mc, mx, my;
-                t = s[sc - sst - 1]; k = ~(((t - oldest) | (rel - t)) >> 63); d = (t - rel) & k; sx = -d; sy = -d; mc = k;
-                t = s[sc - sst + 1]; k = ~(((t - oldest) | (rel - t)) >> 63); d = (t - rel) & k; sx += d; sy -= d; mc += k;
-                t = s[sc + sst - 1]; k = ~(((t - oldest) | (rel - t)) >> 63); d = (t - rel) & k; sx -= d; sy += d; mc += k;
-                t = s[sc + sst + 1]; k = ~(((t - oldest) | (rel - t)) >> 63); d = (t - rel) & k; sx += d; sy += d; mc += k;
-                t = s[sc - 1]; mx = ~(((t - oldest) | (rel - t)) >> 63); sx -= 2 * ((t - rel) & mx);
-                t = s[sc + 1]; k = ~(((t - oldest) | (rel - t)) >> 63); sx += 2 * ((t - rel) & k); mx += k;
-                t = s[sc - sst]; my = ~(((t - oldest) | (rel - t)) >> 63); sy -= 2 * ((t - rel) & my);
-                t = s[sc + sst]; k = ~(((t - oldest) | (rel - t)) >> 63); sy += 2 * ((t - rel) & k); my += k;
-                // the masks are 0 or -1: their sums are minus the counts of used taps
-                long nx = -mc - 2 * mx, ny = -mc - 2 * my;
+                // per tap: u = rel − t, the tap's age; it counts when 0 ≤ u ≤ maxAge (q = 0, else
+                // −1); u & ~q is then the age, else 0, and the tap's term w·(t − rel) is
+                // −w·(u & ~q). The norms (Σ w·dx over the taps that count, per axis) are packed
+                // in one long, x in the low 16 bits and y above: all taps' less those that do not
+                // count. Fewer values alive than a sum per axis and tap kind.
+                long u, q, e, sx, sy, off;
+                u = rel - s[sc - row - 2]; q = (u | (maxAge - u)) >> 63; e = u & ~q; sx = e; sy = e; off = q & 0x10001;
+                u = rel - s[sc - row + 2]; q = (u | (maxAge - u)) >> 63; e = u & ~q; sx -= e; sy += e; off += q & 0x10001;
+                u = rel - s[sc + row - 2]; q = (u | (maxAge - u)) >> 63; e = u & ~q; sx += e; sy -= e; off += q & 0x10001;
+                u = rel - s[sc + row + 2]; q = (u | (maxAge - u)) >> 63; e = u & ~q; sx -= e; sy -= e; off += q & 0x10001;
+                u = rel - s[sc - 2]; q = (u | (maxAge - u)) >> 63; sx += 2 * (u & ~q); off += q & 2;
+                u = rel - s[sc + 2]; q = (u | (maxAge - u)) >> 63; sx -= 2 * (u & ~q); off += q & 2;
+                u = rel - s[sc - row]; q = (u | (maxAge - u)) >> 63; sy += 2 * (u & ~q); off += q & 0x20000;
+                u = rel - s[sc + row]; q = (u | (maxAge - u)) >> 63; sy -= 2 * (u & ~q); off += q & 0x20000;
+                long used = 0x80008 - off;
+                long nx = used & 0xFFFF, ny = used >>> 16;
                 if (nx <= 0) nx = 1;
                 if (ny <= 0) ny = 1;
                 gradient = (sx | sy) != 0;
@@ -260,16 +265,20 @@ public final class ElisedDetector {
                         // event); the time and weight moments only at the next flush (see flush())
                         r.cos2Sum += c2 - Float.intBitsToFloat(cell[c + LevelLineMap.C2]);
                         r.sin2Sum += s2 - Float.intBitsToFloat(cell[c + LevelLineMap.S2]);
-                        if (tUs > r.lastUs) r.lastUs = tUs;
+                        r.lastUs = Math.max(r.lastUs, tUs);
                         m.setTime(idx, tUs);
                         cell[c + LevelLineMap.C2] = Float.floatToRawIntBits(c2);
                         cell[c + LevelLineMap.S2] = Float.floatToRawIntBits(s2);
                         cell[c + LevelLineMap.PENDING_W] = comp ? weightBits(tUs - rtime[head], r2, scale) : ONE_BITS;
-                        if ((state & LevelLineMap.DIRTY) == 0) {
-                            cell[c] = state | LevelLineMap.DIRTY;
-                            dirty[dirtyCount++] = idx;
-                            if (dirtyCount == dirty.length) flush();
-                        }
+                        // into the pending list unless already there, without a branch (whether
+                        // the pixel is pending is data): the slot after the list's end is
+                        // written either way, and counted only when the pixel was not pending
+                        cell[c] = state | LevelLineMap.DIRTY;
+                        int dc = dirtyCount;
+                        dirty[dc] = idx;
+                        dc += ((state >> 2) & 1) ^ 1;
+                        dirtyCount = dc;
+                        if (dc == dirty.length) flush();
                         continue;
                     }
                 }
@@ -329,7 +338,7 @@ public final class ElisedDetector {
             int y = p / w;
             float newW = Float.intBitsToFloat(cell[c + LevelLineMap.PENDING_W]);
             long t = m.timeUs(p);
-            r.retime(p - y * w, y, accounted[p], t, 0f, 0f, Float.intBitsToFloat(cell[c + LevelLineMap.W]), newW);
+            r.retime(p - y * w, y, accounted[p], t, Float.intBitsToFloat(cell[c + LevelLineMap.W]), newW);
             accounted[p] = t;
             cell[c + LevelLineMap.W] = Float.floatToRawIntBits(newW);
             if (r.needsRecompute()) return i;

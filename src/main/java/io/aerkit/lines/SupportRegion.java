@@ -127,18 +127,17 @@ public final class SupportRegion {
     }
 
     /**
-     * A member pixel fired again: moves its contribution from its old time, orientation and
-     * weight to the new ones. Same result as removing and adding it, at half the cost (its
-     * position, hence the exact spatial moments, does not change).
+     * A member pixel fired again: moves its contribution from its old time and weight to the new
+     * ones. Same result as removing and adding it, at half the cost (its position, hence the
+     * exact spatial moments, does not change). Its orientation is not part of this: the
+     * per-event path moves it in {@link #cos2Sum} and {@link #sin2Sum} when the pixel fires.
      */
-    void retime(int x, int y, long oldUs, long newUs, float dc2, float ds2, float oldW, float newW) {
+    void retime(int x, int y, long oldUs, long newUs, float oldW, float newW) {
         long lx = x - ox;
         long ly = y - oy;
         double to = oldUs - tRefUs, tn = newUs - tRefUs;
         moveMoments(lx, ly, (double) (lx * lx), (double) (lx * ly), (double) (ly * ly), (double) newW - oldW,
                 tn - to, (tn - to) * (tn + to));
-        cos2Sum += dc2;
-        sin2Sum += ds2;
         if (newUs > lastUs) lastUs = newUs;
         updatesSinceRecompute++;
         version++;

@@ -42,9 +42,14 @@ public final class TimestampSurface {
     private final int height;
     // package-private for ElisedDetector's per-event loop, which stamps and takes the 3×3 Sobel
     // with these in locals (see ElisedDetector.addRun)
+    /** Cells per row, the border included. */
     final int stride;
-    final int[] onUs;
-    final int[] offUs;
+    /**
+     * Both surfaces in one array, interleaved: pixel (x, y)'s OFF time at 2·((y + PAD)·stride +
+     * x + PAD), its ON time at the next int ({@link #index}). One array instead of two spares the
+     * per-event loop a register and the choice between them.
+     */
+    final int[] us;
     long epochUs;
     /** The last gradient as Σ w·dt and Σ w·dx per axis (the divisions are left to who needs them). */
     private long sumX, normX, sumY, normY;
@@ -53,8 +58,7 @@ public final class TimestampSurface {
         this.width = width;
         this.height = height;
         stride = width + 2 * PAD;
-        onUs = new int[stride * (height + 2 * PAD)];
-        offUs = new int[stride * (height + 2 * PAD)];
+        us = new int[2 * stride * (height + 2 * PAD)];
         clear();
     }
 
@@ -62,8 +66,7 @@ public final class TimestampSurface {
     public int height() { return height; }
 
     public void clear() {
-        Arrays.fill(onUs, NEVER_REL);
-        Arrays.fill(offUs, NEVER_REL);
+        Arrays.fill(us, NEVER_REL);
         epochUs = 0;
     }
 
@@ -74,14 +77,18 @@ public final class TimestampSurface {
             rebase(tUs);
             rel = 0;
         }
-        (on ? onUs : offUs)[(y + PAD) * stride + x + PAD] = (int) rel;
+        us[index(x, y, on)] = (int) rel;
+    }
+
+    /** The index of pixel (x, y)'s cell of polarity {@code on} in {@link #us}. */
+    int index(int x, int y, boolean on) {
+        return 2 * ((y + PAD) * stride + x + PAD) + (on ? 1 : 0);
     }
 
     /** Moves the epoch to {@code tUs}, re-expressing every cell (O(pixels), once per 18 min of event time at most). */
     private void rebase(long tUs) {
         long shift = tUs - epochUs;
-        shift(onUs, shift);
-        shift(offUs, shift);
+        shift(us, shift);
         epochUs = tUs;
     }
 
@@ -95,7 +102,7 @@ public final class TimestampSurface {
 
     /** Latest time at a pixel of one polarity ({@link #NEVER} when it never fired). */
     public long time(int x, int y, boolean on) {
-        int v = (on ? onUs : offUs)[(y + PAD) * stride + x + PAD];
+        int v = us[index(x, y, on)];
         return v == NEVER_REL ? NEVER : epochUs + v;
     }
 
@@ -107,8 +114,8 @@ public final class TimestampSurface {
      * @return the number of neighbour taps used (0: no gradient; {@link #gx()}, {@link #gy()} are 0)
      */
     public int gradient(int x, int y, boolean on, long tUs, long maxAgeUs, int kernel) {
-        int[] s = on ? onUs : offUs;
-        int c = (y + PAD) * stride + x + PAD;
+        int[] s = us;
+        int c = index(x, y, on);
         // in epoch-relative time, widened to long: no overflow whatever maxAgeUs
         tUs -= epochUs;
         long oldest = tUs - maxAgeUs;
@@ -117,10 +124,10 @@ public final class TimestampSurface {
         int used = 0;
         for (int dy = -2; dy <= 2; dy++) {
             int ady = dy < 0 ? -dy : dy;
-            int row = c + dy * stride;
+            int row = c + 2 * dy * stride;
             for (int dx = -2; dx <= 2; dx++) {
                 if ((dx | dy) == 0) continue;
-                long tn = s[row + dx];
+                long tn = s[row + 2 * dx];
                 if (tn < oldest || tn > tUs) continue;
                 long dt = tn - tUs;
                 int adx = dx < 0 ? -dx : dx;
@@ -143,8 +150,10 @@ public final class TimestampSurface {
      * -1 (all ones) when oldest ≤ t ≤ tUs, else 0, and d the masked time difference; wx = dx·(2 − |dy|),
      * wy = dy·(2 − |dx|), so the corners weigh 1 on both axes and the sides 2 on one: the norms are
      * the used corners plus twice the used sides of each axis. ElisedDetector.addRun repeats these
-     * sums in its own loop (for speed; ElisedEpochTest and the byte-identical segments of
-     * docs/performance.md's sixth look tie the two): a change here belongs there too.
+     * sums in its own loop, in an equivalent form with fewer live values (the tap's age masked,
+     * the two norms packed in one long; for speed; ElisedEpochTest and the byte-identical
+     * segments of docs/performance.md's sixth and seventh looks tie the two): a change here
+     * belongs there too.
      */
     private int gradient3(int[] s, int c, long tUs, long oldest) {
         // in two halves, each small enough for the JIT to inline into the per-event path (one
@@ -158,12 +167,12 @@ public final class TimestampSurface {
      * read, so few values are alive at once (the per-event path around it is short of registers).
      */
     private void corners3(int[] s, int c, long tUs, long oldest) {
-        int st = stride;
+        int st = 2 * stride;
         long t, m, d, gx, gy, mc;
-        t = s[c - st - 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx = -d; gy = -d; mc = m;
-        t = s[c - st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx += d; gy -= d; mc += m;
-        t = s[c + st - 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx -= d; gy += d; mc += m;
-        t = s[c + st + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx += d; gy += d; mc += m;
+        t = s[c - st - 2]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx = -d; gy = -d; mc = m;
+        t = s[c - st + 2]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx += d; gy -= d; mc += m;
+        t = s[c + st - 2]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx -= d; gy += d; mc += m;
+        t = s[c + st + 2]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx += d; gy += d; mc += m;
         cornerX = gx;
         cornerY = gy;
         cornerMask = mc;
@@ -171,11 +180,11 @@ public final class TimestampSurface {
 
     /** The side taps (weight ±2 on one axis), added to the corners' sums ({@link #finish}). */
     private int sides3(int[] s, int c, long tUs, long oldest) {
-        int st = stride;
+        int st = 2 * stride;
         long t, m, d, mx, my;
         long gx = cornerX, gy = cornerY;
-        t = s[c - 1]; mx = ~(((t - oldest) | (tUs - t)) >> 63); gx -= 2 * ((t - tUs) & mx);
-        t = s[c + 1]; m = ~(((t - oldest) | (tUs - t)) >> 63); gx += 2 * ((t - tUs) & m); mx += m;
+        t = s[c - 2]; mx = ~(((t - oldest) | (tUs - t)) >> 63); gx -= 2 * ((t - tUs) & mx);
+        t = s[c + 2]; m = ~(((t - oldest) | (tUs - t)) >> 63); gx += 2 * ((t - tUs) & m); mx += m;
         t = s[c - st]; my = ~(((t - oldest) | (tUs - t)) >> 63); gy -= 2 * ((t - tUs) & my);
         t = s[c + st]; m = ~(((t - oldest) | (tUs - t)) >> 63); gy += 2 * ((t - tUs) & m); my += m;
         // the masks are 0 or -1, so their sums are minus the counts of used taps

@@ -77,7 +77,7 @@ class ElisedPartsTest {
                     in[i] = false;
                 } else {
                     long t2 = ts[i] + rnd.nextInt(1000);
-                    r.retime(xs[i], ys[i], ts[i], t2, 0, 0, 1f, 1f);
+                    r.retime(xs[i], ys[i], ts[i], t2, 1f, 1f);
                     ts[i] = t2;
                 }
             }
