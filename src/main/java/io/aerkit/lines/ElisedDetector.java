@@ -64,6 +64,7 @@ public final class ElisedDetector {
         map = new LevelLineMap(width, height);
         dirty = new int[Math.max(1024, Math.min(width * height, 1 << 16))];
         pool = new SupportPool(map);
+        for (int k = 0; k < 8; k++) nOffset[k] = NDX[k] + NDY[k] * width;
         widthSplit = new WidthSplit(map);
         collinearMerge = new CollinearMerge(new CollinearMerge.Fit() {
             @Override public boolean fit(SupportRegion r, long tUs) { return ElisedDetector.this.fit(r, tUs); }
@@ -388,6 +389,10 @@ public final class ElisedDetector {
     }
 
     private void cluster(int idx, int x, int y, long tUs) {
+        if (x > 0 && y > 0 && x < width - 1 && y < height - 1) {
+            clusterInside(idx, x, y, tUs);
+            return;
+        }
         LevelLineMap m = map;
         float c2 = m.c2(idx), s2 = m.s2(idx);
         // a neighbour needs buffered events and an angle; aerkit: also the event's polarity
@@ -434,6 +439,76 @@ public final class ElisedDetector {
             if (lab == best.index) continue;
             if (lab == LevelLineMap.NONE) {
                 pool.attach(q, candX[i], candY[i], best);
+            } else {
+                SupportRegion other = pool.get(lab);
+                if (guardedMerges && best.count >= minSupport && other.count >= minSupport && !onOneLine(best, other)) continue;
+                best = pool.merge(best, other, tUs);
+            }
+        }
+        pool.attach(idx, x, y, best);
+    }
+
+    /** The 8 neighbours' offsets, dx and dy, in the order {@link #cluster} visits them (row by row). */
+    private static final int[] NDX = {-1, 0, 1, -1, 1, -1, 0, 1};
+    private static final int[] NDY = {-1, -1, -1, 0, 0, 1, 1, 1};
+    /** NDX + NDY·width. */
+    private final int[] nOffset = new int[8];
+    /** Index k into NDX, NDY of each candidate of {@link #clusterInside}. */
+    private final int[] candK = new int[8];
+
+    /**
+     * {@link #cluster} for a pixel whose 8 neighbours are all inside the sensor (all but the
+     * border): the same candidates in the same order and the same region, with fewer branches
+     * (the loop over the neighbours without the border's bounds and the centre, and whether a
+     * neighbour is buffered with the wanted flags one test: these are data, which branches
+     * predict badly).
+     */
+    private void clusterInside(int idx, int x, int y, long tUs) {
+        final int[] cell = map.cell;
+        final int[] off = nOffset, ck = candK, cand = candidates;
+        final int c = LevelLineMap.CELL * idx;
+        final float c2 = Float.intBitsToFloat(cell[c + LevelLineMap.C2]), s2 = Float.intBitsToFloat(cell[c + LevelLineMap.S2]);
+        // a neighbour needs buffered events and an angle; aerkit: also the event's polarity
+        final int mask = guardedMerges ? LevelLineMap.HAS_ANGLE | LevelLineMap.POLARITY : LevelLineMap.HAS_ANGLE;
+        final int want = LevelLineMap.HAS_ANGLE | (cell[c] & mask & LevelLineMap.POLARITY);
+        final double thr = cos2Tolerance;
+        int nc = 0;
+        SupportRegion best = null;
+        int lastLab = LevelLineMap.NONE;
+        boolean lastOk = false;
+        for (int k = 0; k < 8; k++) {
+            int q = idx + off[k];
+            int cq = LevelLineMap.CELL * q;
+            int st = cell[cq];
+            // negative when buffered (count ≥ 1: COUNT_ONE − 1 − st < 0) with the wanted flags
+            // (((st & mask) ^ want) − 1 < 0)
+            if (((LevelLineMap.COUNT_ONE - 1 - st) & (((st & mask) ^ want) - 1)) >= 0) continue;
+            int lab = cell[cq + LevelLineMap.LABEL];
+            if (lab == LevelLineMap.NONE) {
+                if (c2 * Float.intBitsToFloat(cell[cq + LevelLineMap.C2]) + s2 * Float.intBitsToFloat(cell[cq + LevelLineMap.S2]) < thr) continue;
+            } else {
+                // a region is joined on its own orientation, so a stray pixel cannot pull in a region at a corner
+                SupportRegion r = pool.get(lab);
+                if (lab != lastLab) {
+                    lastLab = lab;
+                    lastOk = accepts(r, c2, s2);
+                }
+                if (!lastOk) continue;
+                if (best == null || r.id < best.id) best = r;
+            }
+            cand[nc] = q;
+            ck[nc++] = k;
+        }
+        if (best == null) {
+            if (nc < minNeighbours) return;
+            best = pool.create(tUs, x, y);
+        }
+        for (int i = 0; i < nc; i++) {
+            int q = cand[i];
+            int lab = cell[LevelLineMap.CELL * q + LevelLineMap.LABEL];
+            if (lab == best.index) continue;
+            if (lab == LevelLineMap.NONE) {
+                pool.attach(q, x + NDX[ck[i]], y + NDY[ck[i]], best);
             } else {
                 SupportRegion other = pool.get(lab);
                 if (guardedMerges && best.count >= minSupport && other.count >= minSupport && !onOneLine(best, other)) continue;
