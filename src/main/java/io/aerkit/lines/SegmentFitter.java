@@ -119,8 +119,9 @@ public final class SegmentFitter {
             int k = 2;
             if (timed) {
                 A(0, 2, 0);
-                A(0, 3, q(c1, 1, 0, 0, s0, ux, uy) / sigma);
-                A(1, 2, q(c1, 1, 0, 0, s0, ux, uy) / sigma);
+                double a03 = q(c1, 1, 0, 0, s0, ux, uy) / sigma;
+                A(0, 3, a03);
+                A(1, 2, a03);
                 A(1, 3, q(c1, s0, ux, uy, s0, ux, uy) / sigma);
                 A(2, 2, 1);
                 A(2, 3, q(c2, 1, 0, 0, s0, ux, uy) / varT);

@@ -104,7 +104,7 @@ public final class SupportPool {
         long t = m.timeUs(p);
         m.accountedUs[p] = t;
         r.accumulate(x, y, t, m.c2(p), m.s2(p), m.weight(p), 1);
-        if (t > r.lastUs) r.lastUs = t;
+        r.lastUs = Math.max(r.lastUs, t);
         if (r.needsRecompute()) r.recompute(m);
     }
 
@@ -117,12 +117,14 @@ public final class SupportPool {
         LevelLineMap m = map;
         SupportRegion r = regions[m.label(p)];
         r.accumulate(x, y, m.accountedUs[p], m.c2(p), m.s2(p), m.weight(p), -1);
-        int st = m.state(p);
-        if ((st & LevelLineMap.DIRTY) != 0) {
-            // a pending re-firing settles: the pixel leaves with its latest time and weight
-            m.setState(p, st & ~LevelLineMap.DIRTY);
-            m.setWeight(p, Float.intBitsToFloat(m.cell[LevelLineMap.CELL * p + LevelLineMap.PENDING_W]));
-        }
+        // a pending re-firing settles: the pixel leaves with its latest time and weight (without
+        // a branch: whether the pixel is pending is data; pend is -1 when it is, else 0)
+        int[] cell = m.cell;
+        int c = LevelLineMap.CELL * p;
+        int st = cell[c];
+        int pend = (st << 29) >> 31;
+        cell[c] = st & ~LevelLineMap.DIRTY;
+        cell[c + LevelLineMap.W] = (cell[c + LevelLineMap.PENDING_W] & pend) | (cell[c + LevelLineMap.W] & ~pend);
         int pr = m.prev(p), nx = m.next(p);
         if (pr != LevelLineMap.NONE) m.setNext(pr, nx); else r.head = nx;
         if (nx != LevelLineMap.NONE) m.setPrev(nx, pr);
