@@ -8,7 +8,10 @@ CALLGRIND_OUT: written by valgrind --tool=callgrind --dump-instr=yes; PERF_MAP: 
 ranges); EVENTS: events processed in the run (events x passes). Prints the methods by
 instructions per event. With METHOD_ADDRESS_HEX (the start of one compiled method, from the
 list), also prints a histogram of how often its instructions ran per event, which separates the
-path every event takes from the rarer ones. See docs/performance.md (ELiSeD, sixth look).
+path every event takes from the rarer ones. When valgrind ran with --branch-sim=yes, also prints
+each method's mispredicted conditional branches per event (callgrind's simple predictor, far
+worse than the CPU's: a pointer to the data-dependent branches, not a count of the real ones).
+See docs/performance.md (ELiSeD, sixth and seventh looks).
 """
 import bisect
 import collections
@@ -25,10 +28,15 @@ def main():
     maps.sort()
     starts = [m[0] for m in maps]
     per_ip = collections.Counter()
+    mispredicted = collections.Counter()
+    columns = []
     ip, after_call = 0, False
     # cost lines: "<instr> <line> <Ir>", positions absolute (0x..), relative (+n, -n) or the same (*)
-    pat = re.compile(r'^(0x[0-9a-f]+|\+\d+|-\d+|\*)\s+(\S+)\s+(\d+)')
+    pat = re.compile(r'^(0x[0-9a-f]+|\+\d+|-\d+|\*)\s+(\S+)\s+(\d+)((?:\s+\d+)*)')
     for line in open(out):
+        if line.startswith('events:'):
+            columns = line.split()[1:]
+            continue
         if line.startswith('calls='):
             after_call = True
             continue
@@ -46,15 +54,24 @@ def main():
             after_call = False
             continue
         per_ip[ip] += int(m.group(3))
+        if 'Bcm' in columns:
+            rest = m.group(4).split()
+            k = columns.index('Bcm') - 1
+            if k < len(rest):
+                mispredicted[ip] += int(rest[k])
     per_method = collections.Counter()
+    miss_method = collections.Counter()
     for a, n in per_ip.items():
         i = bisect.bisect_right(starts, a) - 1
         if i >= 0 and maps[i][0] <= a < maps[i][0] + maps[i][1]:
-            per_method['%s @%x' % (re.sub(r'\(.*', '', maps[i][2]), maps[i][0])] += n
+            name = '%s @%x' % (re.sub(r'\(.*', '', maps[i][2]), maps[i][0])
         else:
-            per_method['(not compiled Java)'] += n
+            name = '(not compiled Java)'
+        per_method[name] += n
+        miss_method[name] += mispredicted[a]
     for name, n in per_method.most_common(20):
-        print('%8.1f instructions/event  %s' % (n / events, name))
+        miss = '  %5.2f mispredicted/event' % (miss_method[name] / events) if mispredicted else ''
+        print('%8.1f instructions/event%s  %s' % (n / events, miss, name))
     if len(sys.argv) > 4:
         base = int(sys.argv[4], 16)
         size = next(m[1] for m in maps if m[0] == base)
