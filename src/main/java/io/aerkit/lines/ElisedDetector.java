@@ -34,8 +34,8 @@ public final class ElisedDetector {
     private final SupportPool pool;
     private final SegmentFitter fitter = new SegmentFitter();
     private final int[] candidates = new int[8];
-    private final int[] candX = new int[8];
-    private final int[] candY = new int[8];
+    /** Of each candidate: its index k into NDX, NDY (its offset from the pixel). */
+    private final int[] candK = new int[8];
     private final WidthSplit widthSplit;
     private final CollinearMerge collinearMerge;
 
@@ -424,21 +424,33 @@ public final class ElisedDetector {
                     if (!lastOk) continue;
                     if (best == null || r.id < best.id) best = r;
                 }
-                candX[nc] = x + dx;
-                candY[nc] = y + dy;
+                // k of (dx, dy) in the row-by-row order of NDX, NDY (the centre has none)
+                int k = 3 * dy + dx + 4;
+                candK[nc] = k > 4 ? k - 1 : k;
                 candidates[nc++] = q;
             }
         }
+        join(idx, x, y, tUs, nc, best);
+    }
+
+    /**
+     * The end of {@link #cluster}: pixel idx = (x, y) and its nc candidates ({@link #candidates},
+     * {@link #candK}) join the oldest candidate region {@code best}, whose other
+     * candidate regions merge into it; with none, at least {@code minNeighbours} candidates found
+     * a new one.
+     */
+    private void join(int idx, int x, int y, long tUs, int nc, SupportRegion best) {
         if (best == null) {
             if (nc < minNeighbours) return;
             best = pool.create(tUs, x, y);
         }
         for (int i = 0; i < nc; i++) {
             int q = candidates[i];
-            int lab = m.label(q);
+            int lab = map.label(q);
             if (lab == best.index) continue;
             if (lab == LevelLineMap.NONE) {
-                pool.attach(q, candX[i], candY[i], best);
+                int k = candK[i];
+                pool.attach(q, x + NDX[k], y + NDY[k], best);
             } else {
                 SupportRegion other = pool.get(lab);
                 if (guardedMerges && best.count >= minSupport && other.count >= minSupport && !onOneLine(best, other)) continue;
@@ -453,8 +465,6 @@ public final class ElisedDetector {
     private static final int[] NDY = {-1, -1, -1, 0, 0, 1, 1, 1};
     /** NDX + NDY·width. */
     private final int[] nOffset = new int[8];
-    /** Index k into NDX, NDY of each candidate of {@link #clusterInside}. */
-    private final int[] candK = new int[8];
 
     /**
      * {@link #cluster} for a pixel whose 8 neighbours are all inside the sensor (all but the
@@ -465,7 +475,7 @@ public final class ElisedDetector {
      */
     private void clusterInside(int idx, int x, int y, long tUs) {
         final int[] cell = map.cell;
-        final int[] off = nOffset, ck = candK, cand = candidates;
+        final int[] off = nOffset, cand = candidates, ck = candK;
         final int c = LevelLineMap.CELL * idx;
         final float c2 = Float.intBitsToFloat(cell[c + LevelLineMap.C2]), s2 = Float.intBitsToFloat(cell[c + LevelLineMap.S2]);
         // a neighbour needs buffered events and an angle; aerkit: also the event's polarity
@@ -499,23 +509,7 @@ public final class ElisedDetector {
             cand[nc] = q;
             ck[nc++] = k;
         }
-        if (best == null) {
-            if (nc < minNeighbours) return;
-            best = pool.create(tUs, x, y);
-        }
-        for (int i = 0; i < nc; i++) {
-            int q = cand[i];
-            int lab = cell[LevelLineMap.CELL * q + LevelLineMap.LABEL];
-            if (lab == best.index) continue;
-            if (lab == LevelLineMap.NONE) {
-                pool.attach(q, x + NDX[ck[i]], y + NDY[ck[i]], best);
-            } else {
-                SupportRegion other = pool.get(lab);
-                if (guardedMerges && best.count >= minSupport && other.count >= minSupport && !onOneLine(best, other)) continue;
-                best = pool.merge(best, other, tUs);
-            }
-        }
-        pool.attach(idx, x, y, best);
+        join(idx, x, y, tUs, nc, best);
     }
 
     /**
