@@ -277,7 +277,7 @@ public final class ElisedDetector {
                         cell[c] = state | LevelLineMap.DIRTY;
                         int dc = dirtyCount;
                         dirty[dc] = idx;
-                        dc += ((state >> 2) & 1) ^ 1;
+                        dc += ((state >>> LevelLineMap.DIRTY_BIT) & 1) ^ 1;
                         dirtyCount = dc;
                         if (dc == dirty.length) flush();
                         continue;

@@ -44,7 +44,8 @@ public final class LevelLineMap {
     static final int POLARITY = 1;
     static final int HAS_ANGLE = 2;
     /** A member fired again and its region's moments do not hold that yet (pending re-time). */
-    static final int DIRTY = 4;
+    static final int DIRTY_BIT = 2;
+    static final int DIRTY = 1 << DIRTY_BIT;
     static final int COUNT_ONE = 8;
 
     public LevelLineMap(int width, int height) {

@@ -122,7 +122,7 @@ public final class SupportPool {
         int[] cell = m.cell;
         int c = LevelLineMap.CELL * p;
         int st = cell[c];
-        int pend = (st << 29) >> 31;
+        int pend = (st << (31 - LevelLineMap.DIRTY_BIT)) >> 31;
         cell[c] = st & ~LevelLineMap.DIRTY;
         cell[c + LevelLineMap.W] = (cell[c + LevelLineMap.PENDING_W] & pend) | (cell[c + LevelLineMap.W] & ~pend);
         int pr = m.prev(p), nx = m.next(p);
