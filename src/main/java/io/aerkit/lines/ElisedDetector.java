@@ -471,7 +471,9 @@ public final class ElisedDetector {
      * border): the same candidates in the same order and the same region, with fewer branches
      * (the loop over the neighbours without the border's bounds and the centre, and whether a
      * neighbour is buffered with the wanted flags one test: these are data, which branches
-     * predict badly).
+     * predict badly). It repeats the tests of {@link #cluster}'s loop, a change there belongs
+     * here too: one loop over a list of the neighbours inside the sensor, for both, cost 8
+     * instructions per event more (docs/performance.md, ELiSeD, seventh look).
      */
     private void clusterInside(int idx, int x, int y, long tUs) {
         final int[] cell = map.cell;
