@@ -181,7 +181,7 @@ public final class ElisedDetector {
             boolean on = ps[i] != 0;
             int idx = y * w + x;
             // the stamp (TimestampSurface.update), in epoch-relative time
-            int sc = 2 * ((y + TimestampSurface.PAD) * sst + x + TimestampSurface.PAD) + (on ? 1 : 0);
+            int sc = TimestampSurface.index(sst, x, y, on);
             long rel = tUs - epoch;
             if (rel >= TimestampSurface.RANGE || rel <= -TimestampSurface.RANGE) {
                 sf.update(x, y, on, tUs);

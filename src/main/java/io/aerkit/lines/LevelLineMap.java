@@ -67,7 +67,6 @@ public final class LevelLineMap {
     }
 
     int state(int p) { return cell[CELL * p + STATE]; }
-    void setState(int p, int st) { cell[CELL * p + STATE] = st; }
     void setLabel(int p, int l) { cell[CELL * p + LABEL] = l; }
     float c2(int p) { return Float.intBitsToFloat(cell[CELL * p + C2]); }
     float s2(int p) { return Float.intBitsToFloat(cell[CELL * p + S2]); }
@@ -76,7 +75,6 @@ public final class LevelLineMap {
         cell[CELL * p + C2] = Float.floatToRawIntBits(c2);
         cell[CELL * p + S2] = Float.floatToRawIntBits(s2);
     }
-    void setWeight(int p, float w) { cell[CELL * p + W] = Float.floatToRawIntBits(w); }
     int next(int p) { return links[2 * p]; }
     void setNext(int p, int q) { links[2 * p] = q; }
     int prev(int p) { return links[2 * p + 1]; }

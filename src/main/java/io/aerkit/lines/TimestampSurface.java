@@ -82,6 +82,11 @@ public final class TimestampSurface {
 
     /** The index of pixel (x, y)'s cell of polarity {@code on} in {@link #us}. */
     int index(int x, int y, boolean on) {
+        return index(stride, x, y, on);
+    }
+
+    /** {@link #index} for a surface of {@code stride} cells per row (for loops that keep it in a local). */
+    static int index(int stride, int x, int y, boolean on) {
         return 2 * ((y + PAD) * stride + x + PAD) + (on ? 1 : 0);
     }
 
