@@ -123,17 +123,11 @@ public final class ElisedDetector {
 
     /** Processes one event; (x, y) must be inside the sensor. */
     public void addEvent(long tUs, int x, int y, boolean on) {
-        oneT[0] = tUs;
-        oneX[0] = (short) x;
-        oneY[0] = (short) y;
-        oneP[0] = (byte) (on ? 1 : 0);
-        addRun(oneT, oneX, oneY, oneP, 0, 1, Long.MAX_VALUE);
+        if (x < 0 || y < 0 || x >= width || y >= height)
+            throw new IllegalArgumentException("event at (" + x + ", " + y + ") outside the " + width + "×" + height + " sensor");
+        addOne(tUs, x, y, on);
     }
 
-    private final long[] oneT = new long[1];
-    private final short[] oneX = new short[1];
-    private final short[] oneY = new short[1];
-    private final byte[] oneP = new byte[1];
     /** Events outside the sensor skipped by the last {@link #addRun}. */
     int runOutside;
 
@@ -142,9 +136,24 @@ public final class ElisedDetector {
      * at or after {@code limitUs}, and returns its index ({@code to} when none is). Events outside
      * the sensor are skipped and counted in {@link #runOutside}. The loop over events lives here,
      * not in the caller, so the per-event path is one compiled unit: a call per event cost its
-     * own time and made the JIT spill and reload the loop's state around it.
+     * own time and made the JIT spill and reload the loop's state around it. It does what
+     * {@link #addOne} does (for the 3×3 kernel, with the surfaces, the buffer and the Sobel in
+     * locals), in the same order: a change to either belongs in both.
      */
     int addRun(long[] ts, short[] xs, short[] ys, byte[] ps, int from, int to, long limitUs) {
+        int outside = 0;
+        int i = from;
+        if (sobelSize != 3) {
+            for (; i < to; i++) {
+                long tUs = ts[i];
+                if (tUs >= limitUs) break;
+                int x = xs[i] & 0xFFFF, y = ys[i] & 0xFFFF;
+                if (x >= width || y >= height) outside++;
+                else addOne(tUs, x, y, ps[i] != 0);
+            }
+            runOutside = outside;
+            return i;
+        }
         final int w = width, h = height;
         final LevelLineMap m = map;
         final int[] cell = m.cell;
@@ -152,7 +161,6 @@ public final class ElisedDetector {
         final EventRingBuffer buf = buffer;
         final SupportPool pl = pool;
         final long maxAge = maxAgeUs;
-        final int kernel = sobelSize;
         final boolean guarded = guardedMerges, comp = compensated;
         // the surfaces in locals: the stamp and the 3×3 Sobel below work on them directly (one
         // array, the polarities interleaved: TimestampSurface.us)
@@ -167,18 +175,17 @@ public final class ElisedDetector {
         final long[] rtime = buf.timeUs;
         final int cap = rpix.length;
         int head = buf.head, size = buf.size;
-        int outside = 0;
-        int i = from;
         for (; i < to; i++) {
+            // all four loaded before the first exit, so that the JIT checks their bounds once per run
             long tUs = ts[i];
-            if (tUs >= limitUs) break;
             int x = xs[i] & 0xFFFF;
             int y = ys[i] & 0xFFFF;
+            boolean on = ps[i] != 0;
+            if (tUs >= limitUs) break;
             if (x >= w || y >= h) {
                 outside++;
                 continue;
             }
-            boolean on = ps[i] != 0;
             int idx = y * w + x;
             // the stamp (TimestampSurface.update), in epoch-relative time
             int sc = TimestampSurface.index(sst, x, y, on);
@@ -190,17 +197,21 @@ public final class ElisedDetector {
             } else {
                 s[sc] = (int) rel;
             }
-            int slot = head + size;
-            if (slot >= cap) slot -= cap;
-            int ev = -1;
+            // the push (EventRingBuffer.push): into a full buffer at the evicted slot
+            int ev;
             if (size == cap) {
                 ev = rpix[head];
+                rpix[head] = idx;
+                rtime[head] = tUs;
                 head = head + 1 == cap ? 0 : head + 1;
             } else {
+                ev = -1;
+                int slot = head + size;
+                if (slot >= cap) slot -= cap;
+                rpix[slot] = idx;
+                rtime[slot] = tUs;
                 size++;
             }
-            rpix[slot] = idx;
-            rtime[slot] = tUs;
             if (ev >= 0) {
                 int ec = LevelLineMap.CELL * ev;
                 int st = cell[ec] - LevelLineMap.COUNT_ONE;
@@ -216,85 +227,144 @@ public final class ElisedDetector {
             int pol = on ? LevelLineMap.POLARITY : 0;
             int state = cell[c] + LevelLineMap.COUNT_ONE;
             cell[c] = state;
-            boolean gradient;
-            double gx, gy;
-            long scale;
-            if (kernel == 3) {
-                // TimestampSurface's 3×3 Sobel (corners3, sides3, finish) with every partial sum
-                // in a local: through the surface's methods each event stored and reloaded them
-                // in the surface's fields, and recomputed the index and epoch-relative time
-                // per tap: u = rel − t, the tap's age; it counts when 0 ≤ u ≤ maxAge (q = 0, else
-                // −1); u & ~q is then the age, else 0, and the tap's term w·(t − rel) is
-                // −w·(u & ~q). The norms (Σ w·dx over the taps that count, per axis) are packed
-                // in one long, x in the low 16 bits and y above: all taps' less those that do not
-                // count. Fewer values alive than a sum per axis and tap kind.
-                long u, q, e, sx, sy, off;
-                u = rel - s[sc - row - 2]; q = (u | (maxAge - u)) >> 63; e = u & ~q; sx = e; sy = e; off = q & 0x10001;
-                u = rel - s[sc - row + 2]; q = (u | (maxAge - u)) >> 63; e = u & ~q; sx -= e; sy += e; off += q & 0x10001;
-                u = rel - s[sc + row - 2]; q = (u | (maxAge - u)) >> 63; e = u & ~q; sx += e; sy -= e; off += q & 0x10001;
-                u = rel - s[sc + row + 2]; q = (u | (maxAge - u)) >> 63; e = u & ~q; sx -= e; sy -= e; off += q & 0x10001;
-                u = rel - s[sc - 2]; q = (u | (maxAge - u)) >> 63; sx += 2 * (u & ~q); off += q & 2;
-                u = rel - s[sc + 2]; q = (u | (maxAge - u)) >> 63; sx -= 2 * (u & ~q); off += q & 2;
-                u = rel - s[sc - row]; q = (u | (maxAge - u)) >> 63; sy += 2 * (u & ~q); off += q & 0x20000;
-                u = rel - s[sc + row]; q = (u | (maxAge - u)) >> 63; sy -= 2 * (u & ~q); off += q & 0x20000;
-                long used = 0x80008 - off;
-                long nx = used & 0xFFFF, ny = used >>> 16;
-                if (nx <= 0) nx = 1;
-                if (ny <= 0) ny = 1;
-                gradient = (sx | sy) != 0;
-                // the gradient times an integer scale: the orientation needs no division, the weight one
-                gx = sx * ny;
-                gy = sy * nx;
-                scale = nx * ny;
-            } else {
-                gradient = sf.gradient(x, y, on, tUs, maxAge, kernel) != 0;
-                gx = sf.scaledGx();
-                gy = sf.scaledGy();
-                scale = sf.gradientScale();
-            }
+            // TimestampSurface's 3×3 Sobel (gradient3) with every partial sum in a local:
+            // u = rel − t, the tap's age; it counts when 0 ≤ u ≤ maxAge (q = 0, else −1); u & ~q
+            // is then the age, else 0, and the tap's term w·(t − rel) is −w·(u & ~q). The norms
+            // (Σ w·dx over the taps that count, per axis) are packed in one long, x in the low
+            // 16 bits and y above: all taps' less those that do not count. Fewer values alive
+            // than a sum per axis and tap kind.
+            long u, q, e, sx, sy, off;
+            u = rel - s[sc - row - 2]; q = (u | (maxAge - u)) >> 63; e = u & ~q; sx = e; sy = e; off = q & 0x10001;
+            u = rel - s[sc - row + 2]; q = (u | (maxAge - u)) >> 63; e = u & ~q; sx -= e; sy += e; off += q & 0x10001;
+            u = rel - s[sc + row - 2]; q = (u | (maxAge - u)) >> 63; e = u & ~q; sx += e; sy -= e; off += q & 0x10001;
+            u = rel - s[sc + row + 2]; q = (u | (maxAge - u)) >> 63; e = u & ~q; sx -= e; sy -= e; off += q & 0x10001;
+            u = rel - s[sc - 2]; q = (u | (maxAge - u)) >> 63; sx += 2 * (u & ~q); off += q & 2;
+            u = rel - s[sc + 2]; q = (u | (maxAge - u)) >> 63; sx -= 2 * (u & ~q); off += q & 2;
+            u = rel - s[sc - row]; q = (u | (maxAge - u)) >> 63; sy += 2 * (u & ~q); off += q & 0x20000;
+            u = rel - s[sc + row]; q = (u | (maxAge - u)) >> 63; sy -= 2 * (u & ~q); off += q & 0x20000;
+            long used = 0x80008 - off;
+            long nx = used & 0xFFFF, ny = used >>> 16;
+            if (nx <= 0) nx = 1;
+            if (ny <= 0) ny = 1;
+            boolean gradient = (sx | sy) != 0;
+            // the gradient times an integer scale: the orientation needs no division, the weight one
+            double gx = sx * ny, gy = sy * nx;
+            long scale = nx * ny;
             double r2 = gx * gx + gy * gy;
             int lab = cell[c + LevelLineMap.LABEL];
             if (lab != LevelLineMap.NONE) {
                 SupportRegion r = pl.get(lab);
                 if (gradient && r2 > 0 && (!guarded || (state & LevelLineMap.POLARITY) == pol)) {
-                    // fast path: a member fires again with an orientation its region still accepts
+                    // a member fires again with an orientation its region still accepts
                     float inv = (float) (1 / r2);
                     float fx = (float) gx, fy = (float) gy;
                     float c2 = (fy * fy - fx * fx) * inv, s2 = -2 * fx * fy * inv;
                     if (accepts(r, c2, s2)) {
-                        // the orientation sums are updated now (the clustering test reads them per
-                        // event); the time and weight moments only at the next flush (see flush())
-                        r.cos2Sum += c2 - Float.intBitsToFloat(cell[c + LevelLineMap.C2]);
-                        r.sin2Sum += s2 - Float.intBitsToFloat(cell[c + LevelLineMap.S2]);
-                        r.lastUs = Math.max(r.lastUs, tUs);
-                        m.setTime(idx, tUs);
-                        cell[c + LevelLineMap.C2] = Float.floatToRawIntBits(c2);
-                        cell[c + LevelLineMap.S2] = Float.floatToRawIntBits(s2);
-                        cell[c + LevelLineMap.PENDING_W] = comp ? weightBits(tUs - rtime[head], r2, scale) : ONE_BITS;
-                        // into the pending list unless already there, without a branch (whether
-                        // the pixel is pending is data): the slot after the list's end is
-                        // written either way, and counted only when the pixel was not pending
-                        cell[c] = state | LevelLineMap.DIRTY;
-                        int dc = dirtyCount;
-                        dirty[dc] = idx;
-                        dc += ((state >>> LevelLineMap.DIRTY_BIT) & 1) ^ 1;
+                        int pw = comp ? weightBits(tUs - rtime[head], r2, scale) : ONE_BITS;
+                        int dc = refire(r, cell, c, idx, tUs, state, c2, s2, pw, dirty, dirtyCount);
                         dirtyCount = dc;
                         if (dc == dirty.length) flush();
                         continue;
                     }
                 }
-                pl.detach(idx, x, y, tUs);
+            } else if (!gradient) {
+                m.setTime(idx, tUs);
+                cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY)) | pol;
+                continue;
             }
-            m.setTime(idx, tUs);
-            cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY)) | pol;
-            if (!gradient || !m.setAngleFromGradient(idx, gx, gy)) continue;
-            cell[c + LevelLineMap.W] = comp ? weightBits(tUs - rtime[head], r2, scale) : ONE_BITS;
-            cluster(idx, x, y, tUs);
+            tail(idx, tUs, lab, state, pol, gx, gy, scale, rtime[head]);
         }
         buf.head = head;
         buf.size = size;
         runOutside = outside;
         return i;
+    }
+
+    /**
+     * A member fired again with orientation (c2, s2), which its region r accepts, and pending
+     * weight bits pw: the orientation sums are updated now (the clustering test reads them per
+     * event), the time and weight moments only at the next flush (see {@link #flush}). Returns
+     * the pending list's new length dc; the list is full when it reaches its capacity.
+     */
+    private static int refire(SupportRegion r, int[] cell, int c, int idx, long tUs, int state, float c2, float s2,
+                              int pw, int[] list, int dc) {
+        r.cos2Sum += c2 - Float.intBitsToFloat(cell[c + LevelLineMap.C2]);
+        r.sin2Sum += s2 - Float.intBitsToFloat(cell[c + LevelLineMap.S2]);
+        r.lastUs = Math.max(r.lastUs, tUs);
+        cell[c + LevelLineMap.TIME_LO] = (int) tUs;
+        cell[c + LevelLineMap.TIME_HI] = (int) (tUs >>> 32);
+        cell[c + LevelLineMap.C2] = Float.floatToRawIntBits(c2);
+        cell[c + LevelLineMap.S2] = Float.floatToRawIntBits(s2);
+        cell[c + LevelLineMap.PENDING_W] = pw;
+        // into the pending list unless already there, without a branch (whether the pixel is
+        // pending is data): the slot after the list's end is written either way, and counted
+        // only when the pixel was not pending
+        cell[c] = state | LevelLineMap.DIRTY;
+        list[dc] = idx;
+        return dc + (((state >>> LevelLineMap.DIRTY_BIT) & 1) ^ 1);
+    }
+
+    /**
+     * One event, (x, y) inside the sensor, through the surface's and the buffer's own methods:
+     * for the 5×5 kernel and single events ({@link #addRun} repeats it for the 3×3 kernel).
+     */
+    private void addOne(long tUs, int x, int y, boolean on) {
+        final int[] cell = map.cell;
+        int idx = y * width + x;
+        surface.update(x, y, on, tUs);
+        int ev = buffer.push(idx, tUs);
+        if (ev >= 0) {
+            int ec = LevelLineMap.CELL * ev;
+            int st = cell[ec] - LevelLineMap.COUNT_ONE;
+            // -1 when that was the pixel's last buffered event: it loses its angle and leaves its region
+            int gone = (st - LevelLineMap.COUNT_ONE) >> 31;
+            if ((gone & ~cell[ec + LevelLineMap.LABEL]) < 0) pool.detach(ev, tUs);
+            cell[ec] = st & ~(gone & (LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY));
+        }
+        int c = LevelLineMap.CELL * idx;
+        int pol = on ? LevelLineMap.POLARITY : 0;
+        int state = cell[c] + LevelLineMap.COUNT_ONE;
+        cell[c] = state;
+        surface.gradient(x, y, on, tUs, maxAgeUs, sobelSize);
+        double gx = surface.scaledGx(), gy = surface.scaledGy();
+        long scale = surface.gradientScale();
+        double r2 = gx * gx + gy * gy;
+        int lab = cell[c + LevelLineMap.LABEL];
+        // the gradient is non-zero exactly when r2 > 0 (gx, gy are integers times at least 1)
+        if (lab != LevelLineMap.NONE && r2 > 0
+                && (!guardedMerges || (state & LevelLineMap.POLARITY) == pol)) {
+            float inv = (float) (1 / r2);
+            float fx = (float) gx, fy = (float) gy;
+            float c2 = (fy * fy - fx * fx) * inv, s2 = -2 * fx * fy * inv;
+            SupportRegion r = pool.get(lab);
+            if (accepts(r, c2, s2)) {
+                int pw = compensated ? weightBits(tUs - buffer.oldestTimeUs(), r2, scale) : ONE_BITS;
+                dirtyCount = refire(r, cell, c, idx, tUs, state, c2, s2, pw, dirty, dirtyCount);
+                if (dirtyCount == dirty.length) flush();
+                return;
+            }
+        }
+        tail(idx, tUs, lab, state, pol, gx, gy, scale, buffer.oldestTimeUs());
+    }
+
+    /**
+     * The end of an event at pixel idx that is no accepted member (its region label lab, its
+     * state after the count's increment, its polarity bit pol, its scaled gradient; the oldest
+     * buffered time after its push): it leaves its region, takes the new polarity and angle,
+     * and clusters. Its coordinates are derived here, so that the per-event loop does not keep
+     * them for it.
+     */
+    private void tail(int idx, long tUs, int lab, int state, int pol, double gx, double gy, long scale, long oldestUs) {
+        int y = idx / width, x = idx - y * width;
+        if (lab != LevelLineMap.NONE) pool.detach(idx, x, y, tUs);
+        LevelLineMap m = map;
+        int c = LevelLineMap.CELL * idx;
+        m.setTime(idx, tUs);
+        m.cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY)) | pol;
+        if (!m.setAngleFromGradient(idx, gx, gy)) return;
+        double r2 = gx * gx + gy * gy;
+        m.cell[c + LevelLineMap.W] = compensated ? weightBits(tUs - oldestUs, r2, scale) : ONE_BITS;
+        cluster(idx, x, y, tUs);
     }
 
     /**

@@ -123,8 +123,7 @@ public final class TimestampSurface {
         int c = index(x, y, on);
         // in epoch-relative time, widened to long: no overflow whatever maxAgeUs
         tUs -= epochUs;
-        long oldest = tUs - maxAgeUs;
-        if (kernel != 5) return gradient3(s, c, tUs, oldest);
+        if (kernel != 5) return gradient3(s, c, tUs, maxAgeUs);
         long sumX = 0, normX = 0, sumY = 0, normY = 0;
         int used = 0;
         for (int dy = -2; dy <= 2; dy++) {
@@ -133,7 +132,8 @@ public final class TimestampSurface {
             for (int dx = -2; dx <= 2; dx++) {
                 if ((dx | dy) == 0) continue;
                 long tn = s[row + 2 * dx];
-                if (tn < oldest || tn > tUs) continue;
+                // by the tap's age tUs − tn (tn < tUs − maxAgeUs could overflow)
+                if (tn > tUs || tUs - tn > maxAgeUs) continue;
                 long dt = tn - tUs;
                 int adx = dx < 0 ? -dx : dx;
                 // 5×5 Sobel: derivative tap with the sign of dx times the smoothing tap; w·dx = 2·smoothing
@@ -152,7 +152,7 @@ public final class TimestampSurface {
     /**
      * The 3×3 Sobel, unrolled and branch-free (whether a neighbour is recent enough is data, not
      * control flow: mispredicted branches cost more than the arithmetic here). For each tap, m is
-     * -1 (all ones) when oldest ≤ t ≤ tUs, else 0, and d the masked time difference; wx = dx·(2 − |dy|),
+     * -1 (all ones) when the tap's age tUs − t is in [0, maxAge], else 0, and d the masked time difference; wx = dx·(2 − |dy|),
      * wy = dy·(2 − |dx|), so the corners weigh 1 on both axes and the sides 2 on one: the norms are
      * the used corners plus twice the used sides of each axis. ElisedDetector.addRun repeats these
      * sums in its own loop, in an equivalent form with fewer live values (the tap's age masked,
@@ -160,38 +160,38 @@ public final class TimestampSurface {
      * segments of docs/performance.md's sixth and seventh looks tie the two): a change here
      * belongs there too.
      */
-    private int gradient3(int[] s, int c, long tUs, long oldest) {
+    private int gradient3(int[] s, int c, long tUs, long maxAge) {
         // in two halves, each small enough for the JIT to inline into the per-event path (one
         // method was too large, and the call spilled every live register of that path)
-        corners3(s, c, tUs, oldest);
-        return sides3(s, c, tUs, oldest);
+        corners3(s, c, tUs, maxAge);
+        return sides3(s, c, tUs, maxAge);
     }
 
     /**
      * The corner taps of the 3×3 window (weight ±1 on both axes), summed into fields as they are
      * read, so few values are alive at once (the per-event path around it is short of registers).
      */
-    private void corners3(int[] s, int c, long tUs, long oldest) {
+    private void corners3(int[] s, int c, long tUs, long maxAge) {
         int st = 2 * stride;
         long t, m, d, gx, gy, mc;
-        t = s[c - st - 2]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx = -d; gy = -d; mc = m;
-        t = s[c - st + 2]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx += d; gy -= d; mc += m;
-        t = s[c + st - 2]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx -= d; gy += d; mc += m;
-        t = s[c + st + 2]; m = ~(((t - oldest) | (tUs - t)) >> 63); d = (t - tUs) & m; gx += d; gy += d; mc += m;
+        t = s[c - st - 2]; m = ~(((maxAge - (tUs - t)) | (tUs - t)) >> 63); d = (t - tUs) & m; gx = -d; gy = -d; mc = m;
+        t = s[c - st + 2]; m = ~(((maxAge - (tUs - t)) | (tUs - t)) >> 63); d = (t - tUs) & m; gx += d; gy -= d; mc += m;
+        t = s[c + st - 2]; m = ~(((maxAge - (tUs - t)) | (tUs - t)) >> 63); d = (t - tUs) & m; gx -= d; gy += d; mc += m;
+        t = s[c + st + 2]; m = ~(((maxAge - (tUs - t)) | (tUs - t)) >> 63); d = (t - tUs) & m; gx += d; gy += d; mc += m;
         cornerX = gx;
         cornerY = gy;
         cornerMask = mc;
     }
 
     /** The side taps (weight ±2 on one axis), added to the corners' sums ({@link #finish}). */
-    private int sides3(int[] s, int c, long tUs, long oldest) {
+    private int sides3(int[] s, int c, long tUs, long maxAge) {
         int st = 2 * stride;
         long t, m, d, mx, my;
         long gx = cornerX, gy = cornerY;
-        t = s[c - 2]; mx = ~(((t - oldest) | (tUs - t)) >> 63); gx -= 2 * ((t - tUs) & mx);
-        t = s[c + 2]; m = ~(((t - oldest) | (tUs - t)) >> 63); gx += 2 * ((t - tUs) & m); mx += m;
-        t = s[c - st]; my = ~(((t - oldest) | (tUs - t)) >> 63); gy -= 2 * ((t - tUs) & my);
-        t = s[c + st]; m = ~(((t - oldest) | (tUs - t)) >> 63); gy += 2 * ((t - tUs) & m); my += m;
+        t = s[c - 2]; mx = ~(((maxAge - (tUs - t)) | (tUs - t)) >> 63); gx -= 2 * ((t - tUs) & mx);
+        t = s[c + 2]; m = ~(((maxAge - (tUs - t)) | (tUs - t)) >> 63); gx += 2 * ((t - tUs) & m); mx += m;
+        t = s[c - st]; my = ~(((maxAge - (tUs - t)) | (tUs - t)) >> 63); gy -= 2 * ((t - tUs) & my);
+        t = s[c + st]; m = ~(((maxAge - (tUs - t)) | (tUs - t)) >> 63); gy += 2 * ((t - tUs) & m); my += m;
         // the masks are 0 or -1, so their sums are minus the counts of used taps
         long mc = cornerMask;
         return finish(gx, -mc - 2 * mx, gy, -mc - 2 * my, (int) -(mc + mx + my));
