@@ -35,9 +35,9 @@ public final class SegmentFitter {
     private final double[] t1 = new double[6];
     private final double[] t2 = new double[6];
     private final double[] c2 = new double[6];
-    private final double[] a = new double[16];
-    private final double[] rhs = new double[4];
-    private final double[] beta = new double[4];
+    final double[] a = new double[16];
+    final double[] rhs = new double[4];
+    final double[] beta = new double[4];
     private final double[] chol = new double[16];
     private final double[] tmp = new double[4];
     // the last model, in the region's local coordinates, for residual()
@@ -128,7 +128,7 @@ public final class SegmentFitter {
                 A(3, 3, q(c2, s0, ux, uy, s0, ux, uy) / varT);
                 rhs[2] = q(c1, 1, 0, 0, d0, nx, ny) / sigma;
                 rhs[3] = q(c1, s0, ux, uy, d0, nx, ny) / sigma;
-                k = solve(4) ? 4 : solve(3) ? 3 : 2;
+                k = solve4() ? 4 : solve(3) ? 3 : 2;
             }
             if (k == 2 && !solve(2)) return false;
             for (int j = k; j < 4; j++) beta[j] = 0;
@@ -196,10 +196,51 @@ public final class SegmentFitter {
     }
 
     /**
+     * {@link #solve}(4) unrolled, with the factor in locals: the same operations in the same
+     * order (so the same result to the last bit), without the loops' control and the factor's
+     * array (three solves per fit, a fit per changed region and snapshot). Leaves the factor
+     * array alone: nothing reads it after a solve.
+     */
+    boolean solve4() {
+        final double[] A = a;
+        double s, l00, l10, l11, l20, l21, l22, l30, l31, l32, l33;
+        s = A[0];
+        if (!(s > 1e-9 * Math.max(1e-12, A[0]))) return false;
+        l00 = Math.sqrt(s);
+        l10 = A[4] / l00;
+        s = A[5]; s -= l10 * l10;
+        if (!(s > 1e-9 * Math.max(1e-12, A[5]))) return false;
+        l11 = Math.sqrt(s);
+        l20 = A[8] / l00;
+        s = A[9]; s -= l20 * l10; l21 = s / l11;
+        s = A[10]; s -= l20 * l20; s -= l21 * l21;
+        if (!(s > 1e-9 * Math.max(1e-12, A[10]))) return false;
+        l22 = Math.sqrt(s);
+        l30 = A[12] / l00;
+        s = A[13]; s -= l30 * l10; l31 = s / l11;
+        s = A[14]; s -= l30 * l20; s -= l31 * l21; l32 = s / l22;
+        s = A[15]; s -= l30 * l30; s -= l31 * l31; s -= l32 * l32;
+        if (!(s > 1e-9 * Math.max(1e-12, A[15]))) return false;
+        l33 = Math.sqrt(s);
+        final double[] r = rhs;
+        double t0 = r[0] / l00;
+        s = r[1]; s -= l10 * t0; double t1 = s / l11;
+        s = r[2]; s -= l20 * t0; s -= l21 * t1; double t2 = s / l22;
+        s = r[3]; s -= l30 * t0; s -= l31 * t1; s -= l32 * t2; double t3 = s / l33;
+        final double[] b = beta;
+        double b3 = t3 / l33;
+        s = t2; s -= l32 * b3; double b2 = s / l22;
+        s = t1; s -= l21 * b2; s -= l31 * b3; double b1 = s / l11;
+        s = t0; s -= l10 * b1; s -= l20 * b2; s -= l30 * b3; double b0 = s / l00;
+        b[0] = b0; b[1] = b1; b[2] = b2; b[3] = b3;
+        return true;
+    }
+
+    /**
      * Solves the leading k×k block of the symmetric system by Cholesky into {@link #beta};
      * false when it is not safely positive definite. Hand-written: 4×4 at most, no allocation.
      */
-    private boolean solve(int k) {
+    boolean solve(int k) {
         double[] L = chol;
         for (int i = 0; i < k; i++) {
             for (int j = 0; j <= i; j++) {

@@ -1,0 +1,50 @@
+package io.aerkit.lines;
+
+import org.junit.jupiter.api.Test;
+
+import java.util.SplittableRandom;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+/** The unrolled 4×4 Cholesky solve against the general one: the same outcome and the same bits. */
+class SegmentFitterSolveTest {
+    @Test
+    void unrolledSolveIsTheGeneralOne() {
+        SplittableRandom rnd = new SplittableRandom(11);
+        SegmentFitter f = new SegmentFitter();
+        int solved = 0, refused = 0;
+        for (int n = 0; n < 20_000; n++) {
+            // B·Bᵀ plus a diagonal that is sometimes negative (not positive definite), scaled widely
+            double[] b = new double[16];
+            for (int i = 0; i < 16; i++) b[i] = rnd.nextDouble(-1, 1) * Math.pow(10, rnd.nextInt(-3, 4));
+            double shift = rnd.nextDouble() < 0.3 ? -rnd.nextDouble(0, 2) : 0;
+            double[] m = new double[16];
+            for (int i = 0; i < 4; i++) {
+                for (int j = 0; j < 4; j++) {
+                    double s = 0;
+                    for (int k = 0; k < 4; k++) s += b[i * 4 + k] * b[j * 4 + k];
+                    m[i * 4 + j] = s + (i == j ? shift : 0);
+                }
+            }
+            double[] r = {rnd.nextDouble(-5, 5), rnd.nextDouble(-5, 5), rnd.nextDouble(-5, 5), rnd.nextDouble(-5, 5)};
+            System.arraycopy(m, 0, f.a, 0, 16);
+            System.arraycopy(r, 0, f.rhs, 0, 4);
+            java.util.Arrays.fill(f.beta, Double.NaN);
+            boolean general = f.solve(4);
+            double[] expected = f.beta.clone();
+            java.util.Arrays.fill(f.beta, Double.NaN);
+            boolean unrolled = f.solve4();
+            assertEquals(general, unrolled, "outcome of case " + n);
+            if (general) {
+                solved++;
+                for (int i = 0; i < 4; i++) {
+                    assertEquals(Double.doubleToRawLongBits(expected[i]), Double.doubleToRawLongBits(f.beta[i]), "case " + n + ", beta " + i);
+                }
+            } else {
+                refused++;
+            }
+        }
+        assertTrue(solved > 1000 && refused > 1000, "solved " + solved + ", refused " + refused);
+    }
+}
