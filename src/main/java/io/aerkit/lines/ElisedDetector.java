@@ -121,7 +121,11 @@ public final class ElisedDetector {
         dirtyCount = 0;
     }
 
-    /** Processes one event; (x, y) must be inside the sensor. */
+    /**
+     * Processes one event through the surface's and the buffer's own methods ({@link #addOne});
+     * (x, y) must be inside the sensor (an IllegalArgumentException names the event otherwise; a
+     * packet's events outside go to {@link #addRun}, which skips and counts them).
+     */
     public void addEvent(long tUs, int x, int y, boolean on) {
         if (x < 0 || y < 0 || x >= width || y >= height)
             throw new IllegalArgumentException("event at (" + x + ", " + y + ") outside the " + width + "×" + height + " sensor");
