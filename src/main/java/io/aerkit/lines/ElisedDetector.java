@@ -543,9 +543,9 @@ public final class ElisedDetector {
     /**
      * {@link #cluster} for a pixel whose 8 neighbours are all inside the sensor (all but the
      * border): the same candidates in the same order and the same region, with fewer branches
-     * (the loop over the neighbours without the border's bounds and the centre, and whether a
-     * neighbour is buffered with the wanted flags one test: these are data, which branches
-     * predict badly). It repeats the tests of {@link #cluster}'s loop, a change there belongs
+     * (the neighbours without the border's bounds and the centre, and which of them are buffered
+     * with the wanted flags as a bit mask computed without a branch, before a loop over those
+     * only: these are data, which branches predict badly). It repeats the tests of {@link #cluster}'s loop, a change there belongs
      * here too: one loop over a list of the neighbours inside the sensor, for both, cost 8
      * instructions per event more (docs/performance.md, ELiSeD, seventh look).
      */
@@ -562,13 +562,19 @@ public final class ElisedDetector {
         SupportRegion best = null;
         int lastLab = LevelLineMap.NONE;
         boolean lastOk = false;
+        // first which neighbours are buffered with the wanted flags, a bit each and no branch:
+        // the sign of (COUNT_ONE − 1 − st) & (((st & mask) ^ want) − 1) is set when the count is
+        // at least 1 and the flags are the wanted ones
+        int open = 0;
         for (int k = 0; k < 8; k++) {
+            int st = cell[LevelLineMap.CELL * (idx + off[k])];
+            open |= (((LevelLineMap.COUNT_ONE - 1 - st) & (((st & mask) ^ want) - 1)) >>> 31) << k;
+        }
+        // then those, in the same order
+        for (; open != 0; open &= open - 1) {
+            int k = Integer.numberOfTrailingZeros(open);
             int q = idx + off[k];
             int cq = LevelLineMap.CELL * q;
-            int st = cell[cq];
-            // negative when buffered (count ≥ 1: COUNT_ONE − 1 − st < 0) with the wanted flags
-            // (((st & mask) ^ want) − 1 < 0)
-            if (((LevelLineMap.COUNT_ONE - 1 - st) & (((st & mask) ^ want) - 1)) >= 0) continue;
             int lab = cell[cq + LevelLineMap.LABEL];
             if (lab == LevelLineMap.NONE) {
                 if (c2 * Float.intBitsToFloat(cell[cq + LevelLineMap.C2]) + s2 * Float.intBitsToFloat(cell[cq + LevelLineMap.S2]) < thr) continue;
