@@ -152,13 +152,13 @@ public final class TimestampSurface {
     /**
      * The 3×3 Sobel, unrolled and branch-free (whether a neighbour is recent enough is data, not
      * control flow: mispredicted branches cost more than the arithmetic here). For each tap, m is
-     * -1 (all ones) when the tap's age tUs − t is in [0, maxAge], else 0, and d the masked time difference; wx = dx·(2 − |dy|),
-     * wy = dy·(2 − |dx|), so the corners weigh 1 on both axes and the sides 2 on one: the norms are
-     * the used corners plus twice the used sides of each axis. ElisedDetector.addRun repeats these
-     * sums in its own loop, in an equivalent form with fewer live values (the tap's age masked,
-     * the two norms packed in one long; for speed; ElisedEpochTest and the byte-identical
-     * segments of docs/performance.md's sixth and seventh looks tie the two): a change here
-     * belongs there too.
+     * -1 (all ones) when the tap's age tUs − t is in [0, maxAge], else 0, and d the masked time
+     * difference; wx = dx·(2 − |dy|), wy = dy·(2 − |dx|), so the corners weigh 1 on both axes and
+     * the sides 2 on one: the norms are the used corners plus twice the used sides of each axis.
+     * ElisedDetector.addRun repeats these sums in its own loop, in an equivalent form with fewer
+     * live values (the tap's age masked, the two norms packed in one long; for speed;
+     * ElisedPathsTest and ElisedEpochTest tie the two to the last bit): a change here belongs
+     * there too.
      */
     private int gradient3(int[] s, int c, long tUs, long maxAge) {
         // in two halves, each small enough for the JIT to inline into the per-event path (one
