@@ -67,4 +67,34 @@ public interface EventFilter {
 
     /** Sample {@code index} of {@code imu}; every event before it has been filtered already. */
     default void acceptImu(ImuPacket imu, int index) { }
+
+    /**
+     * False (the default) when every event this filter passes is one of its input events with every
+     * field unchanged, in input order (a subsequence); true when it moves, re-times or makes events
+     * (an undistortion, a crop that shifts coordinates). The conformance suite checks the former.
+     */
+    default boolean changesEvents() { return false; }
+
+    /**
+     * Writes the filter's whole state (everything {@link #reset} clears; not its parameters) so that
+     * {@link #restoreState} on a fresh instance, initialised for the same sensor and with the same
+     * parameter values, continues exactly as this one would: the same events passed and the same
+     * results. Called between packets. Start with {@link StateWriter#tag} (name and layout version).
+     * The checkpoints of a distributed job and the viewer's seek rely on it.
+     */
+    default void saveState(StateWriter out) {
+        throw new UnsupportedOperationException(name() + " cannot save its state");
+    }
+
+    /** Reads what {@link #saveState} wrote, on an initialised instance; see there. */
+    default void restoreState(StateReader in) {
+        throw new UnsupportedOperationException(name() + " cannot restore its state");
+    }
+
+    /**
+     * A generator scene on which this filter produces results, as {@code aerkit simulate} names it
+     * (e.g. "rotating-bar"); the conformance suite runs every filter with result kinds on it, so that
+     * none of its comparisons is vacuous. Empty: the suite's default scene.
+     */
+    default String exampleScene() { return ""; }
 }

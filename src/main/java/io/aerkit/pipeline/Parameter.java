@@ -52,6 +52,19 @@ public abstract class Parameter {
     /** Sets the default value back. */
     public abstract void reset();
 
+    private volatile boolean structural;
+
+    /**
+     * True when the parameter shapes the filter's state (a patch size, a buffer's capacity): a new
+     * value takes effect at the next {@link EventFilter#reset} (or {@code initialize}), not at the
+     * next packet. Other parameters take effect at the next packet.
+     */
+    public final boolean structural() { return structural; }
+
+    /** Marks the parameter structural (see {@link #structural()}); returns it, for chaining at declaration. */
+    @SuppressWarnings("unchecked")
+    public final <P extends Parameter> P takesEffectAtReset() { structural = true; return (P) this; }
+
     /** Called after every change of value (from the thread that changed it). */
     public final void addChangeListener(Runnable r) { listeners.add(r); }
 
