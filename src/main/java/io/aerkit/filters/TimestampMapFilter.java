@@ -2,6 +2,8 @@ package io.aerkit.filters;
 
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.pipeline.AbstractEventFilter;
+import io.aerkit.pipeline.StateReader;
+import io.aerkit.pipeline.StateWriter;
 
 import java.util.Arrays;
 
@@ -9,7 +11,7 @@ import java.util.Arrays;
  * Base of filters that keep one timestamp per pixel in a flat map, optionally padded by a border
  * of {@code pad} pixels so neighbourhood writes need no bounds checks. Reset sets every cell to
  * {@link #NEVER}, a time far enough in the past that any difference with it is huge but cannot
- * overflow.
+ * overflow. The map is the whole state ({@link #saveState}: tag {@code name/1}, sensor size, map).
  */
 abstract class TimestampMapFilter extends AbstractEventFilter {
     static final long NEVER = Long.MIN_VALUE / 4;
@@ -38,6 +40,18 @@ abstract class TimestampMapFilter extends AbstractEventFilter {
     @Override
     public void reset() {
         Arrays.fill(map, NEVER);
+    }
+
+    @Override
+    public void saveState(StateWriter out) {
+        writeStateHeader(out, 1);
+        out.longs(map);
+    }
+
+    @Override
+    public void restoreState(StateReader in) {
+        readStateHeader(in, 1);
+        in.longs(map);
     }
 
     /** Map index of pixel (x, y) (inside the sensor). */

@@ -38,8 +38,14 @@ public final class ElisedFilter extends AbstractEventFilter {
 
     public ElisedFilter() {
         super("elised", "ELiSeD event-based line segments (Brändli 2016), lag-compensated; passes events");
+        // a new buffer size needs a new detector: it clears the state (see Parameter#structural)
+        common.bufferSize.takesEffectAtReset();
         results.declare(SegmentSnapshot.KIND);
     }
+
+    /** The rotating bar: edges of every orientation, so the conformance suite compares real results. */
+    @Override
+    public String exampleScene() { return "rotating-bar"; }
 
     @Override
     protected void onInitialize(SensorGeometry g) {

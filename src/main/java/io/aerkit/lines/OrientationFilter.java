@@ -60,6 +60,10 @@ public final class OrientationFilter extends AbstractEventFilter {
         results.declare(OrientationField.KIND);
     }
 
+    /** The rotating bar: edges of every orientation, so the conformance suite compares real results. */
+    @Override
+    public String exampleScene() { return "rotating-bar"; }
+
     @Override
     protected void onInitialize(SensorGeometry g) {
         surface = new TimestampSurface(g.width(), g.height());

@@ -32,8 +32,14 @@ public final class SupportRegionsFilter extends AbstractEventFilter {
 
     public SupportRegionsFilter() {
         super("support-regions", "ELiSeD support regions (level-line clusters of buffered events) as moment ellipses; passes events");
+        // a new buffer size needs a new detector: it clears the state (see Parameter#structural)
+        common.bufferSize.takesEffectAtReset();
         results.declare(RegionSnapshot.KIND);
     }
+
+    /** The rotating bar: edges of every orientation, so the conformance suite compares real results. */
+    @Override
+    public String exampleScene() { return "rotating-bar"; }
 
     @Override
     protected void onInitialize(SensorGeometry g) {

@@ -70,6 +70,28 @@ public abstract class AbstractEventFilter implements EventFilter {
         return o;
     }
 
+    /**
+     * Starts a {@link #saveState}: the tag {@code name/version}, then the sensor's width and height,
+     * so that restoring into an instance for another sensor fails even when the filter keeps no
+     * per-pixel state.
+     */
+    protected final void writeStateHeader(StateWriter out, int version) {
+        SensorGeometry g = geometry();
+        out.tag(name + "/" + version).i32(g.width()).i32(g.height());
+    }
+
+    /** Reads what {@link #writeStateHeader} wrote; an {@link IllegalStateException} when tag or sensor differ. */
+    protected final void readStateHeader(StateReader in, int version) {
+        SensorGeometry g = geometry();
+        in.expectTag(name + "/" + version);
+        int w = in.i32();
+        int h = in.i32();
+        if (w != g.width() || h != g.height()) {
+            throw new IllegalStateException("state of " + name + ": saved for a " + w + "x" + h
+                    + " sensor, this instance is initialised for " + g.width() + "x" + g.height());
+        }
+    }
+
     @Override
     public String toString() { return name; }
 }

@@ -19,6 +19,10 @@ import java.util.function.Consumer;
  * order: the events before a frame's timestamp go through the whole chain, then the frame goes to
  * the filters that want frames, then the rest of the events.
  *
+ * <p>{@link #saveState}/{@link #restoreState} checkpoint the whole chain between packets (a
+ * distributed job's checkpoint, the viewer's seek): per stage its label, filter name, enabled
+ * flag, counters, the filter's {@link EventFilter#dropped()} counts and the filter's own state.
+ *
  * <p>Threading: one thread runs the chain; {@link Stage#setEnabled} may be called from any thread;
  * adding, removing or moving stages must happen on the running thread or between runs.
  */
@@ -156,6 +160,69 @@ public final class FilterChain {
             }
         }
         if (pos < n || n == 0) emit(process(pos == 0 ? events : events.slice(pos, n)), sink);
+    }
+
+    /**
+     * Writes the chain's state: the stages in order, each with its label, filter name, enabled flag,
+     * counters, drop counts and its filter's {@link EventFilter#saveState} (as a length-prefixed block,
+     * so a filter that reads back more or less than it wrote is caught at its own stage). Call
+     * between packets.
+     */
+    public synchronized void saveState(StateWriter out) {
+        out.tag("chain/1").i32(stages.size());
+        for (Stage s : stages) {
+            out.string(s.label).string(s.filter.name()).bool(s.enabled);
+            out.i64(s.eventsIn).i64(s.eventsOut).i64(s.nanos);
+            java.util.Map<String, Long> drops = s.filter.dropped().asMap();
+            out.i32(drops.size());
+            for (java.util.Map.Entry<String, Long> e : drops.entrySet()) out.string(e.getKey()).i64(e.getValue());
+            StateWriter f = new StateWriter();
+            s.filter.saveState(f);
+            out.bytes(f.toByteArray());
+        }
+    }
+
+    /**
+     * Restores what {@link #saveState} wrote into this chain, which must hold the same stages (labels
+     * and filters, in order), initialised for the same sensor and with the same parameter values.
+     * Throws {@link IllegalStateException} naming the stage when the chain or a filter's state does
+     * not fit.
+     */
+    public synchronized void restoreState(StateReader in) {
+        in.expectTag("chain/1");
+        int n = in.i32();
+        if (n != stages.size()) {
+            throw new IllegalStateException("chain state holds " + n + " stages, this chain " + stages.size());
+        }
+        for (int i = 0; i < n; i++) {
+            Stage s = stages.get(i);
+            String label = in.string();
+            String name = in.string();
+            if (!label.equals(s.label) || !name.equals(s.filter.name())) {
+                throw new IllegalStateException("chain state: stage " + (i + 1) + " is " + label + " (" + name
+                        + "), this chain has " + s.label + " (" + s.filter.name() + ")");
+            }
+            boolean enabled = in.bool();
+            long eventsIn = in.i64();
+            long eventsOut = in.i64();
+            long nanos = in.i64();
+            io.aerkit.event.DropCounts saved = new io.aerkit.event.DropCounts();
+            for (int k = in.i32(); k > 0; k--) saved.add(in.string(), in.i64());
+            StateReader f = new StateReader(in.byteArray(), "stage " + label);
+            s.filter.restoreState(f);
+            f.end();
+            io.aerkit.event.DropCounts drops = s.filter.dropped();
+            drops.clear();
+            drops.addAll(saved);
+            if (!s.filter.dropped().asMap().equals(saved.asMap())) {
+                throw new IllegalStateException("chain state: stage " + label + " keeps no drop counts to restore " + saved);
+            }
+            s.enabled = enabled;
+            s.eventsIn = eventsIn;
+            s.eventsOut = eventsOut;
+            s.nanos = nanos;
+        }
+        in.end();
     }
 
     private static void emit(EventPacket p, Consumer<EventPacket> sink) {
