@@ -186,7 +186,8 @@ public final class FilterChain {
      * Restores what {@link #saveState} wrote into this chain, which must hold the same stages (labels
      * and filters, in order), initialised for the same sensor and with the same parameter values.
      * Throws {@link IllegalStateException} naming the stage when the chain or a filter's state does
-     * not fit.
+     * not fit; the stages before it are then already restored, so re-initialise or reset the chain
+     * before using it again.
      */
     public synchronized void restoreState(StateReader in) {
         in.expectTag("chain/1");

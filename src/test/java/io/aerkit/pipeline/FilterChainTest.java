@@ -85,4 +85,74 @@ class FilterChainTest {
         e = assertThrows(IllegalArgumentException.class, () -> reg.chain("ba", List.of("roi.x=3")));
         assertTrue(e.getMessage().contains("no filter 'roi'"), e.getMessage());
     }
+    private static FilterChain checkpointChain() {
+        FilterChain c = FilterRegistry.discover().chain("refractory,ba,polarity,roi,every-other",
+                List.of("every-other.every=3", "roi.x=20", "refractory.periodUs=300"));
+        c.stages().get(2).setEnabled(false);
+        c.initialize(SensorGeometry.DAVIS240);
+        return c;
+    }
+
+    /** Runs packets [from, to) of 1000 events through the chain and appends what it passes. */
+    private static void feed(FilterChain c, EventPacket s, int from, int to, EventPacket passed) {
+        for (int i = from; i < to; i += 1000) passed.addAll(c.process(s.slice(i, Math.min(to, i + 1000))));
+    }
+
+    @Test
+    void chainStateRestoresEveryStageExactly() {
+        SensorGeometry g = SensorGeometry.DAVIS240;
+        EventPacket s = FilterConformance.randomStream(g, 20_000, 5).copy();
+        // outside events, so the stages' drop counts are part of what is restored
+        EventPacket withOutside = new EventPacket(s.size() + 20);
+        for (int i = 0; i < s.size(); i++) {
+            if (i % 1000 == 500) withOutside.add(s.t(i), 300, 5, true);
+            withOutside.addFrom(s, i);
+        }
+        s = withOutside;
+        FilterChain whole = checkpointChain();
+        EventPacket expected = new EventPacket(1024);
+        feed(whole, s, 0, s.size(), expected);
+
+        FilterChain first = checkpointChain();
+        EventPacket got = new EventPacket(1024);
+        feed(first, s, 0, 9000, got);
+        StateWriter w = new StateWriter();
+        first.saveState(w);
+        FilterChain second = checkpointChain();
+        second.stages().get(2).setEnabled(true);
+        second.restoreState(new StateReader(w.toByteArray(), "chain"));
+        assertEquals(false, second.stages().get(2).enabled(), "the enabled flag is part of the state");
+        feed(second, s, 9000, s.size(), got);
+
+        assertTrue(expected.contentEquals(got), "checkpointed chain passes other events than the uninterrupted one");
+        for (int k = 0; k < whole.size(); k++) {
+            FilterChain.Stage a = whole.stages().get(k);
+            FilterChain.Stage b = second.stages().get(k);
+            assertEquals(a.eventsIn(), b.eventsIn(), a.label() + " events in");
+            assertEquals(a.eventsOut(), b.eventsOut(), a.label() + " events out");
+            assertEquals(a.filter().dropped().asMap(), b.filter().dropped().asMap(), a.label() + " drops");
+        }
+        assertEquals(20, whole.stages().get(0).filter().dropped().get("outside_sensor"));
+    }
+
+    @Test
+    void chainStateRefusesAnotherChainOrSensor() {
+        FilterChain c = checkpointChain();
+        c.process(FilterConformance.randomStream(SensorGeometry.DAVIS240, 2000, 1));
+        StateWriter w = new StateWriter();
+        c.saveState(w);
+        byte[] state = w.toByteArray();
+        FilterChain other = FilterRegistry.discover().chain("refractory,ba,polarity,every-other,roi", List.of());
+        other.initialize(SensorGeometry.DAVIS240);
+        IllegalStateException e = assertThrows(IllegalStateException.class, () -> other.restoreState(new StateReader(state, "chain")));
+        assertTrue(e.getMessage().contains("stage 4 is roi (roi), this chain has every-other"), e.getMessage());
+        FilterChain shorter = FilterRegistry.discover().chain("refractory", List.of());
+        shorter.initialize(SensorGeometry.DAVIS240);
+        e = assertThrows(IllegalStateException.class, () -> shorter.restoreState(new StateReader(state, "chain")));
+        assertTrue(e.getMessage().contains("5 stages, this chain 1"), e.getMessage());
+        FilterChain small = checkpointChain();
+        small.initialize(SensorGeometry.DVS128);
+        e = assertThrows(IllegalStateException.class, () -> small.restoreState(new StateReader(state, "chain")));
+        assertTrue(e.getMessage().contains("240x180") && e.getMessage().contains("128x128"), e.getMessage());
+    }
 }
