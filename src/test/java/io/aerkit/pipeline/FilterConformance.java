@@ -117,7 +117,7 @@ public final class FilterConformance {
         Run r = run(factory.get(), g, stream, new int[]{1000}, true);
         EventPacket p = r.passed();
         for (int i = 1; i < p.size(); i++) {
-            assertTrue(p.t(i - 1) <= p.t(i), factory.get().name() + ": output not in time order at event " + i);
+            if (p.t(i - 1) > p.t(i)) fail(factory.get().name() + ": output not in time order at event " + i);
         }
     }
 
