@@ -116,46 +116,72 @@ public final class StateConformance {
     }
 
     /**
-     * Another valid value of {@code p}: the boolean toggled, the next choice, or a number inside the
-     * range (half the current value, else double, else a neighbour or a bound; 32 for a zero that
-     * usually means "off" or "to the edge", so the change shows).
+     * Other valid values of {@code p}, the likeliest to show first: the boolean toggled, the other
+     * choices, or numbers inside the range (half the current value, double, the bounds, the middle,
+     * a neighbour; 32 first for a zero that usually means "off" or "to the edge").
      */
-    static String otherValue(Parameter p) {
+    static List<String> otherValues(Parameter p) {
         String cur = p.valueAsString();
+        java.util.LinkedHashSet<String> out = new java.util.LinkedHashSet<>();
         switch (p.type()) {
-            case BOOLEAN:
-                return Boolean.toString(!Boolean.parseBoolean(cur));
-            case CHOICE: {
+            case BOOLEAN -> out.add(Boolean.toString(!Boolean.parseBoolean(cur)));
+            case CHOICE -> {
                 List<String> c = ((Parameter.ChoiceParam) p).choices();
-                return c.get((c.indexOf(cur) + 1) % c.size());
+                for (int k = 1; k < c.size(); k++) out.add(c.get((c.indexOf(cur) + k) % c.size()));
             }
-            case INT: {
+            case INT -> {
                 Parameter.IntParam q = (Parameter.IntParam) p;
-                long d = q.get();
-                return Long.toString(pick(d, q.min(), q.max()));
+                for (long v : candidates(q.get(), q.min(), q.max())) out.add(Long.toString(v));
             }
-            case LONG: {
+            case LONG -> {
                 Parameter.LongParam q = (Parameter.LongParam) p;
-                return Long.toString(pick(q.get(), q.min(), q.max()));
+                for (long v : candidates(q.get(), q.min(), q.max())) out.add(Long.toString(v));
             }
-            case DOUBLE: {
+            case DOUBLE -> {
                 Parameter.DoubleParam q = (Parameter.DoubleParam) p;
                 double d = q.get();
                 for (double v : new double[]{d == 0 ? 32 : d / 2, d * 2, q.min(), q.max(), (q.min() + q.max()) / 2}) {
-                    if (v >= q.min() && v <= q.max() && v != d) return Double.toString(v);
+                    if (v >= q.min() && v <= q.max() && v != d) out.add(Double.toString(v));
                 }
-                throw new IllegalArgumentException(p.qualifiedName() + ": its range holds one value only");
             }
-            default:
-                org.junit.jupiter.api.Assumptions.abort(p.qualifiedName() + " is free text: the suite cannot choose another valid value");
-                return cur;
+            default -> org.junit.jupiter.api.Assumptions.abort(p.qualifiedName()
+                    + " is free text: the suite cannot choose another valid value");
         }
+        if (out.isEmpty()) throw new IllegalArgumentException(p.qualifiedName() + ": its range holds one value only");
+        return new java.util.ArrayList<>(out);
     }
 
-    private static long pick(long d, long min, long max) {
-        long[] cand = d == 0 ? new long[]{32, 1, max, min} : new long[]{d / 2, d * 2, d + 1, d - 1, min, max};
-        for (long v : cand) if (v >= min && v <= max && v != d) return v;
-        throw new IllegalArgumentException("the range " + min + ".." + max + " holds one value only");
+    private static long[] candidates(long d, long min, long max) {
+        long[] c = d == 0 ? new long[]{32, 1, max} : new long[]{d / 2, d * 2, min, max, min + (max - min) / 2, d + 1, d - 1};
+        return java.util.Arrays.stream(c).filter(v -> v >= min && v <= max && v != d).toArray();
+    }
+
+    private static final java.util.Map<String, String> CHOSEN = new java.util.concurrent.ConcurrentHashMap<>();
+    private static final java.util.Map<String, FilterConformance.Run> DEFAULT_RUNS = new java.util.concurrent.ConcurrentHashMap<>();
+
+    /**
+     * The value the parameter checks change {@code param} to: the first of {@link #otherValues} (at
+     * most four tried) with which the whole stream gives other events or results than the defaults,
+     * so that the checks compare a change that shows; the first value when none does (noted on
+     * standard output: the checks then still catch errors and lingering state, not a missed effect).
+     */
+    static String chosenValue(Supplier<? extends EventFilter> factory, ConformanceStream s, String param) {
+        EventFilter probe = factory.get();
+        return CHOSEN.computeIfAbsent(probe.name() + "|" + s.name() + "|" + param, key -> {
+            List<String> values = otherValues(probe.parameters().get(param));
+            FilterConformance.Run base = DEFAULT_RUNS.computeIfAbsent(probe.name() + "|" + s.name(),
+                    k -> new FilterRunner(FilterRunner.fresh(factory, null, s.geometry())).all(s, SIZES).toRun());
+            for (String v : values.subList(0, Math.min(4, values.size()))) {
+                EventFilter f = factory.get();
+                f.parameters().set(param, v);
+                f.initialize(s.geometry());
+                FilterConformance.Run r = new FilterRunner(f).all(s, SIZES).toRun();
+                if (!r.passed().contentEquals(base.passed()) || !r.results().equals(base.results())) return v;
+            }
+            System.out.println("conformance note: " + probe.name() + "." + param + ": none of " + values.subList(0, Math.min(4, values.size()))
+                    + " changes what the filter does on " + s.name() + "; its parameter checks test only for errors and lingering state");
+            return values.get(0);
+        });
     }
 
     /**
@@ -169,7 +195,7 @@ public final class StateConformance {
         EventFilter a = FilterRunner.fresh(factory, null, g);
         Parameter p = a.parameters().get(param);
         String from = p.valueAsString();
-        String to = otherValue(p);
+        String to = chosenValue(factory, s, param);
         String what = p.qualifiedName() + " changed from " + from + " to " + to + " between packets (at event " + s.size() / 2
                 + " of " + s.name() + ")";
         FilterRunner r = new FilterRunner(a).feed(s, 0, s.size() / 2, SIZES);
@@ -197,7 +223,7 @@ public final class StateConformance {
         int cut = s.size() / 2;
         EventFilter a = FilterRunner.fresh(factory, null, g);
         Parameter p = a.parameters().get(param);
-        String to = otherValue(p);
+        String to = chosenValue(factory, s, param);
         String what = p.qualifiedName() + " changed from " + p.valueAsString() + " to " + to + " between packets (at event " + cut
                 + " of " + s.name() + ")";
         FilterRunner changed = new FilterRunner(a).feed(s, 0, cut, SIZES);
