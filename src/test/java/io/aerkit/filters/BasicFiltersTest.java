@@ -97,6 +97,21 @@ class BasicFiltersTest {
         RefractoryFilter f = new RefractoryFilter();
         assertEquals(1, runAll(f, s).size());
         assertEquals(3, f.dropped().get("outside_sensor"));
+        // the selection filters drop them too, also when the selection would take them (an inverted
+        // region, both polarities), and count them
+        RegionOfInterestFilter roi = new RegionOfInterestFilter();
+        roi.parameters().set("width", "3");
+        roi.parameters().set("invert", "true");
+        EventPacket r = runAll(roi, s);
+        assertEquals(1, r.size());
+        assertEquals(5, r.x(0));
+        assertEquals(3, roi.dropped().get("outside_sensor"));
+        PolarityFilter pol = new PolarityFilter();
+        pol.parameters().set("keep", "BOTH");
+        EventPacket p = runAll(pol, s);
+        assertEquals(1, p.size());
+        assertEquals(10, p.t(0));
+        assertEquals(3, pol.dropped().get("outside_sensor"));
     }
 
     @Test
