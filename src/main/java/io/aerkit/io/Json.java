@@ -1,232 +1,229 @@
 package io.aerkit.io;
 
+import com.fasterxml.jackson.core.JsonFactory;
+import com.fasterxml.jackson.core.JsonGenerator;
+import com.fasterxml.jackson.core.JsonLocation;
+import com.fasterxml.jackson.core.JsonParser;
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.core.PrettyPrinter;
+import com.fasterxml.jackson.core.util.Instantiatable;
+import com.fasterxml.jackson.databind.DeserializationFeature;
+import com.fasterxml.jackson.databind.JsonSerializer;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializerProvider;
+import com.fasterxml.jackson.databind.json.JsonMapper;
+import com.fasterxml.jackson.databind.module.SimpleModule;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.Collection;
+import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 
 /**
- * A small JSON reader and writer for aerkit's own files: run summaries, --json output, ground truth. Values are Map
- * (ordered as iterated), Collection, arrays of double/long, String, Number, Boolean or null.
- * {@link #parse} reads JSON back (objects as ordered maps, integers as Long, other numbers as
- * Double). Written by hand because aerkit only reads and writes its own small, flat documents, and
- * a JSON library would be a dependency for a hundred lines.
+ * JSON for aerkit's files (run summaries, --json output, ground truth), read and written by
+ * Jackson. Values written are Map (in iteration order), Collection, arrays of long/int/double,
+ * String, Number, Boolean or null; anything else is written as its {@code toString()}.
+ * {@link #parse} gives objects as ordered maps, integers as Long (BigInteger beyond), other
+ * numbers as Double.
+ *
+ * <p>Numbers keep the form aerkit has always written, so that scripts read the same values: a
+ * Double or Float that is a whole number below 1e15 is written as an integer, others with six
+ * significant digits, NaN and infinities as null. The layout ({@link Layout}) is an object member
+ * per line and arrays on one line.
  */
 public final class Json {
+    private static final JsonFactory FACTORY = JsonFactory.builder().build();
+
+    private static final ObjectMapper MAPPER = JsonMapper.builder(FACTORY)
+            .enable(DeserializationFeature.USE_LONG_FOR_INTS)
+            .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
+            .enable(JsonParser.Feature.STRICT_DUPLICATE_DETECTION)
+            .addModule(new SimpleModule("aerkit-numbers")
+                    .addSerializer(Double.class, new DecimalSerializer<>())
+                    .addSerializer(Float.class, new DecimalSerializer<>()))
+            .build();
+
     private Json() { }
 
+    /** Pretty: one object member per line, two spaces per level, arrays on one line. */
     public static String write(Object value) {
-        StringBuilder sb = new StringBuilder();
-        write(value, sb, 0, true);
-        return sb.toString();
+        try {
+            return MAPPER.writer(new Layout(Integer.MAX_VALUE, 0)).writeValueAsString(plain(value));
+        } catch (JsonProcessingException e) {
+            throw new IllegalStateException("cannot write JSON: " + e.getOriginalMessage(), e);
+        }
     }
 
     /** Compact, one line. */
     public static String writeLine(Object value) {
-        StringBuilder sb = new StringBuilder();
-        write(value, sb, 0, false);
-        return sb.toString();
-    }
-
-    private static void write(Object v, StringBuilder sb, int indent, boolean pretty) {
-        if (v == null) {
-            sb.append("null");
-        } else if (v instanceof String s) {
-            quote(s, sb);
-        } else if (v instanceof Double || v instanceof Float) {
-            double d = ((Number) v).doubleValue();
-            if (Double.isFinite(d)) sb.append(d == Math.rint(d) && Math.abs(d) < 1e15 ? Long.toString((long) d) : String.format(Locale.ROOT, "%.6g", d).replaceAll("(\\.\\d*?)0+(e|$)", "$1$2").replaceAll("\\.(e|$)", "$1"));
-            else sb.append("null");
-        } else if (v instanceof Number || v instanceof Boolean) {
-            sb.append(v);
-        } else if (v instanceof Map<?, ?> m) {
-            sb.append('{');
-            boolean first = true;
-            for (Map.Entry<?, ?> e : m.entrySet()) {
-                if (!first) sb.append(',');
-                first = false;
-                newline(sb, indent + 1, pretty);
-                quote(String.valueOf(e.getKey()), sb);
-                sb.append(pretty ? ": " : ":");
-                write(e.getValue(), sb, indent + 1, pretty);
-            }
-            if (!m.isEmpty()) newline(sb, indent, pretty);
-            sb.append('}');
-        } else if (v instanceof Collection<?> c) {
-            sb.append('[');
-            boolean first = true;
-            for (Object o : c) {
-                if (!first) sb.append(pretty ? ", " : ",");
-                first = false;
-                write(o, sb, indent + 1, pretty);
-            }
-            sb.append(']');
-        } else if (v instanceof long[] a) {
-            sb.append('[');
-            for (int i = 0; i < a.length; i++) sb.append(i > 0 ? "," : "").append(a[i]);
-            sb.append(']');
-        } else if (v instanceof double[] a) {
-            java.util.List<Double> l = new java.util.ArrayList<>();
-            for (double d : a) l.add(d);
-            write(l, sb, indent, pretty);
-        } else {
-            quote(v.toString(), sb);
+        try {
+            return MAPPER.writeValueAsString(plain(value));
+        } catch (JsonProcessingException e) {
+            throw new IllegalStateException("cannot write JSON: " + e.getOriginalMessage(), e);
         }
     }
 
-    private static void newline(StringBuilder sb, int indent, boolean pretty) {
-        if (!pretty) return;
-        sb.append('\n');
-        for (int i = 0; i < indent; i++) sb.append("  ");
-    }
-
-    public static void quote(String s, StringBuilder sb) {
-        sb.append('"');
-        for (int i = 0; i < s.length(); i++) {
-            char c = s.charAt(i);
-            switch (c) {
-                case '"' -> sb.append("\\\"");
-                case '\\' -> sb.append("\\\\");
-                case '\n' -> sb.append("\\n");
-                case '\r' -> sb.append("\\r");
-                case '\t' -> sb.append("\\t");
-                default -> {
-                    if (c < 0x20) sb.append(String.format(Locale.ROOT, "\\u%04x", (int) c));
-                    else sb.append(c);
-                }
-            }
+    /**
+     * A streaming generator onto {@code out} (which it does not close) with the given layout: for
+     * large files written piece by piece, such as ground truth.
+     */
+    public static JsonGenerator generator(Writer out, Layout layout) {
+        try {
+            JsonGenerator g = FACTORY.createGenerator(out);
+            g.disable(JsonGenerator.Feature.AUTO_CLOSE_TARGET);
+            g.setPrettyPrinter(layout);
+            return g;
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
         }
-        sb.append('"');
     }
 
-    /** Parses a JSON text; errors name the line and character offset. */
+    /** A number in aerkit's form (see the class comment), for {@link JsonGenerator#writeNumber(String)}; null when not finite. */
+    public static String number(double d) {
+        if (!Double.isFinite(d)) return null;
+        if (d == Math.rint(d) && Math.abs(d) < 1e15) return Long.toString((long) d);
+        return String.format(Locale.ROOT, "%.6g", d).replaceAll("(\\.\\d*?)0+(e|$)", "$1$2").replaceAll("\\.(e|$)", "$1");
+    }
+
+    /** Parses a JSON text; errors name the line and column. */
     public static Object parse(String text) { return parse(text, "JSON"); }
 
-    /** Parses a JSON text; errors start with {@code source} (e.g. the file name), then line and offset. */
+    /**
+     * Parses a JSON text; a syntax error throws IllegalArgumentException with {@code source} (e.g.
+     * the file name), the line and column Jackson reports, and its message.
+     */
     public static Object parse(String text, String source) {
-        Parser p = new Parser(text, source);
-        p.ws();
-        Object v = p.value();
-        p.ws();
-        if (p.i != text.length()) throw p.error("trailing characters");
-        return v;
+        try {
+            return MAPPER.readValue(text, Object.class);
+        } catch (JsonProcessingException e) {
+            throw syntaxError(e, source);
+        }
     }
 
-    private static final class Parser {
-        private final String s;
-        private final String source;
-        private int i;
+    /** Reads and parses a UTF-8 JSON file; syntax errors as {@link #parse(String, String)}, named by the path. */
+    public static Object read(Path file) throws IOException {
+        return parse(Files.readString(file, StandardCharsets.UTF_8), file.toString());
+    }
 
-        Parser(String s, String source) {
-            this.s = s;
-            this.source = source;
+    private static IllegalArgumentException syntaxError(JsonProcessingException e, String source) {
+        JsonLocation at = e.getLocation();
+        String where = at == null ? "" : ": line " + at.getLineNr() + ", column " + at.getColumnNr();
+        String what = e.getOriginalMessage() == null ? e.getClass().getSimpleName()
+                : e.getOriginalMessage().replace('\n', ' ').replaceAll("\\[Source: [^;\\]]*; line: (\\d+), column: (\\d+)]", "line $1, column $2");
+        return new IllegalArgumentException(source + where + ": " + what, e);
+    }
+
+    /** The value with arrays as lists, keys as strings and unknown types as their text: what Jackson writes as aerkit always has. */
+    private static Object plain(Object v) {
+        if (v == null || v instanceof String || v instanceof Number || v instanceof Boolean) return v;
+        if (v instanceof Map<?, ?> m) {
+            Map<String, Object> r = new LinkedHashMap<>();
+            for (Map.Entry<?, ?> e : m.entrySet()) r.put(String.valueOf(e.getKey()), plain(e.getValue()));
+            return r;
+        }
+        if (v instanceof Collection<?> c) {
+            List<Object> r = new ArrayList<>(c.size());
+            for (Object o : c) r.add(plain(o));
+            return r;
+        }
+        if (v instanceof long[] a) {
+            List<Object> r = new ArrayList<>(a.length);
+            for (long x : a) r.add(x);
+            return r;
+        }
+        if (v instanceof int[] a) {
+            List<Object> r = new ArrayList<>(a.length);
+            for (int x : a) r.add(x);
+            return r;
+        }
+        if (v instanceof double[] a) {
+            List<Object> r = new ArrayList<>(a.length);
+            for (double x : a) r.add(x);
+            return r;
+        }
+        return v.toString();
+    }
+
+    /** Writes a Double or Float as {@link #number}. */
+    private static final class DecimalSerializer<T extends Number> extends JsonSerializer<T> {
+        @Override
+        public void serialize(T value, JsonGenerator g, SerializerProvider p) throws IOException {
+            String s = number(value.doubleValue());
+            if (s == null) g.writeNull();
+            else g.writeNumber(s);
+        }
+    }
+
+    /**
+     * The layout of aerkit's JSON files: objects nested at most {@code objectLevels} deep put each
+     * member on its own line, arrays at most {@code arrayLevels} deep each element; deeper
+     * containers stay on one line ({@code "k": v, "k2": [1, 2]}). Levels count every enclosing
+     * object and array, the outermost being 1; a line is indented two spaces per level.
+     */
+    public static final class Layout implements PrettyPrinter, Instantiatable<Layout> {
+        private final int objectLevels;
+        private final int arrayLevels;
+        /** Bit k set when the open container at level k+1 breaks its lines. */
+        private long breaks;
+        private int level;
+
+        public Layout(int objectLevels, int arrayLevels) {
+            this.objectLevels = objectLevels;
+            this.arrayLevels = arrayLevels;
         }
 
-        IllegalArgumentException error(String what) {
-            int line = 1;
-            for (int k = 0; k < Math.min(i, s.length()); k++) if (s.charAt(k) == '\n') line++;
-            return new IllegalArgumentException(source + ": line " + line + " (offset " + i + "): " + what);
-        }
+        @Override
+        public Layout createInstance() { return new Layout(objectLevels, arrayLevels); }
 
-        void ws() {
-            while (i < s.length() && Character.isWhitespace(s.charAt(i))) i++;
-        }
-
-        Object value() {
-            if (i >= s.length()) throw error("unexpected end");
-            char c = s.charAt(i);
-            switch (c) {
-                case '{': return object();
-                case '[': return array();
-                case '"': return string();
-                case 't': return literal("true", Boolean.TRUE);
-                case 'f': return literal("false", Boolean.FALSE);
-                case 'n': return literal("null", null);
-                default: return number();
+        private void open(JsonGenerator g, char c, int maxLevel) throws IOException {
+            g.writeRaw(c);
+            level++;
+            if (level <= 64) {
+                long bit = 1L << (level - 1);
+                breaks = level <= maxLevel ? breaks | bit : breaks & ~bit;
             }
         }
 
-        private Object literal(String word, Object v) {
-            if (!s.startsWith(word, i)) throw error("expected " + word);
-            i += word.length();
-            return v;
+        private boolean breaking() { return level >= 1 && level <= 64 && (breaks & (1L << (level - 1))) != 0; }
+
+        private void newline(JsonGenerator g, int indent) throws IOException {
+            g.writeRaw('\n');
+            for (int i = 0; i < indent; i++) g.writeRaw("  ");
         }
 
-        private Map<String, Object> object() {
-            Map<String, Object> m = new java.util.LinkedHashMap<>();
-            i++;
-            ws();
-            if (i < s.length() && s.charAt(i) == '}') { i++; return m; }
-            while (true) {
-                ws();
-                if (i >= s.length() || s.charAt(i) != '"') throw error("expected a key");
-                String k = string();
-                ws();
-                if (i >= s.length() || s.charAt(i) != ':') throw error("expected ':'");
-                i++;
-                ws();
-                m.put(k, value());
-                ws();
-                if (i < s.length() && s.charAt(i) == ',') { i++; continue; }
-                if (i < s.length() && s.charAt(i) == '}') { i++; return m; }
-                throw error("expected ',' or '}'");
-            }
+        private void close(JsonGenerator g, char c, int entries) throws IOException {
+            if (entries > 0 && breaking()) newline(g, level - 1);
+            g.writeRaw(c);
+            level--;
         }
 
-        private java.util.List<Object> array() {
-            java.util.List<Object> l = new java.util.ArrayList<>();
-            i++;
-            ws();
-            if (i < s.length() && s.charAt(i) == ']') { i++; return l; }
-            while (true) {
-                ws();
-                l.add(value());
-                ws();
-                if (i < s.length() && s.charAt(i) == ',') { i++; continue; }
-                if (i < s.length() && s.charAt(i) == ']') { i++; return l; }
-                throw error("expected ',' or ']'");
-            }
+        private void first(JsonGenerator g) throws IOException {
+            if (breaking()) newline(g, level);
         }
 
-        private String string() {
-            StringBuilder b = new StringBuilder();
-            i++;
-            while (i < s.length()) {
-                char c = s.charAt(i++);
-                if (c == '"') return b.toString();
-                if (c == '\\') {
-                    if (i >= s.length()) break;
-                    char e = s.charAt(i++);
-                    switch (e) {
-                        case 'n' -> b.append('\n');
-                        case 't' -> b.append('\t');
-                        case 'r' -> b.append('\r');
-                        case 'b' -> b.append('\b');
-                        case 'f' -> b.append('\f');
-                        case 'u' -> {
-                            if (i + 4 > s.length()) throw error("bad \\u escape");
-                            b.append((char) Integer.parseInt(s.substring(i, i + 4), 16));
-                            i += 4;
-                        }
-                        default -> b.append(e);
-                    }
-                } else {
-                    b.append(c);
-                }
-            }
-            throw error("unterminated string");
+        private void separator(JsonGenerator g) throws IOException {
+            g.writeRaw(',');
+            if (breaking()) newline(g, level);
+            else g.writeRaw(' ');
         }
 
-        private Object number() {
-            int a = i;
-            while (i < s.length() && "+-0123456789.eE".indexOf(s.charAt(i)) >= 0) i++;
-            String n = s.substring(a, i);
-            if (n.isEmpty()) throw error("unexpected character '" + s.charAt(a) + "'");
-            try {
-                if (n.indexOf('.') < 0 && n.indexOf('e') < 0 && n.indexOf('E') < 0) return Long.parseLong(n);
-                return Double.parseDouble(n);
-            } catch (NumberFormatException e) {
-                throw error("bad number '" + n + "'");
-            }
-        }
+        @Override public void writeRootValueSeparator(JsonGenerator g) throws IOException { g.writeRaw('\n'); }
+        @Override public void writeStartObject(JsonGenerator g) throws IOException { open(g, '{', objectLevels); }
+        @Override public void writeEndObject(JsonGenerator g, int entries) throws IOException { close(g, '}', entries); }
+        @Override public void beforeObjectEntries(JsonGenerator g) throws IOException { first(g); }
+        @Override public void writeObjectEntrySeparator(JsonGenerator g) throws IOException { separator(g); }
+        @Override public void writeObjectFieldValueSeparator(JsonGenerator g) throws IOException { g.writeRaw(": "); }
+        @Override public void writeStartArray(JsonGenerator g) throws IOException { open(g, '[', arrayLevels); }
+        @Override public void writeEndArray(JsonGenerator g, int values) throws IOException { close(g, ']', values); }
+        @Override public void beforeArrayValues(JsonGenerator g) throws IOException { first(g); }
+        @Override public void writeArrayValueSeparator(JsonGenerator g) throws IOException { separator(g); }
     }
 }

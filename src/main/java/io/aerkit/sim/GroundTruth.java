@@ -3,8 +3,6 @@ package io.aerkit.sim;
 import io.aerkit.event.SensorGeometry;
 
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -114,10 +112,9 @@ public final class GroundTruth implements EdgeTruth, MotionTruth, VertexTruth, M
         labels = m.get("labels") != null ? expand(list(map(m.get("labels")).get("runs"))) : null;
     }
 
-    /** Reads a truth file; errors name the file and the line. */
+    /** Reads a truth file; errors name the file, and for a JSON syntax error Jackson's line and column. */
     public static GroundTruth read(Path path) throws IOException {
-        String text = Files.readString(path, StandardCharsets.UTF_8);
-        Object v = io.aerkit.io.Json.parse(text, path.toString());
+        Object v = io.aerkit.io.Json.read(path);
         if (!(v instanceof Map)) throw new IllegalArgumentException(path + ": the ground truth must be a JSON object");
         try {
             return new GroundTruth(map(v), path.toString());

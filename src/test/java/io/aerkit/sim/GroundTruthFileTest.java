@@ -93,11 +93,16 @@ class GroundTruthFileTest {
     }
 
     @Test
-    void malformedFilesGiveErrorsNamingFileAndLine() throws Exception {
+    void malformedFilesGiveErrorsNamingFileLineAndColumn() throws Exception {
         Path p = dir.resolve("bad.json");
         Files.writeString(p, "{\n  \"format\": \"aerkit-ground-truth\",\n  \"scene\": [1, 2,\n}");
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> GroundTruth.read(p));
-        assertTrue(e.getMessage().contains("bad.json") && e.getMessage().contains("line 4"), e.getMessage());
+        // the '}' at the start of line 4 where a value must follow the ','
+        assertTrue(e.getMessage().startsWith(p + ": line 4, column 1: Unexpected character ('}'"), e.getMessage());
+        Files.writeString(p, "{\n  \"format\": \"aerkit-ground-truth\",\n  \"scene\": \"rotating-bar\"\n  \"version\": 1\n}");
+        e = assertThrows(IllegalArgumentException.class, () -> GroundTruth.read(p));
+        // an edited file with a comma missing at the end of line 3: the next member, line 4 column 3
+        assertTrue(e.getMessage().startsWith(p + ": line 4, column 3: ") && e.getMessage().contains("was expecting comma"), e.getMessage());
         Files.writeString(p, "{\"format\": \"something-else\"}");
         e = assertThrows(IllegalArgumentException.class, () -> GroundTruth.read(p));
         assertTrue(e.getMessage().contains("not an aerkit ground-truth file"), e.getMessage());
