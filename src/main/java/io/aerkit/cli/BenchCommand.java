@@ -93,9 +93,9 @@ final class BenchCommand implements Runnable {
         public Integer call() throws Exception {
             Path in = input != null ? input : RunCommand.defaultRecording();
             FilterRegistry registry = FilterRegistry.discover();
-            EventFilter filter = registry.create(name);
+            EventFilter filter = UsageException.check(() -> registry.create(name));
             FilterChain chain = new FilterChain(List.of(filter));
-            for (String s : settings) FilterRegistry.applySetting(chain, s);
+            for (String s : settings) UsageException.check(() -> FilterRegistry.applySetting(chain, s));
             EventPacket all = new EventPacket(1 << 16);
             SensorGeometry g;
             try (RecordingReader r = Formats.open(in, formatOptions.apply(ReadOptions.byCount(1 << 16)))) {

@@ -48,8 +48,8 @@ public final class Main implements Runnable {
             if (debug) t.printStackTrace(err);
             err.println("aerkit " + cmd.getCommandName() + ": " + message(t));
             err.flush();
-            // an option a format does not take is bad usage, like an unknown option
-            return t instanceof io.aerkit.io.FormatOptionException ? 2 : 1;
+            // an option a format does not take, an unknown filter, parameter or scene: bad usage, like an unknown option
+            return t instanceof io.aerkit.io.FormatOptionException || t instanceof UsageException ? 2 : 1;
         });
         cl.setParameterExceptionHandler((ex, a) -> {
             err.println("aerkit: " + ex.getMessage());

@@ -86,6 +86,11 @@ final class RunCommand implements Callable<Integer> {
             listFilters(registry, o);
             return 0;
         }
+        if (chainFile != null && spec.commandLine().getParseResult().hasMatchedOption("--chain")) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "give --chain or --chain-file, not both");
+        }
+        String chainText = chainFile != null ? Files.readString(chainFile) : null;
+        buildChain(registry, chainText); // validates names and settings once, before any work
         List<String> args = new ArrayList<>(inputOptions);
         args.addAll(inputArgs);
         boolean bundled = args.isEmpty();
@@ -96,11 +101,6 @@ final class RunCommand implements Callable<Integer> {
             throw new IllegalArgumentException("no recordings found in " + String.join(" ", args)
                     + (ex.skipped().isEmpty() ? "" : " (" + ex.skipped().size() + " files no reader recognises)"));
         }
-        if (chainFile != null && spec.commandLine().getParseResult().hasMatchedOption("--chain")) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "give --chain or --chain-file, not both");
-        }
-        String chainText = chainFile != null ? Files.readString(chainFile) : null;
-        buildChain(registry, chainText); // validates names and settings once, before any work
         ReadOptions ro = formatOptions.apply(new ReadOptions(packetEvents, packetUs));
         Replay.Extras extras = new Replay.Extras(renderAt, renderWindowUs, 3, !noPlots);
         // one recording named directly writes straight into --out; directories, globs and lists get a folder per input
@@ -125,11 +125,14 @@ final class RunCommand implements Callable<Integer> {
         return BatchReport.write(outcomes, ex.skipped(), out, o, n);
     }
 
-    /** The chain from --chain-file (then --set) when given, else from --chain and --set. */
+    /**
+     * The chain from --chain-file (then --set) when given, else from --chain and --set. A bad
+     * --chain or --set is bad usage (exit 2); a bad chain file is a bad file (exit 1).
+     */
     private FilterChain buildChain(FilterRegistry registry, String chainText) {
-        if (chainText == null) return registry.chain(chain, settings);
+        if (chainText == null) return UsageException.check(() -> registry.chain(chain, settings));
         FilterChain fc = ChainFile.parse(chainText, chainFile.toString(), registry);
-        for (String s : settings) FilterRegistry.applySetting(fc, s);
+        for (String s : settings) UsageException.check(() -> FilterRegistry.applySetting(fc, s));
         return fc;
     }
 

@@ -49,8 +49,8 @@ final class SimulateBench implements Callable<Integer> {
     }
 
     private void bench(String name) {
-        Simulator sim = new Simulator(Scenes.create(name));
-        for (String s : settings) sim.set(s);
+        Simulator sim = new Simulator(UsageException.check(() -> Scenes.create(name)));
+        for (String s : settings) UsageException.check(() -> sim.set(s));
         long durationUs = Math.round(durationS * 1e6);
         double[] secs = new double[runs];
         long events = 0;

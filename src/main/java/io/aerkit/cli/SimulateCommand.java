@@ -81,9 +81,9 @@ final class SimulateCommand implements Callable<Integer> {
         if (!ConvertCommand.COMPRESSIONS.contains(c)) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--compression must be one of " + String.join(", ", ConvertCommand.COMPRESSIONS) + ", got '" + compression + "'");
         }
-        Simulator sim = new Simulator(Scenes.create(sceneName));
+        Simulator sim = new Simulator(UsageException.check(() -> Scenes.create(sceneName)));
         if (seed != null) sim.parameters().set("seed", Long.toString(seed));
-        for (String s : settings) sim.set(s);
+        for (String s : settings) UsageException.check(() -> sim.set(s));
         SensorGeometry g = geometry(sim.scene());
         long durationUs = Math.round(durationS * 1e6);
         long events = 0;

@@ -73,6 +73,8 @@ final class ViewCommand implements Callable<Integer> {
             throw new CommandLine.ParameterException(spec.commandLine(), "--window-ms must be in 0.1..10000");
         }
         if (atSeconds < 0) throw new CommandLine.ParameterException(spec.commandLine(), "--at must be >= 0");
+        // an unknown filter or parameter is bad usage: found here, before a window opens
+        if (chain != null) UsageException.check(() -> io.aerkit.pipeline.FilterRegistry.discover().chain(chain, settings));
         Viewer.Options o = new Viewer.Options(file, chain, chainFile, settings, screenshot, atSeconds, parseSize(), parseSpeed(),
                 playToEnd, null, new Viewer.Display(windowMs, surface, frames));
         return Viewer.run(o, spec.commandLine().getOut(), formatOptions.map());

@@ -156,4 +156,40 @@ class CliTest {
         assertEquals(2, r.code());
         assertTrue(r.err().contains("--bogus"), r.err());
     }
+    /** An unknown filter, parameter or scene, or a value out of range: exit 2 with the library's message, one line. */
+    @Test
+    void unknownFiltersParametersAndScenesAreBadUsage(@org.junit.jupiter.api.io.TempDir java.nio.file.Path tmp) {
+        String out = tmp.resolve("out").toString();
+        String rec = tmp.resolve("x.aedat4").toString();
+        String scenes = "(known: rotating-bar, translating-bars, rotating-star, marker, independent-object, camera-rotation)";
+        String[][] calls = {
+            {"run", "--chain", "nosuch", "--out", out},
+            {"aerkit run: no filter named 'nosuch' (known: "},
+            {"run", "--set", "elised.bufferSize=-5", "--out", out},
+            {"aerkit run: elised.bufferSize: invalid value '-5', allowed 16..4000000 events"},
+            {"run", "--set", "elised.nosuch=1", "--out", out},
+            {"aerkit run: elised has no parameter 'nosuch' (known: bufferSize, "},
+            {"run", "--chain", "refractory", "--set", "elised.bufferSize=100", "--out", out},
+            {"aerkit run: setting 'elised.bufferSize=100': no filter 'elised' in the chain (refractory)"},
+            {"simulate", "nosuch", "--out", rec},
+            {"aerkit simulate: unknown scene 'nosuch' " + scenes},
+            {"simulate", "rotating-bar", "--out", rec, "--set", "speedDegPerS=abc"},
+            {"aerkit simulate: rotating-bar.speedDegPerS: invalid value 'abc', allowed -20000..20000 °/s"},
+            {"bench", "filter", "nosuch"},
+            {"aerkit filter: no filter named 'nosuch' (known: "},
+            {"bench", "simulate", "nosuch"},
+            {"aerkit simulate: unknown scene 'nosuch' " + scenes},
+            {"view", "test-data/default.aedat4", "--chain", "nosuch", "--play-to-end"},
+            {"aerkit view: no filter named 'nosuch' (known: "},
+        };
+        for (int i = 0; i < calls.length; i += 2) {
+            Out r = cli(calls[i]);
+            String what = String.join(" ", calls[i]) + ": " + r.err();
+            assertEquals(2, r.code(), what);
+            assertEquals(1, r.err().strip().lines().count(), what);
+            assertTrue(r.err().startsWith(calls[i + 1][0]), what);
+        }
+        assertFalse(java.nio.file.Files.exists(tmp.resolve("out")), "nothing written");
+        assertFalse(java.nio.file.Files.exists(tmp.resolve("x.aedat4")), "nothing written");
+    }
 }
