@@ -156,6 +156,7 @@ class CliTest {
         assertEquals(2, r.code());
         assertTrue(r.err().contains("--bogus"), r.err());
     }
+
     /** An unknown filter, parameter or scene, or a value out of range: exit 2 with the library's message, one line. */
     @Test
     void unknownFiltersParametersAndScenesAreBadUsage(@org.junit.jupiter.api.io.TempDir java.nio.file.Path tmp) {
