@@ -15,9 +15,13 @@ import java.util.Map;
 final class BatchReport {
     private BatchReport() { }
 
-    /** Prints the table, writes {@code out/summary.json}, returns the exit code (1 when any input failed). */
-    static int write(List<BatchRunner.Outcome> outcomes, List<Path> skipped, Path out, PrintWriter o, int jobs) throws IOException {
+    /**
+     * Prints the table, writes {@code out/summary.json}, returns the exit code: 1 when any input
+     * failed, or with {@code strict} when any was truncated; else 0.
+     */
+    static int write(List<BatchRunner.Outcome> outcomes, List<Path> skipped, Path out, PrintWriter o, int jobs, boolean strict) throws IOException {
         int failed = 0;
+        int truncated = 0;
         long events = 0;
         double wall = 0;
         List<Object> files = new ArrayList<>();
@@ -26,13 +30,18 @@ final class BatchReport {
             Map<String, Object> s = oc.summary();
             long ev = s != null && s.get("events") instanceof Number nn ? nn.longValue() : 0;
             boolean bad = oc.status().equals("failed") || oc.status().equals("skipped-failed");
+            boolean cut = oc.status().equals("truncated") || oc.status().equals("skipped-truncated");
             if (bad) failed++;
-            if (oc.status().equals("ok")) {
+            if (cut) truncated++;
+            if (oc.status().equals("ok") || oc.status().equals("truncated")) {
                 events += ev;
                 wall += oc.seconds();
             }
             Object outs = s != null ? s.get("outputs") : null;
             String detail = bad ? oc.error() : outs instanceof Map<?, ?> m ? String.join(", ", m.keySet().stream().map(Object::toString).toList()) : "";
+            if (cut && s != null && s.get("truncation") instanceof Map<?, ?> t) {
+                detail = (detail.isEmpty() ? "" : detail + "; ") + Replay.truncationText(t);
+            }
             o.printf(Locale.ROOT, "%-48s %-14s %,14d %9.3f  %s%n", oc.input().relativeName(), oc.status(), ev, oc.seconds(), detail);
             Map<String, Object> f = new LinkedHashMap<>();
             f.put("input", oc.input().path().toString());
@@ -42,6 +51,8 @@ final class BatchReport {
             f.put("wall_seconds", oc.seconds());
             f.put("outputs", outs);
             f.put("error", oc.error());
+            if (s != null && s.get("truncation") != null) f.put("truncation", s.get("truncation"));
+            if (s != null && s.get("note") != null) f.put("note", s.get("note"));
             files.add(f);
         }
         for (Path p : skipped) o.println("not a recording, skipped: " + p);
@@ -49,6 +60,7 @@ final class BatchReport {
         Map<String, Object> s = new LinkedHashMap<>();
         s.put("files", outcomes.size());
         s.put("failed", failed);
+        s.put("truncated", truncated);
         s.put("jobs", jobs);
         s.put("events", events);
         s.put("processing_seconds", wall);
@@ -57,8 +69,9 @@ final class BatchReport {
         s.put("results", files);
         Files.createDirectories(out);
         Files.writeString(out.resolve("summary.json"), Json.write(s) + "\n");
-        o.printf(Locale.ROOT, "%d files, %d failed, %,d events; summary in %s%n", outcomes.size(), failed, events, out.resolve("summary.json"));
-        return failed > 0 ? 1 : 0;
+        o.printf(Locale.ROOT, "%d files, %d failed, %d truncated, %,d events; summary in %s%n", outcomes.size(), failed, truncated, events,
+                out.resolve("summary.json"));
+        return failed > 0 || strict && truncated > 0 ? 1 : 0;
     }
 
     /** One overlaid segment-length histogram per stage label, a series per input (e.g. per speed). */

@@ -23,8 +23,8 @@ import java.util.function.Supplier;
 /**
  * Replays many recordings with {@code jobs} in parallel, each file in time order on one thread
  * with its own chain, each into its own output folder. A file that fails is recorded with its error
- * and does not stop the others. With {@code resume}, inputs whose folder holds a summary for the
- * same unchanged input are skipped.
+ * and does not stop the others; a file cut short is a result with status "truncated". With
+ * {@code resume}, inputs whose folder holds a summary for the same unchanged input are skipped.
  */
 final class BatchRunner {
     /** The outcome of one input. */
@@ -83,8 +83,8 @@ final class BatchRunner {
                     && fingerprint.get("input_modified_ms").equals(previous.get("input_modified_ms"))) {
                 Object status = previous.getOrDefault("status", "ok");
                 progress.fileDone(in, bytes, "skipped");
-                return new Outcome(in, dir, "ok".equals(status) ? "skipped" : "skipped-failed", previous,
-                        (String) previous.get("error"), 0);
+                return new Outcome(in, dir, "ok".equals(status) ? "skipped" : "truncated".equals(status) ? "skipped-truncated" : "skipped-failed",
+                        previous, (String) previous.get("error"), 0);
             }
         }
         long t0 = System.nanoTime();
@@ -93,8 +93,9 @@ final class BatchRunner {
             Files.deleteIfExists(dir.resolve("summary.json"));
             Map<String, Object> s = Replay.run(in.path(), chains.get(), dir, options, extras, fingerprint, progress::events);
             double secs = (System.nanoTime() - t0) / 1e9;
-            progress.fileDone(in, bytes, "ok");
-            return new Outcome(in, dir, "ok", s, null, secs);
+            String status = (String) s.get("status");
+            progress.fileDone(in, bytes, status);
+            return new Outcome(in, dir, status, s, null, secs);
         } catch (Exception | OutOfMemoryError e) {
             double secs = (System.nanoTime() - t0) / 1e9;
             String msg = Main.message(e);

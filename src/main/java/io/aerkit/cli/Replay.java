@@ -5,6 +5,7 @@ import io.aerkit.event.Batch;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.io.Formats;
 import io.aerkit.io.ReadOptions;
+import io.aerkit.io.RecordingFormatException;
 import io.aerkit.io.RecordingReader;
 import io.aerkit.pipeline.FilterChain;
 import io.aerkit.pipeline.Result;
@@ -23,7 +24,8 @@ import java.util.Map;
  * Replays one recording through a chain: reader → chain → result files, optional PNG renders at
  * chosen times, then summary.json. The chain is initialised with the recording's sensor. Results
  * carry the recording's own timestamps. Memory: one batch, the chain's state and a sensor map per
- * render, whatever the file size.
+ * render, whatever the file size. A recording cut short (see {@link #endsTheResult}) is a result:
+ * its summary says {@code "status": "truncated"} with where and why, and how many events were read.
  */
 final class Replay {
     /** Optional extras: render PNGs at these times (seconds after the first event) with this event window. */
@@ -53,13 +55,13 @@ final class Replay {
                                    Map<String, Object> fingerprint, java.util.function.LongConsumer progress) throws IOException {
         long t0 = System.nanoTime();
         long[] counts = new long[5]; // events, events out, frames, imu, triggers
-        long tFirst = Long.MAX_VALUE;
-        long tLast = Long.MIN_VALUE;
+        long[] tFirstLast = {Long.MAX_VALUE, Long.MIN_VALUE};
         Map<String, Object> readerInfo = new LinkedHashMap<>();
         List<Path> files;
         List<String> renders = new ArrayList<>();
         List<String> plotFiles = List.of();
         Map<String, Object> histograms = Map.of();
+        RecordingFormatException stop = null;
         try (RecordingReader reader = Formats.open(input, options)) {
             SensorGeometry g = reader.geometry();
             chain.initialize(g);
@@ -68,18 +70,11 @@ final class Replay {
             Batch batch = new Batch();
             try (ResultFiles rf = new ResultFiles(chain, outDir)) {
                 try {
-                    while (reader.read(batch)) {
-                        counts[0] += batch.events().size();
-                        progress.accept(batch.events().size());
-                        counts[2] += batch.frames().size();
-                        counts[3] += batch.imu().size();
-                        counts[4] += batch.triggers().size();
-                        if (!batch.events().isEmpty()) {
-                            tFirst = Math.min(tFirst, batch.events().firstTimestamp());
-                            tLast = Math.max(tLast, batch.events().lastTimestamp());
-                        }
-                        if (r != null) r.process(batch, counts);
-                        else chain.process(batch, p -> counts[1] += p.size());
+                    try {
+                        readAll(reader, batch, chain, r, counts, progress, tFirstLast);
+                    } catch (RecordingFormatException e) {
+                        if (!endsTheResult(e, counts[0])) throw e;
+                        stop = e; // a recording cut short or without its index: what was read is the result
                     }
                     chain.finish();
                     if (r != null) r.finish();
@@ -104,15 +99,26 @@ final class Replay {
 
         Map<String, Object> s = new LinkedHashMap<>();
         s.put("input", input.toString());
-        s.put("status", "ok");
+        s.put("status", stop != null && stop.kind() == RecordingFormatException.Kind.TRUNCATED ? "truncated" : "ok");
+        if (stop != null && stop.kind() == RecordingFormatException.Kind.TRUNCATED) {
+            Map<String, Object> t = new LinkedHashMap<>();
+            if (!stop.file().equals(input)) t.put("file", stop.file().toString());
+            t.put("offset", stop.offset());
+            if (stop.line() >= 0) t.put("line", stop.line());
+            t.put("reason", stop.problem());
+            t.put("events_read", counts[0]);
+            s.put("truncation", t);
+        } else if (stop != null) {
+            s.put("note", "the file's index is missing or unreadable (byte " + stop.offset() + ": " + stop.problem() + "); no events were lost, every packet was read");
+        }
         s.putAll(fingerprint);
         s.putAll(readerInfo);
         s.put("events", counts[0]);
         s.put("frames", counts[2]);
         s.put("imu", counts[3]);
         s.put("triggers", counts[4]);
-        s.put("t_first_us", counts[0] > 0 ? tFirst : null);
-        s.put("t_last_us", counts[0] > 0 ? tLast : null);
+        s.put("t_first_us", counts[0] > 0 ? tFirstLast[0] : null);
+        s.put("t_last_us", counts[0] > 0 ? tFirstLast[1] : null);
         s.put("events_out", counts[1]);
         s.put("wall_seconds", wall);
         s.put("events_per_second", wall > 0 ? counts[0] / wall : 0.0);
@@ -137,6 +143,41 @@ final class Replay {
         if (!histograms.isEmpty()) s.put("segment_length_histograms", histograms);
         Files.writeString(outDir.resolve("summary.json"), Json.write(s) + "\n");
         return s;
+    }
+
+    /** "truncated at byte 1234 (line 3 of events.txt): reason", from a summary's truncation member. */
+    static String truncationText(Map<?, ?> t) {
+        String where = t.get("line") == null ? "" : " (line " + t.get("line") + (t.get("file") == null ? "" : " of " + Path.of(t.get("file").toString()).getFileName()) + ")";
+        String reason = String.valueOf(t.get("reason"));
+        return "truncated at byte " + t.get("offset") + where + ": " + (reason.startsWith("truncated: ") ? reason.substring(11) : reason);
+    }
+
+    /** Reads every batch through the chain (and the renders), counting events, frames, IMU samples, triggers and the time range. */
+    private static void readAll(RecordingReader reader, Batch batch, FilterChain chain, Renders r, long[] counts,
+                                java.util.function.LongConsumer progress, long[] tFirstLast) throws IOException {
+        while (reader.read(batch)) {
+            counts[0] += batch.events().size();
+            progress.accept(batch.events().size());
+            counts[2] += batch.frames().size();
+            counts[3] += batch.imu().size();
+            counts[4] += batch.triggers().size();
+            if (!batch.events().isEmpty()) {
+                tFirstLast[0] = Math.min(tFirstLast[0], batch.events().firstTimestamp());
+                tFirstLast[1] = Math.max(tFirstLast[1], batch.events().lastTimestamp());
+            }
+            if (r != null) r.process(batch, counts);
+            else chain.process(batch, p -> counts[1] += p.size());
+        }
+    }
+
+    /**
+     * True when a reader's error ends the recording without spoiling what was read: a file cut
+     * short after at least one complete event, or every event read and only the index missing. A
+     * file with no complete event, and any other damage, is a failure.
+     */
+    static boolean endsTheResult(RecordingFormatException e, long eventsRead) {
+        return e.kind() == RecordingFormatException.Kind.INDEX_UNREADABLE
+                || e.kind() == RecordingFormatException.Kind.TRUNCATED && eventsRead > 0;
     }
 
     /**

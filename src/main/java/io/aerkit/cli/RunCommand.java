@@ -66,6 +66,9 @@ final class RunCommand implements Callable<Integer> {
     @Option(names = "--no-plots", negatable = false, description = "Do not write plots (segment-length histograms and the like) as PNG.")
     boolean noPlots;
 
+    @Option(names = "--strict", description = "A recording cut short (status truncated) fails the run: exit code 1 (default: its complete part is a result, exit 0).")
+    boolean strict;
+
     @Option(names = {"-q", "--quiet"}, description = "No progress output.")
     boolean quiet;
 
@@ -115,14 +118,19 @@ final class RunCommand implements Callable<Integer> {
             BatchRunner.Outcome oc = outcomes.get(0);
             if (oc.status().equals("failed")) throw new IOException(oc.error());
             if (oc.status().startsWith("skipped")) {
-                o.println(oc.input().path() + ": skipped, output complete in " + oc.outDir());
-                return oc.status().equals("skipped") ? 0 : 1;
+                o.println(oc.input().path() + ": skipped, output complete in " + oc.outDir()
+                        + (oc.status().equals("skipped-truncated") ? " (the recording is truncated)" : ""));
+                return oc.status().equals("skipped") || oc.status().equals("skipped-truncated") && !strict ? 0 : 1;
             }
             printSummary(oc.summary(), o);
             if (bundled) scoreBundled(o);
+            if (oc.status().equals("truncated") && strict) {
+                spec.commandLine().getErr().println("aerkit run: " + oc.input().path() + " is truncated (--strict)");
+                return 1;
+            }
             return 0;
         }
-        return BatchReport.write(outcomes, ex.skipped(), out, o, n);
+        return BatchReport.write(outcomes, ex.skipped(), out, o, n, strict);
     }
 
     /**
@@ -159,6 +167,10 @@ final class RunCommand implements Callable<Integer> {
         }
         Map<String, Object> outs = (Map<String, Object>) s.get("outputs");
         o.println("  wrote summary.json" + (outs.isEmpty() ? "" : ", " + String.join(", ", outs.keySet())));
+        if (s.get("truncation") instanceof Map<?, ?> t) {
+            o.printf(Locale.ROOT, "  %s; the results cover the %,d events before it%n", Replay.truncationText(t), (Long) t.get("events_read"));
+        }
+        if (s.get("note") != null) o.println("  note: " + s.get("note"));
     }
 
     /**

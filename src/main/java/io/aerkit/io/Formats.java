@@ -63,7 +63,7 @@ public final class Formats {
             if (aedat != null) {
                 int end = 9 + aedat.length();
                 if (end >= head.length) {
-                    throw new RecordingFormatException(path, head.length, "truncated: the file ends inside its first line '#!AER-DAT" + aedat + "'");
+                    throw RecordingFormatException.truncated(path, head.length, "truncated: the file ends inside its first line '#!AER-DAT" + aedat + "'");
                 }
                 if (aedat.isEmpty()) throw new RecordingFormatException(path, 9, "corrupt header: '#!AER-DAT' without a version");
                 throw new RecordingFormatException(path, 9, "AEDAT version '" + aedat + "' is not one aerkit reads (it reads 1.0, 2.0, 3.1 and 4.0)");

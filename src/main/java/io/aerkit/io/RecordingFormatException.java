@@ -5,11 +5,27 @@ import java.nio.file.Path;
 
 /**
  * A file that cannot be read as its format says: the message names the file, the byte offset (or
- * line) and what was expected. The only exception type readers throw for bad content.
+ * line) and what was expected. The only exception type readers throw for bad content. Its
+ * {@link #kind()} tells a file cut short ({@link Kind#TRUNCATED}: every complete record before it
+ * was delivered) and a file whose index alone is missing ({@link Kind#INDEX_UNREADABLE}: nothing
+ * was lost) from other damage.
  */
 public class RecordingFormatException extends IOException {
+    /** What is wrong with the file. */
+    public enum Kind {
+        /** Content that is not what the format says. */
+        DAMAGED,
+        /** The file ends inside a record, packet, line or header: a recording cut short. */
+        TRUNCATED,
+        /** Every record was read, but the file's index (AEDAT 4.0's data table) is missing or unreadable. */
+        INDEX_UNREADABLE
+    }
+
     private final transient Path file;
     private final long offset;
+    private final long line;
+    private final Kind kind;
+    private final String problem;
 
     /** @param offset byte offset of the problem, or -1 when unknown */
     public RecordingFormatException(Path file, long offset, String problem) {
@@ -17,19 +33,56 @@ public class RecordingFormatException extends IOException {
     }
 
     public RecordingFormatException(Path file, long offset, String problem, Throwable cause) {
-        super(file + (offset >= 0 ? ": byte " + offset : "") + ": " + problem, cause);
+        this(file, offset, -1, Kind.DAMAGED, problem, cause);
+    }
+
+    /** @param line 1-based line for text formats, else -1 (then the message names the byte offset, when known) */
+    protected RecordingFormatException(Path file, long offset, long line, Kind kind, String problem, Throwable cause) {
+        super(file + (line >= 0 ? ": line " + line : offset >= 0 ? ": byte " + offset : "") + ": " + problem, cause);
         this.file = file;
         this.offset = offset;
+        this.line = line;
+        this.kind = kind;
+        this.problem = problem;
     }
 
     /** For text formats: a line number instead of a byte offset. */
     public static RecordingFormatException atLine(Path file, long line, String problem) {
-        return new RecordingFormatException(file, -1, "line " + line + ": " + problem) { };
+        return new RecordingFormatException(file, -1, line, Kind.DAMAGED, problem, null) { };
+    }
+
+    /** The file ends inside what starts at {@code offset}: everything before it was complete. */
+    public static RecordingFormatException truncated(Path file, long offset, String problem) {
+        return new RecordingFormatException(file, offset, -1, Kind.TRUNCATED, problem, null);
+    }
+
+    /** A text file ends inside line {@code line}, which starts at byte {@code offset}. */
+    public static RecordingFormatException truncatedAtLine(Path file, long line, long offset, String problem) {
+        return new RecordingFormatException(file, offset, line, Kind.TRUNCATED, problem, null);
+    }
+
+    /** The same error, known to be a file cut short at its offset. */
+    public static RecordingFormatException truncated(RecordingFormatException e) {
+        return new RecordingFormatException(e.file, e.offset, e.line, Kind.TRUNCATED, e.problem, e.getCause());
+    }
+
+    /** Every record was read; the index at {@code offset} is missing or unreadable. */
+    public static RecordingFormatException indexUnreadable(Path file, long offset, String problem) {
+        return new RecordingFormatException(file, offset, -1, Kind.INDEX_UNREADABLE, problem, null);
     }
 
     public Path file() { return file; }
 
+    /** Byte offset of the problem (for a line, of the line's start when known), or -1. */
     public long offset() { return offset; }
+
+    /** 1-based line of the problem in a text file, or -1. */
+    public long line() { return line; }
+
+    public Kind kind() { return kind; }
+
+    /** The problem without the file and position the message starts with. */
+    public String problem() { return problem; }
 
     /** "truncated: the file ends 3 bytes into an 8-byte record": the words of a cut record, singular or plural, "a" or "an". */
     public static String endsInto(long left, int size, String what) {

@@ -112,7 +112,7 @@ public record Aedat2Header(long bytes, String version, String aeChip, int addres
             if (!win.require(scanned + 1)) {
                 // binary bytes to the end: a last record that starts with '#' (it is data)
                 if (!text) return -1;
-                throw new RecordingFormatException(path, lineStart + scanned, "truncated: the file ends inside its '#' header (the line at byte "
+                throw RecordingFormatException.truncated(path, lineStart + scanned, "truncated: the file ends inside its '#' header (the line at byte "
                         + lineStart + " has no line end)");
             }
         }

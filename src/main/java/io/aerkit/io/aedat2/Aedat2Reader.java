@@ -155,7 +155,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
                 imu.finish(dropped, count);
                 return false;
             }
-            throw new RecordingFormatException(path, start, RecordingFormatException.endsInto(left, recordBytes, "record")
+            throw RecordingFormatException.truncated(path, start, RecordingFormatException.endsInto(left, recordBytes, "record")
                     + " (big-endian int" + (recordBytes == 6 ? 16 : 32) + " address + int32 timestamp) after " + (start - header.bytes()) / recordBytes + " complete records");
         }
         boolean fresh = start == index.end();

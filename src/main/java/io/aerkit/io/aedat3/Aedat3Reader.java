@@ -80,7 +80,7 @@ public final class Aedat3Reader extends AbstractRecordingReader {
         if (!win.require(PACKET_HEADER)) {
             int left = win.buffer().remaining();
             if (left == 0) return null;
-            throw new RecordingFormatException(path, at, RecordingFormatException.endsInto(left, 28, "packet header"));
+            throw RecordingFormatException.truncated(path, at, RecordingFormatException.endsInto(left, 28, "packet header"));
         }
         ByteBuffer b = win.buffer();
         int p = b.position();
@@ -128,7 +128,7 @@ public final class Aedat3Reader extends AbstractRecordingReader {
         int complete = (int) Math.min(h.number(), remaining / h.size());
         RecordingFormatException truncated = null;
         if (payload > remaining) {
-            truncated = new RecordingFormatException(path, h.offset(), "truncated: the " + h.typeName() + " packet declares "
+            truncated = RecordingFormatException.truncated(path, h.offset(), "truncated: the " + h.typeName() + " packet declares "
                     + h.capacity() + " × " + h.size() + " = " + payload + " bytes but only " + remaining + " remain; "
                     + complete + " of its " + h.number() + " events are complete");
         }

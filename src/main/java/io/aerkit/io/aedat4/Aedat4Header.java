@@ -30,6 +30,7 @@ final class Aedat4Header {
     private DataTable table;
     private String tableProblem;
     private long tableProblemAt;
+    private RecordingFormatException.Kind tableProblemKind;
 
     Compression compression() { return compression; }
     Map<Integer, StreamInfo> streams() { return streams; }
@@ -116,8 +117,15 @@ final class Aedat4Header {
             problem(tablePosition, "IOHeader's dataTablePosition " + tablePosition + " points inside the header");
             return;
         }
-        if (tablePosition >= fileSize) {
-            problem(fileSize, "file ends at byte " + fileSize + " before the data table at byte " + tablePosition + " (truncated file?)");
+        if (tablePosition > fileSize) {
+            // packets are missing: those between the end of the file and the table
+            problem(fileSize, "file ends at byte " + fileSize + " before the data table at byte " + tablePosition + " (truncated file?)",
+                    RecordingFormatException.Kind.TRUNCATED);
+            return;
+        }
+        if (tablePosition == fileSize) {
+            problem(fileSize, "the file ends where its data table should start: the table is missing (every packet before it is complete)",
+                    RecordingFormatException.Kind.INDEX_UNREADABLE);
             return;
         }
         packetsEnd = tablePosition;
@@ -138,22 +146,36 @@ final class Aedat4Header {
             }
             table = DataTable.parse(bb, 0, len);
         } catch (Codec.DecodeException e) {
-            problem(tablePosition, "undecodable " + compression + " data table: " + e.getMessage());
+            problem(tablePosition, "undecodable " + compression + " data table: " + e.getMessage(), RecordingFormatException.Kind.INDEX_UNREADABLE);
         } catch (FbException e) {
-            problem(tablePosition, "corrupt data table: " + e.getMessage());
+            problem(tablePosition, "corrupt data table: " + e.getMessage(), RecordingFormatException.Kind.INDEX_UNREADABLE);
         } catch (IndexOutOfBoundsException | IllegalArgumentException e) {
-            problem(tablePosition, "corrupt data table: an offset points outside it");
+            problem(tablePosition, "corrupt data table: an offset points outside it", RecordingFormatException.Kind.INDEX_UNREADABLE);
         }
     }
 
     private void problem(long at, String msg) {
+        problem(at, msg, RecordingFormatException.Kind.DAMAGED);
+    }
+
+    /**
+     * A table that does not decode where the IOHeader says it starts is INDEX_UNREADABLE: the
+     * packets before it were all read (a file cut inside its table lost no events).
+     */
+    private void problem(long at, String msg, RecordingFormatException.Kind kind) {
         tableProblem = msg;
         tableProblemAt = at;
+        tableProblemKind = kind;
     }
 
     /** Called when the packets are exhausted: a missing or broken table is an error then. */
     void failIfTableBroken(Path path) throws RecordingFormatException {
-        if (tableProblem != null) throw new RecordingFormatException(path, tableProblemAt, tableProblem);
+        if (tableProblem == null) return;
+        switch (tableProblemKind) {
+            case TRUNCATED -> throw RecordingFormatException.truncated(path, tableProblemAt, tableProblem);
+            case INDEX_UNREADABLE -> throw RecordingFormatException.indexUnreadable(path, tableProblemAt, tableProblem);
+            default -> throw new RecordingFormatException(path, tableProblemAt, tableProblem);
+        }
     }
 
     /**

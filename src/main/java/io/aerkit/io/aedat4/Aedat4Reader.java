@@ -6,6 +6,7 @@ import io.aerkit.event.SensorGeometry;
 import io.aerkit.io.AbstractRecordingReader;
 import io.aerkit.io.FileWindow;
 import io.aerkit.io.ReadOptions;
+import io.aerkit.io.RecordingFormatException;
 
 import java.io.IOException;
 import java.nio.ByteOrder;
@@ -137,6 +138,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
                 if (p.error instanceof RuntimeException r) throw r;
                 if (p.error instanceof Error r) throw r;
                 IOException e = p.error instanceof IOException io ? io : new IOException(p.error.getMessage(), p.error);
+                if (e instanceof RecordingFormatException f && endsInsidePacketAt(f.offset())) e = RecordingFormatException.truncated(f);
                 if (chunk.isEmpty()) throw e;
                 failAfterPending(e);
                 return true;
@@ -149,6 +151,19 @@ public final class Aedat4Reader extends AbstractRecordingReader {
             }
             if (!chunk.isEmpty()) return true;
         }
+    }
+
+    /**
+     * True when the file ends inside the packet that starts at {@code at}: in its 8-byte header,
+     * or before the end of the payload its header declares (a possible size). Without a data table
+     * that is a recording cut short; with one the table follows the packets, so it is damage.
+     */
+    private boolean endsInsidePacketAt(long at) throws IOException {
+        long fileSize = window.size();
+        if (header.hasTable() || at < header.firstPacket() || at >= fileSize) return false;
+        if (fileSize - at < 8) return true;
+        int size = window.readAt(at + 4, 4).getInt();
+        return size >= 0 && size <= Codec.MAX_PACKET_BYTES && size > fileSize - at - 8;
     }
 
     private int kindOf(int streamId) {

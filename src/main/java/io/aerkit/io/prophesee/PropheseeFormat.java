@@ -53,7 +53,7 @@ abstract class PropheseeFormat implements FormatProvider {
     static PropheseeHeader completeHeader(Path path, byte[] head) throws RecordingFormatException {
         PropheseeHeader h = header(head);
         if (endsInHeader(path, head, h)) {
-            throw new RecordingFormatException(path, head.length, "truncated: the file ends inside its '%' header (the line at byte "
+            throw RecordingFormatException.truncated(path, head.length, "truncated: the file ends inside its '%' header (the line at byte "
                     + h.cutLineAt() + " has no newline)");
         }
         return h;
@@ -141,7 +141,7 @@ abstract class PropheseeFormat implements FormatProvider {
             PropheseeHeader h = completeHeader(path, head);
             int at = h.length();
             if (at + 2 > head.length) {
-                throw new RecordingFormatException(path, at, "truncated: expected the DAT event type and size bytes after the header");
+                throw RecordingFormatException.truncated(path, at, "truncated: expected the DAT event type and size bytes after the header");
             }
             int type = head[at] & 0xFF;
             int size = head[at + 1] & 0xFF;

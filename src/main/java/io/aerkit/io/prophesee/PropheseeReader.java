@@ -137,7 +137,7 @@ public final class PropheseeReader extends AbstractRecordingReader {
             int left = buf.remaining();
             if (left == 0) return false;
             window.skip(left);
-            throw new RecordingFormatException(path, offset, RecordingFormatException.endsInto(left, wb, format + " " + (wb == 8 ? "record" : "word")));
+            throw RecordingFormatException.truncated(path, offset, RecordingFormatException.endsInto(left, wb, format + " " + (wb == 8 ? "record" : "word")));
         }
         // a checkpoint per MiB: seeks decode at most that much extra, the index stays ~48 bytes/MiB
         if (index.size() == 0 || offset >= index.lastOffset() + CHECKPOINT_SPACING) {

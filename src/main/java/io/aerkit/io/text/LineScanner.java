@@ -38,6 +38,8 @@ public final class LineScanner implements Closeable {
     private int pos;
     /** Fields parsed on the current line (the first has no separator before it). */
     private int fields;
+    /** The current line is the file's last and has no line end: the file may have been cut inside it. */
+    private boolean unterminated;
 
     public LineScanner(Path path) throws IOException {
         this(path, 1 << 20);
@@ -72,6 +74,7 @@ public final class LineScanner implements Closeable {
             for (int i = next; i < fill; i++) {
                 if (buf[i] == '\n') {
                     setLine(next, i, i + 1);
+                    unterminated = false;
                     return true;
                 }
             }
@@ -79,6 +82,7 @@ public final class LineScanner implements Closeable {
             if (eof) {
                 if (next >= fill) return false;
                 setLine(next, fill, fill);
+                unterminated = true;
                 return true;
             }
             refill();
@@ -239,6 +243,10 @@ public final class LineScanner implements Closeable {
         int end = start;
         while (end < lineEnd && buf[end] != ' ' && buf[end] != '\t' && buf[end] != ',') end++;
         String found = end > start ? "'" + new String(buf, start, end - start, StandardCharsets.UTF_8) + "'" : "the end of the line";
+        if (end == start && unterminated) {
+            // fields missing on a last line without a line end: the file was cut inside this line
+            return RecordingFormatException.truncatedAtLine(path, line, fileOffsetOfBuf + lineStart, "expected " + what + ", found " + found);
+        }
         return error("expected " + what + ", found " + found);
     }
 
