@@ -60,16 +60,16 @@ class SimulateCommandTest {
     }
 
     @Test
-    void badSceneAndSettingAreOneLineErrors() {
+    void badSceneAndSettingAreOneLineUsageErrors() {
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();
-        assertEquals(1, run(out, err, "simulate", "spinning-top", "--out", dir.resolve("x.aedat4").toString()));
+        assertEquals(2, run(out, err, "simulate", "spinning-top", "--out", dir.resolve("x.aedat4").toString()));
         assertTrue(err.toString().contains("unknown scene 'spinning-top'") && err.toString().contains("rotating-bar"), err.toString());
         err.getBuffer().setLength(0);
-        assertEquals(1, run(out, err, "simulate", "rotating-bar", "--out", dir.resolve("x.aedat4").toString(), "--set", "speed=3"));
+        assertEquals(2, run(out, err, "simulate", "rotating-bar", "--out", dir.resolve("x.aedat4").toString(), "--set", "speed=3"));
         assertTrue(err.toString().contains("no parameter 'speed'") && err.toString().contains("speedDegPerS"), err.toString());
         err.getBuffer().setLength(0);
-        assertEquals(1, run(out, err, "simulate", "rotating-bar", "--out", dir.resolve("x.aedat4").toString(), "--set", "sim.threshold=-1"));
+        assertEquals(2, run(out, err, "simulate", "rotating-bar", "--out", dir.resolve("x.aedat4").toString(), "--set", "sim.threshold=-1"));
         assertTrue(err.toString().contains("sim.threshold"), err.toString());
     }
 
