@@ -66,6 +66,9 @@ final class RunCommand implements Callable<Integer> {
     @Option(names = "--no-plots", negatable = false, description = "Do not write plots (segment-length histograms and the like) as PNG.")
     boolean noPlots;
 
+    @Option(names = "--strict", description = "A recording cut short (status truncated) fails the run: exit code 1 (default: its complete part is a result, exit 0).")
+    boolean strict;
+
     @Option(names = {"-q", "--quiet"}, description = "No progress output.")
     boolean quiet;
 
@@ -86,6 +89,11 @@ final class RunCommand implements Callable<Integer> {
             listFilters(registry, o);
             return 0;
         }
+        if (chainFile != null && spec.commandLine().getParseResult().hasMatchedOption("--chain")) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "give --chain or --chain-file, not both");
+        }
+        String chainText = chainFile != null ? Files.readString(chainFile) : null;
+        buildChain(registry, chainText); // validates names and settings once, before any work
         List<String> args = new ArrayList<>(inputOptions);
         args.addAll(inputArgs);
         boolean bundled = args.isEmpty();
@@ -96,11 +104,6 @@ final class RunCommand implements Callable<Integer> {
             throw new IllegalArgumentException("no recordings found in " + String.join(" ", args)
                     + (ex.skipped().isEmpty() ? "" : " (" + ex.skipped().size() + " files no reader recognises)"));
         }
-        if (chainFile != null && spec.commandLine().getParseResult().hasMatchedOption("--chain")) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "give --chain or --chain-file, not both");
-        }
-        String chainText = chainFile != null ? Files.readString(chainFile) : null;
-        buildChain(registry, chainText); // validates names and settings once, before any work
         ReadOptions ro = formatOptions.apply(new ReadOptions(packetEvents, packetUs));
         Replay.Extras extras = new Replay.Extras(renderAt, renderWindowUs, 3, !noPlots);
         // one recording named directly writes straight into --out; directories, globs and lists get a folder per input
@@ -115,21 +118,29 @@ final class RunCommand implements Callable<Integer> {
             BatchRunner.Outcome oc = outcomes.get(0);
             if (oc.status().equals("failed")) throw new IOException(oc.error());
             if (oc.status().startsWith("skipped")) {
-                o.println(oc.input().path() + ": skipped, output complete in " + oc.outDir());
-                return oc.status().equals("skipped") ? 0 : 1;
+                o.println(oc.input().path() + ": skipped, output complete in " + oc.outDir()
+                        + (oc.status().equals("skipped-truncated") ? " (the recording is truncated)" : ""));
+                return oc.status().equals("skipped") || oc.status().equals("skipped-truncated") && !strict ? 0 : 1;
             }
             printSummary(oc.summary(), o);
             if (bundled) scoreBundled(o);
+            if (oc.status().equals("truncated") && strict) {
+                spec.commandLine().getErr().println("aerkit run: " + oc.input().path() + " is truncated (--strict)");
+                return 1;
+            }
             return 0;
         }
-        return BatchReport.write(outcomes, ex.skipped(), out, o, n);
+        return BatchReport.write(outcomes, ex.skipped(), out, o, n, strict);
     }
 
-    /** The chain from --chain-file (then --set) when given, else from --chain and --set. */
+    /**
+     * The chain from --chain-file (then --set) when given, else from --chain and --set. A bad
+     * --chain or --set is bad usage (exit 2); a bad chain file is a bad file (exit 1).
+     */
     private FilterChain buildChain(FilterRegistry registry, String chainText) {
-        if (chainText == null) return registry.chain(chain, settings);
+        if (chainText == null) return UsageException.check(() -> registry.chain(chain, settings));
         FilterChain fc = ChainFile.parse(chainText, chainFile.toString(), registry);
-        for (String s : settings) FilterRegistry.applySetting(fc, s);
+        for (String s : settings) UsageException.check(() -> FilterRegistry.applySetting(fc, s));
         return fc;
     }
 
@@ -156,6 +167,10 @@ final class RunCommand implements Callable<Integer> {
         }
         Map<String, Object> outs = (Map<String, Object>) s.get("outputs");
         o.println("  wrote summary.json" + (outs.isEmpty() ? "" : ", " + String.join(", ", outs.keySet())));
+        if (s.get("truncation") instanceof Map<?, ?> t) {
+            o.printf(Locale.ROOT, "  %s; the results cover the %,d events before it%n", Replay.truncationText(t), (Long) t.get("events_read"));
+        }
+        if (s.get("note") != null) o.println("  note: " + s.get("note"));
     }
 
     /**
