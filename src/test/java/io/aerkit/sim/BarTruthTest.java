@@ -26,6 +26,17 @@ class BarTruthTest {
     }
 
     @Test
+    void rotatingBarEdgesMatchTruthAtOtherSpeedsAndStartAngles() {
+        for (String[] v : new String[][] {{"91.7", "13"}, {"-203.3", "-71.9"}, {"719.1", "45"}}) {
+            Scene s = Scenes.create("rotating-bar");
+            s.parameters().set("speedDegPerS", v[0]);
+            s.parameters().set("startAngleDeg", v[1]);
+            s.prepare(G, 1);
+            check(s, 1.0, 0.1, 0, 1);
+        }
+    }
+
+    @Test
     void translatingBarsEdgesMatchTruth() {
         Scene s = Scenes.create("translating-bars");
         s.parameters().set("directionDeg", "80");
@@ -33,6 +44,19 @@ class BarTruthTest {
         s.parameters().set("startPx", "-40");
         s.prepare(G, 1);
         check(s, 1.0, 0.1, 0, 5);
+    }
+
+    @Test
+    void translatingBarsEdgesMatchTruthAtOtherAngles() {
+        for (String[] v : new String[][] {{"33", "57.3"}, {"-120", "29"}, {"171", "-83.5"}}) {
+            Scene s = Scenes.create("translating-bars");
+            s.parameters().set("directionDeg", v[0]);
+            s.parameters().set("barAngleDeg", v[1]);
+            s.parameters().set("speedPxPerS", "137.1");
+            s.parameters().set("startPx", "-40");
+            s.prepare(G, 1);
+            check(s, 1.0, 0.1, 0, 5);
+        }
     }
 
     /** Checks edges with ids a and b at 40 instants, on the pixel lines crossing their middle part. */
@@ -82,7 +106,10 @@ class BarTruthTest {
             }
         }
         assertTrue(lines > 400, "enough pixel lines were checked: " + lines);
-        assertEquals(0, worstArea, 0.002, "coverage-area edge position vs truth (px)");
+        // float pixels: the sum of ~8 coverages is exact to a few float ulps (worst measured 1.9e-7 px
+        // over the eight configurations here); 1e-6 leaves a margin and still fails on any real error
+        assertEquals(0, worstArea, 1e-6, "coverage-area edge position vs truth (px), " + s.name() + " " + s.parameters().values());
+        // the 50 % level of a linear interpolation between pixel values is only an estimate (worst 0.086 px)
         assertEquals(0, worstHalf, 0.1, "50 % crossing vs truth (px)");
     }
 
