@@ -1,0 +1,120 @@
+package io.aerkit.eval;
+
+import io.aerkit.event.Batch;
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.lines.ElisedFilter;
+import io.aerkit.lines.RegionSnapshot;
+import io.aerkit.lines.SegmentSnapshot;
+import io.aerkit.lines.SupportRegionsFilter;
+import io.aerkit.sim.EdgeTruth;
+import io.aerkit.sim.Scene;
+import io.aerkit.sim.Scenes;
+import io.aerkit.sim.Simulator;
+import io.aerkit.sim.TrueSegment;
+import org.junit.jupiter.api.Test;
+
+import java.util.ArrayList;
+import java.util.List;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+/**
+ * The figures docs/elised.md states, asserted at the values it prints (with a small margin for
+ * other JVMs and CPUs, whose {@code Math} functions may differ in the last bit): the speed
+ * independence of the segment lengths, and that every region {@code support-regions} publishes on
+ * the translating bars lies on a true edge.
+ */
+class ElisedDocFiguresTest {
+    /** Generator events of a scene with default simulator parameters, no frames or IMU. */
+    private static Simulator events(Scene scene, long durationUs) {
+        Simulator sim = new Simulator(scene);
+        sim.parameters().set("frameRateHz", "0");
+        sim.parameters().set("imuRateHz", "0");
+        sim.start(null, durationUs);
+        return sim;
+    }
+
+    @Test
+    void segmentLengthsAtTwiceAndFourTimesTheSpeedAreTheFiguresInTheDoc() {
+        double[] speeds = {360, 720, 1440};
+        SegmentLengthHistogram[] h = new SegmentLengthHistogram[3];
+        for (int k = 0; k < 3; k++) {
+            // the same stretch of the rotation, 40° to 72°: scored from 110 ms to 200 ms at 360 °/s
+            double scale = 360 / speeds[k];
+            long skipUs = (long) (110_000 * scale);
+            Scene scene = Scenes.create("rotating-bar");
+            scene.parameters().set("speedDegPerS", Double.toString(speeds[k]));
+            Simulator sim = events(scene, (long) (200_000 * scale));
+            ElisedFilter f = new ElisedFilter();
+            f.initialize(sim.geometry());
+            SegmentLengthHistogram hk = new SegmentLengthHistogram(5, 200);
+            f.results().subscribe(SegmentSnapshot.KIND, s -> { if (s.timeUs() >= skipUs) hk.add(s); });
+            Batch b = new Batch();
+            while (sim.next(b)) f.filterPacket(b.events());
+            h[k] = hk;
+            assertTrue(hk.total() > 30, speeds[k] + " °/s: segments " + hk.total());
+        }
+        String m = String.format("TV distance (5 px bins) 1x-2x %.3f, 1x-4x %.3f; lengths %.1f±%.1f, %.1f±%.1f, %.1f±%.1f px; segments %d, %d, %d",
+                h[0].distance(h[1]), h[0].distance(h[2]), h[0].meanPx(), h[0].sdPx(), h[1].meanPx(), h[1].sdPx(),
+                h[2].meanPx(), h[2].sdPx(), h[0].total(), h[1].total(), h[2].total());
+        System.out.println(m);
+        // docs/elised.md: 133.6 ± 1.3, 133.0 ± 1.3, 132.7 ± 1.1 px; TV 0.03 (2×) and 0.10 (4×)
+        double[] mean = {133.6, 133.0, 132.7};
+        double[] sd = {1.3, 1.3, 1.1};
+        for (int k = 0; k < 3; k++) {
+            assertEquals(mean[k], h[k].meanPx(), 0.1, m);
+            assertEquals(sd[k], h[k].sdPx(), 0.1, m);
+        }
+        // one of the 44 segments at 4× moving to the next bin changes a distance by up to 0.023
+        assertEquals(0.033, h[0].distance(h[1]), 0.025, m);
+        assertEquals(0.099, h[0].distance(h[2]), 0.025, m);
+    }
+
+    @Test
+    void everyPublishedSupportRegionLiesOnATrueEdge() {
+        Scene scene = Scenes.create("translating-bars");
+        scene.parameters().set("speedPxPerS", "400");
+        Simulator sim = events(scene, 150_000);
+        SensorGeometry g = sim.geometry();
+        EventPacket all = new EventPacket(1 << 16);
+        Batch b = new Batch();
+        while (sim.next(b)) all.addAll(b.events());
+        SupportRegionsFilter f = new SupportRegionsFilter();
+        f.initialize(g);
+        List<RegionSnapshot> snaps = new ArrayList<>();
+        f.results().subscribe(RegionSnapshot.KIND, snaps::add);
+        f.filterPacket(all);
+        EdgeTruth truth = (EdgeTruth) scene;
+        int regions = 0, scoredSnapshots = 0, longRegions = 0;
+        for (RegionSnapshot r : snaps) {
+            if (r.timeUs() < 20_000) continue;
+            scoredSnapshots++;
+            for (int i = 0; i < r.size(); i++) {
+                regions++;
+                double x = r.cx(i) - 0.5, y = r.cy(i) - 0.5; // the truth has pixel centres at integers
+                TrueSegment best = null;
+                double bestD = Double.MAX_VALUE;
+                for (TrueSegment e : truth.edgesAt(r.timeUs())) {
+                    double d = e.distanceToSegment(x, y);
+                    if (d < bestD) { bestD = d; best = e; }
+                }
+                double da = Math.abs(r.angleDeg(i) - best.orientationDeg()) % 180;
+                da = Math.min(da, 180 - da);
+                String where = "region " + r.id(i) + " at " + r.timeUs() + " µs";
+                assertTrue(bestD <= 4, where + ": centroid " + bestD + " px from the nearest true edge");
+                assertTrue(da <= 5, where + ": orientation " + da + "° from its edge's");
+                if (best.length() > 100) {
+                    longRegions++;
+                    assertEquals(best.length(), r.lengthPx(i), 0.1 * best.length(), where + ": length on a 130 px edge");
+                }
+            }
+        }
+        System.out.printf("support-regions: %d regions in %d snapshots from 20 ms, %d on the long edges%n",
+                regions, scoredSnapshots, longRegions);
+        // docs/elised.md: 104 regions in 26 snapshots, 52 on the long edges (more than 80 and 40 asserted)
+        assertTrue(regions > 80, "regions published: " + regions);
+        assertTrue(longRegions > 40, "regions on the long edges: " + longRegions);
+    }
+}
