@@ -11,7 +11,7 @@ list), also prints a histogram of how often its instructions ran per event, whic
 path every event takes from the rarer ones. When valgrind ran with --branch-sim=yes, also prints
 each method's mispredicted conditional branches per event (callgrind's simple predictor, far
 worse than the CPU's: a pointer to the data-dependent branches, not a count of the real ones).
-See docs/performance.md (ELiSeD, sixth and seventh looks).
+See docs/performance-history.md (ELiSeD, sixth and seventh looks) and the recipe in docs/performance.md.
 """
 import bisect
 import collections

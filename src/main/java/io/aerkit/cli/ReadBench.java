@@ -31,7 +31,7 @@ final class ReadBench implements Callable<Integer> {
     /**
      * Warm-up by time as well as by count: the JIT compiles a reader's paths over its first several
      * reads of a file, and a 10 M-event file, read in about 50 ms, was still at 130–220 M events/s
-     * on its fourth and fifth reads and at 230–300 from about the eighth on (docs/performance.md).
+     * on its fourth and fifth reads and at 230–300 from about the eighth on (docs/performance-history.md, "Warm-up by time").
      */
     @Option(names = "--warmup-seconds", defaultValue = "2", description = "Warm up for at least this long too (default: ${DEFAULT-VALUE} s).")
     double warmupSeconds;
