@@ -4,6 +4,8 @@ import io.aerkit.event.Batch;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.lines.ElisedFilter;
+import io.aerkit.lines.OrientationField;
+import io.aerkit.lines.OrientationFilter;
 import io.aerkit.lines.RegionSnapshot;
 import io.aerkit.lines.SegmentSnapshot;
 import io.aerkit.lines.SupportRegionsFilter;
@@ -15,7 +17,10 @@ import io.aerkit.sim.TrueSegment;
 import org.junit.jupiter.api.Test;
 
 import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.HashSet;
 import java.util.List;
+import java.util.Set;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -23,8 +28,10 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 /**
  * The figures docs/elised.md states, asserted at the values it prints (with a small margin for
  * other JVMs and CPUs, whose {@code Math} functions may differ in the last bit): the speed
- * independence of the segment lengths, and that every region {@code support-regions} publishes on
- * the translating bars lies on a true edge.
+ * independence of the segment lengths, the {@code orientation} filter's accuracy and band pass,
+ * and that every region {@code support-regions} publishes on the translating bars lies on a true
+ * edge. The scoring follows {@code io.aerkit.lines.OrientationFilterTest} and
+ * {@code SupportRegionsFilterTest}, which assert looser bounds on the same streams.
  */
 class ElisedDocFiguresTest {
     /** Generator events of a scene with default simulator parameters, no frames or IMU. */
@@ -116,5 +123,115 @@ class ElisedDocFiguresTest {
         // docs/elised.md: 104 regions in 26 snapshots, 52 on the long edges (more than 80 and 40 asserted)
         assertTrue(regions > 80, "regions published: " + regions);
         assertTrue(longRegions > 40, "regions on the long edges: " + longRegions);
+    }
+    /** The doc's orientation stream: two horizontal bars translating at 400 px/s towards 60°, 150 ms. */
+    private static Simulator orientationScene(Scene[] scene) {
+        scene[0] = Scenes.create("translating-bars");
+        scene[0].parameters().set("speedPxPerS", "400");
+        scene[0].parameters().set("directionDeg", "60");
+        return events(scene[0], 150_000);
+    }
+
+    private static EventPacket all(Simulator sim) {
+        EventPacket all = new EventPacket(1 << 16);
+        Batch b = new Batch();
+        while (sim.next(b)) all.addAll(b.events());
+        return all;
+    }
+
+    /** The true edge within 1 px of (x, y) and at least 3 px from its ends, or null. */
+    private static TrueSegment edgeOf(EdgeTruth truth, double tUs, int x, int y) {
+        TrueSegment best = null;
+        double bestD = 1.0;
+        for (TrueSegment e : truth.edgesAt(tUs)) {
+            double d = e.distanceToSegment(x, y);
+            if (d > bestD) continue;
+            if (Math.hypot(x - e.x0(), y - e.y0()) < 3 || Math.hypot(x - e.x1(), y - e.y1()) < 3) continue;
+            best = e;
+            bestD = d;
+        }
+        return best;
+    }
+
+    private static double angleDiff(double a, double b) {
+        double d = Math.abs(a - b) % 180;
+        return Math.min(d, 180 - d);
+    }
+
+    @Test
+    void orientationFieldErrorsAreTheFiguresInTheDoc() {
+        Scene[] scene = new Scene[1];
+        Simulator sim = orientationScene(scene);
+        EventPacket all = all(sim);
+        EdgeTruth truth = (EdgeTruth) scene[0];
+        OrientationFilter f = new OrientationFilter();
+        f.parameters().set("toleranceDeg", "90");
+        f.parameters().set("snapshotUs", "5000");
+        f.initialize(sim.geometry());
+        List<OrientationField> fields = new ArrayList<>();
+        f.results().subscribe(OrientationField.KIND, fields::add);
+        f.filterPacket(all);
+        List<Double> errH = new ArrayList<>(), errV = new ArrayList<>();
+        for (OrientationField fld : fields) {
+            for (int i = 0; i < fld.size(); i++) {
+                if (fld.eventUs(i) < 20_000) continue;
+                TrueSegment e = edgeOf(truth, fld.eventUs(i), fld.x(i), fld.y(i));
+                if (e == null) continue;
+                (angleDiff(e.orientationDeg(), 0) < 1 ? errH : errV).add(angleDiff(fld.angleDeg(i), e.orientationDeg()));
+            }
+        }
+        // docs/elised.md: 24,236 horizontal-edge rows, median 1.00°, 98.3 % within 10°; 407 vertical-end rows, 0.55°, 94.6 %
+        double[][] want = {{24_236, 1.00, 98.3}, {407, 0.55, 94.6}};
+        List<List<Double>> got = List.of(errH, errV);
+        for (int k = 0; k < 2; k++) {
+            double[] e = got.get(k).stream().mapToDouble(Double::doubleValue).sorted().toArray();
+            double median = e[e.length / 2];
+            double within10 = 100.0 * Arrays.stream(e).filter(v -> v <= 10).count() / e.length;
+            String m = String.format("%s: %d rows, median %.2f°, %.1f %% within 10°", k == 0 ? "horizontal" : "vertical",
+                    e.length, median, within10);
+            System.out.println("orientation field " + m);
+            assertEquals(want[k][0], e.length, 0.01 * want[k][0], m);
+            assertEquals(want[k][1], median, 0.01, m);
+            assertEquals(want[k][2], within10, 0.1, m);
+        }
+    }
+
+    @Test
+    void orientationBandPassFractionsAreTheFiguresInTheDoc() {
+        Scene[] scene = new Scene[1];
+        Simulator sim = orientationScene(scene);
+        EventPacket all = all(sim);
+        EdgeTruth truth = (EdgeTruth) scene[0];
+        // docs/elised.md: 0° ± 20° passes 98.6 % of 185,810 horizontal-edge events and 0.0 % of 4,616
+        // vertical ones; 90° ± 20° passes 99.7 % of the vertical ones and 0.1 % of the horizontal ones
+        double[][] want = {{0, 185_810, 98.6, 4_616, 0.0}, {90, 4_616, 99.7, 185_810, 0.1}};
+        for (double[] w : want) {
+            OrientationFilter f = new OrientationFilter();
+            f.parameters().set("centerDeg", Double.toString(w[0]));
+            f.parameters().set("toleranceDeg", "20");
+            f.initialize(sim.geometry());
+            EventPacket out = f.filterPacket(all);
+            Set<String> passed = new HashSet<>();
+            for (int i = out.offset(); i < out.offset() + out.size(); i++) {
+                passed.add(out.timestamps()[i] + ":" + out.xs()[i] + ":" + out.ys()[i] + ":" + out.polarities()[i]);
+            }
+            int in = 0, inPassed = 0, outBand = 0, outPassed = 0;
+            for (int i = all.offset(); i < all.offset() + all.size(); i++) {
+                long t = all.timestamps()[i];
+                if (t < 20_000) continue;
+                TrueSegment e = edgeOf(truth, t, all.xs()[i], all.ys()[i]);
+                if (e == null) continue;
+                boolean p = passed.contains(t + ":" + all.xs()[i] + ":" + all.ys()[i] + ":" + all.polarities()[i]);
+                if (angleDiff(e.orientationDeg(), w[0]) < 1) { in++; if (p) inPassed++; }
+                else if (angleDiff(e.orientationDeg(), w[0]) > 89) { outBand++; if (p) outPassed++; }
+            }
+            String m = String.format("band %.0f° ± 20°: %d in band, %.1f %% passed; %d out of band, %.1f %% passed",
+                    w[0], in, 100.0 * inPassed / in, outBand, 100.0 * outPassed / outBand);
+            System.out.println("orientation " + m);
+            assertEquals(w[1], in, 0.01 * w[1], m);
+            assertEquals(w[2], 100.0 * inPassed / in, 0.1, m);
+            assertEquals(w[3], outBand, 0.01 * w[3], m);
+            assertEquals(w[4], 100.0 * outPassed / outBand, 0.1, m);
+        }
     }
 }
