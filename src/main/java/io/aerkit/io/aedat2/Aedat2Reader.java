@@ -24,7 +24,8 @@ import java.nio.file.Path;
  * docs/formats.md "AEDAT 1.0 and 2.0").
  *
  * <p>Timestamps: the 32-bit counter is unwrapped to 64 bits (a backward step of more than 2³¹ µs is
- * a wrap), then aerkit's header offset is added. Each stream keeps time order: a record earlier
+ * a wrap; in files aerkit wrote, whose records may step back across streams, a forward step of
+ * more than 2³¹ µs is a step back across a wrap), then aerkit's header offset is added. Each stream keeps time order: a record earlier
  * than the last kept one of its stream is counted ({@code out_of_order}, ...) and dropped, as are
  * addresses outside the sensor ({@code outside_sensor}). Seeking uses an index of the fixed-size
  * chunks the first pass decoded (file offset and decoder state at each chunk start).
@@ -47,6 +48,8 @@ public final class Aedat2Reader extends AbstractRecordingReader {
     private final int onValue;
     private final int chunkRecords;
     private final boolean aerkitCodes;
+    /** Files aerkit wrote: a forward step of more than 2³¹ µs is a step back across a wrap. */
+    private final boolean nearest;
     /** Created at the first APS sample: DVS-only files do not pay for the frame buffers. */
     private ApsFrameAssembler aps;
     private final ImuAssembler imu = new ImuAssembler();
@@ -98,6 +101,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         onValue = opt.onValue(chip);
         chunkRecords = (WINDOW / 2) / recordBytes;
         aerkitCodes = header.byAerkit();
+        nearest = header.byAerkit();
         index.reset(header.bytes(), 0, -1, Long.MIN_VALUE, Long.MIN_VALUE, Long.MIN_VALUE, Long.MIN_VALUE);
         countedUpTo = header.bytes();
     }
@@ -196,7 +200,11 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         for (int r = 0; r < n; r++, p += rb) {
             int addr = wide ? (int) INT_BE.get(a, p) : ((short) SHORT_BE.get(a, p)) & 0xFFFF;
             long u = ((int) INT_BE.get(a, p + rb - 4)) & 0xFFFFFFFFL;
-            if (u < last && last - u > HALF) wr += 1L << 32;
+            if (u < last) {
+                if (last - u > HALF) wr += 1L << 32;
+            } else if (nearest && last >= 0 && u - last > HALF) {
+                wr -= 1L << 32;
+            }
             last = u;
             long t = wr + u + offset;
             if ((addr & special) != 0) {
@@ -241,7 +249,11 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         for (int r = 0; r < n; r++, p += 8) {
             int addr = (int) INT_BE.get(a, p);
             long u = ((int) INT_BE.get(a, p + 4)) & 0xFFFFFFFFL;
-            if (u < last && last - u > HALF) wr += 1L << 32;
+            if (u < last) {
+                if (last - u > HALF) wr += 1L << 32;
+            } else if (nearest && last >= 0 && u - last > HALF) {
+                wr -= 1L << 32;
+            }
             last = u;
             long t = wr + u + offset;
             int rx = (addr >>> 12) & 1023;

@@ -22,16 +22,21 @@ import java.util.List;
 /**
  * Writes AEDAT 2.0 in the DVS128 layout (128×128 sensors) or the DAVIS layout (any other size up
  * to 1024×512; DAVIS240 and DAVIS346 headers name those chips, other sizes add
- * {@code # aerkit-SensorSize:}). Records are merged in time order across streams.
+ * {@code # aerkit-SensorSize:}). Records of one batch are merged in time order across streams.
  *
- * <p>Lossless for 64-bit time: the first timestamp t0 goes into {@code # aerkit-TimestampOffsetUs:}
- * and records store the low 32 bits of t − t0, which aerkit's reader unwraps and adds t0 back to;
- * this needs consecutive records less than 2³¹ µs (35 min) apart, else {@link #write} throws.
+ * <p>Lossless for 64-bit time: the earliest timestamp of the first batch, t0, goes into
+ * {@code # aerkit-TimestampOffsetUs:} and records store the low 32 bits of t − t0 (two's complement
+ * when t < t0), which aerkit's reader unwraps and adds t0 back to. Records are merged in time order
+ * within a batch; a later batch may hold records earlier than ones already written (AEDAT 4.0 files
+ * store each stream in order, and a DAVIS recording's first IMU samples and frame often come in
+ * packets after events that are later than them), so the reader of files with the offset line unwraps
+ * each step to the nearest alias, forward or back: this needs consecutive records less than 2³¹ µs
+ * (35 min) apart, else {@link #write} throws.
  * Triggers of every AEDAT4 type survive (DVS128: special address 0x8000 | (type+1); DAVIS:
  * 0x402/0x403/0x404 for falling/rising/pulse as jAER, 0x410 + type for the rest). The DAVIS layout
  * also carries IMU samples (quantised to jAER's int16 scales) and 1-channel full-sensor frames
  * (quantised to 10 bits: reset 1023 at exposure start, signal 1023 − value at exposure end).
- * What the layout cannot hold is counted in {@link #skipped()}.
+ * What the layout cannot hold (also the magnetometer) is counted in {@link #skipped()}.
  */
 public final class Aedat2Writer implements RecordingWriter {
     private static final long HALF = 1L << 31;
@@ -47,7 +52,8 @@ public final class Aedat2Writer implements RecordingWriter {
     private final DropCounts skipped = new DropCounts();
     private boolean headerDone;
     private long t0;
-    private long lastRel = Long.MIN_VALUE;
+    /** t − t0 of the last record written. */
+    private long prevRel = Long.MIN_VALUE;
 
     /** @param layout DVS128 or a DAVIS layout; null chooses by the sensor size (or the options' chip) */
     public Aedat2Writer(Path path, WriteOptions options, Aedat2Options opt, JaerChip layout) throws IOException {
@@ -131,11 +137,14 @@ public final class Aedat2Writer implements RecordingWriter {
 
     private void record(int addr, long t) throws IOException {
         long rel = t - t0;
-        if (rel < 0) throw new IOException(path + ": timestamp " + t + " is before the file's first timestamp " + t0);
-        if (lastRel != Long.MIN_VALUE && rel - lastRel >= HALF) {
-            throw new IOException(path + ": a gap of " + (rel - lastRel) + " µs between records exceeds the 2^31 µs AEDAT 2.0 can unwrap");
+        // the reader unwraps each step to the nearest of its 2^32 aliases, so every step, forward or
+        // back (a frame or IMU sample of a later batch can be earlier than events already written),
+        // must stay under 2^31 µs
+        if (prevRel != Long.MIN_VALUE && Math.abs(rel - prevRel) >= HALF) {
+            throw new IOException(path + ": timestamp " + t + " is " + Math.abs(rel - prevRel) + " µs " + (rel > prevRel ? "after" : "before")
+                    + " the previous record (" + (prevRel + t0) + "); AEDAT 2.0's 32-bit timestamps can unwrap steps of less than 2^31 µs only");
         }
-        lastRel = Math.max(lastRel, rel);
+        prevRel = rel;
         if (out.remaining() < 8) flush();
         out.putInt(addr);
         out.putInt((int) rel);
@@ -189,6 +198,7 @@ public final class Aedat2Writer implements RecordingWriter {
             q(im.temperature(i) - ImuAssembler.TEMP_OFFSET_C, ImuAssembler.TEMP_LSB_PER_C),
             q(im.gx(i), -ImuAssembler.GYRO_LSB_PER_DPS), q(im.gy(i), ImuAssembler.GYRO_LSB_PER_DPS), q(im.gz(i), -ImuAssembler.GYRO_LSB_PER_DPS)};
         for (int c = 0; c < 7; c++) record(0x80000C00 | (c << 28) | ((raw[c] & 0xFFFF) << 12), t);
+        if (!Float.isNaN(im.mx(i))) skipped.increment("imu_magnetometer");
     }
 
     /** The reset reads (at exposure start) or the signal reads (at exposure end) of a frame. */

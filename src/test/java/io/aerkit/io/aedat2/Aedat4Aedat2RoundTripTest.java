@@ -32,13 +32,15 @@ class Aedat4Aedat2RoundTripTest {
     static Batch all(RecordingReader r) throws IOException {
         Batch acc = new Batch();
         Batch b = new Batch();
-        while (r.read(b)) {
-            acc.events().addAll(b.events());
-            acc.frames().addAll(b.frames());
-            acc.imu().addAll(b.imu());
-            acc.triggers().addAll(b.triggers());
-        }
+        while (r.read(b)) append(acc, b);
         return acc;
+    }
+
+    static void append(Batch acc, Batch b) {
+        acc.events().addAll(b.events());
+        acc.frames().addAll(b.frames());
+        acc.imu().addAll(b.imu());
+        acc.triggers().addAll(b.triggers());
     }
 
     static void copy(RecordingReader r, io.aerkit.io.RecordingWriter w) throws IOException {
