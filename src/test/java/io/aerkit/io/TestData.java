@@ -2,6 +2,8 @@ package io.aerkit.io;
 
 import io.aerkit.event.Batch;
 import io.aerkit.event.EventPacket;
+import net.jqwik.api.lifecycle.LifecycleContext;
+import net.jqwik.api.lifecycle.SkipExecutionHook;
 import org.junit.jupiter.api.Assumptions;
 
 import java.io.IOException;
@@ -52,5 +54,17 @@ public final class TestData {
         Batch b = new Batch();
         while (r.read(b)) all.addAll(b.events());
         return all;
+    }
+
+    /**
+     * jqwik's way to skip a property (not each of its tries, which jqwik would count as
+     * rejections) when ../shared/data is absent, with the reason reported as JUnit's assumptions
+     * report theirs: {@code @AddLifecycleHook(TestData.SkipWithoutSharedData.class)}.
+     */
+    public static final class SkipWithoutSharedData implements SkipExecutionHook {
+        @Override
+        public SkipResult shouldBeSkipped(LifecycleContext context) {
+            return Files.isDirectory(ROOT) ? SkipResult.doNotSkip() : SkipResult.skip("skipped: ../shared/data is absent");
+        }
     }
 }

@@ -30,6 +30,8 @@ final class Aedat4Header {
     private DataTable table;
     private String tableProblem;
     private long tableProblemAt;
+    /** The exception behind {@link #tableProblem}, kept as the error's cause; may be null. */
+    private Throwable tableProblemCause;
 
     Compression compression() { return compression; }
     Map<Integer, StreamInfo> streams() { return streams; }
@@ -96,12 +98,12 @@ final class Aedat4Header {
         } catch (FbException e) {
             throw new RecordingFormatException(path, hdrStart + e.at, "corrupt IOHeader: " + e.getMessage());
         } catch (IndexOutOfBoundsException | IllegalArgumentException e) {
-            throw new RecordingFormatException(path, hdrStart, "corrupt IOHeader: an offset points outside its " + len + " bytes");
+            throw new RecordingFormatException(path, hdrStart, "corrupt IOHeader: an offset points outside its " + len + " bytes", e);
         }
         try {
             h.streams = StreamInfo.parse(xml);
         } catch (IllegalArgumentException e) {
-            throw new RecordingFormatException(path, hdrStart, "corrupt IOHeader: " + e.getMessage());
+            throw new RecordingFormatException(path, hdrStart, "corrupt IOHeader: " + e.getMessage(), e);
         }
         h.geometry = geometryOf(h.streams);
         h.firstPacket = hdrStart + len;
@@ -143,6 +145,7 @@ final class Aedat4Header {
             problem(tablePosition, "corrupt data table: " + e.getMessage());
         } catch (IndexOutOfBoundsException | IllegalArgumentException e) {
             problem(tablePosition, "corrupt data table: an offset points outside it");
+            tableProblemCause = e;
         }
     }
 
@@ -153,7 +156,7 @@ final class Aedat4Header {
 
     /** Called when the packets are exhausted: a missing or broken table is an error then. */
     void failIfTableBroken(Path path) throws RecordingFormatException {
-        if (tableProblem != null) throw new RecordingFormatException(path, tableProblemAt, tableProblem);
+        if (tableProblem != null) throw new RecordingFormatException(path, tableProblemAt, tableProblem, tableProblemCause);
     }
 
     /**

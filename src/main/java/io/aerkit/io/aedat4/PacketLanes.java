@@ -407,9 +407,10 @@ final class PacketLanes implements AutoCloseable {
                     default -> decoder.triggers(bb, 0, len, into.triggers());
                 }
             } catch (FbException e) {
-                throw corrupt(at, e.at, e.getMessage());
+                throw corrupt(at, e.at, e.getMessage(), null);
             } catch (IndexOutOfBoundsException | IllegalArgumentException e) {
-                throw corrupt(at, 0, "offset outside the packet (" + e.getMessage() + ")");
+                // kept as the cause: the fuzz tests check that only flatbuffers-java threw it
+                throw corrupt(at, 0, "offset outside the packet (" + e.getMessage() + ")", e);
             }
         }
 
@@ -430,10 +431,10 @@ final class PacketLanes implements AutoCloseable {
         return new RecordingFormatException(path, part.offsets[0], "the file changed while it was read (" + e.getMessage() + ")");
     }
 
-    private RecordingFormatException corrupt(long at, int inner, String msg) {
+    private RecordingFormatException corrupt(long at, int inner, String msg, Throwable cause) {
         boolean plain = compression == Compression.NONE;
         String where = plain ? "" : " (offset " + inner + " after decompression)";
-        return new RecordingFormatException(path, plain ? at + 8 + inner : at, "corrupt packet FlatBuffer at byte " + at + where + ": " + msg);
+        return new RecordingFormatException(path, plain ? at + 8 + inner : at, "corrupt packet FlatBuffer at byte " + at + where + ": " + msg, cause);
     }
 
     private void run() {

@@ -2,9 +2,11 @@ package io.aerkit.io.aedat2;
 
 import io.aerkit.event.Batch;
 import io.aerkit.event.SensorGeometry;
+import io.aerkit.io.FuzzOracle;
 import io.aerkit.io.ReadOptions;
 import io.aerkit.io.RecordingFormatException;
 import io.aerkit.io.RecordingReader;
+import io.aerkit.io.TestData;
 import io.aerkit.io.WriteOptions;
 import io.aerkit.io.aedat3.Aedat3Fixtures;
 import net.jqwik.api.Arbitraries;
@@ -12,6 +14,7 @@ import net.jqwik.api.Arbitrary;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.Provide;
+import net.jqwik.api.lifecycle.AddLifecycleHook;
 import net.jqwik.api.lifecycle.AfterContainer;
 import net.jqwik.api.lifecycle.BeforeContainer;
 
@@ -27,26 +30,30 @@ import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /**
- * Mutated AEDAT 1.0/2.0/3.1 files (real jAER files when ../shared/data is present, and files built
- * by the tests): the readers may only throw {@link RecordingFormatException}, must finish quickly
- * and must allocate a bounded amount whatever the size fields say.
+ * Mutated AEDAT 1.0/2.0/3.1 files (real jAER files when ../shared/data is present, else that
+ * property is reported skipped; and files built by the tests): the readers may only throw a
+ * {@link RecordingFormatException} naming the file and hiding no bug of aerkit's own decoding
+ * ({@link FuzzOracle}), must finish quickly and must allocate a bounded amount (on the reading
+ * thread, the only one these readers use) whatever the size fields say.
  */
 class LegacyFuzzTest {
     private static final long MAX_ALLOCATED = 256L << 20;
-    private static byte[][] seeds;
+    /** Seeds built by the tests (always there), and the real jAER files (when ../shared/data is). */
+    private static byte[][] built, real;
     /** Per seed: offsets of the int32 fields a structure-aware mutation targets. */
-    private static int[][] hot;
+    private static int[][] builtHot, realHot;
     private static Path tmp;
 
     @BeforeContainer
     static void seeds() throws IOException {
         tmp = Files.createTempDirectory("aerkit-fuzz");
-        java.util.List<byte[]> l = new java.util.ArrayList<>();
-        Path real = Path.of("../shared/data/real");
-        if (Files.isDirectory(real)) {
-            l.add(Arrays.copyOf(Files.readAllBytes(real.resolve("dvs128_moving_dark_box_aedat2.aedat")), 40_000));
-            l.add(Arrays.copyOf(Files.readAllBytes(real.resolve("dvs128_grasp_2007_aedat1.dat")), 30_000));
-            l.add(Files.readAllBytes(real.resolve("mibblez_dvs128_aedat2_header_only.aedat")));
+        Path dir = TestData.ROOT.resolve("real");
+        if (Files.isDirectory(dir)) {
+            real = new byte[][]{
+                Arrays.copyOf(Files.readAllBytes(dir.resolve("dvs128_moving_dark_box_aedat2.aedat")), 40_000),
+                Arrays.copyOf(Files.readAllBytes(dir.resolve("dvs128_grasp_2007_aedat1.dat")), 30_000),
+                Files.readAllBytes(dir.resolve("mibblez_dvs128_aedat2_header_only.aedat"))};
+            realHot = hotOffsets(real);
         }
         Path davis = tmp.resolve("davis.aedat");
         try (Aedat2Writer w = new Aedat2Writer(davis, WriteOptions.of(SensorGeometry.of(32, 24)), Aedat2Options.DEFAULT, JaerChip.DAVIS346)) {
@@ -58,11 +65,14 @@ class LegacyFuzzTest {
             b.triggers().add(40, 1);
             w.write(b);
         }
-        l.add(Files.readAllBytes(davis));
-        l.add(Aedat3Fixtures.sample(64, 48));
-        seeds = l.toArray(new byte[0][]);
-        hot = new int[seeds.length][];
+        built = new byte[][]{Files.readAllBytes(davis), Aedat3Fixtures.sample(64, 48)};
+        builtHot = hotOffsets(built);
+    }
+
+    private static int[][] hotOffsets(byte[][] seeds) {
+        int[][] hot = new int[seeds.length][];
         for (int i = 0; i < seeds.length; i++) hot[i] = hotOffsets(seeds[i]);
+        return hot;
     }
 
     /** AEDAT 1.0/2.0: every record's address; AEDAT 3.1: packet-header fields and frame-event headers. */
@@ -99,11 +109,20 @@ class LegacyFuzzTest {
     @Provide
     Arbitrary<Long> mutation() { return Arbitraries.longs(); }
 
-    @Property(tries = 1000, seed = "20261213")
-    void mutatedFilesFailCleanly(@ForAll("mutation") long m) throws Exception {
+    /** The real jAER files (AEDAT 2.0 and 1.0 DVS128, a header-only file); skipped, with the reason, without ../shared/data. */
+    @Property(tries = 600, seed = "20261213")
+    @AddLifecycleHook(TestData.SkipWithoutSharedData.class)
+    void mutatedRealFilesFailCleanly(@ForAll("mutation") long m) throws Exception { fuzz(real, realHot, m); }
+
+    /** A DAVIS346 file the writer made (events, a frame, IMU, a trigger) and an AEDAT 3.1 file. */
+    @Property(tries = 400, seed = "20261214")
+    void mutatedBuiltFilesFailCleanly(@ForAll("mutation") long m) throws Exception { fuzz(built, builtHot, m); }
+
+    private static void fuzz(byte[][] seeds, int[][] hot, long m) throws Exception {
         Random rnd = new Random(m);
-        byte[] base = seeds[(int) Math.floorMod(m, (long) seeds.length)];
-        byte[] f = mutate(base, hot[(int) Math.floorMod(m, (long) seeds.length)], rnd);
+        int which = (int) Math.floorMod(m, (long) seeds.length);
+        byte[] base = seeds[which];
+        byte[] f = mutate(base, hot[which], rnd);
         Path p = tmp.resolve("m.aedat");
         Files.write(p, f);
         boolean aedat3 = base[9] == '3';
@@ -117,7 +136,7 @@ class LegacyFuzzTest {
                     if (rnd.nextInt(50) == 0 && r.canSeek()) r.seek(b.firstTimestamp() + rnd.nextInt(1000));
                 }
             } catch (RecordingFormatException e) {
-                assertTrue(e.getMessage().startsWith(p.toString()), e.getMessage());
+                FuzzOracle.assertCleanFormatError(e, p);
             }
             long used = mx.getCurrentThreadAllocatedBytes() - before;
             assertTrue(used < MAX_ALLOCATED, "allocated " + used + " bytes");

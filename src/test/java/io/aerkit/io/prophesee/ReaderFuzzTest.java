@@ -14,8 +14,6 @@ import net.jqwik.api.Property;
 import net.jqwik.api.Provide;
 import net.jqwik.api.lifecycle.AddLifecycleHook;
 import net.jqwik.api.lifecycle.AfterProperty;
-import net.jqwik.api.lifecycle.LifecycleContext;
-import net.jqwik.api.lifecycle.SkipExecutionHook;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
@@ -67,15 +65,15 @@ class ReaderFuzzTest {
     Arbitrary<Long> seeds() { return Arbitraries.longs(); }
 
     @Property(tries = 60, seed = "20261213")
-    @AddLifecycleHook(SkipWithoutSharedData.class)
+    @AddLifecycleHook(TestData.SkipWithoutSharedData.class)
     void evt2(@ForAll("seeds") long s) throws Exception { fuzz(0, s); }
 
     @Property(tries = 60, seed = "20261214")
-    @AddLifecycleHook(SkipWithoutSharedData.class)
+    @AddLifecycleHook(TestData.SkipWithoutSharedData.class)
     void evt3(@ForAll("seeds") long s) throws Exception { fuzz(1, s); }
 
     @Property(tries = 60, seed = "20261215")
-    @AddLifecycleHook(SkipWithoutSharedData.class)
+    @AddLifecycleHook(TestData.SkipWithoutSharedData.class)
     void dat(@ForAll("seeds") long s) throws Exception { fuzz(2, s); }
 
     @Property(tries = 60, seed = "20261216")
@@ -99,7 +97,8 @@ class ReaderFuzzTest {
                     while (r.read(b)) assertTrue(b.events().size() <= MAX_EVENTS);
                 }
             } catch (RecordingFormatException expected) {
-                // the only exception a reader may throw for bad content
+                // the only exception a reader may throw for bad content, hiding no bug of aerkit's
+                io.aerkit.io.FuzzOracle.assertNoAerkitBug(expected);
             }
         });
     }
@@ -112,14 +111,6 @@ class ReaderFuzzTest {
         }
         Files.delete(work);
         work = null;
-    }
-
-    /** Skips a property (not each of its tries, which jqwik would count as rejections) without ../shared/data. */
-    public static final class SkipWithoutSharedData implements SkipExecutionHook {
-        @Override
-        public SkipResult shouldBeSkipped(LifecycleContext context) {
-            return Files.isDirectory(TestData.ROOT) ? SkipResult.doNotSkip() : SkipResult.skip("skipped: ../shared/data is absent");
-        }
     }
 
     /** One to eight mutations of a copy of {@code src}. */

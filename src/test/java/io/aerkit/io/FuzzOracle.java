@@ -1,0 +1,68 @@
+package io.aerkit.io;
+
+import java.nio.file.Path;
+
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.fail;
+
+/**
+ * The fuzz tests' oracle for a reader's {@link RecordingFormatException}: the message names the
+ * file, and the exception does not hide a decoding bug of aerkit's own.
+ *
+ * <p>Readers turn some runtime exceptions of their decoding into a format error (the AEDAT 4.0
+ * reader turns IndexOutOfBoundsException and IllegalArgumentException into "offset outside the
+ * packet"), keeping the exception as the cause. Such a cause is a bug of aerkit's, not a property of
+ * the file, when aerkit's code threw it. The rule, for every IndexOutOfBoundsException or
+ * IllegalArgumentException in the cause chain:
+ * <ol>
+ * <li>its throwing frame is the first frame of its stack trace whose class is not the JDK's
+ *     ({@code java.}, {@code javax.}, {@code jdk.}, {@code sun.}, {@code com.sun.}): JDK frames on
+ *     top (ByteBuffer.getInt, Objects.checkIndex, Buffer.position, Arrays.copyOfRange) only check
+ *     bounds or arguments on behalf of that caller;</li>
+ * <li>a throwing frame in {@code com.google.flatbuffers.} is allowed: flatbuffers-java's accessors
+ *     follow the file's offsets without checks and rely on the buffer's bounds by design;</li>
+ * <li>a throwing frame in {@code io.aerkit.} fails the test if the exception is an
+ *     IndexOutOfBoundsException (aerkit's code indexed outside an array or buffer: it must check
+ *     the file's numbers first and say what is wrong), or an IllegalArgumentException thrown by
+ *     the JDK on aerkit's behalf (the top frame is the JDK's: an argument aerkit computed from
+ *     the file without checking it). An IllegalArgumentException whose top frame is aerkit's own
+ *     is a deliberate {@code throw} of a check that did its job, and is allowed.</li>
+ * </ol>
+ * Any other throwing frame (a library's) is allowed.
+ */
+public final class FuzzOracle {
+    private FuzzOracle() { }
+
+    /** Asserts what a reader's format error may be; {@code p} is the file read. */
+    public static void assertCleanFormatError(RecordingFormatException e, Path p) {
+        assertTrue(e.getMessage().startsWith(p.toString()), e.getMessage());
+        assertNoAerkitBug(e);
+    }
+
+    /** Asserts that {@code e}'s causes hold no exception the rule above rejects. */
+    public static void assertNoAerkitBug(RecordingFormatException e) {
+        String bug = aerkitBug(e);
+        if (bug != null) fail("a format error hides a decoding bug of aerkit's: " + bug, e);
+    }
+
+    /** What in {@code e}'s cause chain the rule above rejects, or null. */
+    public static String aerkitBug(Throwable e) {
+        for (Throwable c = e.getCause(); c != null; c = c.getCause() == c ? null : c.getCause()) {
+            boolean index = c instanceof IndexOutOfBoundsException;
+            boolean argument = c instanceof IllegalArgumentException;
+            if (!index && !argument) continue;
+            StackTraceElement[] st = c.getStackTrace();
+            int k = 0;
+            while (k < st.length && jdk(st[k].getClassName())) k++;
+            if (k == st.length) continue;
+            String cls = st[k].getClassName();
+            if (!cls.startsWith("io.aerkit.")) continue;
+            if (index || k > 0) return c + " thrown at " + st[k] + (k > 0 ? " (through " + st[0] + ")" : "");
+        }
+        return null;
+    }
+
+    static boolean jdk(String cls) {
+        return cls.startsWith("java.") || cls.startsWith("javax.") || cls.startsWith("jdk.") || cls.startsWith("sun.") || cls.startsWith("com.sun.");
+    }
+}
