@@ -83,7 +83,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
         if (laneCount < 1 || laneCount > 8) throw new io.aerkit.io.FormatOptionException(PacketLanes.LANES_OPTION + " must be a whole number 1..8, not '" + lanesText + "'");
         String mapText = options.formatOption(PacketLanes.MAP_OPTION, "true").trim();
         if (!mapText.equals("true") && !mapText.equals("false")) throw new io.aerkit.io.FormatOptionException(PacketLanes.MAP_OPTION + " must be true or false, not '" + mapText + "'");
-        return new PacketLanes(path, channel, header.compression(), laneCount, mapText.equals("true"), options.maxEvents(), new PacketLanes.Layout() {
+        return new PacketLanes(path, channel, header.compression(), laneCount, mapText.equals("true"), options.maxEvents(), new PacketLayout() {
             @Override public long packetsEnd() { return header.packetsEnd(); }
             @Override public boolean hasTable() { return header.hasTable(); }
             @Override public int kind(int streamId) { return kindOf(streamId); }
@@ -116,7 +116,7 @@ public final class Aedat4Reader extends AbstractRecordingReader {
         }
         if (!lanes.running()) lanes.start(position, skipBeforeUs);
         while (true) {
-            PacketLanes.Part p = lanes.next();
+            Part p = lanes.next();
             if (p.packets > 0) {
                 if (decoder.follows(p.decoder)) {
                     // the part decoded in parallel is what a sequential decoder gives: take it whole

@@ -55,7 +55,7 @@ class Aedat4FuzzTest {
      * Codec.MAX_PACKET_BYTES per packet, which this bound would catch.
      */
     static final long MAX_ALLOCATED = 64L << 20;
-    static final String LANE_THREAD = "aerkit-aedat4-lane";
+    static final String LANE_THREAD = LaneWorkers.THREAD_NAME;
     private static byte[][] originals;
     private static Path dir;
     private static long maxSeen;
