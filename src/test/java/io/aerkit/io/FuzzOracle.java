@@ -12,8 +12,8 @@ import static org.junit.jupiter.api.Assertions.fail;
  * <p>Readers turn some runtime exceptions of their decoding into a format error (the AEDAT 4.0
  * reader turns IndexOutOfBoundsException and IllegalArgumentException into "offset outside the
  * packet"), keeping the exception as the cause. Such a cause is a bug of aerkit's, not a property of
- * the file, when aerkit's code threw it. The rule, for every IndexOutOfBoundsException or
- * IllegalArgumentException in the cause chain:
+ * the file, when aerkit's code threw it without meaning to. The rule, for every
+ * IndexOutOfBoundsException or IllegalArgumentException in the cause chain:
  * <ol>
  * <li>its throwing frame is the first frame of its stack trace whose class is not the JDK's
  *     ({@code java.}, {@code javax.}, {@code jdk.}, {@code sun.}, {@code com.sun.}): JDK frames on
@@ -21,12 +21,13 @@ import static org.junit.jupiter.api.Assertions.fail;
  *     bounds or arguments on behalf of that caller;</li>
  * <li>a throwing frame in {@code com.google.flatbuffers.} is allowed: flatbuffers-java's accessors
  *     follow the file's offsets without checks and rely on the buffer's bounds by design;</li>
- * <li>a throwing frame in {@code io.aerkit.} fails the test if the exception is an
- *     IndexOutOfBoundsException (aerkit's code indexed outside an array or buffer: it must check
- *     the file's numbers first and say what is wrong), or an IllegalArgumentException thrown by
- *     the JDK on aerkit's behalf (the top frame is the JDK's: an argument aerkit computed from
- *     the file without checking it). An IllegalArgumentException whose top frame is aerkit's own
- *     is a deliberate {@code throw} of a check that did its job, and is allowed.</li>
+ * <li>a throwing frame in {@code io.aerkit.} fails the test when the JDK threw on its behalf (the
+ *     top frame is the JDK's: aerkit passed an index or argument it had computed from the file
+ *     without checking it), or when the exception is an ArrayIndexOutOfBoundsException raised at
+ *     aerkit's own frame (the JVM's check of an array access in aerkit's code). An exception
+ *     whose top frame is aerkit's own and that the JVM did not raise is a deliberate
+ *     {@code throw} of a check that did its job (FbTable's bounds check, StreamInfo's "not a
+ *     stream number"), and is allowed.</li>
  * </ol>
  * Any other throwing frame (a library's) is allowed.
  */
@@ -48,16 +49,14 @@ public final class FuzzOracle {
     /** What in {@code e}'s cause chain the rule above rejects, or null. */
     public static String aerkitBug(Throwable e) {
         for (Throwable c = e.getCause(); c != null; c = c.getCause() == c ? null : c.getCause()) {
-            boolean index = c instanceof IndexOutOfBoundsException;
-            boolean argument = c instanceof IllegalArgumentException;
-            if (!index && !argument) continue;
+            if (!(c instanceof IndexOutOfBoundsException) && !(c instanceof IllegalArgumentException)) continue;
             StackTraceElement[] st = c.getStackTrace();
             int k = 0;
             while (k < st.length && jdk(st[k].getClassName())) k++;
             if (k == st.length) continue;
             String cls = st[k].getClassName();
             if (!cls.startsWith("io.aerkit.")) continue;
-            if (index || k > 0) return c + " thrown at " + st[k] + (k > 0 ? " (through " + st[0] + ")" : "");
+            if (k > 0 || c instanceof ArrayIndexOutOfBoundsException) return c + " thrown at " + st[k] + (k > 0 ? " (through " + st[0] + ")" : "");
         }
         return null;
     }

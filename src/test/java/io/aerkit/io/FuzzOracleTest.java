@@ -72,6 +72,8 @@ class FuzzOracleTest {
 
         RecordingFormatException deliberate = converted(() -> { throw new IllegalArgumentException("stream name 'x' is not a number"); });
         assertNull(FuzzOracle.aerkitBug(deliberate), "a deliberate check of aerkit's: allowed");
+        RecordingFormatException checked = converted(() -> { throw new IndexOutOfBoundsException("a field at offset 99 is outside the buffer"); });
+        assertNull(FuzzOracle.aerkitBug(checked), "a deliberate bounds check of aerkit's: allowed");
         assertNull(FuzzOracle.aerkitBug(new RecordingFormatException(FILE, 0, "no cause")));
     }
 }
