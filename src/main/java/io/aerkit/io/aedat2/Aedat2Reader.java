@@ -195,6 +195,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         final int w = rawW, h = rawH, xa = xA, xs1 = xS, ya = yA, ys1 = yS, onv = onValue ^ 1;
         // the loop keeps the decoder state in locals (C2 does not keep fields in registers across stores)
         long wr = wraps, last = lastRaw, lastT = lastEv;
+        final boolean near = nearest;
         long outOfOrder = 0;
         long outside = 0;
         for (int r = 0; r < n; r++, p += rb) {
@@ -202,7 +203,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
             long u = ((int) INT_BE.get(a, p + rb - 4)) & 0xFFFFFFFFL;
             if (u < last) {
                 if (last - u > HALF) wr += 1L << 32;
-            } else if (nearest && last >= 0 && u - last > HALF) {
+            } else if (near && last >= 0 && u - last > HALF) {
                 wr -= 1L << 32;
             }
             last = u;
@@ -244,6 +245,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
         final long offset = header.tsOffsetUs();
         final int w = rawW, h = rawH, xa = xA, xs1 = xS, ya = yA, ys1 = yS, onv = onValue ^ 1;
         long wr = wraps, last = lastRaw, lastT = lastEv;
+        final boolean near = nearest;
         long outOfOrder = 0;
         long outside = 0;
         for (int r = 0; r < n; r++, p += 8) {
@@ -251,7 +253,7 @@ public final class Aedat2Reader extends AbstractRecordingReader {
             long u = ((int) INT_BE.get(a, p + 4)) & 0xFFFFFFFFL;
             if (u < last) {
                 if (last - u > HALF) wr += 1L << 32;
-            } else if (nearest && last >= 0 && u - last > HALF) {
+            } else if (near && last >= 0 && u - last > HALF) {
                 wr -= 1L << 32;
             }
             last = u;
