@@ -66,6 +66,11 @@ public class RecordingFormatException extends IOException {
         return new RecordingFormatException(e.file, e.offset, e.line, Kind.TRUNCATED, e.problem, e.getCause());
     }
 
+    /** An error of the given kind at a byte offset, with the exception that revealed it (may be null). */
+    public static RecordingFormatException of(Path file, long offset, Kind kind, String problem, Throwable cause) {
+        return new RecordingFormatException(file, offset, -1, kind, problem, cause);
+    }
+
     /** Every record was read; the index at {@code offset} is missing or unreadable. */
     public static RecordingFormatException indexUnreadable(Path file, long offset, String problem) {
         return new RecordingFormatException(file, offset, -1, Kind.INDEX_UNREADABLE, problem, null);
