@@ -39,7 +39,7 @@ public final class ElisedDetector {
     private final WidthSplit widthSplit;
     private final CollinearMerge collinearMerge;
 
-    private double cos2Tolerance = Math.cos(2 * Math.toRadians(22.5));
+    private double cos2Tolerance = StrictMath.cos(2 * Math.toRadians(22.5));
     private int sobelSize = 3;
     private long maxAgeUs = 40_000;
     private int minNeighbours = 2;
@@ -72,7 +72,7 @@ public final class ElisedDetector {
         });
     }
 
-    public void setToleranceDeg(double deg) { cos2Tolerance = Math.cos(2 * Math.toRadians(deg)); }
+    public void setToleranceDeg(double deg) { cos2Tolerance = StrictMath.cos(2 * Math.toRadians(deg)); }
     public void setSobelSize(int size) {
         if (size != 3 && size != 5) throw new IllegalArgumentException("Sobel size must be 3 or 5, got " + size);
         sobelSize = size;

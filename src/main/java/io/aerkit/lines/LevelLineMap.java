@@ -103,7 +103,7 @@ public final class LevelLineMap {
     /** Level-line orientation of a pixel in degrees, in [0, 180), or NaN without one. */
     public double angleDeg(int pixel) {
         if (!hasAngle(pixel)) return Double.NaN;
-        double a = Math.toDegrees(0.5 * Math.atan2(s2(pixel), c2(pixel)));
+        double a = Math.toDegrees(0.5 * StrictMath.atan2(s2(pixel), c2(pixel)));
         return a < 0 ? a + 180 : a;
     }
 

@@ -28,7 +28,7 @@ final class MomentEllipse {
     }
 
     /** Orientation of the major axis, radians in (−π/2, π/2]. */
-    double angleRad() { return 0.5 * Math.atan2(2 * cxy, cxx - cyy); }
+    double angleRad() { return 0.5 * StrictMath.atan2(2 * cxy, cxx - cyy); }
 
     /** √(12·λmax), px. */
     double lengthPx() { return Math.sqrt(12 * Math.max(0, half + root)); }

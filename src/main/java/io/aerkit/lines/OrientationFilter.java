@@ -86,10 +86,10 @@ public final class OrientationFilter extends AbstractEventFilter {
         int n = in.size();
         if (n == 0) return in;
         double c = Math.toRadians(2 * centerDeg.get());
-        float cc = (float) Math.cos(c), cs = (float) Math.sin(c);
+        float cc = (float) StrictMath.cos(c), cs = (float) StrictMath.sin(c);
         double tol = toleranceDeg.get();
         // ρ = 90° passes every angle; the float dot product of unit vectors can fall just below -1
-        float thr = tol >= 90 ? Float.NEGATIVE_INFINITY : (float) Math.cos(Math.toRadians(2 * tol));
+        float thr = tol >= 90 ? Float.NEGATIVE_INFINITY : (float) StrictMath.cos(Math.toRadians(2 * tol));
         byte passUndefined = undefined.get().equals("pass") ? (byte) 1 : (byte) 0;
         int kernel = Integer.parseInt(sobelSize.get());
         long maxAge = maxAgeUs.get();
@@ -158,7 +158,7 @@ public final class OrientationFilter extends AbstractEventFilter {
                 int y = p / w;
                 fx[i] = (short) (p - y * w);
                 fy[i] = (short) y;
-                double a = Math.toDegrees(0.5 * Math.atan2(orient[2 * p + 1], orient[2 * p]));
+                double a = Math.toDegrees(0.5 * StrictMath.atan2(orient[2 * p + 1], orient[2 * p]));
                 angle[i] = (float) (a < 0 ? a + 180 : a);
                 ft[i] = timeUs[p];
             }

@@ -65,7 +65,7 @@ public final class SegmentFitter {
         double theta = e.angleRad();
         lengthPx = e.lengthPx();
         widthPx = e.widthPx();
-        double ux = Math.cos(theta), uy = Math.sin(theta);
+        double ux = StrictMath.cos(theta), uy = StrictMath.sin(theta);
         double px = r.ox + mx + 0.5, py = r.oy + my + 0.5;
         x1 = px - ux * lengthPx / 2;
         y1 = py - uy * lengthPx / 2;

@@ -203,7 +203,7 @@ public final class SupportRegion {
 
     /** Mean level-line orientation of the members, degrees in [0, 180). */
     public double meanAngleDeg() {
-        double a = Math.toDegrees(0.5 * Math.atan2(sin2Sum, cos2Sum));
+        double a = Math.toDegrees(0.5 * StrictMath.atan2(sin2Sum, cos2Sum));
         return a < 0 ? a + 180 : a;
     }
 
