@@ -462,8 +462,14 @@ public final class ElisedDetector {
         return dot >= thr * Math.sqrt(cs * cs + ss * ss);
     }
 
+    /**
+     * Test switch: true sends every pixel through {@link #cluster}'s general loop, inner pixels
+     * too, instead of {@link #clusterInside} (ElisedPathsTest compares the two to the last bit).
+     */
+    boolean generalClustering;
+
     private void cluster(int idx, int x, int y, long tUs) {
-        if (x > 0 && y > 0 && x < width - 1 && y < height - 1) {
+        if (!generalClustering && x > 0 && y > 0 && x < width - 1 && y < height - 1) {
             clusterInside(idx, x, y, tUs);
             return;
         }
