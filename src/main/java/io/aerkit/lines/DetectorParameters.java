@@ -23,23 +23,23 @@ final class DetectorParameters {
     final DoubleParam widthToSplitPx;
     final ChoiceParam clustering;
 
-    /** @param widthToSplitDefaultPx the filter's default split width (depends on what it measures) */
-    DetectorParameters(Parameters params, double widthToSplitDefaultPx) {
-        bufferSize = params.intParam("bufferSize", 8000, 16, 4_000_000, "events",
+    /** @param d the filter's defaults (ElisedConfig: the split width depends on what the filter measures) */
+    DetectorParameters(Parameters params, ElisedConfig d) {
+        bufferSize = params.intParam("bufferSize", d.bufferSize, 16, 4_000_000, "events",
                 "Events kept in the count-based buffer (paper 2500-8000)");
-        toleranceDeg = params.doubleParam("toleranceDeg", 22.5, 1, 90, "°",
+        toleranceDeg = params.doubleParam("toleranceDeg", d.toleranceDeg, 1, 90, "°",
                 "Angle tolerance rho for joining a neighbour or region (paper 23, jAER 22.5)");
-        sobelSize = params.choiceParam("sobelSize", "3", List.of("3", "5"),
+        sobelSize = params.choiceParam("sobelSize", Integer.toString(d.sobelSize), List.of("3", "5"),
                 "Sobel kernel for the level-line angle: 3 (paper) or 5 (jAER), normalised by the taps used");
-        maxAgeUs = params.longParam("maxAgeUs", 40_000, 1, 60_000_000, "µs",
+        maxAgeUs = params.longParam("maxAgeUs", d.maxAgeUs, 1, 60_000_000, "µs",
                 "Neighbours older than this are ignored in the gradient (jAER 40 ms)");
-        minNeighbours = params.intParam("minNeighbours", 2, 1, 8, "px",
+        minNeighbours = params.intParam("minNeighbours", d.minNeighbours, 1, 8, "px",
                 "Candidate neighbours needed to found a new support region");
-        minSupport = params.intParam("minSupport", 10, 3, 1_000_000, "px",
+        minSupport = params.intParam("minSupport", d.minSupport, 3, 1_000_000, "px",
                 "Support pixels a region needs before it is reported");
-        widthToSplitPx = params.doubleParam("widthToSplitPx", widthToSplitDefaultPx, 1, 10_000, "px",
+        widthToSplitPx = params.doubleParam("widthToSplitPx", d.widthToSplitPx, 1, 10_000, "px",
                 "Regions wider than this (residual width of a line fit) are split along their line (paper 15)");
-        clustering = params.choiceParam("clustering", "aerkit", List.of("aerkit", "paper"),
+        clustering = params.choiceParam("clustering", d.guardedMerges ? "aerkit" : "paper", List.of("aerkit", "paper"),
                 "aerkit: polarity-aware, established regions merge only when on one line; paper: all candidates join the oldest");
     }
 

@@ -39,16 +39,17 @@ public final class ElisedDetector {
     private final WidthSplit widthSplit;
     private final CollinearMerge collinearMerge;
 
-    private double cos2Tolerance = StrictMath.cos(2 * Math.toRadians(22.5));
-    private int sobelSize = 3;
-    private long maxAgeUs = 40_000;
-    private int minNeighbours = 2;
-    private int minSupport = 10;
-    private double widthToSplitPx = 4;
-    private boolean compensated = true;
-    private double mergeDistancePx = 3.5;
-    private double mergeGapPx = 6;
-    private boolean guardedMerges = true;
+    // the settings (defaults: ElisedConfig, set in the constructor)
+    private double cos2Tolerance;
+    private int sobelSize;
+    private long maxAgeUs;
+    private int minNeighbours;
+    private int minSupport;
+    private double widthToSplitPx;
+    private boolean compensated;
+    private double mergeDistancePx;
+    private double mergeGapPx;
+    private boolean guardedMerges;
     private int[] emitOrder = new int[64];
     /** Members with a pending re-firing (see {@link #flush}); a pixel appears at most once while pending. */
     private final int[] dirty;
@@ -56,7 +57,17 @@ public final class ElisedDetector {
     /** Changes with the parameters of the width check, so that every region is checked again. */
     private int splitStamp;
 
+    /** A detector with {@link ElisedConfig}'s defaults and a buffer of {@code bufferSize} events. */
     public ElisedDetector(int width, int height, int bufferSize) {
+        this(width, height, bufferSize, new ElisedConfig());
+    }
+
+    /** A detector with the settings of {@code config} (its buffer size included). */
+    public ElisedDetector(int width, int height, ElisedConfig config) {
+        this(width, height, config.bufferSize, config);
+    }
+
+    private ElisedDetector(int width, int height, int bufferSize, ElisedConfig config) {
         this.width = width;
         this.height = height;
         surface = new TimestampSurface(width, height);
@@ -70,6 +81,22 @@ public final class ElisedDetector {
             @Override public boolean fit(SupportRegion r, long tUs) { return ElisedDetector.this.fit(r, tUs); }
             @Override public SegmentFitter fitter() { return fitter; }
         });
+        configure(config);
+        splitStamp = 0;
+    }
+
+    /** Applies every setting of {@code config} but the buffer size (which needs a new detector). */
+    public void configure(ElisedConfig config) {
+        setToleranceDeg(config.toleranceDeg);
+        setSobelSize(config.sobelSize);
+        setMaxAgeUs(config.maxAgeUs);
+        setMinNeighbours(config.minNeighbours);
+        setMinSupport(config.minSupport);
+        setWidthToSplitPx(config.widthToSplitPx);
+        setGuardedMerges(config.guardedMerges);
+        setCompensated(config.compensated);
+        setMergeDistancePx(config.mergeDistancePx);
+        setMergeGapPx(config.mergeGapPx);
     }
 
     public void setToleranceDeg(double deg) { cos2Tolerance = StrictMath.cos(2 * Math.toRadians(deg)); }

@@ -19,15 +19,16 @@ import java.util.List;
  * <p>Parameters take effect at the next packet; a new {@code bufferSize} clears the detector.
  */
 public final class ElisedFilter extends AbstractEventFilter {
-    private final DetectorParameters common = new DetectorParameters(params, 4);
-    private final LongParam snapshotUs = params.longParam("snapshotUs", 1000, 1, 60_000_000, "µs",
+    private static final ElisedConfig DEFAULTS = new ElisedConfig();
+    private final DetectorParameters common = new DetectorParameters(params, DEFAULTS);
+    private final LongParam snapshotUs = params.longParam("snapshotUs", DEFAULTS.snapshotUs, 1, 60_000_000, "µs",
             "Event time between two snapshots of the current segments");
-    private final ChoiceParam fit = params.choiceParam("fit", "compensated", List.of("compensated", "plain"),
+    private final ChoiceParam fit = params.choiceParam("fit", DEFAULTS.compensated ? "compensated" : "plain", List.of("compensated", "plain"),
             "compensated: the edge at the snapshot time (moving-line fit); plain: the paper's moment fit over the buffer");
 
-    private final DoubleParam mergeDistancePx = params.doubleParam("mergeDistancePx", 3.5, 0, 1000, "px",
+    private final DoubleParam mergeDistancePx = params.doubleParam("mergeDistancePx", DEFAULTS.mergeDistancePx, 0, 1000, "px",
             "Regions are on one line when within this distance of each other's line (jAER maxDistance)");
-    private final DoubleParam mergeGapPx = params.doubleParam("mergeGapPx", 6, 0, 10_000, "px",
+    private final DoubleParam mergeGapPx = params.doubleParam("mergeGapPx", DEFAULTS.mergeGapPx, 0, 10_000, "px",
             "Collinear regions with at most this gap along the line are merged (0: never)");
 
     private ElisedDetector detector;

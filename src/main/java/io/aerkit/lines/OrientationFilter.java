@@ -34,9 +34,11 @@ public final class OrientationFilter extends AbstractEventFilter {
             "Half-width of the pass band (90: every event with an angle passes)");
     private final ChoiceParam undefined = params.choiceParam("undefined", "drop", List.of("drop", "pass"),
             "What happens to events without an orientation (no recent neighbour of their polarity)");
-    private final ChoiceParam sobelSize = params.choiceParam("sobelSize", "3", List.of("3", "5"),
+    /** The Sobel settings are ELiSeD's first stage's: their defaults are ElisedConfig's. */
+    private static final ElisedConfig DEFAULTS = new ElisedConfig();
+    private final ChoiceParam sobelSize = params.choiceParam("sobelSize", Integer.toString(DEFAULTS.sobelSize), List.of("3", "5"),
             "Sobel kernel on the timestamp surface: 3 (ELiSeD paper) or 5 (jAER), normalised by the taps used");
-    private final LongParam maxAgeUs = params.longParam("maxAgeUs", 40_000, 1, 60_000_000, "µs",
+    private final LongParam maxAgeUs = params.longParam("maxAgeUs", DEFAULTS.maxAgeUs, 1, 60_000_000, "µs",
             "Neighbours older than this are ignored in the gradient");
     private final LongParam snapshotUs = params.longParam("snapshotUs", 10_000, 1, 60_000_000, "µs",
             "Event time between two snapshots of the orientation field");

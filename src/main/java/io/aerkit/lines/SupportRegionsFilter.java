@@ -20,8 +20,9 @@ import java.util.Arrays;
  * counted as "outside_sensor".
  */
 public final class SupportRegionsFilter extends AbstractEventFilter {
-    private final DetectorParameters common = new DetectorParameters(params, 15);
-    private final LongParam snapshotUs = params.longParam("snapshotUs", 5000, 1, 60_000_000, "µs",
+    private static final ElisedConfig DEFAULTS = ElisedConfig.supportRegions();
+    private final DetectorParameters common = new DetectorParameters(params, DEFAULTS);
+    private final LongParam snapshotUs = params.longParam("snapshotUs", DEFAULTS.snapshotUs, 1, 60_000_000, "µs",
             "Event time between two published snapshots of the regions");
 
     private ElisedDetector detector;
@@ -60,7 +61,7 @@ public final class SupportRegionsFilter extends AbstractEventFilter {
         ElisedDetector d = detector;
         common.applyTo(d);
         // the width split measures the plain (buffer) width: these are the buffer's regions
-        d.setCompensated(false);
+        d.setCompensated(DEFAULTS.compensated);
         long period = snapshotUs.get();
         int outside = feeder.feed(in, period, d, snapshotSink);
         if (outside > 0) drops.add("outside_sensor", outside);

@@ -1,0 +1,45 @@
+package io.aerkit.lines;
+
+/**
+ * ELiSeD's settings, with every default written here once (as BoofCV's {@code Config} classes
+ * do): {@link ElisedDetector} starts from {@code new ElisedConfig()}, the filters' parameter
+ * descriptors ({@code DetectorParameters}, {@link ElisedFilter}, {@link SupportRegionsFilter},
+ * {@link OrientationFilter}'s Sobel settings) take their defaults from it, and ElisedConfigTest
+ * checks the tables of docs/elised.md against those descriptors. A plain mutable holder: set the
+ * fields, then {@link ElisedDetector#configure} (the buffer size is fixed at construction).
+ */
+public final class ElisedConfig {
+    /** Events in the count-based buffer (paper 2500–8000, jAER 8000). */
+    public int bufferSize = 8000;
+    /** ρ, the angle tolerance for joining a neighbour or a region, degrees (paper 23, jAER 22.5). */
+    public double toleranceDeg = 22.5;
+    /** Sobel kernel for the level-line angle: 3 (paper) or 5 (jAER). */
+    public int sobelSize = 3;
+    /** Neighbours older than this are ignored in the gradient, µs (jAER 40 ms). */
+    public long maxAgeUs = 40_000;
+    /** Candidate neighbours needed to found a region. */
+    public int minNeighbours = 2;
+    /** Pixels a region needs before it is reported. */
+    public int minSupport = 10;
+    /** Regions wider than this are split along their line, px (the paper's 15 for the plain fit). */
+    public double widthToSplitPx = 4;
+    /** True (aerkit's clustering): polarity-aware, guarded and collinear merges; false: the paper's. */
+    public boolean guardedMerges = true;
+    /** True: the lag-compensated segment fit; false: the paper's plain moment fit. */
+    public boolean compensated = true;
+    /** "On one line" distance of two regions, px (jAER maxDistance). */
+    public double mergeDistancePx = 3.5;
+    /** Largest gap along the line for the collinear merge, px (0: never). */
+    public double mergeGapPx = 6;
+    /** Event time between two snapshots of the {@code elised} filter, µs. */
+    public long snapshotUs = 1000;
+
+    /** The defaults of the {@code support-regions} filter: the paper's split width on the plain (buffer) width, 5 ms snapshots. */
+    public static ElisedConfig supportRegions() {
+        ElisedConfig c = new ElisedConfig();
+        c.widthToSplitPx = 15;
+        c.compensated = false;
+        c.snapshotUs = 5000;
+        return c;
+    }
+}
