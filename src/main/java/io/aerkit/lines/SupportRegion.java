@@ -8,7 +8,7 @@ package io.aerkit.lines;
  * spatial moments m00..m02 are exact {@code long}s: a term is below 2³⁰ even on a 32767-pixel-wide
  * sensor, so no sum can overflow (jAER's int sums overflow on large sensors). The time-weighted
  * moments Σ τ^k·{1, x, y, x², xy, y²} (k = 1, 2; τ in µs) and the pixel-weighted spatial moments
- * Σ w·{…} (w: the pixel's weight, see {@link ElisedDetector}; used only for the segment's extent)
+ * Σ w·{…} (w: the pixel's weight, see ElisedEventPath.weightBits; used only for the segment's extent)
  * are doubles. Their rounding drift from adding and removing is bounded by recomputing every sum
  * exactly from the member list after a few times the region's size in updates (amortised O(1)),
  * which also moves the origin and the reference time next to the current members.

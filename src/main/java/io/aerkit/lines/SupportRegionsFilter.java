@@ -3,6 +3,7 @@ package io.aerkit.lines;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.pipeline.AbstractEventFilter;
+import io.aerkit.surface.EventRingBuffer;
 import io.aerkit.pipeline.Parameter.LongParam;
 
 import java.util.Arrays;

@@ -1,5 +1,7 @@
 package io.aerkit.lines;
 
+import io.aerkit.surface.EventRingBuffer;
+import io.aerkit.surface.TimestampSurface;
 import io.aerkit.event.EventPacket;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;

@@ -1,4 +1,4 @@
-package io.aerkit.lines;
+package io.aerkit.surface;
 
 import java.util.Arrays;
 
@@ -27,8 +27,9 @@ public final class TimestampSurface {
      * whose time fell out of the range on such a move (18 minutes older than the event, far
      * beyond any maxAgeUs), holds this.
      */
-    static final int NEVER_REL = Integer.MIN_VALUE;
-    static final long RANGE = 1L << 30;
+    public static final int NEVER_REL = Integer.MIN_VALUE;
+    /** Cells hold times in (−RANGE, RANGE) around the epoch; an event outside moves it ({@link #update}). */
+    public static final long RANGE = 1L << 30;
 
     /** Derivative taps for |dx| = 0, 1, 2 of the 5×5 Sobel kernel: [-1 -2 0 2 1]. */
     private static final int[] DERIV5 = {0, 2, 1};
@@ -36,21 +37,21 @@ public final class TimestampSurface {
     private static final int[] SMOOTH5 = {6, 4, 1};
 
     /** Border cells around the sensor (NEVER), so a 5×5 window needs no clipping. */
-    static final int PAD = 2;
+    public static final int PAD = 2;
 
     private final int width;
     private final int height;
-    // package-private for ElisedDetector's per-event loop, which stamps and takes the 3×3 Sobel
-    // with these in locals (see ElisedDetector.addRun)
+    // read through cells(), stride() and epochUs() by per-event loops that stamp and take the 3×3
+    // Sobel with these in locals (io.aerkit.lines.ElisedFusedLoop)
     /** Cells per row, the border included. */
-    final int stride;
+    private final int stride;
     /**
      * Both surfaces in one array, interleaved: pixel (x, y)'s OFF time at 2·((y + PAD)·stride +
      * x + PAD), its ON time at the next int ({@link #index}). One array instead of two spares the
      * per-event loop a register and the choice between them.
      */
-    final int[] us;
-    long epochUs;
+    private final int[] us;
+    private long epochUs;
     /** The last gradient as Σ w·dt and Σ w·dx per axis (the divisions are left to who needs them). */
     private long sumX, normX, sumY, normY;
 
@@ -80,13 +81,27 @@ public final class TimestampSurface {
         us[index(x, y, on)] = (int) rel;
     }
 
-    /** The index of pixel (x, y)'s cell of polarity {@code on} in {@link #us}. */
-    int index(int x, int y, boolean on) {
+    /**
+     * The cells, both polarities interleaved ({@link #index}), in µs relative to {@link #epochUs()}
+     * ({@link #NEVER_REL}: never fired), for a per-event loop that stamps and reads them in locals.
+     * Such a loop stamps a time t directly only while |t − epochUs()| is below {@link #RANGE}, and
+     * otherwise through {@link #update} (which moves the epoch), reading {@link #epochUs()} again.
+     */
+    public int[] cells() { return us; }
+
+    /** Cells per row of {@link #cells()}, the border included. */
+    public int stride() { return stride; }
+
+    /** The time the cells are relative to, µs. */
+    public long epochUs() { return epochUs; }
+
+    /** The index of pixel (x, y)'s cell of polarity {@code on} in {@link #cells()}. */
+    public int index(int x, int y, boolean on) {
         return index(stride, x, y, on);
     }
 
     /** {@link #index} for a surface of {@code stride} cells per row (for loops that keep it in a local). */
-    static int index(int stride, int x, int y, boolean on) {
+    public static int index(int stride, int x, int y, boolean on) {
         return 2 * ((y + PAD) * stride + x + PAD) + (on ? 1 : 0);
     }
 
@@ -155,7 +170,7 @@ public final class TimestampSurface {
      * -1 (all ones) when the tap's age tUs − t is in [0, maxAge], else 0, and d the masked time
      * difference; wx = dx·(2 − |dy|), wy = dy·(2 − |dx|), so the corners weigh 1 on both axes and
      * the sides 2 on one: the norms are the used corners plus twice the used sides of each axis.
-     * ElisedDetector.addRun repeats these sums in its own loop, in an equivalent form with fewer
+     * io.aerkit.lines.ElisedFusedLoop repeats these sums in its own loop, in an equivalent form with fewer
      * live values (the tap's age masked, the two norms packed in one long; for speed;
      * ElisedPathsTest and ElisedEpochTest tie the two to the last bit): a change here belongs
      * there too.
@@ -218,10 +233,10 @@ public final class TimestampSurface {
      * The last gradient times {@link #gradientScale()}: the same direction without a division
      * (the per-event path needs the direction and the length, and divides once for both).
      */
-    long scaledGx() { return sumX * (normY > 0 ? normY : 1); }
+    public long scaledGx() { return sumX * (normY > 0 ? normY : 1); }
 
-    long scaledGy() { return sumY * (normX > 0 ? normX : 1); }
+    public long scaledGy() { return sumY * (normX > 0 ? normX : 1); }
 
     /** gx() = scaledGx() / gradientScale(), and likewise for y; at least 1. */
-    long gradientScale() { return (normX > 0 ? normX : 1) * (normY > 0 ? normY : 1); }
+    public long gradientScale() { return (normX > 0 ? normX : 1) * (normY > 0 ? normY : 1); }
 }

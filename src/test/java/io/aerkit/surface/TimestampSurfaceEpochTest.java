@@ -1,4 +1,4 @@
-package io.aerkit.lines;
+package io.aerkit.surface;
 
 import org.junit.jupiter.api.Test;
 

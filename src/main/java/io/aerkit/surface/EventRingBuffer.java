@@ -1,4 +1,4 @@
-package io.aerkit.lines;
+package io.aerkit.surface;
 
 /**
  * The last {@code capacity} events as pixel indices (and times), oldest first. Purging is by
@@ -9,13 +9,13 @@ package io.aerkit.lines;
  * <p>Not thread-safe. No allocation after construction.
  */
 public final class EventRingBuffer {
-    // package-private for ElisedDetector's per-event loop, which pushes with these in locals
-    // (see ElisedDetector.addRun; it writes head and size back before returning, and does not
-    // keep evictedTimeUs)
-    final int[] pixel;
-    final long[] timeUs;
-    int head;
-    int size;
+    // read through pixels(), times(), head() and size() by per-event loops that push with these
+    // in locals (io.aerkit.lines.ElisedFusedLoop; it writes head and size back with setPosition
+    // before returning, and does not keep evictedTimeUs)
+    private final int[] pixel;
+    private final long[] timeUs;
+    private int head;
+    private int size;
     private long evictedTimeUs;
 
     public EventRingBuffer(int capacity) {
@@ -26,11 +26,32 @@ public final class EventRingBuffer {
 
     public int capacity() { return pixel.length; }
     public int size() { return size; }
+
+    /**
+     * The slots, for a per-event loop that pushes with them in locals (as {@link #push} does) and
+     * writes {@link #setPosition} back before anything else reads the buffer: event i (oldest
+     * first) at {@code (head() + i) % capacity()}.
+     */
+    public int[] pixels() { return pixel; }
+
+    /** The slots' times ({@link #pixels()}). */
+    public long[] times() { return timeUs; }
+
+    /** The slot of the oldest event. */
+    public int head() { return head; }
+
+    /** Sets the oldest event's slot and the number of events, after pushes into {@link #pixels()}, {@link #times()}. */
+    public void setPosition(int head, int size) {
+        if (head < 0 || head >= pixel.length || size < 0 || size > pixel.length)
+            throw new IllegalArgumentException("head " + head + ", size " + size + " in a buffer of " + pixel.length);
+        this.head = head;
+        this.size = size;
+    }
     public boolean isFull() { return size == pixel.length; }
 
     /**
      * Appends an event; when the buffer was full, the oldest event leaves and its pixel index is
-     * returned (its time is then {@link #evictedTimeUs()}), else -1. ElisedDetector.addRun repeats
+     * returned (its time is then {@link #evictedTimeUs()}), else -1. io.aerkit.lines.ElisedFusedLoop repeats
      * this in its own loop: a change here belongs there too.
      */
     public int push(int pixelIndex, long tUs) {
