@@ -25,8 +25,9 @@ final class DetectorParameters {
 
     /** @param d the filter's defaults (ElisedConfig: the split width depends on what the filter measures) */
     DetectorParameters(Parameters params, ElisedConfig d) {
+        // structural: the buffer is allocated at reset (or initialize), not at the next packet
         bufferSize = params.intParam("bufferSize", d.bufferSize, 16, 4_000_000, "events",
-                "Events kept in the count-based buffer (paper 2500-8000)");
+                "Events kept in the count-based buffer (paper 2500-8000); takes effect at the next reset").takesEffectAtReset();
         toleranceDeg = params.doubleParam("toleranceDeg", d.toleranceDeg, 1, 90, "°",
                 "Angle tolerance rho for joining a neighbour or region (paper 23, jAER 22.5)");
         sobelSize = params.choiceParam("sobelSize", Integer.toString(d.sobelSize), List.of("3", "5"),
@@ -43,7 +44,7 @@ final class DetectorParameters {
                 "aerkit: polarity-aware, established regions merge only when on one line; paper: all candidates join the oldest");
     }
 
-    /** Sets the current values on {@code d} (the buffer size is the caller's: it needs a new detector). */
+    /** Sets the current values on {@code d} (the buffer size is the caller's: it needs a new detector, made at reset). */
     void applyTo(ElisedDetector d) {
         d.setToleranceDeg(toleranceDeg.get());
         d.setSobelSize(Integer.parseInt(sobelSize.get()));

@@ -1,5 +1,7 @@
 package io.aerkit.lines;
 
+import io.aerkit.pipeline.StateReader;
+import io.aerkit.pipeline.StateWriter;
 import io.aerkit.surface.EventRingBuffer;
 import io.aerkit.surface.TimestampSurface;
 
@@ -161,6 +163,57 @@ public final class ElisedDetector {
      * describe its events).
      */
     public TimestampSurface surface() { return surface; }
+
+    /**
+     * Writes the whole state (see the block of fields "the state"): the surfaces, the buffer, the
+     * pixel map, the regions with their cached checks and fits, the pending re-firings, the split
+     * stamp, and the settings as last applied (so that applying the same values to a restored
+     * detector changes nothing, as it would not have here). Scratch (candidates, fitter, emit
+     * order, the merge's and split's arrays) is rewritten before every use and is not written.
+     */
+    public void saveState(StateWriter out) {
+        out.tag("elised-detector 1").i32(width).i32(height).i32(buffer.capacity());
+        surface.saveState(out);
+        buffer.saveState(out);
+        map.saveState(out);
+        pool.saveState(out);
+        out.ints(dirty, 0, dirtyCount).i32(splitStamp);
+        out.f64(cos2Tolerance).i32(sobelSize).i64(maxAgeUs).i32(minNeighbours).i32(minSupport).f64(widthToSplitPx)
+                .bool(compensated).f64(mergeDistancePx).f64(mergeGapPx).bool(guardedMerges);
+    }
+
+    /**
+     * Reads what {@link #saveState} wrote into this detector; an IllegalStateException (and this
+     * detector to be cleared) when it was another sensor's or buffer size's, or is damaged.
+     */
+    public void restoreState(StateReader in) {
+        in.expectTag("elised-detector 1");
+        int w = in.i32(), h = in.i32(), cap = in.i32();
+        if (w != width || h != height)
+            throw new IllegalStateException("ELiSeD state of a " + w + "×" + h + " sensor, this detector's is " + width + "×" + height);
+        if (cap != buffer.capacity())
+            throw new IllegalStateException("ELiSeD state with a buffer of " + cap + " events, this detector's holds " + buffer.capacity());
+        surface.restoreState(in);
+        buffer.restoreState(in);
+        map.restoreState(in);
+        pool.restoreState(in);
+        int[] pending = in.intArray();
+        if (pending.length > dirty.length)
+            throw new IllegalStateException("ELiSeD state with " + pending.length + " pending members, at most " + dirty.length);
+        System.arraycopy(pending, 0, dirty, 0, pending.length);
+        dirtyCount = pending.length;
+        splitStamp = in.i32();
+        cos2Tolerance = in.f64();
+        sobelSize = in.i32();
+        maxAgeUs = in.i64();
+        minNeighbours = in.i32();
+        minSupport = in.i32();
+        widthToSplitPx = in.f64();
+        compensated = in.bool();
+        mergeDistancePx = in.f64();
+        mergeGapPx = in.f64();
+        guardedMerges = in.bool();
+    }
 
     /** Back to the state after construction (parameters kept). */
     public void clear() {

@@ -3,6 +3,8 @@ package io.aerkit.lines;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.pipeline.AbstractEventFilter;
+import io.aerkit.pipeline.StateReader;
+import io.aerkit.pipeline.StateWriter;
 import io.aerkit.pipeline.Parameter.ChoiceParam;
 import io.aerkit.pipeline.Parameter.DoubleParam;
 import io.aerkit.pipeline.Parameter.LongParam;
@@ -16,7 +18,8 @@ import java.util.List;
  * covering the events before that time; one snapshot only across a gap with no events). Events
  * outside the sensor are not analysed and are counted as "outside_sensor" (but still passed).
  *
- * <p>Parameters take effect at the next packet; a new {@code bufferSize} clears the detector.
+ * <p>Parameters take effect at the next packet; {@code bufferSize} (structural) at the next
+ * {@link #reset}, which allocates the new buffer.
  */
 public final class ElisedFilter extends AbstractEventFilter {
     private static final ElisedConfig DEFAULTS = new ElisedConfig();
@@ -62,11 +65,35 @@ public final class ElisedFilter extends AbstractEventFilter {
     public ElisedDetector detector() { return detector; }
 
     private void applyParameters() {
-        if (detector.bufferSize() != common.bufferSize.get()) reset();
         common.applyTo(detector);
         detector.setCompensated(fit.get().equals("compensated"));
         detector.setMergeDistancePx(mergeDistancePx.get());
         detector.setMergeGapPx(mergeGapPx.get());
+    }
+
+    /** The detector, the snapshot clock and the drop counts (see {@link ElisedDetector#saveState}). */
+    @Override
+    public void saveState(StateWriter out) {
+        if (detector == null) throw new IllegalStateException(name() + " was not initialised with a sensor geometry");
+        out.tag(name() + " 1");
+        detector.saveState(out);
+        feeder.saveState(out);
+        FilterState.saveDrops(out, drops);
+    }
+
+    /** Reads what {@link #saveState} wrote; on an IllegalStateException (another sensor, buffer size or filter) the filter is reset. */
+    @Override
+    public void restoreState(StateReader in) {
+        if (detector == null) throw new IllegalStateException(name() + " was not initialised with a sensor geometry");
+        try {
+            in.expectTag(name() + " 1");
+            detector.restoreState(in);
+            feeder.restoreState(in);
+            FilterState.restoreDrops(in, drops);
+        } catch (RuntimeException e) {
+            reset();
+            throw e;
+        }
     }
 
     @Override

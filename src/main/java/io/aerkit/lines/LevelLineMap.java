@@ -1,5 +1,8 @@
 package io.aerkit.lines;
 
+import io.aerkit.pipeline.StateReader;
+import io.aerkit.pipeline.StateWriter;
+
 import java.util.Arrays;
 
 /**
@@ -64,6 +67,20 @@ public final class LevelLineMap {
             cell[i + LABEL] = NONE;
         }
         Arrays.fill(links, NONE);
+    }
+
+    /** Writes every pixel's cell, links and accounted time. */
+    void saveState(StateWriter out) {
+        out.i32(width).i32(height).ints(cell).ints(links).longs(accountedUs);
+    }
+
+    void restoreState(StateReader in) {
+        int w = in.i32(), h = in.i32();
+        if (w != width || h != height)
+            throw new IllegalStateException("pixel map state of a " + w + "×" + h + " sensor, this one is " + width + "×" + height);
+        in.ints(cell);
+        in.ints(links);
+        in.longs(accountedUs);
     }
 
     int state(int p) { return cell[CELL * p + STATE]; }

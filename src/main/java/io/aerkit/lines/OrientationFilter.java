@@ -3,6 +3,8 @@ package io.aerkit.lines;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.pipeline.AbstractEventFilter;
+import io.aerkit.pipeline.StateReader;
+import io.aerkit.pipeline.StateWriter;
 import io.aerkit.surface.TimestampSurface;
 import io.aerkit.pipeline.Parameter.ChoiceParam;
 import io.aerkit.pipeline.Parameter.DoubleParam;
@@ -83,6 +85,45 @@ public final class OrientationFilter extends AbstractEventFilter {
         started = false;
     }
 
+    /**
+     * The surfaces, each pixel's latest orientation and time, the pixels listed in the current
+     * period, the snapshot clock and the drop counts.
+     */
+    @Override
+    public void saveState(StateWriter out) {
+        if (surface == null) throw new IllegalStateException("orientation was not initialised with a sensor geometry");
+        out.tag("orientation 1");
+        surface.saveState(out);
+        out.floats(orient).longs(timeUs).longs(listedIn).ints(listed, 0, listedCount);
+        out.i64(period).i64(nextSnapshotUs).bool(started);
+        FilterState.saveDrops(out, drops);
+    }
+
+    /** Reads what {@link #saveState} wrote; on an IllegalStateException (another sensor or filter) the filter is reset. */
+    @Override
+    public void restoreState(StateReader in) {
+        if (surface == null) throw new IllegalStateException("orientation was not initialised with a sensor geometry");
+        try {
+            in.expectTag("orientation 1");
+            surface.restoreState(in);
+            in.floats(orient);
+            in.longs(timeUs);
+            in.longs(listedIn);
+            int[] l = in.intArray();
+            if (l.length > listed.length) throw new IllegalStateException("orientation state lists " + l.length + " pixels of " + listed.length);
+            for (int p : l) if (p < 0 || p >= listed.length) throw new IllegalStateException("orientation state lists pixel " + p + " of " + listed.length);
+            System.arraycopy(l, 0, listed, 0, l.length);
+            listedCount = l.length;
+            period = in.i64();
+            nextSnapshotUs = in.i64();
+            started = in.bool();
+            FilterState.restoreDrops(in, drops);
+        } catch (RuntimeException e) {
+            reset();
+            throw e;
+        }
+    }
+
     @Override
     public EventPacket filterPacket(EventPacket in) {
         if (surface == null) throw new IllegalStateException("orientation was not initialised with a sensor geometry");
@@ -108,6 +149,13 @@ public final class OrientationFilter extends AbstractEventFilter {
         long next = nextSnapshotUs;
         for (int i = 0, j = in.offset(); i < n; i++, j++) {
             long ti = t[j];
+            int x = xs[j] & 0xFFFF, y = ys[j] & 0xFFFF;
+            // outside the sensor: dropped and counted, before the snapshot clock (it changes nothing)
+            if (x >= w || y >= h) {
+                outside++;
+                keep[i] = 0;
+                continue;
+            }
             if (!started) {
                 next = (Math.floorDiv(ti, snap) + 1) * snap;
                 period = next;
@@ -117,12 +165,6 @@ public final class OrientationFilter extends AbstractEventFilter {
                 snapshot(next);
                 next = ti >= next + snap ? (Math.floorDiv(ti, snap) + 1) * snap : next + snap;
                 period = next;
-            }
-            int x = xs[j] & 0xFFFF, y = ys[j] & 0xFFFF;
-            if (x >= w || y >= h) {
-                outside++;
-                keep[i] = 0;
-                continue;
             }
             boolean on = ps[j] != 0;
             sf.update(x, y, on, ti);

@@ -1,5 +1,8 @@
 package io.aerkit.lines;
 
+import io.aerkit.pipeline.StateReader;
+import io.aerkit.pipeline.StateWriter;
+
 import java.util.Arrays;
 
 /**
@@ -86,6 +89,54 @@ public final class SupportPool {
         nextId = 1;
         born = 0;
         died = 0;
+    }
+
+    /**
+     * Writes every slot ever allocated (live and free: a free slot's counters carry into the
+     * region that reuses it), the free list, the live order and the counters.
+     */
+    void saveState(StateWriter out) {
+        out.i32(regions.length).i32(allocated);
+        for (int i = 0; i < allocated; i++) regions[i].saveState(out);
+        out.ints(free, 0, freeCount).ints(active, 0, activeCount).ints(activePos, 0, allocated);
+        out.i64(nextId).i64(born).i64(died);
+    }
+
+    void restoreState(StateReader in) {
+        int cap = in.i32(), n = in.i32();
+        if (cap < 1 || n < 0 || n > cap || cap > (1 << 28))
+            throw new IllegalStateException("region pool state with " + n + " of " + cap + " slots");
+        // read into new arrays, taken only once all is read: a damaged state leaves the pool as it was
+        SupportRegion[] rs = new SupportRegion[cap];
+        int[] fr = new int[cap], ac = new int[cap], pos = new int[cap];
+        for (int i = 0; i < n; i++) {
+            rs[i] = new SupportRegion(i);
+            rs[i].restoreState(in);
+        }
+        int nf = readSlots(in, fr, n), na = readSlots(in, ac, n);
+        if (nf + na != n)
+            throw new IllegalStateException("region pool state: " + nf + " free and " + na + " live of " + n + " slots");
+        in.ints(pos, 0, n);
+        long id = in.i64(), b = in.i64(), d = in.i64();
+        regions = rs;
+        free = fr;
+        active = ac;
+        activePos = pos;
+        allocated = n;
+        freeCount = nf;
+        activeCount = na;
+        nextId = id;
+        born = b;
+        died = d;
+    }
+
+    /** An array of slot numbers, each below n, into dst; returns its length. */
+    private static int readSlots(StateReader in, int[] dst, int n) {
+        int[] a = in.intArray();
+        if (a.length > n) throw new IllegalStateException("region pool state: " + a.length + " slots listed of " + n);
+        for (int v : a) if (v < 0 || v >= n) throw new IllegalStateException("region pool state: slot " + v + " of " + n);
+        System.arraycopy(a, 0, dst, 0, a.length);
+        return a.length;
     }
 
     void attach(int p, SupportRegion r) {

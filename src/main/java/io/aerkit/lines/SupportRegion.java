@@ -1,5 +1,8 @@
 package io.aerkit.lines;
 
+import io.aerkit.pipeline.StateReader;
+import io.aerkit.pipeline.StateWriter;
+
 /**
  * A support region: a connected set of pixels of similar level-line orientation, with image
  * moments kept up to date as pixels join and leave, so fitting its segment costs O(1).
@@ -67,6 +70,30 @@ public final class SupportRegion {
 
     SupportRegion(int index) {
         this.index = index;
+    }
+
+    /** Writes every field but the slot index (the pool's), caches included: they decide later checks and fits. */
+    void saveState(StateWriter o) {
+        o.i64(id).i64(birthUs).i64(deathUs).i64(lastUs).f64(cos2Sum).f64(sin2Sum).i32(head).i32(ox).i32(oy).i64(tRefUs).i64(count);
+        o.i64(m00).i64(m10).i64(m01).i64(m20).i64(m11).i64(m02);
+        o.f64(w00).f64(w10).f64(w01).f64(w20).f64(w11).f64(w02);
+        o.f64(a0).f64(a1).f64(a2).f64(a3).f64(a4).f64(a5);
+        o.f64(b0).f64(b1).f64(b2).f64(b3).f64(b4).f64(b5);
+        o.i32(updatesSinceRecompute).i64(version).i64(checkedVersion).i32(checkedStamp);
+        o.i64(fitVersion).i64(fitUs).bool(fitCompensated).bool(fitOk);
+        o.f64(fitX1).f64(fitY1).f64(fitX2).f64(fitY2).f64(fitWidthPx).f64(fitLengthPx);
+    }
+
+    void restoreState(StateReader i) {
+        id = i.i64(); birthUs = i.i64(); deathUs = i.i64(); lastUs = i.i64(); cos2Sum = i.f64(); sin2Sum = i.f64();
+        head = i.i32(); ox = i.i32(); oy = i.i32(); tRefUs = i.i64(); count = i.i64();
+        m00 = i.i64(); m10 = i.i64(); m01 = i.i64(); m20 = i.i64(); m11 = i.i64(); m02 = i.i64();
+        w00 = i.f64(); w10 = i.f64(); w01 = i.f64(); w20 = i.f64(); w11 = i.f64(); w02 = i.f64();
+        a0 = i.f64(); a1 = i.f64(); a2 = i.f64(); a3 = i.f64(); a4 = i.f64(); a5 = i.f64();
+        b0 = i.f64(); b1 = i.f64(); b2 = i.f64(); b3 = i.f64(); b4 = i.f64(); b5 = i.f64();
+        updatesSinceRecompute = i.i32(); version = i.i64(); checkedVersion = i.i64(); checkedStamp = i.i32();
+        fitVersion = i.i64(); fitUs = i.i64(); fitCompensated = i.bool(); fitOk = i.bool();
+        fitX1 = i.f64(); fitY1 = i.f64(); fitX2 = i.f64(); fitY2 = i.f64(); fitWidthPx = i.f64(); fitLengthPx = i.f64();
     }
 
     public long id() { return id; }

@@ -3,6 +3,8 @@ package io.aerkit.lines;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.pipeline.AbstractEventFilter;
+import io.aerkit.pipeline.StateReader;
+import io.aerkit.pipeline.StateWriter;
 import io.aerkit.surface.EventRingBuffer;
 import io.aerkit.pipeline.Parameter.LongParam;
 
@@ -53,12 +55,36 @@ public final class SupportRegionsFilter extends AbstractEventFilter {
         feeder.reset();
     }
 
+    /** The detector, the snapshot clock and the drop counts (see {@link ElisedDetector#saveState}). */
+    @Override
+    public void saveState(StateWriter out) {
+        if (detector == null) throw new IllegalStateException(name() + " was not initialised with a sensor geometry");
+        out.tag(name() + " 1");
+        detector.saveState(out);
+        feeder.saveState(out);
+        FilterState.saveDrops(out, drops);
+    }
+
+    /** Reads what {@link #saveState} wrote; on an IllegalStateException (another sensor, buffer size or filter) the filter is reset. */
+    @Override
+    public void restoreState(StateReader in) {
+        if (detector == null) throw new IllegalStateException(name() + " was not initialised with a sensor geometry");
+        try {
+            in.expectTag(name() + " 1");
+            detector.restoreState(in);
+            feeder.restoreState(in);
+            FilterState.restoreDrops(in, drops);
+        } catch (RuntimeException e) {
+            reset();
+            throw e;
+        }
+    }
+
     @Override
     public EventPacket filterPacket(EventPacket in) {
         if (detector == null) throw new IllegalStateException("support-regions was not initialised with a sensor geometry");
         int n = in.size();
         if (n == 0) return in;
-        if (detector.bufferSize() != common.bufferSize.get()) reset();
         ElisedDetector d = detector;
         common.applyTo(d);
         // the width split measures the plain (buffer) width: these are the buffer's regions

@@ -1,5 +1,8 @@
 package io.aerkit.surface;
 
+import io.aerkit.pipeline.StateReader;
+import io.aerkit.pipeline.StateWriter;
+
 /**
  * The last {@code capacity} events as pixel indices (and times), oldest first. Purging is by
  * count: pushing into a full buffer evicts the oldest event. Because the buffer always spans the
@@ -85,6 +88,24 @@ public final class EventRingBuffer {
         if (i < 0 || i >= size) throw new IndexOutOfBoundsException(i + " of " + size);
         int k = head + i;
         return pixel[k >= pixel.length ? k - pixel.length : k];
+    }
+
+    /** Writes the events held, their order and the last eviction's time. */
+    public void saveState(StateWriter out) {
+        out.i32(head).i32(size).i64(evictedTimeUs).ints(pixel).longs(timeUs);
+    }
+
+    /** Reads what {@link #saveState} wrote; an IllegalStateException when it was another capacity's. */
+    public void restoreState(StateReader in) {
+        int h = in.i32(), n = in.i32();
+        long ev = in.i64();
+        in.ints(pixel);
+        in.longs(timeUs);
+        if (h < 0 || h >= pixel.length || n < 0 || n > pixel.length)
+            throw new IllegalStateException("ring buffer state with head " + h + " and size " + n + " in a buffer of " + pixel.length);
+        head = h;
+        size = n;
+        evictedTimeUs = ev;
     }
 
     public void clear() {

@@ -1,5 +1,8 @@
 package io.aerkit.surface;
 
+import io.aerkit.pipeline.StateReader;
+import io.aerkit.pipeline.StateWriter;
+
 import java.util.Arrays;
 
 /**
@@ -69,6 +72,23 @@ public final class TimestampSurface {
     public void clear() {
         Arrays.fill(us, NEVER_REL);
         epochUs = 0;
+    }
+
+    /**
+     * Writes the stamps and the epoch (the last gradient's sums are not state: every reader of
+     * them takes a gradient first).
+     */
+    public void saveState(StateWriter out) {
+        out.i32(width).i32(height).i64(epochUs).ints(us);
+    }
+
+    /** Reads what {@link #saveState} wrote; an IllegalStateException when it was another sensor's. */
+    public void restoreState(StateReader in) {
+        int w = in.i32(), h = in.i32();
+        if (w != width || h != height)
+            throw new IllegalStateException("timestamp surface state of a " + w + "×" + h + " sensor, this one is " + width + "×" + height);
+        epochUs = in.i64();
+        in.ints(us);
     }
 
     /** Stamps an event's time into its polarity's surface. */
