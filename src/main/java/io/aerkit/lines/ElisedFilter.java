@@ -3,6 +3,8 @@ package io.aerkit.lines;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.pipeline.AbstractEventFilter;
+import io.aerkit.pipeline.StateReader;
+import io.aerkit.pipeline.StateWriter;
 import io.aerkit.pipeline.Parameter.ChoiceParam;
 import io.aerkit.pipeline.Parameter.DoubleParam;
 import io.aerkit.pipeline.Parameter.LongParam;
@@ -16,18 +18,20 @@ import java.util.List;
  * covering the events before that time; one snapshot only across a gap with no events). Events
  * outside the sensor are not analysed and are counted as "outside_sensor" (but still passed).
  *
- * <p>Parameters take effect at the next packet; a new {@code bufferSize} clears the detector.
+ * <p>Parameters take effect at the next packet; {@code bufferSize} (structural) at the next
+ * {@link #reset}, which allocates the new buffer.
  */
 public final class ElisedFilter extends AbstractEventFilter {
-    private final DetectorParameters common = new DetectorParameters(params, 4);
-    private final LongParam snapshotUs = params.longParam("snapshotUs", 1000, 1, 60_000_000, "µs",
+    private static final ElisedConfig DEFAULTS = new ElisedConfig();
+    private final DetectorParameters common = new DetectorParameters(params, DEFAULTS);
+    private final LongParam snapshotUs = params.longParam("snapshotUs", DEFAULTS.snapshotUs, 1, 60_000_000, "µs",
             "Event time between two snapshots of the current segments");
-    private final ChoiceParam fit = params.choiceParam("fit", "compensated", List.of("compensated", "plain"),
+    private final ChoiceParam fit = params.choiceParam("fit", DEFAULTS.compensated ? "compensated" : "plain", List.of("compensated", "plain"),
             "compensated: the edge at the snapshot time (moving-line fit); plain: the paper's moment fit over the buffer");
 
-    private final DoubleParam mergeDistancePx = params.doubleParam("mergeDistancePx", 3.5, 0, 1000, "px",
+    private final DoubleParam mergeDistancePx = params.doubleParam("mergeDistancePx", DEFAULTS.mergeDistancePx, 0, 1000, "px",
             "Regions are on one line when within this distance of each other's line (jAER maxDistance)");
-    private final DoubleParam mergeGapPx = params.doubleParam("mergeGapPx", 6, 0, 10_000, "px",
+    private final DoubleParam mergeGapPx = params.doubleParam("mergeGapPx", DEFAULTS.mergeGapPx, 0, 10_000, "px",
             "Collinear regions with at most this gap along the line are merged (0: never)");
 
     private ElisedDetector detector;
@@ -67,11 +71,35 @@ public final class ElisedFilter extends AbstractEventFilter {
     public ElisedDetector detector() { return detector; }
 
     private void applyParameters() {
-        if (detector.bufferSize() != common.bufferSize.get()) reset();
         common.applyTo(detector);
         detector.setCompensated(fit.get().equals("compensated"));
         detector.setMergeDistancePx(mergeDistancePx.get());
         detector.setMergeGapPx(mergeGapPx.get());
+    }
+
+    /** The detector, the snapshot clock and the drop counts (see {@link ElisedDetector#saveState}). */
+    @Override
+    public void saveState(StateWriter out) {
+        if (detector == null) throw new IllegalStateException(name() + " was not initialised with a sensor geometry");
+        out.tag(name() + " 1");
+        detector.saveState(out);
+        feeder.saveState(out);
+        FilterState.saveDrops(out, drops);
+    }
+
+    /** Reads what {@link #saveState} wrote; on an IllegalStateException (another sensor, buffer size or filter) the filter is reset. */
+    @Override
+    public void restoreState(StateReader in) {
+        if (detector == null) throw new IllegalStateException(name() + " was not initialised with a sensor geometry");
+        try {
+            in.expectTag(name() + " 1");
+            detector.restoreState(in);
+            feeder.restoreState(in);
+            FilterState.restoreDrops(in, drops);
+        } catch (RuntimeException e) {
+            reset();
+            throw e;
+        }
     }
 
     @Override

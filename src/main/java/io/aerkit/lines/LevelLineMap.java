@@ -1,5 +1,8 @@
 package io.aerkit.lines;
 
+import io.aerkit.pipeline.StateReader;
+import io.aerkit.pipeline.StateWriter;
+
 import java.util.Arrays;
 
 /**
@@ -66,6 +69,20 @@ public final class LevelLineMap {
         Arrays.fill(links, NONE);
     }
 
+    /** Writes every pixel's cell, links and accounted time. */
+    void saveState(StateWriter out) {
+        out.i32(width).i32(height).ints(cell).ints(links).longs(accountedUs);
+    }
+
+    void restoreState(StateReader in) {
+        int w = in.i32(), h = in.i32();
+        if (w != width || h != height)
+            throw new IllegalStateException("pixel map state of a " + w + "×" + h + " sensor, this one is " + width + "×" + height);
+        in.ints(cell);
+        in.ints(links);
+        in.longs(accountedUs);
+    }
+
     int state(int p) { return cell[CELL * p + STATE]; }
     void setLabel(int p, int l) { cell[CELL * p + LABEL] = l; }
     float c2(int p) { return Float.intBitsToFloat(cell[CELL * p + C2]); }
@@ -103,7 +120,7 @@ public final class LevelLineMap {
     /** Level-line orientation of a pixel in degrees, in [0, 180), or NaN without one. */
     public double angleDeg(int pixel) {
         if (!hasAngle(pixel)) return Double.NaN;
-        double a = Math.toDegrees(0.5 * Math.atan2(s2(pixel), c2(pixel)));
+        double a = Math.toDegrees(0.5 * StrictMath.atan2(s2(pixel), c2(pixel)));
         return a < 0 ? a + 180 : a;
     }
 

@@ -3,6 +3,9 @@ package io.aerkit.lines;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.pipeline.AbstractEventFilter;
+import io.aerkit.pipeline.StateReader;
+import io.aerkit.pipeline.StateWriter;
+import io.aerkit.surface.TimestampSurface;
 import io.aerkit.pipeline.Parameter.ChoiceParam;
 import io.aerkit.pipeline.Parameter.DoubleParam;
 import io.aerkit.pipeline.Parameter.LongParam;
@@ -34,9 +37,11 @@ public final class OrientationFilter extends AbstractEventFilter {
             "Half-width of the pass band (90: every event with an angle passes)");
     private final ChoiceParam undefined = params.choiceParam("undefined", "drop", List.of("drop", "pass"),
             "What happens to events without an orientation (no recent neighbour of their polarity)");
-    private final ChoiceParam sobelSize = params.choiceParam("sobelSize", "3", List.of("3", "5"),
+    /** The Sobel settings are ELiSeD's first stage's: their defaults are ElisedConfig's. */
+    private static final ElisedConfig DEFAULTS = new ElisedConfig();
+    private final ChoiceParam sobelSize = params.choiceParam("sobelSize", Integer.toString(DEFAULTS.sobelSize), List.of("3", "5"),
             "Sobel kernel on the timestamp surface: 3 (ELiSeD paper) or 5 (jAER), normalised by the taps used");
-    private final LongParam maxAgeUs = params.longParam("maxAgeUs", 40_000, 1, 60_000_000, "µs",
+    private final LongParam maxAgeUs = params.longParam("maxAgeUs", DEFAULTS.maxAgeUs, 1, 60_000_000, "µs",
             "Neighbours older than this are ignored in the gradient");
     private final LongParam snapshotUs = params.longParam("snapshotUs", 10_000, 1, 60_000_000, "µs",
             "Event time between two snapshots of the orientation field");
@@ -84,16 +89,55 @@ public final class OrientationFilter extends AbstractEventFilter {
         started = false;
     }
 
+    /**
+     * The surfaces, each pixel's latest orientation and time, the pixels listed in the current
+     * period, the snapshot clock and the drop counts.
+     */
+    @Override
+    public void saveState(StateWriter out) {
+        if (surface == null) throw new IllegalStateException("orientation was not initialised with a sensor geometry");
+        out.tag("orientation 1");
+        surface.saveState(out);
+        out.floats(orient).longs(timeUs).longs(listedIn).ints(listed, 0, listedCount);
+        out.i64(period).i64(nextSnapshotUs).bool(started);
+        FilterState.saveDrops(out, drops);
+    }
+
+    /** Reads what {@link #saveState} wrote; on an IllegalStateException (another sensor or filter) the filter is reset. */
+    @Override
+    public void restoreState(StateReader in) {
+        if (surface == null) throw new IllegalStateException("orientation was not initialised with a sensor geometry");
+        try {
+            in.expectTag("orientation 1");
+            surface.restoreState(in);
+            in.floats(orient);
+            in.longs(timeUs);
+            in.longs(listedIn);
+            int[] l = in.intArray();
+            if (l.length > listed.length) throw new IllegalStateException("orientation state lists " + l.length + " pixels of " + listed.length);
+            for (int p : l) if (p < 0 || p >= listed.length) throw new IllegalStateException("orientation state lists pixel " + p + " of " + listed.length);
+            System.arraycopy(l, 0, listed, 0, l.length);
+            listedCount = l.length;
+            period = in.i64();
+            nextSnapshotUs = in.i64();
+            started = in.bool();
+            FilterState.restoreDrops(in, drops);
+        } catch (RuntimeException e) {
+            reset();
+            throw e;
+        }
+    }
+
     @Override
     public EventPacket filterPacket(EventPacket in) {
         if (surface == null) throw new IllegalStateException("orientation was not initialised with a sensor geometry");
         int n = in.size();
         if (n == 0) return in;
         double c = Math.toRadians(2 * centerDeg.get());
-        float cc = (float) Math.cos(c), cs = (float) Math.sin(c);
+        float cc = (float) StrictMath.cos(c), cs = (float) StrictMath.sin(c);
         double tol = toleranceDeg.get();
         // ρ = 90° passes every angle; the float dot product of unit vectors can fall just below -1
-        float thr = tol >= 90 ? Float.NEGATIVE_INFINITY : (float) Math.cos(Math.toRadians(2 * tol));
+        float thr = tol >= 90 ? Float.NEGATIVE_INFINITY : (float) StrictMath.cos(Math.toRadians(2 * tol));
         byte passUndefined = undefined.get().equals("pass") ? (byte) 1 : (byte) 0;
         int kernel = Integer.parseInt(sobelSize.get());
         long maxAge = maxAgeUs.get();
@@ -109,6 +153,13 @@ public final class OrientationFilter extends AbstractEventFilter {
         long next = nextSnapshotUs;
         for (int i = 0, j = in.offset(); i < n; i++, j++) {
             long ti = t[j];
+            int x = xs[j] & 0xFFFF, y = ys[j] & 0xFFFF;
+            // outside the sensor: dropped and counted, before the snapshot clock (it changes nothing)
+            if (x >= w || y >= h) {
+                outside++;
+                keep[i] = 0;
+                continue;
+            }
             if (!started) {
                 next = (Math.floorDiv(ti, snap) + 1) * snap;
                 period = next;
@@ -118,12 +169,6 @@ public final class OrientationFilter extends AbstractEventFilter {
                 snapshot(next);
                 next = ti >= next + snap ? (Math.floorDiv(ti, snap) + 1) * snap : next + snap;
                 period = next;
-            }
-            int x = xs[j] & 0xFFFF, y = ys[j] & 0xFFFF;
-            if (x >= w || y >= h) {
-                outside++;
-                keep[i] = 0;
-                continue;
             }
             boolean on = ps[j] != 0;
             sf.update(x, y, on, ti);
@@ -162,7 +207,7 @@ public final class OrientationFilter extends AbstractEventFilter {
                 int y = p / w;
                 fx[i] = (short) (p - y * w);
                 fy[i] = (short) y;
-                double a = Math.toDegrees(0.5 * Math.atan2(orient[2 * p + 1], orient[2 * p]));
+                double a = Math.toDegrees(0.5 * StrictMath.atan2(orient[2 * p + 1], orient[2 * p]));
                 angle[i] = (float) (a < 0 ? a + 180 : a);
                 ft[i] = timeUs[p];
             }
