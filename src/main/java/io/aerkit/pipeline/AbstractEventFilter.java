@@ -1,8 +1,11 @@
 package io.aerkit.pipeline;
 
+import io.aerkit.camera.CameraCalibration;
 import io.aerkit.event.DropCounts;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;
+
+import java.util.Optional;
 
 /**
  * Base for filters: name, description, parameters, results, the sensor geometry and a reused
@@ -16,6 +19,7 @@ public abstract class AbstractEventFilter implements EventFilter {
     protected final Results results = new Results();
     private final EventPacket out = new EventPacket(1024);
     private SensorGeometry geometry;
+    private CameraCalibration calibration;
     /** Discards other than by the filter's purpose, by reason (see {@link #dropped()}). */
     protected final DropCounts drops = new DropCounts();
 
@@ -39,10 +43,42 @@ public abstract class AbstractEventFilter implements EventFilter {
 
     protected final boolean isInitialized() { return geometry != null; }
 
+    /** Initialises without a calibration: {@code initialize(g, null)}. */
     @Override
     public final void initialize(SensorGeometry g) {
+        initialize(g, null);
+    }
+
+    /**
+     * Keeps the calibration (checked against the sensor's size, and given the sensor's size when it
+     * has none) and calls {@link #onInitialize}.
+     */
+    @Override
+    public final void initialize(SensorGeometry g, CameraCalibration c) {
+        if (c != null) c.checkFits(g);
         geometry = g;
+        calibration = c == null ? null : c.withSizeOf(g);
         onInitialize(g);
+    }
+
+    /** The camera's calibration given at initialisation, if any. */
+    public final Optional<CameraCalibration> calibration() { return Optional.ofNullable(calibration); }
+
+    /**
+     * The camera's calibration, for filters that cannot work without one (call it in
+     * {@link #onInitialize}): an {@link IllegalStateException} naming the ways to give one when
+     * there is none.
+     */
+    protected final CameraCalibration requireCalibration() {
+        if (calibration == null) throw new IllegalStateException(missingCalibrationMessage(name));
+        return calibration;
+    }
+
+    /** What a filter that needs a calibration says when it has none. */
+    public static String missingCalibrationMessage(String filter) {
+        return filter + " needs a camera calibration and has none: give --calib fx,fy,cx,cy[,k1,k2,p1,p2[,k3]] or --calib FILE"
+                + " (OpenCV YAML/XML, ROS camera_info YAML, Kalibr camchain.yaml), or a recording that carries one (ECD calib.txt);"
+                + " docs/calibration.md";
     }
 
     /** Allocates per-sensor state; also the place to size maps. */

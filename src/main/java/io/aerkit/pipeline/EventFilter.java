@@ -1,5 +1,6 @@
 package io.aerkit.pipeline;
 
+import io.aerkit.camera.CameraCalibration;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.Frame;
 import io.aerkit.event.ImuPacket;
@@ -41,6 +42,15 @@ public interface EventFilter {
 
     /** Prepares the filter for a sensor; called before the first packet and when the sensor changes. */
     void initialize(SensorGeometry geometry);
+
+    /**
+     * Prepares the filter for a sensor and the camera's calibration ({@code null} when none is
+     * known: no {@code --calib} and none in the recording). The chain calls this one; the default
+     * ignores the calibration and calls {@link #initialize(SensorGeometry)}, so filters that do not
+     * need the camera's geometry implement only that. A filter that needs a calibration and gets
+     * none throws here (see {@link AbstractEventFilter#requireCalibration()}).
+     */
+    default void initialize(SensorGeometry geometry, CameraCalibration calibration) { initialize(geometry); }
 
     /** Filters one packet (events sorted by time) and returns the events passed. */
     EventPacket filterPacket(EventPacket in);

@@ -1,5 +1,6 @@
 package io.aerkit.pipeline;
 
+import io.aerkit.camera.CameraCalibration;
 import io.aerkit.event.Batch;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.Frame;
@@ -55,6 +56,7 @@ public final class FilterChain {
 
     private final List<Stage> stages = new ArrayList<>();
     private SensorGeometry geometry;
+    private CameraCalibration calibration;
 
     public FilterChain() { }
 
@@ -68,7 +70,7 @@ public final class FilterChain {
         while (hasLabel(label)) label = f.name() + "-" + (++n);
         Stage s = new Stage(f, label);
         stages.add(s);
-        if (geometry != null) f.initialize(geometry);
+        if (geometry != null) f.initialize(geometry, calibration);
         return s;
     }
 
@@ -88,11 +90,22 @@ public final class FilterChain {
 
     public SensorGeometry geometry() { return geometry; }
 
-    /** Initialises every filter for a sensor (and clears counters). */
-    public synchronized void initialize(SensorGeometry g) {
+    /** The calibration the chain was initialised with, or null. */
+    public CameraCalibration calibration() { return calibration; }
+
+    /** Initialises every filter for a sensor without a camera calibration (and clears counters). */
+    public synchronized void initialize(SensorGeometry g) { initialize(g, null); }
+
+    /**
+     * Initialises every filter for a sensor and the camera's calibration (null: none), and clears
+     * the counters. A calibration made for another image size is an {@link IllegalArgumentException}.
+     */
+    public synchronized void initialize(SensorGeometry g, CameraCalibration c) {
+        if (c != null) c.checkFits(g);
         geometry = g;
+        calibration = c;
         for (Stage s : stages) {
-            s.filter.initialize(g);
+            s.filter.initialize(g, c);
             s.clearCounters();
         }
     }

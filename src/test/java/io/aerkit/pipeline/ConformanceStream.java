@@ -41,6 +41,27 @@ public record ConformanceStream(String name, SensorGeometry geometry, EventPacke
         this(name, geometry, events, frames, imu, null, null);
     }
 
+    /**
+     * Initialises {@code f} for {@code g} with {@link #calibrationFor}: every run of the suite gives
+     * its filters the camera's calibration, as the CLI does when one is known, so filters that need
+     * one (undistort) run, and the rest ignore it.
+     */
+    public static void initialize(EventFilter f, SensorGeometry g) {
+        f.initialize(g, calibrationFor(g));
+    }
+
+    /**
+     * The suite's calibration of a sensor: a mild radtan lens (k1 -0.25, k2 0.08, p1 0.001,
+     * p2 -0.0008), focal length 0.9 of the width, principal point a little off the centre, so
+     * undistortion moves most pixels and drops the corners' events.
+     */
+    public static io.aerkit.camera.CameraCalibration calibrationFor(SensorGeometry g) {
+        double f = 0.9 * g.width();
+        return io.aerkit.camera.CameraCalibration.of(f, f * 1.01, (g.width() - 1) / 2.0 + 1.5, (g.height() - 1) / 2.0 - 1.0,
+                io.aerkit.camera.CameraCalibration.Distortion.RADTAN, new double[]{-0.25, 0.08, 0.001, -0.0008, 0},
+                g.width(), g.height(), "the conformance suite");
+    }
+
     /** Events only. */
     public static ConformanceStream of(String name, SensorGeometry g, EventPacket events) {
         return new ConformanceStream(name, g, events, List.of(), new ImuPacket());

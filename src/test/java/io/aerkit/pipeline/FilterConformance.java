@@ -56,13 +56,13 @@ public final class FilterConformance {
 
     /** The same over a stream with frames and IMU samples. */
     public static Run run(EventFilter f, ConformanceStream s, int[] packetSizes, boolean initialize) {
-        if (initialize) f.initialize(s.geometry());
+        if (initialize) ConformanceStream.initialize(f, s.geometry());
         return new FilterRunner(f).all(s, packetSizes).toRun();
     }
 
     public static void emptyPacket(Supplier<? extends EventFilter> factory, SensorGeometry g) {
         EventFilter f = factory.get();
-        f.initialize(g);
+        ConformanceStream.initialize(f, g);
         EventPacket out = f.filterPacket(new EventPacket(0));
         assertEquals(0, out.size(), f.name() + ": an empty packet must give an empty output");
         out = f.filterPacket(new EventPacket(4).slice(0, 0));
@@ -141,7 +141,7 @@ public final class FilterConformance {
         EventFilter f = factory.get();
         org.junit.jupiter.api.Assumptions.assumeFalse(f.changesEvents(),
                 f.name() + " declares that it changes events: the subsequence check does not apply");
-        f.initialize(s.geometry());
+        ConformanceStream.initialize(f, s.geometry());
         EventPacket out = new FilterRunner(f).all(s, MIXED).passed();
         EventPacket in = s.events();
         int j = 0;
@@ -162,7 +162,7 @@ public final class FilterConformance {
      */
     public static void resultsInTimeOrder(Supplier<? extends EventFilter> factory, ConformanceStream s) {
         EventFilter f = factory.get();
-        f.initialize(s.geometry());
+        ConformanceStream.initialize(f, s.geometry());
         FilterRunner r = new FilterRunner(f).all(s, MIXED);
         long[] span = s.span(f);
         for (int i = 0; i < r.results(); i++) {
@@ -187,7 +187,7 @@ public final class FilterConformance {
         EventFilter f = factory.get();
         ConformanceStream s = ConformanceStream.sceneFor(f);
         assertTrue(s.size() > 0, s.name() + " has no events");
-        f.initialize(s.geometry());
+        ConformanceStream.initialize(f, s.geometry());
         FilterRunner r = new FilterRunner(f).all(s, new int[]{4096});
         assertTrue(r.passed().size() > 0, f.name() + " passes none of the " + s.size() + " events of " + s.name());
         if (!f.results().kinds().isEmpty()) {
@@ -206,10 +206,10 @@ public final class FilterConformance {
         int count = Math.max(5, Math.min(500, s.size() / 100));
         ConformanceStream dirty = s.withOutsideEvents(count, 11);
         EventFilter clean = factory.get();
-        clean.initialize(s.geometry());
+        ConformanceStream.initialize(clean, s.geometry());
         FilterRunner rc = new FilterRunner(clean).all(s, new int[]{1000});
         EventFilter f = factory.get();
-        f.initialize(s.geometry());
+        ConformanceStream.initialize(f, s.geometry());
         FilterRunner rd = new FilterRunner(f).all(dirty, new int[]{1000});
         long counted = f.dropped().total() - clean.dropped().total();
         assertEquals(count, counted, f.name() + " on " + s.name() + ": " + count + " events outside the sensor, but dropped() counts "

@@ -26,7 +26,7 @@ final class FilterRunner {
     static <F extends EventFilter> F fresh(java.util.function.Supplier<F> factory, EventFilter from, SensorGeometry g) {
         F f = factory.get();
         if (from != null) copyParameters(from, f);
-        f.initialize(g);
+        ConformanceStream.initialize(f, g);
         return f;
     }
 

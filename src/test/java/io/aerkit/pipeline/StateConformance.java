@@ -174,7 +174,7 @@ public final class StateConformance {
             for (String v : values.subList(0, Math.min(4, values.size()))) {
                 EventFilter f = factory.get();
                 f.parameters().set(param, v);
-                f.initialize(s.geometry());
+                ConformanceStream.initialize(f, s.geometry());
                 FilterConformance.Run r = new FilterRunner(f).all(s, SIZES).toRun();
                 if (!r.passed().contentEquals(base.passed()) || !r.results().equals(base.results())) return v;
             }
