@@ -1,11 +1,13 @@
 package io.aerkit.io;
 
+import io.aerkit.camera.CameraCalibration;
 import io.aerkit.event.Batch;
 import io.aerkit.event.SensorGeometry;
 
 import io.aerkit.event.DropCounts;
 import java.io.IOException;
 import java.nio.file.Path;
+import java.util.Optional;
 
 /**
  * Streams a recording in constant memory, batch by batch, in time order.
@@ -29,6 +31,12 @@ public interface RecordingReader extends AutoCloseable {
 
     /** Fills {@code into} with the next batch; false when the recording is exhausted. */
     boolean read(Batch into) throws IOException;
+
+    /**
+     * The camera's calibration the recording carries (ECD's calib.txt; later the CameraInfo of ROS
+     * bags), if any. {@code --calib} takes precedence over it.
+     */
+    default Optional<CameraCalibration> calibration() { return Optional.empty(); }
 
     /** What was discarded so far, by reason. */
     DropCounts dropped();

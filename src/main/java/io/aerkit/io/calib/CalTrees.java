@@ -110,49 +110,49 @@ final class CalTrees {
     }
 
     private static final class Handler extends DefaultHandler {
+        /** An open element: its name, type_id, line, text so far, and its map once it has a child element. */
+        private static final class Open {
+            final String name;
+            final String tag;
+            final int line;
+            final StringBuilder text = new StringBuilder();
+            CalNode node;
+
+            Open(String name, String tag, int line) {
+                this.name = name;
+                this.tag = tag;
+                this.line = line;
+            }
+        }
+
         private Locator locator;
-        private final Deque<CalNode> open = new ArrayDeque<>();
-        private final Deque<StringBuilder> texts = new ArrayDeque<>();
-        private final Deque<String> names = new ArrayDeque<>();
-        private final Deque<String> tags = new ArrayDeque<>();
-        private final Deque<Integer> lines = new ArrayDeque<>();
+        private final Deque<Open> open = new ArrayDeque<>();
         CalNode root;
 
         @Override public void setDocumentLocator(Locator l) { locator = l; }
 
         @Override
         public void startElement(String uri, String local, String qName, Attributes atts) {
-            // the parent becomes a map as soon as it has a child element
-            if (!open.isEmpty() && open.peek() == null) {
-                open.pop();
-                open.push(CalNode.map(lines.peek(), tags.peek()));
-            }
-            open.push(null);
-            names.push(qName);
+            Open parent = open.peek();
+            if (parent != null && parent.node == null) parent.node = CalNode.map(parent.line, parent.tag);
             String type = atts.getValue("type_id");
-            tags.push(type == null ? "" : type);
-            lines.push(locator == null ? -1 : locator.getLineNumber());
-            texts.push(new StringBuilder());
+            open.push(new Open(qName, type == null ? "" : type, locator == null ? -1 : locator.getLineNumber()));
         }
 
         @Override
         public void characters(char[] ch, int start, int length) {
-            if (!texts.isEmpty()) texts.peek().append(ch, start, length);
+            if (!open.isEmpty()) open.peek().text.append(ch, start, length);
         }
 
         @Override
         public void endElement(String uri, String local, String qName) {
-            CalNode n = open.pop();
-            String name = names.pop();
-            String tag = tags.pop();
-            int line = lines.pop();
-            String text = texts.pop().toString().strip();
-            if (n == null) n = CalNode.scalar(line, tag, text);
+            Open e = open.pop();
+            CalNode n = e.node != null ? e.node : CalNode.scalar(e.line, e.tag, e.text.toString().strip());
             if (open.isEmpty()) {
-                root = n.kind == CalNode.Kind.MAP ? n : CalNode.map(line, "");
-                if (n.kind != CalNode.Kind.MAP) root.map.put(name, n);
+                root = n.kind == CalNode.Kind.MAP ? n : CalNode.map(e.line, "");
+                if (n.kind != CalNode.Kind.MAP) root.map.put(e.name, n);
             } else {
-                open.peek().map.put(name, n);
+                open.peek().node.map.put(e.name, n);
             }
         }
     }

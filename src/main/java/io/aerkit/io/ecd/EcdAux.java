@@ -99,6 +99,18 @@ public final class EcdAux {
         return Arrays.copyOf(c, n);
     }
 
+    /** calib.txt's values as a calibration (radtan with the coefficients given; none with four values). */
+    static io.aerkit.camera.CameraCalibration camera(double[] c, Path file) throws IOException {
+        double[] d = Arrays.copyOfRange(c, 4, c.length);
+        try {
+            return io.aerkit.camera.CameraCalibration.of(c[0], c[1], c[2], c[3],
+                    d.length == 0 ? io.aerkit.camera.CameraCalibration.Distortion.NONE : io.aerkit.camera.CameraCalibration.Distortion.RADTAN,
+                    d, 0, 0, file + " (ECD calib.txt)");
+        } catch (IllegalArgumentException e) {
+            throw RecordingFormatException.atLine(file, 1, e.getMessage());
+        }
+    }
+
     static Poses readPoses(Path file) throws IOException {
         if (!Files.exists(file)) return null;
         Poses poses = new Poses();

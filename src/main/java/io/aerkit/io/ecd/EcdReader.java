@@ -38,6 +38,7 @@ public final class EcdReader extends TextEventReader {
     private final EcdAux.Imu imu;
     private int imuPos;
     private final double[] calibration;
+    private final io.aerkit.camera.CameraCalibration camera;
     private final EcdAux.Poses poses;
 
     EcdReader(Path dir, ReadOptions options) throws IOException {
@@ -68,6 +69,7 @@ public final class EcdReader extends TextEventReader {
             imagePath = imgP.toArray(new Path[0]);
             imu = EcdAux.readImu(dir.resolve("imu.txt"));
             calibration = EcdAux.readCalibration(dir.resolve("calib.txt"));
+            camera = calibration == null ? null : EcdAux.camera(calibration, dir.resolve("calib.txt"));
             poses = EcdAux.readPoses(dir.resolve("groundtruth.txt"));
             SensorGeometry known = EcdAux.readSensor(dir.resolve("sensor.txt"));
             if (known == null && imagePath.length > 0) {
@@ -87,7 +89,14 @@ public final class EcdReader extends TextEventReader {
     public Path directory() { return dir; }
 
     /** calib.txt's values ({@code fx fy cx cy k1 k2 p1 p2 k3}, as many as the file has), or null. */
-    public double[] calibration() { return calibration == null ? null : calibration.clone(); }
+    public double[] calibrationValues() { return calibration == null ? null : calibration.clone(); }
+
+    /**
+     * calib.txt as a calibration: fx fy cx cy and the radtan coefficients k1 k2 p1 p2 k3 it has (four
+     * values: no distortion); the image size is the sensor's.
+     */
+    @Override
+    public java.util.Optional<io.aerkit.camera.CameraCalibration> calibration() { return java.util.Optional.ofNullable(camera); }
 
     /** groundtruth.txt's poses, or null when the folder has none. */
     public EcdAux.Poses groundTruth() { return poses; }

@@ -68,7 +68,7 @@ class EcdReaderTest {
             assertEquals(1468939993067417L, ev.t(3), "a half µs rounds up");
             assertEquals(127, ev.x(1));
             assertTrue(ev.on(1));
-            assertEquals(9, r.calibration().length);
+            assertEquals(9, r.calibrationValues().length);
             assertEquals(2, r.groundTruth().size());
             assertEquals(2_500_000, r.groundTruth().t(1));
             assertEquals(0.5, r.groundTruth().get(1, 1));
