@@ -35,8 +35,16 @@ final class BatchRunner {
     private final int jobs;
     private final boolean resume;
     private final Replay.Extras extras;
+    private final io.aerkit.camera.CameraCalibration calibration;
 
     BatchRunner(Supplier<FilterChain> chains, ReadOptions options, int jobs, boolean resume, Replay.Extras extras) {
+        this(chains, options, jobs, resume, extras, null);
+    }
+
+    /** @param calibration the camera calibration of --calib for every input (before each recording's own), or null */
+    BatchRunner(Supplier<FilterChain> chains, ReadOptions options, int jobs, boolean resume, Replay.Extras extras,
+                io.aerkit.camera.CameraCalibration calibration) {
+        this.calibration = calibration;
         this.chains = chains;
         this.options = options;
         this.jobs = jobs;
@@ -91,7 +99,7 @@ final class BatchRunner {
         try {
             Files.createDirectories(dir);
             Files.deleteIfExists(dir.resolve("summary.json"));
-            Map<String, Object> s = Replay.run(in.path(), chains.get(), dir, options, extras, fingerprint, progress::events);
+            Map<String, Object> s = Replay.run(in.path(), chains.get(), dir, options, extras, fingerprint, progress::events, calibration);
             double secs = (System.nanoTime() - t0) / 1e9;
             String status = (String) s.get("status");
             progress.fileDone(in, bytes, status);

@@ -86,12 +86,16 @@ final class BenchCommand implements Runnable {
         @CommandLine.Mixin
         FormatOptions formatOptions = new FormatOptions();
 
+        @CommandLine.Mixin
+        CalibrationOption calibOption = new CalibrationOption();
+
         @CommandLine.Spec
         CommandLine.Model.CommandSpec spec;
 
         @Override
         public Integer call() throws Exception {
             Path in = input != null ? input : RunCommand.defaultRecording();
+            io.aerkit.camera.CameraCalibration calib = calibOption.resolve(null, null);
             FilterRegistry registry = FilterRegistry.discover();
             EventFilter filter = UsageException.check(() -> registry.create(name));
             FilterChain chain = new FilterChain(List.of(filter));
@@ -100,6 +104,7 @@ final class BenchCommand implements Runnable {
             SensorGeometry g;
             try (RecordingReader r = Formats.open(in, formatOptions.apply(ReadOptions.byCount(1 << 16)))) {
                 g = r.geometry();
+                if (calib == null) calib = r.calibration().orElse(null);
                 Batch b = new Batch();
                 while (r.read(b)) all.addAll(b.events());
             }
@@ -107,7 +112,7 @@ final class BenchCommand implements Runnable {
             List<EventPacket> packets = new ArrayList<>();
             for (int i = 0; i < all.size(); i += packetEvents) packets.add(all.slice(i, Math.min(all.size(), i + packetEvents)));
             int loops = (int) Math.max(1, (minEvents + all.size() - 1) / all.size());
-            filter.initialize(g);
+            chain.initialize(g, calib);
             long sink = 0;
             double[] secs = new double[runs];
             for (int rep = -warmup; rep < runs; rep++) {

@@ -36,14 +36,20 @@ final class InfoCommand implements Callable<Integer> {
     @picocli.CommandLine.Mixin
     FormatOptions formatOptions = new FormatOptions();
 
+    @picocli.CommandLine.Mixin
+    CalibrationOption calibOption = new CalibrationOption();
+
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
+
+    private String calibText;
 
     @Override
     public Integer call() throws Exception {
         Map<String, Object> s = new LinkedHashMap<>();
         IOException damage = null;
         Map<String, Long> adjusted = Map.of();
+        io.aerkit.camera.CameraCalibration given = calibOption.resolve(null, null);
         try (RecordingReader r = Formats.open(file, formatOptions.apply(ReadOptions.byCount(1 << 16)))) {
             SensorGeometry g = r.geometry();
             long events = 0;
@@ -83,6 +89,13 @@ final class InfoCommand implements Callable<Integer> {
             s.put("t_last_us", events > 0 ? last : null);
             s.put("dropped", new LinkedHashMap<>(r.dropped().asMap()));
             adjusted = new LinkedHashMap<>(r.adjusted().asMap());
+            // only when one is known, so the keys of a recording without one stay as they were
+            io.aerkit.camera.CameraCalibration c = given != null ? given : r.calibration().orElse(null);
+            if (c != null) {
+                c.checkFits(g);
+                s.put("calibration", CalibrationOption.describe(c.withSizeOf(g)));
+                calibText = c.withSizeOf(g).toString();
+            }
         }
         PrintWriter o = spec.commandLine().getOut();
         if (json) o.println(Json.writeLine(s));
@@ -111,6 +124,7 @@ final class InfoCommand implements Callable<Integer> {
         o.printf(Locale.ROOT, "dropped:   %s%n", d.isEmpty() ? "none" : counts(d));
         // kept but changed (e.g. Prophesee time that went back): not a key of --json, whose keys are fixed
         if (!adjusted.isEmpty()) o.printf(Locale.ROOT, "adjusted:  %s%n", counts(adjusted));
+        o.printf(Locale.ROOT, "calib:     %s%n", calibText == null ? "no calibration (give --calib; docs/calibration.md)" : calibText);
     }
 
     private static String counts(Map<String, Long> d) {

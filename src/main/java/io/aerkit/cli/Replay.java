@@ -46,13 +46,15 @@ final class Replay {
     private Replay() { }
 
     static Map<String, Object> run(Path input, FilterChain chain, Path outDir, ReadOptions options) throws IOException {
-        return run(input, chain, outDir, options, Extras.NONE, BatchRunner.fingerprint(input), n -> { });
+        return run(input, chain, outDir, options, Extras.NONE, BatchRunner.fingerprint(input), n -> { }, null);
     }
 
     /** Runs the replay and returns the summary (also written to {@code outDir/summary.json}). */
     /** @param progress told the number of events of each batch as it is read (for progress displays) */
+    /** @param calibration the camera calibration of --calib (null: the recording's, if it carries one) */
     static Map<String, Object> run(Path input, FilterChain chain, Path outDir, ReadOptions options, Extras extras,
-                                   Map<String, Object> fingerprint, java.util.function.LongConsumer progress) throws IOException {
+                                   Map<String, Object> fingerprint, java.util.function.LongConsumer progress,
+                                   io.aerkit.camera.CameraCalibration calibration) throws IOException {
         long t0 = System.nanoTime();
         long[] counts = new long[5]; // events, events out, frames, imu, triggers
         long[] tFirstLast = {Long.MAX_VALUE, Long.MIN_VALUE};
@@ -64,7 +66,9 @@ final class Replay {
         RecordingFormatException stop = null;
         try (RecordingReader reader = Formats.open(input, options)) {
             SensorGeometry g = reader.geometry();
-            chain.initialize(g);
+            io.aerkit.camera.CameraCalibration calib = calibration != null ? calibration : reader.calibration().orElse(null);
+            chain.initialize(g, calib);
+            if (calib != null) readerInfo.put("calibration", CalibrationOption.describe(calib.withSizeOf(g)));
             Renders r = extras.renderAtSeconds().isEmpty() ? null : new Renders(chain, g, extras, outDir);
             ResultPlots plots = extras.plots() ? new ResultPlots(chain) : null;
             Batch batch = new Batch();
@@ -88,12 +92,14 @@ final class Replay {
                 plotFiles = plots.write(outDir, input.getFileName().toString());
                 histograms = plots.data();
             }
+            Object calibInfo = readerInfo.remove("calibration");
             readerInfo.put("format", reader.format());
             readerInfo.put("camera", g.camera());
             readerInfo.put("width", g.width());
             readerInfo.put("height", g.height());
             readerInfo.put("dropped", reader.dropped().asMap());
             if (!reader.adjusted().asMap().isEmpty()) readerInfo.put("adjusted", reader.adjusted().asMap());
+            if (calibInfo != null) readerInfo.put("calibration", calibInfo);
         }
         double wall = (System.nanoTime() - t0) / 1e9;
 

@@ -78,6 +78,9 @@ final class RunCommand implements Callable<Integer> {
     @picocli.CommandLine.Mixin
     FormatOptions formatOptions = new FormatOptions();
 
+    @picocli.CommandLine.Mixin
+    CalibrationOption calibOption = new CalibrationOption();
+
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
@@ -94,6 +97,7 @@ final class RunCommand implements Callable<Integer> {
         }
         String chainText = chainFile != null ? Files.readString(chainFile) : null;
         buildChain(registry, chainText); // validates names and settings once, before any work
+        io.aerkit.camera.CameraCalibration calib = calibOption.resolve(chainText, chainFile);
         List<String> args = new ArrayList<>(inputOptions);
         args.addAll(inputArgs);
         boolean bundled = args.isEmpty();
@@ -111,7 +115,7 @@ final class RunCommand implements Callable<Integer> {
         int n = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
         if (n < 1) throw new IllegalArgumentException("--jobs must be at least 1, got " + n);
         boolean terminal = System.console() != null;
-        BatchRunner runner = new BatchRunner(() -> buildChain(registry, chainText), ro, n, resume, extras);
+        BatchRunner runner = new BatchRunner(() -> buildChain(registry, chainText), ro, n, resume, extras, calib);
         List<BatchRunner.Outcome> outcomes = runner.run(ex.inputs(), out, single,
                 new BatchRunner.Progress(spec.commandLine().getErr(), terminal, quiet || single));
         if (single) {

@@ -62,6 +62,9 @@ final class ViewCommand implements Callable<Integer> {
     @picocli.CommandLine.Mixin
     FormatOptions formatOptions = new FormatOptions();
 
+    @picocli.CommandLine.Mixin
+    CalibrationOption calibOption = new CalibrationOption();
+
     @Override
     public Integer call() throws Exception {
         if (chain != null && chainFile != null) throw new CommandLine.ParameterException(spec.commandLine(), "give --chain or --chain-file, not both");
@@ -75,8 +78,9 @@ final class ViewCommand implements Callable<Integer> {
         if (atSeconds < 0) throw new CommandLine.ParameterException(spec.commandLine(), "--at must be >= 0");
         // an unknown filter or parameter is bad usage: found here, before a window opens
         if (chain != null) UsageException.check(() -> io.aerkit.pipeline.FilterRegistry.discover().chain(chain, settings));
+        String chainText = chainFile != null ? Files.readString(chainFile) : null;
         Viewer.Options o = new Viewer.Options(file, chain, chainFile, settings, screenshot, atSeconds, parseSize(), parseSpeed(),
-                playToEnd, null, new Viewer.Display(windowMs, surface, frames));
+                playToEnd, null, new Viewer.Display(windowMs, surface, frames), calibOption.resolve(chainText, chainFile));
         return Viewer.run(o, spec.commandLine().getOut(), formatOptions.map());
     }
 

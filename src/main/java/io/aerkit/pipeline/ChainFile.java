@@ -26,13 +26,51 @@ import java.util.Map;
  * A section header names a filter of the registry; the lines below it set {@code enabled} or a
  * parameter of that filter. Blank lines and lines starting with '#' are ignored. Parameters not
  * listed keep their defaults, so a file written by an older build still loads.
+ *
+ * <p>Lines before the first section are options of the whole chain, read by {@link #options}:
+ * today {@code calib = VALUE}, the camera calibration as {@code --calib} takes it (inline, or a
+ * file, relative to the chain file's folder), which {@code --calib} overrides.
  */
 public final class ChainFile {
     private ChainFile() { }
 
+    /** The options a chain file may set before its first section. */
+    public static final List<String> OPTIONS = List.of("calib");
+
+    /**
+     * The options of the whole chain: the {@code name = value} lines before the first section.
+     * An unknown name is an error with the line.
+     */
+    public static Map<String, String> options(String text, String source) {
+        Map<String, String> out = new java.util.LinkedHashMap<>();
+        List<String> lines = text.lines().toList();
+        for (int i = 0; i < lines.size(); i++) {
+            String line = lines.get(i).strip();
+            if (line.isEmpty() || line.startsWith("#")) continue;
+            if (line.startsWith("[")) break;
+            int eq = line.indexOf('=');
+            String key = eq > 0 ? line.substring(0, eq).strip() : line;
+            if (eq <= 0 || !OPTIONS.contains(key)) {
+                throw new IllegalArgumentException(source + ", line " + (i + 1) + ": before the first [filter] section only "
+                        + OPTIONS + " may be set, got '" + line + "'");
+            }
+            out.put(key, unescape(line.substring(eq + 1).strip()));
+        }
+        return out;
+    }
+
     /** The chain as chain-file text. */
     public static String format(FilterChain chain) {
+        return format(chain, Map.of());
+    }
+
+    /** The chain as chain-file text, with options of the whole chain (e.g. {@code calib}) before the first section. */
+    public static String format(FilterChain chain, Map<String, String> options) {
         StringBuilder sb = new StringBuilder("# aerkit chain\n");
+        for (Map.Entry<String, String> e : options.entrySet()) {
+            if (!OPTIONS.contains(e.getKey())) throw new IllegalArgumentException("not a chain option: " + e.getKey() + " (" + OPTIONS + ")");
+            sb.append(e.getKey()).append(" = ").append(escape(e.getValue())).append('\n');
+        }
         for (FilterChain.Stage s : chain.stages()) {
             sb.append('\n').append('[').append(s.filter().name()).append("]\n");
             sb.append("enabled = ").append(s.enabled()).append('\n');
@@ -76,8 +114,11 @@ public final class ChainFile {
             }
             int eq = line.indexOf('=');
             if (eq <= 0) throw new IllegalArgumentException(where + "expected 'name = value' or '[filter]', got '" + line + "'");
-            if (current == null) throw new IllegalArgumentException(where + "a setting before the first [filter] section");
             String key = line.substring(0, eq).strip();
+            if (current == null) {
+                if (OPTIONS.contains(key)) continue; // an option of the whole chain: see options()
+                throw new IllegalArgumentException(where + "a setting before the first [filter] section (only " + OPTIONS + " may stand there)");
+            }
             String value = unescape(line.substring(eq + 1).strip());
             try {
                 if (key.equals("enabled")) current.setEnabled(parseBool(value, key));

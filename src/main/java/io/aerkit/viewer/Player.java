@@ -70,6 +70,10 @@ public final class Player implements AutoCloseable {
     private volatile long eventsIn;
     private final RateMeter rates = new RateMeter();
     private final Opener opener;
+    /** {@code --calib}: takes precedence over the recording's calibration; null when not given. */
+    private volatile io.aerkit.camera.CameraCalibration calibrationOverride;
+    /** The calibration the chain was initialised with for the open recording, or null. */
+    private io.aerkit.camera.CameraCalibration calibration;
 
     public Player(Consumer<Snapshot> sink) { this(sink, new Sources()); }
 
@@ -148,11 +152,17 @@ public final class Player implements AutoCloseable {
         });
     }
 
+    /**
+     * The camera calibration given on the command line (null: none), used for the recordings opened
+     * from now on instead of the one they carry.
+     */
+    public void setCalibration(io.aerkit.camera.CameraCalibration c) { calibrationOverride = c; }
+
     /** Replaces the chain (e.g. loaded from a chain file), initialising it for the open recording. */
     public void setChain(FilterChain c, Runnable after) {
         submit(() -> {
             chain = c;
-            if (image != null) chain.initialize(reader.geometry());
+            if (image != null) chain.initialize(reader.geometry(), calibration);
             results.clear();
             results.attach(chain);
             dirty = true;
@@ -304,7 +314,9 @@ public final class Player implements AutoCloseable {
         reader = opener.open(file, new ReadOptions(1 << 16, READ_SLICE_US));
         SensorGeometry g = reader.geometry();
         image = new EventImage(g);
-        chain.initialize(g);
+        // --calib first, then what the recording carries, else none
+        calibration = calibrationOverride != null ? calibrationOverride : reader.calibration().orElse(null);
+        chain.initialize(g, calibration);
         results.clear();
         results.attach(chain);
         atEnd = false;

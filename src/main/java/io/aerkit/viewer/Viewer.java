@@ -39,10 +39,17 @@ public final class Viewer {
      * @param playToEnd   play from the start and close at the end, reporting the lag
      * @param settingsFile settings file to read and (interactive mode only) write, or null for the default
      * @param display     display options, each null for the saved setting
+     * @param calibration the camera calibration of {@code --calib} (before the recording's own), or null
      */
     public record Options(Path file, String chainSpec, Path chainFile, List<String> settings, Path screenshot,
                           double atSeconds, Dimension size, double speed, boolean playToEnd, Path settingsFile,
-                          Display display) { }
+                          Display display, io.aerkit.camera.CameraCalibration calibration) {
+        /** Without a calibration of the command line. */
+        public Options(Path file, String chainSpec, Path chainFile, List<String> settings, Path screenshot,
+                       double atSeconds, Dimension size, double speed, boolean playToEnd, Path settingsFile, Display display) {
+            this(file, chainSpec, chainFile, settings, screenshot, atSeconds, size, speed, playToEnd, settingsFile, display, null);
+        }
+    }
 
     /**
      * Display choices given on the command line (null: as saved).
@@ -98,6 +105,7 @@ public final class Viewer {
             return f;
         });
         frame.player.setSpeed(o.speed());
+        frame.player.setCalibration(o.calibration());
         if (o.file() != null) {
             try {
                 frame.openFile(o.file()).get();
