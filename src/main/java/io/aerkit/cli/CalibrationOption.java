@@ -47,25 +47,28 @@ final class CalibrationOption {
         }
     }
 
-    /** The calibration as JSON members for summary.json and {@code info --json}. */
+    /** {@code v} with every digit it has: JSON's six significant digits would change a calibration. */
+    private static java.math.BigDecimal exact(double v) { return new java.math.BigDecimal(Double.toString(v)); }
+
+    /** The calibration as JSON members for summary.json and {@code info --json}, its values exact. */
     static Map<String, Object> describe(CameraCalibration c) {
         Map<String, Object> m = new LinkedHashMap<>();
         m.put("source", c.source());
         m.put("model", c.distortion().name().toLowerCase(Locale.ROOT));
-        m.put("fx", c.fx());
-        m.put("fy", c.fy());
-        m.put("cx", c.cx());
-        m.put("cy", c.cy());
-        List<Double> k = new ArrayList<>();
-        for (double v : c.coefficients()) k.add(v);
+        m.put("fx", exact(c.fx()));
+        m.put("fy", exact(c.fy()));
+        m.put("cx", exact(c.cx()));
+        m.put("cy", exact(c.cy()));
+        List<Object> k = new ArrayList<>();
+        for (double v : c.coefficients()) k.add(exact(v));
         m.put("coefficients", k);
         m.put("width", c.width());
         m.put("height", c.height());
         c.imuToCamera().ifPresent(r -> {
-            List<Double> l = new ArrayList<>();
-            for (double v : r) l.add(v);
+            List<Object> l = new ArrayList<>();
+            for (double v : r) l.add(exact(v));
             m.put("r_cam_imu", l);
-            m.put("timeshift_cam_imu_us", c.timeshiftCamImuUs());
+            m.put("timeshift_cam_imu_us", exact(c.timeshiftCamImuUs()));
         });
         return m;
     }
