@@ -97,24 +97,22 @@ public final class UndistortFilter extends AbstractEventFilter {
         int m = 0;
         int offSensor = 0;
         int outside = 0;
-        // one pass writing straight into the output arrays: look-up and copy fused, no mask
+        // one pass writing straight into the output arrays, without branches: every event is written
+        // at m and m advances only for the kept ones (a lens drops its corners' events at random,
+        // which a branch would mispredict); an event off the sensor reads entry 0 and is not kept
         for (int i = 0, j = in.offset(); i < n; i++, j++) {
             int x = xi[j] & 0xFFFF;
             int y = yi[j] & 0xFFFF;
-            if (x >= w || y >= h) {
-                offSensor++;
-                continue;
-            }
-            int v = map[y * w + x];
-            if (v < 0) {
-                outside++;
-                continue;
-            }
+            int on = ((x - w) & (y - h)) >>> 31;          // 1 when x < w and y < h
+            int v = map[(y * w + x) & -on];
+            int keep = on & (~v >>> 31);                   // on the sensor, and v >= 0
+            offSensor += 1 - on;
+            outside += on - keep;
             to[m] = ti[j];
             xo[m] = (short) v;
             yo[m] = (short) (v >>> 16);
             po[m] = pi[j];
-            m++;
+            m += keep;
         }
         o.setSize(m);
         if (offSensor > 0) drops.add("outside_sensor", offSensor);
