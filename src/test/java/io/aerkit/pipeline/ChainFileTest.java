@@ -79,4 +79,19 @@ class ChainFileTest {
         e = assertThrows(IllegalArgumentException.class, () -> ChainFile.parse("[refractory]\njunk\n", "f", r));
         assertTrue(e.getMessage().contains("line 2"), e.getMessage());
     }
+
+    /** Options of the whole chain (calib) stand before the first section; the chain itself ignores them. */
+    @Test
+    void chainOptionsBeforeTheFirstSection() {
+        FilterChain c = new FilterChain(List.of(new RefractoryFilter()));
+        String text = ChainFile.format(c, java.util.Map.of("calib", "cam/ost.yaml"));
+        assertTrue(text.startsWith("# aerkit chain\ncalib = cam/ost.yaml\n"), text);
+        assertEquals(java.util.Map.of("calib", "cam/ost.yaml"), ChainFile.options(text, "u.chain"));
+        FilterChain back = ChainFile.parse(text, "u.chain", registry());
+        assertEquals("refractory", back.stages().get(0).filter().name());
+        assertEquals(java.util.Map.of(), ChainFile.options("[refractory]\nperiodUs = 3\n", "f"));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> ChainFile.options("# x\nlens = 3\n[roi]\n", "f"));
+        assertTrue(e.getMessage().startsWith("f, line 2: before the first [filter] section only [calib] may be set"), e.getMessage());
+        assertThrows(IllegalArgumentException.class, () -> ChainFile.format(c, java.util.Map.of("lens", "x")));
+    }
 }

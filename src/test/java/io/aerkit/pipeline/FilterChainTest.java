@@ -155,4 +155,34 @@ class FilterChainTest {
         e = assertThrows(IllegalStateException.class, () -> small.restoreState(new StateReader(state, "chain")));
         assertTrue(e.getMessage().contains("240x180") && e.getMessage().contains("128x128"), e.getMessage());
     }
+
+    /**
+     * The chain hands its calibration to every stage, also to one added later; a filter that implements
+     * only initialize(geometry), as plug-ins written before calibrations did, is initialised as before.
+     */
+    @Test
+    void theCalibrationReachesEveryStage() {
+        io.aerkit.camera.CameraCalibration c = io.aerkit.camera.CameraCalibration.of(200, 200, 119.5, 89.5,
+                io.aerkit.camera.CameraCalibration.Distortion.RADTAN, new double[]{-0.2}, 240, 180, "test");
+        Recorder early = new Recorder();
+        List<SensorGeometry> seen = new ArrayList<>();
+        EventFilter old = new EventFilter() {
+            public String name() { return "old"; }
+            public String description() { return "a plug-in with the original contract"; }
+            public Parameters parameters() { return new Parameters("old"); }
+            public Results results() { return new Results(); }
+            public void initialize(SensorGeometry g) { seen.add(g); }
+            public EventPacket filterPacket(EventPacket in) { return in; }
+            public void reset() { }
+        };
+        FilterChain chain = new FilterChain(List.of(early, old));
+        chain.initialize(SensorGeometry.DAVIS240, c);
+        Recorder late = new Recorder();
+        chain.add(late);
+        assertEquals(c, early.calibration().orElseThrow());
+        assertEquals(c, late.calibration().orElseThrow());
+        assertEquals(List.of(SensorGeometry.DAVIS240), seen);
+        chain.initialize(SensorGeometry.DAVIS240);
+        assertTrue(early.calibration().isEmpty(), "initialise without one: none");
+    }
 }
