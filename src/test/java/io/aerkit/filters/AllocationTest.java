@@ -25,8 +25,9 @@ class AllocationTest {
         com.sun.management.ThreadMXBean bean = (com.sun.management.ThreadMXBean) mx;
         SensorGeometry g = SensorGeometry.DAVIS240;
         EventPacket s = FilterConformance.randomStream(g, 100_000, 9);
-        for (EventFilter f : List.of(new RefractoryFilter(), new BackgroundActivityFilter(), new RegionOfInterestFilter(), new PolarityFilter())) {
-            f.initialize(g);
+        for (EventFilter f : List.of(new RefractoryFilter(), new BackgroundActivityFilter(), new RegionOfInterestFilter(), new PolarityFilter(),
+                new UndistortFilter())) {
+            f.initialize(g, io.aerkit.pipeline.ConformanceStream.calibrationFor(g));
             for (int i = 0; i < 20; i++) f.filterPacket(s);
             long tid = Thread.currentThread().getId();
             long before = bean.getThreadAllocatedBytes(tid);
