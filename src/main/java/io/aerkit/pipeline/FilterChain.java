@@ -69,8 +69,9 @@ public final class FilterChain {
         int n = 1;
         while (hasLabel(label)) label = f.name() + "-" + (++n);
         Stage s = new Stage(f, label);
-        stages.add(s);
+        // initialised first: a filter that cannot start (e.g. needs a calibration there is none of) is not added
         if (geometry != null) f.initialize(geometry, calibration);
+        stages.add(s);
         return s;
     }
 

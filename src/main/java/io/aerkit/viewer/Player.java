@@ -200,7 +200,16 @@ public final class Player implements AutoCloseable {
     private void loop() {
         while (true) {
             Runnable c;
-            while ((c = commands.poll()) != null) c.run();
+            while ((c = commands.poll()) != null) {
+                try {
+                    c.run();
+                } catch (RuntimeException e) {
+                    // a chain edit that fails (a filter that cannot start, e.g. undistort without a
+                    // calibration) is reported in the status line; playback goes on
+                    message = e.getMessage() != null ? e.getMessage() : e.toString();
+                    dirty = true;
+                }
+            }
             if (closed) return;
             boolean running = reader != null && !atEnd && (playing || runTargetUs != NONE);
             if (!running) {

@@ -92,6 +92,33 @@ class PlayerTest {
         assertTrue(!f.playing());
     }
 
+    /** --calib reaches the chain of the opened recording; undistort then moves the bar's events. */
+    @Test
+    void theCalibrationReachesTheChain() throws Exception {
+        io.aerkit.camera.CameraCalibration c = io.aerkit.camera.CameraCalibration.of(150, 150, 119.5, 89.5,
+                io.aerkit.camera.CameraCalibration.Distortion.RADTAN, new double[]{-0.45, 0.2}, 240, 180, "--calib");
+        io.aerkit.filters.UndistortFilter u = new io.aerkit.filters.UndistortFilter();
+        player.setCalibration(c);
+        open(new FilterChain(List.of(u)));
+        Snapshot s = player.runTo(100_000).get(10, TimeUnit.SECONDS);
+        assertEquals(c, u.calibration().orElseThrow());
+        assertTrue(s.stages().get(0).eventsOut() > 0, "undistort passes the bar's events");
+        assertEquals(null, s.message());
+    }
+
+    /** Adding undistort with no calibration is reported in the status message; the chain and playback go on. */
+    @Test
+    void aFilterThatCannotStartIsReportedAndNotAdded() throws Exception {
+        open(new FilterChain());
+        player.runTo(50_000).get(10, TimeUnit.SECONDS);
+        player.edit(c -> c.add(new io.aerkit.filters.UndistortFilter()), null);
+        Snapshot s = player.runTo(100_000).get(10, TimeUnit.SECONDS);
+        assertNotNull(s.message());
+        assertTrue(s.message().startsWith("undistort needs a camera calibration"), s.message());
+        assertEquals(0, s.stages().size());
+        assertTrue(s.timeUs() >= 99_000, "playback went on to " + s.timeUs());
+    }
+
     private Snapshot awaitSnapshot(java.util.function.Predicate<Snapshot> p) throws InterruptedException {
         long end = System.nanoTime() + 10_000_000_000L;
         while (System.nanoTime() < end) {
