@@ -96,24 +96,25 @@ public final class UndistortFilter extends AbstractEventFilter {
         int h = height;
         int m = 0;
         int offSensor = 0;
-        int outside = 0;
-        // one pass writing straight into the output arrays, without branches: every event is written
-        // at m and m advances only for the kept ones (a lens drops its corners' events at random,
-        // which a branch would mispredict); an event off the sensor reads entry 0 and is not kept
-        for (int i = 0, j = in.offset(); i < n; i++, j++) {
+        // one pass writing straight into the output arrays; the drops of the lens (its corners, at random
+        // places in the stream) without a branch: every event is written at m, and m advances only for
+        // the kept ones. Events off the sensor are rare: a branch that is always predicted.
+        int end = in.offset() + n;
+        for (int j = in.offset(); j < end; j++) {
             int x = xi[j] & 0xFFFF;
             int y = yi[j] & 0xFFFF;
-            int on = ((x - w) & (y - h)) >>> 31;          // 1 when x < w and y < h
-            int v = map[(y * w + x) & -on];
-            int keep = on & (~v >>> 31);                   // on the sensor, and v >= 0
-            offSensor += 1 - on;
-            outside += on - keep;
+            if ((x >= w) | (y >= h)) {
+                offSensor++;
+                continue;
+            }
+            int v = map[y * w + x];
             to[m] = ti[j];
             xo[m] = (short) v;
             yo[m] = (short) (v >>> 16);
             po[m] = pi[j];
-            m += keep;
+            m += ~v >>> 31;                                // 1 when v >= 0
         }
+        int outside = n - offSensor - m;
         o.setSize(m);
         if (offSensor > 0) drops.add("outside_sensor", offSensor);
         if (outside > 0) drops.add("undistorted_outside", outside);
