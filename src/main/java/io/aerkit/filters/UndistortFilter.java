@@ -30,6 +30,10 @@ public final class UndistortFilter extends AbstractEventFilter {
     @Override
     public boolean changesEvents() { return true; }
 
+    /** A scene with events over the whole sensor, so the conformance runs include the corners that map outside. */
+    @Override
+    public String exampleScene() { return "camera-rotation"; }
+
     @Override
     protected void onInitialize(SensorGeometry g) {
         CameraCalibration c = requireCalibration();
