@@ -153,7 +153,8 @@ final class RunCommand implements Callable<Integer> {
             o.printf(Locale.ROOT, "%-14s %s%n", e.name(), e.description());
             for (Parameter p : e.create().parameters().list()) {
                 o.printf(Locale.ROOT, "    %-18s %-8s default %-10s range %-16s %-4s %s%n", p.name(), p.type().name().toLowerCase(Locale.ROOT),
-                        p.defaultAsString(), p.rangeAsString(), p.unit(), p.description());
+                        p.defaultAsString(), p.rangeAsString(), p.unit(),
+                        p.description() + (p.structural() ? " (takes effect at reset)" : ""));
             }
         }
         for (String p : registry.problems()) o.println("problem: " + p);

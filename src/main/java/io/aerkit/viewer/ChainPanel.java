@@ -127,7 +127,7 @@ final class ChainPanel extends JPanel {
                 + s.filter().description().replace("&", "&amp;").replace("<", "&lt;") + "</body></html>");
         title.setBorder(BorderFactory.createEmptyBorder(4, 4, 4, 4));
         p.add(title, BorderLayout.NORTH);
-        p.add(new ParameterPanel(s.filter().parameters().list(), errors), BorderLayout.CENTER);
+        p.add(new ParameterPanel(s.filter().parameters().list(), errors, () -> player.resetStage(s)), BorderLayout.CENTER);
         JPanel holder = new WidthTrackingPanel();
         holder.add(p, BorderLayout.NORTH);
         paramScroll.setViewportView(holder);

@@ -30,10 +30,13 @@ final class ParameterPanel extends JPanel {
     /** Largest int/long range given a slider: beyond it one slider step would be too coarse. */
     private static final long SLIDER_SPAN = 10_000;
     private final Consumer<String> errors;
+    /** Runs after a structural parameter changed: such a value takes effect at the filter's reset. */
+    private final Runnable structuralChanged;
 
-    ParameterPanel(List<Parameter> params, Consumer<String> errors) {
+    ParameterPanel(List<Parameter> params, Consumer<String> errors, Runnable structuralChanged) {
         super(new GridBagLayout());
         this.errors = errors;
+        this.structuralChanged = structuralChanged;
         setBorder(BorderFactory.createEmptyBorder(4, 4, 4, 4));
         GridBagConstraints c = new GridBagConstraints();
         c.insets = new Insets(2, 2, 2, 2);
@@ -41,7 +44,8 @@ final class ParameterPanel extends JPanel {
         int row = 0;
         for (Parameter p : params) {
             String tip = "<html><b>" + p.qualifiedName() + "</b>: " + escape(p.description()) + "<br>range " + escape(p.rangeAsString())
-                    + (p.unit().isEmpty() ? "" : " " + escape(p.unit())) + ", default " + escape(p.defaultAsString()) + "</html>";
+                    + (p.unit().isEmpty() ? "" : " " + escape(p.unit())) + ", default " + escape(p.defaultAsString())
+                    + (p.structural() ? "<br>takes effect at reset: a change here restarts the filter" : "") + "</html>";
             JLabel name = new JLabel(p.name());
             name.setToolTipText(tip);
             JComponent control = control(p);
@@ -66,8 +70,10 @@ final class ParameterPanel extends JPanel {
 
     private void apply(Parameter p, String value) {
         try {
+            String before = p.valueAsString();
             p.setFromString(value);
             errors.accept(null);
+            if (p.structural() && !before.equals(p.valueAsString())) structuralChanged.run();
         } catch (IllegalArgumentException e) {
             errors.accept(e.getMessage());
         }

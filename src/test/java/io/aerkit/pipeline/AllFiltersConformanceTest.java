@@ -57,6 +57,7 @@ class AllFiltersConformanceTest {
                             () -> StateConformance.parameterTakesEffectAtNextPacket(f, scene, p.name())));
                 }
             }
+            boolean changes = e.create().changesEvents();
             out.add(DynamicContainer.dynamicContainer(e.name(), List.of(
                     DynamicContainer.dynamicContainer("random stream", List.of(
                             DynamicTest.dynamicTest("empty packet", () -> FilterConformance.emptyPacket(f, G)),
@@ -64,7 +65,7 @@ class AllFiltersConformanceTest {
                             DynamicTest.dynamicTest("input unmodified", () -> FilterConformance.inputUnmodified(f, random)),
                             DynamicTest.dynamicTest("packet split invariance", () -> FilterConformance.packetSplitInvariance(f, random)),
                             DynamicTest.dynamicTest("output sorted", () -> FilterConformance.outputSorted(f, G, random.events())),
-                            DynamicTest.dynamicTest("passes events unchanged", () -> FilterConformance.passesEventsUnchanged(f, random)),
+                            eventsCheck(f, changes, random),
                             DynamicTest.dynamicTest("results in time order", () -> FilterConformance.resultsInTimeOrder(f, random)),
                             DynamicTest.dynamicTest("outside events counted", () -> FilterConformance.outsideEventsCounted(f, random)),
                             DynamicTest.dynamicTest("state save and restore", () -> StateConformance.stateSaveRestore(f, random)))),
@@ -73,7 +74,7 @@ class AllFiltersConformanceTest {
                             DynamicTest.dynamicTest("reset", () -> FilterConformance.resetRestoresInitialState(f, scene)),
                             DynamicTest.dynamicTest("input unmodified", () -> FilterConformance.inputUnmodified(f, scene)),
                             DynamicTest.dynamicTest("packet split invariance", () -> FilterConformance.packetSplitInvariance(f, scene)),
-                            DynamicTest.dynamicTest("passes events unchanged", () -> FilterConformance.passesEventsUnchanged(f, scene)),
+                            eventsCheck(f, changes, scene),
                             DynamicTest.dynamicTest("results in time order", () -> FilterConformance.resultsInTimeOrder(f, scene)),
                             DynamicTest.dynamicTest("outside events counted", () -> FilterConformance.outsideEventsCounted(f, scene)),
                             DynamicTest.dynamicTest("state save and restore", () -> StateConformance.stateSaveRestore(f, scene)))),
@@ -81,5 +82,12 @@ class AllFiltersConformanceTest {
                     DynamicTest.dynamicTest("parameters described", () -> FilterConformance.describesParameters(f)))));
         }
         return out;
+    }
+
+    /** Filters that pass events unchanged are checked for a subsequence; those that change events, for events inside the sensor. */
+    private static DynamicTest eventsCheck(Supplier<EventFilter> f, boolean changes, ConformanceStream s) {
+        return changes
+                ? DynamicTest.dynamicTest("changed events inside the sensor", () -> FilterConformance.changedEventsInsideSensor(f, s))
+                : DynamicTest.dynamicTest("passes events unchanged", () -> FilterConformance.passesEventsUnchanged(f, s));
     }
 }

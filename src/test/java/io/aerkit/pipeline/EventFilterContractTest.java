@@ -49,7 +49,10 @@ public abstract class EventFilterContractTest {
     void describesParameters() { FilterConformance.describesParameters(this::newFilter); }
 
     @Test
-    void passesEventsUnchanged() { FilterConformance.passesEventsUnchanged(this::newFilter, conformanceStream()); }
+    void passesEventsUnchangedOrInsideSensor() {
+        if (newFilter().changesEvents()) FilterConformance.changedEventsInsideSensor(this::newFilter, conformanceStream());
+        else FilterConformance.passesEventsUnchanged(this::newFilter, conformanceStream());
+    }
 
     @Test
     void resultsInTimeOrder() { FilterConformance.resultsInTimeOrder(this::newFilter, conformanceStream()); }

@@ -139,8 +139,7 @@ public final class FilterConformance {
      */
     public static void passesEventsUnchanged(Supplier<? extends EventFilter> factory, ConformanceStream s) {
         EventFilter f = factory.get();
-        org.junit.jupiter.api.Assumptions.assumeFalse(f.changesEvents(),
-                f.name() + " declares that it changes events: the subsequence check does not apply");
+        assertTrue(!f.changesEvents(), f.name() + " declares that it changes events: use changedEventsInsideSensor");
         ConformanceStream.initialize(f, s.geometry());
         EventPacket out = new FilterRunner(f).all(s, MIXED).passed();
         EventPacket in = s.events();
@@ -153,6 +152,27 @@ public final class FilterConformance {
                         + " yet changesEvents() is false");
             }
             j++;
+        }
+    }
+
+    /**
+     * A filter that declares {@code changesEvents() == true} (an undistortion, a crop that shifts
+     * coordinates) still passes only events inside the sensor, at times inside the span of its input.
+     */
+    public static void changedEventsInsideSensor(Supplier<? extends EventFilter> factory, ConformanceStream s) {
+        EventFilter f = factory.get();
+        assertTrue(f.changesEvents(), f.name() + ": this check is for filters that declare changesEvents()");
+        ConformanceStream.initialize(f, s.geometry());
+        EventPacket out = new FilterRunner(f).all(s, MIXED).passed();
+        EventPacket in = s.events();
+        SensorGeometry g = s.geometry();
+        long first = in.size() == 0 ? 0 : in.t(0);
+        long last = in.size() == 0 ? 0 : in.t(in.size() - 1);
+        for (int i = 0; i < out.size(); i++) {
+            if (!g.contains(out.x(i), out.y(i)) || out.t(i) < first || out.t(i) > last) {
+                fail(f.name() + " on " + s.name() + ": passed event " + i + " (t=" + out.t(i) + " x=" + out.x(i) + " y=" + out.y(i)
+                        + ") lies outside the sensor " + g.width() + "x" + g.height() + " or the input's span [" + first + ", " + last + "]");
+            }
         }
     }
 
