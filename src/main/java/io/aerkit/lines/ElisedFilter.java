@@ -80,26 +80,13 @@ public final class ElisedFilter extends AbstractEventFilter {
     /** The detector, the snapshot clock and the drop counts (see {@link ElisedDetector#saveState}). */
     @Override
     public void saveState(StateWriter out) {
-        if (detector == null) throw new IllegalStateException(name() + " was not initialised with a sensor geometry");
-        out.tag(name() + " 1");
-        detector.saveState(out);
-        feeder.saveState(out);
-        FilterState.saveDrops(out, drops);
+        FilterState.saveDetector(name(), detector, feeder, drops, out);
     }
 
     /** Reads what {@link #saveState} wrote; on an IllegalStateException (another sensor, buffer size or filter) the filter is reset. */
     @Override
     public void restoreState(StateReader in) {
-        if (detector == null) throw new IllegalStateException(name() + " was not initialised with a sensor geometry");
-        try {
-            in.expectTag(name() + " 1");
-            detector.restoreState(in);
-            feeder.restoreState(in);
-            FilterState.restoreDrops(in, drops);
-        } catch (RuntimeException e) {
-            reset();
-            throw e;
-        }
+        FilterState.restoreDetector(name(), detector, feeder, drops, in, this::reset);
     }
 
     @Override
