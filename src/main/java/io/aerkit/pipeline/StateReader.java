@@ -47,68 +47,73 @@ public final class StateReader {
 
     public String string() {
         int n = i32();
+        if (n < 0 || n > buf.remaining()) throw bad("string of " + n + " bytes, " + buf.remaining() + " left");
         byte[] b = new byte[n];
         need(n).get(b);
         return new String(b, java.nio.charset.StandardCharsets.UTF_8);
     }
 
-    private int length(int expected) {
+    /** Reads an array's length and checks it: as expected (when {@code expected >= 0}), and its bytes present. */
+    private int length(int expected, int elementBytes) {
         int n = i32();
-        if (expected >= 0 && n != expected) throw bad("array of " + n + " values, this instance holds " + expected);
         if (n < 0) throw bad("negative array length " + n);
+        if (expected >= 0 && n != expected) throw bad("array of " + n + " values, this instance holds " + expected);
+        if ((long) n * elementBytes > buf.remaining()) {
+            throw bad("array of " + n + " values needs " + (long) n * elementBytes + " bytes, " + buf.remaining() + " left");
+        }
         return n;
     }
 
     /** Reads an array of exactly {@code dst.length} values into {@code dst}. */
     public void bytes(byte[] dst) { bytes(dst, 0, dst.length); }
-    public void bytes(byte[] dst, int from, int n) { length(n); need(n).get(dst, from, n); }
+    public void bytes(byte[] dst, int from, int n) { length(n, 1); need(n).get(dst, from, n); }
     /** Reads an array of any length. */
-    public byte[] byteArray() { byte[] a = new byte[length(-1)]; need(a.length).get(a); return a; }
+    public byte[] byteArray() { byte[] a = new byte[length(-1, 1)]; need(a.length).get(a); return a; }
 
     public void shorts(short[] dst) { shorts(dst, 0, dst.length); }
     public void shorts(short[] dst, int from, int n) {
-        length(n);
+        length(n, 2);
         ByteBuffer b = need(2 * n);
         b.asShortBuffer().get(dst, from, n);
         b.position(b.position() + 2 * n);
     }
-    public short[] shortArray() { int n = length(-1); need(2 * n); short[] a = new short[n]; buf.position(buf.position() - 4); shorts(a); return a; }
+    public short[] shortArray() { int n = length(-1, 2); short[] a = new short[n]; buf.position(buf.position() - 4); shorts(a); return a; }
 
     public void ints(int[] dst) { ints(dst, 0, dst.length); }
     public void ints(int[] dst, int from, int n) {
-        length(n);
+        length(n, 4);
         ByteBuffer b = need(4 * n);
         b.asIntBuffer().get(dst, from, n);
         b.position(b.position() + 4 * n);
     }
-    public int[] intArray() { int n = length(-1); need(4 * n); int[] a = new int[n]; buf.position(buf.position() - 4); ints(a); return a; }
+    public int[] intArray() { int n = length(-1, 4); int[] a = new int[n]; buf.position(buf.position() - 4); ints(a); return a; }
 
     public void longs(long[] dst) { longs(dst, 0, dst.length); }
     public void longs(long[] dst, int from, int n) {
-        length(n);
+        length(n, 8);
         ByteBuffer b = need(8 * n);
         b.asLongBuffer().get(dst, from, n);
         b.position(b.position() + 8 * n);
     }
-    public long[] longArray() { int n = length(-1); need(8 * n); long[] a = new long[n]; buf.position(buf.position() - 4); longs(a); return a; }
+    public long[] longArray() { int n = length(-1, 8); long[] a = new long[n]; buf.position(buf.position() - 4); longs(a); return a; }
 
     public void floats(float[] dst) { floats(dst, 0, dst.length); }
     public void floats(float[] dst, int from, int n) {
-        length(n);
+        length(n, 4);
         ByteBuffer b = need(4 * n);
         b.asFloatBuffer().get(dst, from, n);
         b.position(b.position() + 4 * n);
     }
-    public float[] floatArray() { int n = length(-1); need(4 * n); float[] a = new float[n]; buf.position(buf.position() - 4); floats(a); return a; }
+    public float[] floatArray() { int n = length(-1, 4); float[] a = new float[n]; buf.position(buf.position() - 4); floats(a); return a; }
 
     public void doubles(double[] dst) { doubles(dst, 0, dst.length); }
     public void doubles(double[] dst, int from, int n) {
-        length(n);
+        length(n, 8);
         ByteBuffer b = need(8 * n);
         b.asDoubleBuffer().get(dst, from, n);
         b.position(b.position() + 8 * n);
     }
-    public double[] doubleArray() { int n = length(-1); need(8 * n); double[] a = new double[n]; buf.position(buf.position() - 4); doubles(a); return a; }
+    public double[] doubleArray() { int n = length(-1, 8); double[] a = new double[n]; buf.position(buf.position() - 4); doubles(a); return a; }
 
     /** Checks that every byte was read. */
     public void end() {

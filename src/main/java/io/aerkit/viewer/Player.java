@@ -72,6 +72,8 @@ public final class Player implements AutoCloseable {
     private final Opener opener;
     /** {@code --calib}: takes precedence over the recording's calibration; null when not given. */
     private volatile io.aerkit.camera.CameraCalibration calibrationOverride;
+    /** The calibration of the chain file loaded from the menu (playback thread only); null: none. */
+    private io.aerkit.camera.CameraCalibration chainCalibration;
     /** The calibration the chain was initialised with for the open recording, or null. */
     private io.aerkit.camera.CameraCalibration calibration;
 
@@ -159,15 +161,33 @@ public final class Player implements AutoCloseable {
     public void setCalibration(io.aerkit.camera.CameraCalibration c) { calibrationOverride = c; }
 
     /** Replaces the chain (e.g. loaded from a chain file), initialising it for the open recording. */
-    public void setChain(FilterChain c, Runnable after) {
+    public void setChain(FilterChain c, Runnable after) { setChain(c, null, after); }
+
+    /**
+     * Replaces the chain with one loaded from a chain file whose {@code calib} line gave
+     * {@code chainCalibration} (null: none). It applies after {@code --calib} and before the
+     * recording's own, as on the command line. The new chain is initialised before it replaces the
+     * old one: a chain that cannot start (undistort without a calibration) is reported and the
+     * old chain stays.
+     */
+    public void setChain(FilterChain c, io.aerkit.camera.CameraCalibration chainCalibration, Runnable after) {
         submit(() -> {
+            io.aerkit.camera.CameraCalibration cal = reader == null ? null : effectiveCalibration(chainCalibration);
+            if (image != null) c.initialize(reader.geometry(), cal);
+            this.chainCalibration = chainCalibration;
+            if (reader != null) calibration = cal;
             chain = c;
-            if (image != null) chain.initialize(reader.geometry(), calibration);
             results.clear();
             results.attach(chain);
             dirty = true;
             if (after != null) javax.swing.SwingUtilities.invokeLater(after);
         });
+    }
+
+    private io.aerkit.camera.CameraCalibration effectiveCalibration(io.aerkit.camera.CameraCalibration fromChain) {
+        if (calibrationOverride != null) return calibrationOverride;
+        if (fromChain != null) return fromChain;
+        return reader.calibration().orElse(null);
     }
 
     /** Resets one stage's state and forgets its results. */
@@ -323,8 +343,8 @@ public final class Player implements AutoCloseable {
         reader = opener.open(file, new ReadOptions(1 << 16, READ_SLICE_US));
         SensorGeometry g = reader.geometry();
         image = new EventImage(g);
-        // --calib first, then what the recording carries, else none
-        calibration = calibrationOverride != null ? calibrationOverride : reader.calibration().orElse(null);
+        // --calib first, then the loaded chain file's calib line, then what the recording carries, else none
+        calibration = effectiveCalibration(chainCalibration);
         chain.initialize(g, calibration);
         results.clear();
         results.attach(chain);

@@ -242,10 +242,24 @@ final class ViewerFrame extends JFrame {
         JFileChooser fc = new JFileChooser(settings.get("lastDir", "."));
         if (fc.showOpenDialog(this) != JFileChooser.APPROVE_OPTION) return;
         try {
-            setChain(ChainFile.read(fc.getSelectedFile().toPath(), registry));
+            java.nio.file.Path file = fc.getSelectedFile().toPath();
+            String text = java.nio.file.Files.readString(file);
+            FilterChain c = ChainFile.parse(text, file.toString(), registry);
+            player.setChain(c, chainCalibration(text, file), () -> chainPanel.refresh(0));
         } catch (IOException | IllegalArgumentException e) {
             JOptionPane.showMessageDialog(this, e.getMessage(), "Cannot load chain", JOptionPane.ERROR_MESSAGE);
         }
+    }
+
+    /** The chain file's {@code calib} line (a relative path taken from the file's folder), or null. */
+    private static io.aerkit.camera.CameraCalibration chainCalibration(String text, java.nio.file.Path file) throws IOException {
+        String v = ChainFile.options(text, file.toString()).get("calib");
+        if (v == null) return null;
+        v = v.strip();
+        if (!io.aerkit.io.calib.CalibrationSpec.isInline(v) && !java.nio.file.Path.of(v).isAbsolute()) {
+            v = file.toAbsolutePath().getParent().resolve(v).toString();
+        }
+        return io.aerkit.io.calib.CalibrationSpec.parse(v);
     }
 
     private void exportChain() {

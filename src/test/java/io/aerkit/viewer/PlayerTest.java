@@ -119,6 +119,28 @@ class PlayerTest {
         assertTrue(s.timeUs() >= 99_000, "playback went on to " + s.timeUs());
     }
 
+    /** A loaded chain that cannot start is reported and the chain before it stays; a chain file's calibration lets it start. */
+    @Test
+    void aLoadedChainThatCannotStartLeavesThePreviousChain() throws Exception {
+        FilterChain before = new FilterChain();
+        before.add(new io.aerkit.filters.PolarityFilter());
+        open(before);
+        player.runTo(50_000).get(10, TimeUnit.SECONDS);
+        FilterChain undistorting = new FilterChain();
+        undistorting.add(new io.aerkit.filters.UndistortFilter());
+        player.setChain(undistorting, null, null);
+        Snapshot s = player.runTo(100_000).get(10, TimeUnit.SECONDS);
+        assertNotNull(s.message());
+        assertTrue(s.message().startsWith("undistort needs a camera calibration"), s.message());
+        assertTrue(player.chain() == before, "the chain that could not start replaced the running one");
+        assertEquals(1, s.stages().size());
+        io.aerkit.camera.CameraCalibration cal = io.aerkit.io.calib.CalibrationSpec.inline(
+                (G.width() / 2.0) + "," + (G.width() / 2.0) + "," + (G.width() / 2.0 - 0.5) + "," + (G.height() / 2.0 - 0.5));
+        player.setChain(undistorting, cal, null);
+        player.runTo(150_000).get(10, TimeUnit.SECONDS);
+        assertTrue(player.chain() == undistorting, "with the chain file's calibration the chain starts");
+    }
+
     private Snapshot awaitSnapshot(java.util.function.Predicate<Snapshot> p) throws InterruptedException {
         long end = System.nanoTime() + 10_000_000_000L;
         while (System.nanoTime() < end) {
