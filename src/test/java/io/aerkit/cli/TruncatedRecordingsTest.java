@@ -151,6 +151,33 @@ class TruncatedRecordingsTest {
         assertNull(s.get("note"), "an uncut file has no note");
     }
 
+    /**
+     * A damaged IOHeader whose data table position points at a packet (not a table cut short) loses
+     * the packets after it: a failure naming the damage, never "ok, no events lost".
+     */
+    @Test
+    void aedat4TablePositionPointingAtAPacketIsAFailure() throws IOException {
+        byte[] whole = Files.readAllBytes(aedat4());
+        long[] at = packetStarts(whole, PACKET_EVENTS.length);
+        long table = at[PACKET_EVENTS.length];
+        long wrong = at[PACKET_EVENTS.length / 2];
+        byte[] want = java.nio.ByteBuffer.allocate(8).order(java.nio.ByteOrder.LITTLE_ENDIAN).putLong(table).array();
+        int found = -1;
+        for (int i = 0; i + 8 <= at[0]; i++) {
+            if (Arrays.equals(whole, i, i + 8, want, 0, 8)) {
+                assertEquals(-1, found, "the table position appears once in the IOHeader");
+                found = i;
+            }
+        }
+        assertTrue(found >= 0, "the IOHeader holds the table position " + table);
+        byte[] damaged = whole.clone();
+        java.nio.ByteBuffer.wrap(damaged).order(java.nio.ByteOrder.LITTLE_ENDIAN).putLong(found, wrong);
+        Path p = Files.write(tmp.resolve("table_at_packet.aedat4"), damaged);
+        Map<String, Object> s = run(p, 1, 1);
+        assertEquals("failed", s.get("status"), String.valueOf(s));
+        assertTrue(String.valueOf(s.get("error")).contains("looks like a packet header"), String.valueOf(s));
+    }
+
     @Test
     void aFileWithNoCompleteEventStaysAFailure() throws IOException {
         byte[] whole = Files.readAllBytes(aedat4());

@@ -147,14 +147,31 @@ final class Aedat4Header {
                 }
             }
             table = DataTable.parse(bb, 0, len);
-        } catch (Codec.DecodeException e) {
-            problem(tablePosition, "undecodable " + compression + " data table: " + e.getMessage(), RecordingFormatException.Kind.INDEX_UNREADABLE);
-        } catch (FbException e) {
-            problem(tablePosition, "corrupt data table: " + e.getMessage(), RecordingFormatException.Kind.INDEX_UNREADABLE);
-        } catch (IndexOutOfBoundsException | IllegalArgumentException e) {
-            problem(tablePosition, "corrupt data table: an offset points outside it", RecordingFormatException.Kind.INDEX_UNREADABLE);
-            tableProblemCause = e;
+        } catch (Codec.DecodeException | FbException | IndexOutOfBoundsException | IllegalArgumentException e) {
+            if (looksLikePacket(raw, n)) {
+                // not a table cut short: the IOHeader points into the packets, and those after it would be lost
+                problem(tablePosition, "the IOHeader's data table position points at what looks like a packet header (stream "
+                        + raw.getInt(raw.position()) + ", " + raw.getInt(raw.position() + 4) + " bytes), not at a data table: damaged header");
+                tableProblemCause = e;
+                return;
+            }
+            boolean own = e instanceof Codec.DecodeException || e instanceof FbException;
+            problem(tablePosition, e instanceof Codec.DecodeException ? "undecodable " + compression + " data table: " + e.getMessage()
+                    : e instanceof FbException ? "corrupt data table: " + e.getMessage()
+                    : "corrupt data table: an offset points outside it", RecordingFormatException.Kind.INDEX_UNREADABLE);
+            if (!own) tableProblemCause = e;
         }
+    }
+
+    /**
+     * True when the bytes where the table should start read as a packet header of a declared
+     * stream whose payload fits in the file: a damaged table position, not a table cut short.
+     */
+    private boolean looksLikePacket(ByteBuffer raw, long n) {
+        if (n < 8) return false;
+        int stream = raw.getInt(raw.position());
+        int size = raw.getInt(raw.position() + 4);
+        return streams.containsKey(stream) && size > 0 && size <= n - 8;
     }
 
     private void problem(long at, String msg) {
