@@ -1,6 +1,7 @@
 package io.aerkit.sim;
 
 import io.aerkit.event.SensorGeometry;
+import io.aerkit.marker.MarkerDictionary;
 import io.aerkit.pipeline.Parameter.BoolParam;
 import io.aerkit.pipeline.Parameter.ChoiceParam;
 import io.aerkit.pipeline.Parameter.DoubleParam;
@@ -12,8 +13,9 @@ import java.util.List;
 /**
  * {@code marker}: a square binary marker of an OpenCV dictionary on a white background, passing
  * the sensor horizontally, vertically or diagonally at a constant speed (the setup of Sarmadi et
- * al. 2021, whose sensor was a DVS128, the default geometry here). The cells come from OpenCV's
- * own marker image ({@link ArucoDictionaries#cells}), so the bits follow OpenCV's conventions.
+ * al. 2021, whose sensor was a DVS128, the default geometry here). The cells come from the marker
+ * package's dictionaries ({@link MarkerDictionary#cellsWithBorder}, OpenCV's own dictionary bytes
+ * with a one-cell black border), so the bits follow OpenCV's conventions.
  *
  * <p>The pass repeats: the marker starts just outside the sensor (or centred, with
  * {@code startOutside=false}), crosses it and re-enters from the start side once it has wholly
@@ -65,9 +67,10 @@ public final class MarkerScene extends AbstractScene implements MarkerTruth, Mot
 
     @Override
     protected void onPrepare(SensorGeometry g, long seed) {
-        dict = ArucoDictionaries.canonical(dictionaryName.get());
+        MarkerDictionary d = MarkerDictionary.byName(dictionaryName.get());
+        dict = d.name();
         markerId = id.get();
-        boolean[] cells = ArucoDictionaries.cells(dict, markerId);
+        boolean[] cells = d.cellsWithBorder(markerId, 1);
         side = (int) Math.round(Math.sqrt(cells.length));
         runs = new int[3 * cells.length];
         runCount = 0;

@@ -1,7 +1,7 @@
 package io.aerkit.camera;
 
 import io.aerkit.camera.CameraCalibration.Distortion;
-import io.aerkit.sim.ArucoDictionaries;
+import io.aerkit.marker.OpenCvNative;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
@@ -28,7 +28,7 @@ class CameraCalibrationOpenCvTest {
     private static final double TOLERANCE_PX = 0.01;
 
     @BeforeAll
-    static void loadOpenCv() { ArucoDictionaries.loadOpenCv(); }
+    static void loadOpenCv() { OpenCvNative.load(); }
 
     static Stream<Arguments> models() {
         return Stream.of(

@@ -7,7 +7,7 @@ import io.aerkit.event.SensorGeometry;
 import io.aerkit.pipeline.FilterChain;
 import io.aerkit.pipeline.StateReader;
 import io.aerkit.pipeline.StateWriter;
-import io.aerkit.sim.ArucoDictionaries;
+import io.aerkit.marker.OpenCvNative;
 import org.junit.jupiter.api.Test;
 import org.opencv.calib3d.Calib3d;
 import org.opencv.core.CvType;
@@ -33,7 +33,7 @@ class UndistortFilterTest {
      */
     @Test
     void movesEveryPixelWhereOpenCvPutsIt() {
-        ArucoDictionaries.loadOpenCv();
+        OpenCvNative.load();
         int n = G.pixels();
         EventPacket in = new EventPacket(n);
         double[] pts = new double[2 * n];

@@ -1,10 +1,12 @@
 package io.aerkit.sim;
 
 import io.aerkit.event.SensorGeometry;
+import io.aerkit.marker.MarkerDictionary;
 import org.junit.jupiter.api.Test;
 import org.opencv.core.CvType;
 import org.opencv.core.Mat;
 import org.opencv.objdetect.ArucoDetector;
+import org.opencv.objdetect.Objdetect;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -42,14 +44,14 @@ class MarkerSceneTest {
         for (int i = 0; i < img.length; i++) px[i] = (byte) Math.round(255 * Math.min(1, img[i]));
         Mat m = new Mat(g.height(), g.width(), CvType.CV_8UC1);
         m.put(0, 0, px);
-        ArucoDetector det = new ArucoDetector(ArucoDictionaries.dictionary(dict));
+        ArucoDetector det = new ArucoDetector(Objdetect.getPredefinedDictionary(MarkerDictionary.byName(dict).openCvId()));
         List<Mat> corners = new ArrayList<>();
         Mat ids = new Mat();
         det.detectMarkers(m, corners, ids);
         assertEquals(1, ids.rows(), dict + ": one marker detected");
         MarkerTruth truth = (MarkerTruth) s;
         assertEquals(id, (int) ids.get(0, 0)[0], dict + ": decoded id");
-        assertEquals(ArucoDictionaries.canonical(dict), truth.dictionary());
+        assertEquals(MarkerDictionary.canonicalName(dict), truth.dictionary());
         assertTrue(truth.fullyVisibleAt(t));
         double[] c = truth.cornersAt(t);
         float[] found = new float[8];
