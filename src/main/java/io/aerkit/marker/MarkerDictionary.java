@@ -61,6 +61,8 @@ public final class MarkerDictionary {
     private final int words;
     /** Packed matrices: {@code codes[((id·4) + rotation)·words + w]}, bit i of the matrix at word i/64, bit i%64. */
     private final long[] codes;
+    /** {@link #minimumDistance}, computed on first use; -1 before. */
+    private volatile int minimumDistance = -1;
 
     private MarkerDictionary(String name, int openCvId, int markerSize, int maxCorrectionBits, int count, long[] codes) {
         this.name = name;
@@ -175,6 +177,54 @@ public final class MarkerDictionary {
 
     /** Number of markers; ids are {@code 0..size()-1}. */
     public int size() { return count; }
+
+    /**
+     * The smallest Hamming distance between two different ids, over all their rotations (computed
+     * on the first call, O(size²)). Look-ups with up to {@link #correctableBits} errors can never
+     * return a wrong id.
+     */
+    public int minimumDistance() {
+        int d = minimumDistance;
+        if (d < 0) {
+            d = nBits + 1;
+            for (int i = 0; i < count; i++) {
+                int a = i * 4 * words;
+                for (int j = i + 1; j < count; j++) {
+                    for (int r = 0; r < 4; r++) {
+                        int b = (j * 4 + r) * words;
+                        int h = 0;
+                        for (int w = 0; w < words; w++) h += Long.bitCount(codes[a + w] ^ codes[b + w]);
+                        if (h < d) d = h;
+                    }
+                }
+            }
+            minimumDistance = d;
+        }
+        return d;
+    }
+
+    /**
+     * The bit errors a look-up corrects without ever returning a wrong id:
+     * {@code (minimumDistance() - 1) / 2}. OpenCV's {@link #maxCorrectionBits} is sometimes more
+     * (DICT_ARUCO_MIP_36h12: 12 against 5 here) and sometimes less (the AprilTag families: 0).
+     */
+    public int correctableBits() { return Math.max(0, (minimumDistance() - 1) / 2); }
+
+    /**
+     * The smallest Hamming distance between {@code id} and itself turned one, two or three quarter
+     * turns: 0 for a marker whose rotation cannot be told (one in DICT_ARUCO_ORIGINAL).
+     */
+    public int rotationDistance(int id) {
+        checkId(id);
+        int base = id * 4 * words;
+        int d = nBits + 1;
+        for (int r = 1; r < 4; r++) {
+            int h = 0;
+            for (int w = 0; w < words; w++) h += Long.bitCount(codes[base + w] ^ codes[base + r * words + w]);
+            d = Math.min(d, h);
+        }
+        return d;
+    }
 
     /**
      * OpenCV's tolerance for an {@code errorCorrectionRate} (ArucoDetector's parameter, default 0.6):
