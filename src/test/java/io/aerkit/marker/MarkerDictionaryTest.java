@@ -152,6 +152,7 @@ class MarkerDictionaryTest {
         int symmetric = 0;
         for (int id = 0; id < orig.size(); id++) if (orig.rotationDistance(id) == 0) symmetric++;
         assertEquals(1, symmetric);
+        assertEquals(0, orig.rotationDistance(1023));
         for (String name : MarkerDictionary.names()) {
             MarkerDictionary d = MarkerDictionary.byName(name);
             if (!name.equals("DICT_ARUCO_MIP_36h12")) assertTrue(d.correctableBits() >= d.maxCorrectionBits(), name);
