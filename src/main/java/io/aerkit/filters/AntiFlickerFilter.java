@@ -31,6 +31,7 @@ import java.util.Arrays;
 public final class AntiFlickerFilter extends AbstractEventFilter {
     static final long NEVER = Long.MIN_VALUE / 4;
     private static final int MAX_RUN = 127;
+    private static final long TOL_ONE = 1 << 16;
 
     private final DoubleParam minFreqHz = params.doubleParam("minFreqHz", 50, 1, 100_000, "Hz",
             "Lowest blinking frequency removed");
@@ -85,6 +86,7 @@ public final class AntiFlickerFilter extends AbstractEventFilter {
         long minPeriod = (long) Math.ceil(1e6 / maxFreqHz.get());
         long maxPeriod = Math.min((long) Math.floor(1e6 / minFreqHz.get()), (1 << 23) - 1);
         double tol = jitter.get();
+        long tolQ = (long) Math.floor(tol * TOL_ONE);      // the jitter in fixed point
         long maxGap = (long) Math.floor(maxPeriod * (1 + tol));
         int need = periods.get();
         int w = width;
@@ -101,28 +103,29 @@ public final class AntiFlickerFilter extends AbstractEventFilter {
             long tj = t[j];
             int s = inf[idx];
             int pol = ps[j] != 0 ? 1 : 0;
-            int run = (s >>> 1) & MAX_RUN;
-            int period = s >>> 8;
             long dt = tj - last[idx];
-            if (dt > maxGap) run = 0;                       // the pixel stopped blinking, or never did
-            if (pol == 0 && (s & 1) == 1 && dt >= minPeriod) {
-                // an ON→OFF transition that starts a new dip
-                if (dt <= maxPeriod) {
-                    run = run > 0 && Math.abs(dt - period) <= tol * period ? Math.min(run + 1, MAX_RUN) : 1;
-                    period = (int) dt;
-                } else {
-                    run = 0;
-                    period = 0;
-                }
-                last[idx] = tj;
-            }
+            int run = dt > maxGap ? 0 : (s >>> 1) & MAX_RUN;  // past the gap the pixel stopped blinking, or never did
+            int period = s >>> 8;
+            // an ON→OFF transition that starts a new dip updates the run; computed without branches,
+            // since on textured or noisy pixels the polarity alternates unpredictably
+            boolean transition = (s & ~pol & 1) != 0 & dt >= minPeriod;
+            long d = Math.min(dt, maxPeriod + 1);             // bounded, so the products below cannot overflow
+            boolean inBand = d <= maxPeriod;
+            boolean agrees = run > 0 & Math.abs(d - period) * TOL_ONE <= tolQ * period;
+            int bandRun = agrees ? Math.min(run + 1, MAX_RUN) : 1;
+            int newRun = inBand ? bandRun : 0;
+            int newPeriod = inBand ? (int) d : 0;
+            run = transition ? newRun : run;
+            period = transition ? newPeriod : period;
+            last[idx] = transition ? tj : last[idx];
             inf[idx] = period << 8 | run << 1 | pol;
             ot[k] = tj;
             ox[k] = (short) x;
             oy[k] = (short) y;
             op[k] = ps[j];
-            if (run < need) k++;
-            else removed++;
+            int keep = run < need ? 1 : 0;               // no branch: on a lamp's border pass and removal alternate
+            k += keep;
+            removed += 1 - keep;
         }
         out.setSize(k);
         drops.add("outside_sensor", outside);
