@@ -105,6 +105,14 @@ class DocsMatchTheCodeTest {
     }
 
     @Test
+    void hotpixelAndAntiflickerParameterTablesAreTheFiltersDefaults() throws Exception {
+        String doc = read("docs/filters.md");
+        Map<String, EventFilter> filters = builtInFilters();
+        checkTable(filters.get("antiflicker"), table(doc, "## `antiflicker`"), "docs/filters.md ## `antiflicker`");
+        checkTable(filters.get("hotpixel"), table(doc, "## `hotpixel`"), "docs/filters.md ## `hotpixel`");
+    }
+
+    @Test
     void supportRegionsDefaultsInTheProseAreTheFilters() throws Exception {
         String doc = read("docs/elised.md");
         int h = doc.indexOf("### `support-regions`");
