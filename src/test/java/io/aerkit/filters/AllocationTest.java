@@ -26,7 +26,7 @@ class AllocationTest {
         SensorGeometry g = SensorGeometry.DAVIS240;
         EventPacket s = FilterConformance.randomStream(g, 100_000, 9);
         for (EventFilter f : List.of(new RefractoryFilter(), new BackgroundActivityFilter(), new RegionOfInterestFilter(), new PolarityFilter(),
-                new UndistortFilter())) {
+                new UndistortFilter(), new AntiFlickerFilter(), new HotPixelFilter())) {
             f.initialize(g, io.aerkit.pipeline.ConformanceStream.calibrationFor(g));
             for (int i = 0; i < 20; i++) f.filterPacket(s);
             long tid = Thread.currentThread().getId();
