@@ -33,7 +33,7 @@ public final class HotPixelFilter extends AbstractEventFilter {
     private long nextReportUs = Long.MIN_VALUE;
 
     public HotPixelFilter() {
-        super("hotpixel", "Blocks pixels that fire far more than the rest");
+        super("busy-pixel", "Blocks pixels that fire far more than the rest");
         results.declare(HOT);
     }
 
@@ -50,7 +50,7 @@ public final class HotPixelFilter extends AbstractEventFilter {
 
     @Override
     public void saveState(StateWriter out) {
-        writeStateHeader(out, 1);              // "hotpixel/1" and the sensor size
+        writeStateHeader(out, 1);              // "busy-pixel/1" and the sensor size
         out.ints(counts).i32(blocked).i64(nextReportUs);
     }
 
