@@ -38,10 +38,8 @@ final class CalibrationOption {
     }
 
     static CameraCalibration parse(String value, Path base) throws IOException {
-        String v = value.strip();
-        if (base != null && !CalibrationSpec.isInline(v) && !Path.of(v).isAbsolute()) v = base.resolve(v).toString();
         try {
-            return CalibrationSpec.parse(v);
+            return CalibrationSpec.parse(value, base);
         } catch (IllegalArgumentException e) {
             throw new UsageException(e);
         }

@@ -64,11 +64,12 @@ final class Replay {
         List<String> plotFiles = List.of();
         Map<String, Object> histograms = Map.of();
         RecordingFormatException stop = null;
+        Map<String, Object> calibInfo = null;
         try (RecordingReader reader = Formats.open(input, options)) {
             SensorGeometry g = reader.geometry();
             io.aerkit.camera.CameraCalibration calib = calibration != null ? calibration : reader.calibration().orElse(null);
             chain.initialize(g, calib);
-            if (calib != null) readerInfo.put("calibration", CalibrationOption.describe(calib.withSizeOf(g)));
+            if (calib != null) calibInfo = CalibrationOption.describe(calib.withSizeOf(g));
             Renders r = extras.renderAtSeconds().isEmpty() ? null : new Renders(chain, g, extras, outDir);
             ResultPlots plots = extras.plots() ? new ResultPlots(chain) : null;
             Batch batch = new Batch();
@@ -92,7 +93,6 @@ final class Replay {
                 plotFiles = plots.write(outDir, input.getFileName().toString());
                 histograms = plots.data();
             }
-            Object calibInfo = readerInfo.remove("calibration");
             readerInfo.put("format", reader.format());
             readerInfo.put("camera", g.camera());
             readerInfo.put("width", g.width());

@@ -29,7 +29,6 @@ import java.util.Arrays;
  * and two stores.
  */
 public final class AntiFlickerFilter extends AbstractEventFilter {
-    static final long NEVER = Long.MIN_VALUE / 4;
     private static final int MAX_RUN = 127;
     private static final long TOL_ONE = 1 << 16;
 
@@ -62,7 +61,7 @@ public final class AntiFlickerFilter extends AbstractEventFilter {
 
     @Override
     public void reset() {
-        Arrays.fill(lastUs, NEVER);
+        Arrays.fill(lastUs, TimestampMapFilter.NEVER);
         Arrays.fill(info, 0);
     }
 

@@ -100,7 +100,7 @@ public final class OrientationFilter extends AbstractEventFilter {
         surface.saveState(out);
         out.floats(orient).longs(timeUs).longs(listedIn).ints(listed, 0, listedCount);
         out.i64(period).i64(nextSnapshotUs).bool(started);
-        FilterState.saveDrops(out, drops);
+        out.dropCounts(drops);
     }
 
     /** Reads what {@link #saveState} wrote; on an IllegalStateException (another sensor or filter) the filter is reset. */
@@ -121,7 +121,7 @@ public final class OrientationFilter extends AbstractEventFilter {
             period = in.i64();
             nextSnapshotUs = in.i64();
             started = in.bool();
-            FilterState.restoreDrops(in, drops);
+            in.dropCounts(drops);
         } catch (RuntimeException e) {
             reset();
             throw e;

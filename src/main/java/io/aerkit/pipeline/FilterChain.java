@@ -187,9 +187,7 @@ public final class FilterChain {
         for (Stage s : stages) {
             out.string(s.label).string(s.filter.name()).bool(s.enabled);
             out.i64(s.eventsIn).i64(s.eventsOut).i64(s.nanos);
-            java.util.Map<String, Long> drops = s.filter.dropped().asMap();
-            out.i32(drops.size());
-            for (java.util.Map.Entry<String, Long> e : drops.entrySet()) out.string(e.getKey()).i64(e.getValue());
+            out.dropCounts(s.filter.dropped());
             StateWriter f = new StateWriter();
             s.filter.saveState(f);
             out.bytes(f.toByteArray());
@@ -222,7 +220,7 @@ public final class FilterChain {
             long eventsOut = in.i64();
             long nanos = in.i64();
             io.aerkit.event.DropCounts saved = new io.aerkit.event.DropCounts();
-            for (int k = in.i32(); k > 0; k--) saved.add(in.string(), in.i64());
+            in.dropCounts(saved);
             StateReader f = new StateReader(in.byteArray(), "stage " + label);
             s.filter.restoreState(f);
             f.end();

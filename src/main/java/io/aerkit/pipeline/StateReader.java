@@ -115,6 +115,17 @@ public final class StateReader {
     }
     public double[] doubleArray() { int n = length(-1, 8); double[] a = new double[n]; buf.position(buf.position() - 4); doubles(a); return a; }
 
+    /** Replaces the counts of {@code into} with what {@link StateWriter#dropCounts} wrote. */
+    public void dropCounts(io.aerkit.event.DropCounts into) {
+        int n = i32();
+        if (n < 0) throw bad("negative number of drop reasons " + n);
+        into.clear();
+        for (int i = 0; i < n; i++) {
+            String reason = string();
+            into.add(reason, i64());
+        }
+    }
+
     /** Checks that every byte was read. */
     public void end() {
         if (buf.hasRemaining()) throw bad(buf.remaining() + " bytes left over");

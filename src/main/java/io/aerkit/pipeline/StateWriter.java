@@ -89,6 +89,14 @@ public final class StateWriter {
         return this;
     }
 
+    /** Drop counts by reason: their number, then each reason and count (read by {@link StateReader#dropCounts}). */
+    public StateWriter dropCounts(io.aerkit.event.DropCounts drops) {
+        java.util.Map<String, Long> m = drops.asMap();
+        i32(m.size());
+        m.forEach((reason, n) -> string(reason).i64(n));
+        return this;
+    }
+
     /** Bytes written so far. */
     public int size() { return buf.position(); }
 

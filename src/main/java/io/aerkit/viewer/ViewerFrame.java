@@ -254,12 +254,7 @@ final class ViewerFrame extends JFrame {
     /** The chain file's {@code calib} line (a relative path taken from the file's folder), or null. */
     private static io.aerkit.camera.CameraCalibration chainCalibration(String text, java.nio.file.Path file) throws IOException {
         String v = ChainFile.options(text, file.toString()).get("calib");
-        if (v == null) return null;
-        v = v.strip();
-        if (!io.aerkit.io.calib.CalibrationSpec.isInline(v) && !java.nio.file.Path.of(v).isAbsolute()) {
-            v = file.toAbsolutePath().getParent().resolve(v).toString();
-        }
-        return io.aerkit.io.calib.CalibrationSpec.parse(v);
+        return v == null ? null : io.aerkit.io.calib.CalibrationSpec.parse(v, file.toAbsolutePath().getParent());
     }
 
     private void exportChain() {

@@ -29,6 +29,15 @@ public final class CalibrationSpec {
         return isInline(spec) ? inline(spec) : CalibrationFiles.read(Path.of(spec.strip()));
     }
 
+    /**
+     * Parses {@code spec} as a chain file's {@code calib} line gives it: a relative file name is
+     * taken from {@code base} (the chain file's folder; null: the working directory).
+     */
+    public static CameraCalibration parse(String spec, Path base) throws IOException {
+        boolean relativeFile = spec != null && !spec.isBlank() && base != null && !isInline(spec) && !Path.of(spec.strip()).isAbsolute();
+        return parse(relativeFile ? base.resolve(spec.strip()).toString() : spec);
+    }
+
     /** {@code fx,fy,cx,cy[,k1,k2,p1,p2[,k3]]}. */
     public static CameraCalibration inline(String spec) {
         String[] parts = spec.strip().split("\\s*,\\s*");
