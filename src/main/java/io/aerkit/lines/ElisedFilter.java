@@ -42,8 +42,6 @@ public final class ElisedFilter extends AbstractEventFilter {
 
     public ElisedFilter() {
         super("elised", "ELiSeD event-based line segments (Brändli 2016), lag-compensated; passes events");
-        // a new buffer size needs a new detector: it clears the state (see Parameter#structural)
-        common.bufferSize.takesEffectAtReset();
         results.declare(SegmentSnapshot.KIND);
     }
 

@@ -36,8 +36,6 @@ public final class SupportRegionsFilter extends AbstractEventFilter {
 
     public SupportRegionsFilter() {
         super("support-regions", "ELiSeD support regions (level-line clusters of buffered events) as moment ellipses; passes events");
-        // a new buffer size needs a new detector: it clears the state (see Parameter#structural)
-        common.bufferSize.takesEffectAtReset();
         results.declare(RegionSnapshot.KIND);
     }
 

@@ -74,8 +74,6 @@ public final class Player implements AutoCloseable {
     private volatile io.aerkit.camera.CameraCalibration calibrationOverride;
     /** The calibration of the chain file loaded from the menu (playback thread only); null: none. */
     private io.aerkit.camera.CameraCalibration chainCalibration;
-    /** The calibration the chain was initialised with for the open recording, or null. */
-    private io.aerkit.camera.CameraCalibration calibration;
 
     public Player(Consumer<Snapshot> sink) { this(sink, new Sources()); }
 
@@ -175,7 +173,6 @@ public final class Player implements AutoCloseable {
             io.aerkit.camera.CameraCalibration cal = reader == null ? null : effectiveCalibration(chainCalibration);
             if (image != null) c.initialize(reader.geometry(), cal);
             this.chainCalibration = chainCalibration;
-            if (reader != null) calibration = cal;
             chain = c;
             results.clear();
             results.attach(chain);
@@ -344,8 +341,7 @@ public final class Player implements AutoCloseable {
         SensorGeometry g = reader.geometry();
         image = new EventImage(g);
         // --calib first, then the loaded chain file's calib line, then what the recording carries, else none
-        calibration = effectiveCalibration(chainCalibration);
-        chain.initialize(g, calibration);
+        chain.initialize(g, effectiveCalibration(chainCalibration));
         results.clear();
         results.attach(chain);
         atEnd = false;
