@@ -134,21 +134,9 @@ public final class Json {
             for (Object o : c) r.add(plain(o));
             return r;
         }
-        if (v instanceof long[] a) {
-            List<Object> r = new ArrayList<>(a.length);
-            for (long x : a) r.add(x);
-            return r;
-        }
-        if (v instanceof int[] a) {
-            List<Object> r = new ArrayList<>(a.length);
-            for (int x : a) r.add(x);
-            return r;
-        }
-        if (v instanceof double[] a) {
-            List<Object> r = new ArrayList<>(a.length);
-            for (double x : a) r.add(x);
-            return r;
-        }
+        if (v instanceof long[] a) return java.util.Arrays.stream(a).boxed().toList();
+        if (v instanceof int[] a) return java.util.Arrays.stream(a).boxed().toList();
+        if (v instanceof double[] a) return java.util.Arrays.stream(a).boxed().toList();
         return v.toString();
     }
 
