@@ -72,6 +72,12 @@ public interface EventFilter {
 
     default void acceptFrame(Frame frame) { }
 
+    /**
+     * True when the filter cannot work without APS frames (a frame-seeded tracker): a replay of a
+     * recording that delivered none is an error naming what the filter needs (the default: false).
+     */
+    default boolean needsFrames() { return false; }
+
     /** True when the filter wants IMU samples through {@link #acceptImu}. */
     default boolean wantsImu() { return false; }
 

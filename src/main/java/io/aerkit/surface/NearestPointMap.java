@@ -1,0 +1,142 @@
+package io.aerkit.surface;
+
+/**
+ * The nearest of a set of integer points for every cell of a rectangle: an exact Euclidean distance
+ * transform with the index of the nearest point (Felzenszwalb and Huttenlocher's lower envelope of
+ * parabolas, one pass down the columns and one along the rows, O(cells)), so that a look-up never
+ * scans the point set. Shared by the trackers that match events to a model (ICP, EM-ICP) and by
+ * anything else that needs nearest-point queries over a small window.
+ *
+ * <p>Written here rather than taken from OpenCV: {@code distanceTransformWithLabels} labels
+ * connected components or pixels, not indices into our point list, and would need a Mat round trip
+ * per feature; the transform itself is forty lines.
+ */
+public final class NearestPointMap {
+    private static final int NONE = -1;
+    private final int x0;
+    private final int y0;
+    private final int w;
+    private final int h;
+    private final double[] px;
+    private final double[] py;
+    private final int[] nearest;
+
+    /**
+     * The map over cells {@code [x0, x0+w) × [y0, y0+h)} of the first {@code n} points (xs, ys),
+     * each seeded at its nearest cell (a later point in the same cell replaces an earlier one);
+     * points outside the rectangle are ignored. Needs at least one point inside.
+     */
+    public NearestPointMap(int x0, int y0, int w, int h, double[] xs, double[] ys, int n) {
+        if (w <= 0 || h <= 0) throw new IllegalArgumentException("map size " + w + "x" + h);
+        this.x0 = x0;
+        this.y0 = y0;
+        this.w = w;
+        this.h = h;
+        this.px = java.util.Arrays.copyOf(xs, n);
+        this.py = java.util.Arrays.copyOf(ys, n);
+        int[] seed = new int[w * h];
+        java.util.Arrays.fill(seed, NONE);
+        int inside = 0;
+        for (int i = 0; i < n; i++) {
+            int cx = (int) Math.round(xs[i]) - x0;
+            int cy = (int) Math.round(ys[i]) - y0;
+            if (cx < 0 || cy < 0 || cx >= w || cy >= h) continue;
+            if (seed[cy * w + cx] == NONE) inside++;
+            seed[cy * w + cx] = i;
+        }
+        if (inside == 0) throw new IllegalArgumentException("no point inside the map");
+        nearest = new int[w * h];
+        // pass 1: along each column, the nearest seed row (distance in rows, 'big' when none)
+        int big = w + h + 1;
+        int[] colSeed = new int[w * h];
+        int[] colDist = new int[w * h];
+        for (int x = 0; x < w; x++) {
+            int last = NONE;
+            int lastY = -big;
+            for (int y = 0; y < h; y++) {
+                int s = seed[y * w + x];
+                if (s != NONE) { last = s; lastY = y; }
+                colSeed[y * w + x] = last;
+                colDist[y * w + x] = last == NONE ? big : y - lastY;
+            }
+            last = NONE;
+            lastY = 2 * big;
+            for (int y = h - 1; y >= 0; y--) {
+                int s = seed[y * w + x];
+                if (s != NONE) { last = s; lastY = y; }
+                if (last != NONE && lastY - y < colDist[y * w + x]) {
+                    colDist[y * w + x] = lastY - y;
+                    colSeed[y * w + x] = last;
+                }
+            }
+        }
+        // pass 2: along each row, the lower envelope of the parabolas (x - q)^2 + colDist(q)^2
+        int[] v = new int[w];
+        double[] z = new double[w + 1];
+        for (int y = 0; y < h; y++) {
+            int row = y * w;
+            int k = 0;
+            v[0] = 0;
+            z[0] = Double.NEGATIVE_INFINITY;
+            z[1] = Double.POSITIVE_INFINITY;
+            for (int q = 1; q < w; q++) {
+                double fq = sq(colDist[row + q]) + (double) q * q;
+                double s = (fq - sq(colDist[row + v[k]]) - (double) v[k] * v[k]) / (2.0 * (q - v[k]));
+                while (s <= z[k]) { // z[0] is -inf: stops at k = 0
+                    k--;
+                    s = (fq - sq(colDist[row + v[k]]) - (double) v[k] * v[k]) / (2.0 * (q - v[k]));
+                }
+                k++;
+                v[k] = q;
+                z[k] = s;
+                z[k + 1] = Double.POSITIVE_INFINITY;
+            }
+            k = 0;
+            for (int x = 0; x < w; x++) {
+                while (z[k + 1] < x) k++;
+                nearest[row + x] = colSeed[row + v[k]];
+            }
+        }
+    }
+
+    private static double sq(int d) { return (double) d * d; }
+
+    public int x0() { return x0; }
+    public int y0() { return y0; }
+    public int width() { return w; }
+    public int height() { return h; }
+
+    /** Index of the point nearest to cell (x, y) (absolute coordinates), or −1 outside the map. */
+    public int nearestToCell(int x, int y) {
+        int cx = x - x0;
+        int cy = y - y0;
+        if (cx < 0 || cy < 0 || cx >= w || cy >= h) return NONE;
+        return nearest[cy * w + cx];
+    }
+
+    /**
+     * Index of the point nearest to (x, y) (sub-pixel), taken among the nearest points of the four
+     * cells around it, or −1 when (x, y) lies outside the map. Exact for integer points and queries;
+     * otherwise it can miss the true nearest point only where two points are almost equally near.
+     */
+    public int nearest(double x, double y) {
+        int fx = (int) Math.floor(x);
+        int fy = (int) Math.floor(y);
+        int best = NONE;
+        double bestD = Double.POSITIVE_INFINITY;
+        for (int dy = 0; dy <= 1; dy++) {
+            for (int dx = 0; dx <= 1; dx++) {
+                int i = nearestToCell(fx + dx, fy + dy);
+                if (i == NONE || i == best) continue;
+                double ex = px[i] - x;
+                double ey = py[i] - y;
+                double d = ex * ex + ey * ey;
+                if (d < bestD) { bestD = d; best = i; }
+            }
+        }
+        return best;
+    }
+
+    public double pointX(int i) { return px[i]; }
+    public double pointY(int i) { return py[i]; }
+}

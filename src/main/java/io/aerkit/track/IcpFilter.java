@@ -1,0 +1,331 @@
+package io.aerkit.track;
+
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.Frame;
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.pipeline.AbstractEventFilter;
+import io.aerkit.pipeline.Parameter.BoolParam;
+import io.aerkit.pipeline.Parameter.DoubleParam;
+import io.aerkit.pipeline.Parameter.IntParam;
+import io.aerkit.pipeline.Parameter.LongParam;
+import io.aerkit.pipeline.StateReader;
+import io.aerkit.pipeline.StateWriter;
+
+import java.util.List;
+
+/**
+ * The {@code icp} filter: Tedaldi et al.'s frame-seeded ICP feature tracker (2016) as a pipeline
+ * stage. On each APS frame it finds features ({@link FeatureDetector}: Harris corners, Canny edges,
+ * square patches) until {@code maxFeatures} are tracked (on later frames only when
+ * {@code replace}); between frames the events move them ({@link IcpTracker}). An analyser: it
+ * passes every event unchanged and publishes, every {@code publishUs} of event time, the updates of
+ * that period ({@link TrackUpdates}: tracks.txt and tracks_pose.csv). Events outside the sensor are
+ * counted as "outside_sensor"; lost features are counted by reason ("lost_left_view",
+ * "lost_diverged", "lost_starved") in {@link #lostCounts()}.
+ *
+ * <p>Given seeds ({@link #setSeeds}), it tracks those instead of its own detections: each seed
+ * starts on the first frame at or after its time less {@link #SEED_TOLERANCE_US}, with that frame's
+ * edges around the seed's position as its model and the seed's id.
+ */
+public final class IcpFilter extends AbstractEventFilter {
+    /** A seed may start on a frame up to this much before its time. */
+    public static final long SEED_TOLERANCE_US = 1000;
+
+    /** A feature position to start from (as the CVPR 2023 benchmark gives them). */
+    public record Seed(int id, long tUs, double x, double y) { }
+
+    private final IntParam patchSize = params.intParam("patchSizePx", 25, 5, 101, "px",
+            "Side of the square patch around each corner; its Canny edge pixels are the model").takesEffectAtReset();
+    private final IntParam maxFeatures = params.intParam("maxFeatures", 20, 1, 1000, "", "Features tracked at most");
+    private final BoolParam replace = params.boolParam("replace", true, "Detect new features on later frames to replace lost ones");
+    private final DoubleParam gate = params.doubleParam("gatePx", 2, 0.1, 50, "px", "Event-to-model matches farther apart are outliers");
+    private final DoubleParam registerFraction = params.doubleParam("registerFraction", 0.5, 0.01, 10, "",
+            "Re-register a feature after this fraction of its model size of new events");
+    private final DoubleParam tangentialWeight = params.doubleParam("tangentialWeight", 0, 0, 1, "",
+            "Weight of an event's distance along the model edge in the registration (0: point-to-line; 1: point-to-point)");
+    private final IntParam maxIterations = params.intParam("maxIterations", 10, 1, 100, "", "ICP iterations per registration at most");
+    private final DoubleParam minInliers = params.doubleParam("minInlierFraction", 0.3, 0, 1, "",
+            "A feature with fewer of its data points within the gate after a registration is lost (diverged)");
+    private final LongParam starveUs = params.longParam("starveUs", 1_000_000, 1, 3_600_000_000L, "µs",
+            "A feature without an event in its patch for this long is lost (starved)");
+    private final DoubleParam harrisQuality = params.doubleParam("harrisQuality", 0.01, 1e-4, 1, "",
+            "Harris corners weaker than this fraction of the strongest are ignored");
+    private final DoubleParam minDistance = params.doubleParam("minDistancePx", 10, 1, 1000, "px", "Least distance between two features");
+    private final DoubleParam cannyLow = params.doubleParam("cannyLow", 50, 0, 1000, "", "Canny lower hysteresis threshold (8-bit frame)");
+    private final DoubleParam cannyHigh = params.doubleParam("cannyHigh", 150, 0, 1000, "", "Canny upper hysteresis threshold (8-bit frame)");
+    private final IntParam minModelPoints = params.intParam("minModelPoints", 8, 3, 10_000, "",
+            "A corner whose patch has fewer edge pixels is not used");
+    private final LongParam publishUs = params.longParam("publishUs", 1000, 1, 60_000_000, "µs",
+            "Event time between two published results (each holds the updates of its period)");
+
+    private IcpTracker tracker;
+    private final IcpTracker.Settings settings = new IcpTracker.Settings();
+    private final Updates updates = new Updates();
+    private final io.aerkit.event.DropCounts lost = new io.aerkit.event.DropCounts();
+    private int nextId;
+    private long nextPublishUs = Long.MIN_VALUE;
+    private long framesSeen;
+    private List<Seed> seeds = List.of();
+    private boolean[] seedUsed = new boolean[0];
+
+    public IcpFilter() {
+        super("icp", "Frame-seeded ICP feature tracker (Tedaldi 2016): features from DAVIS frames, moved by events; passes events");
+        results.declare(TrackUpdates.KIND);
+        results.declare(TrackUpdates.POSE_KIND);
+    }
+
+    /** The spinning star: corners on the first frame, events beyond 1000 °/s. */
+    @Override
+    public String exampleScene() { return "rotating-star"; }
+
+    @Override
+    public boolean wantsFrames() { return true; }
+
+    @Override
+    public boolean needsFrames() { return true; }
+
+    @Override
+    protected void onInitialize(SensorGeometry g) {
+        tracker = null;
+        reset();
+    }
+
+    @Override
+    public void reset() {
+        if (!isInitialized()) return;
+        SensorGeometry g = geometry();
+        if (tracker == null || tracker.patchSize() != patchSize.get()) tracker = new IcpTracker(g.width(), g.height(), patchSize.get(), settings);
+        tracker.clear();
+        updates.clear();
+        lost.clear();
+        drops.clear();
+        nextId = 0;
+        nextPublishUs = Long.MIN_VALUE;
+        framesSeen = 0;
+        seedUsed = new boolean[seeds.size()];
+    }
+
+    /** Tracks these instead of detecting features (empty: detect); takes effect at once, clears nothing. */
+    public void setSeeds(List<Seed> s) {
+        seeds = List.copyOf(s);
+        seedUsed = new boolean[seeds.size()];
+    }
+
+    /** Lost features by reason. */
+    public io.aerkit.event.DropCounts lostCounts() { return lost; }
+
+    /** The tracker (features and their state), for tests and tools. */
+    public IcpTracker tracker() { return tracker; }
+
+    private void applyParameters() {
+        settings.gatePx = gate.get();
+        settings.tangentialWeight = tangentialWeight.get();
+        settings.registerFraction = registerFraction.get();
+        settings.maxIterations = maxIterations.get();
+        settings.minInlierFraction = minInliers.get();
+        settings.starveUs = starveUs.get();
+    }
+
+    private FeatureDetector.Settings detection() {
+        return new FeatureDetector.Settings(tracker.patchSize(), harrisQuality.get(), minDistance.get(), cannyLow.get(), cannyHigh.get(),
+                minModelPoints.get());
+    }
+
+    @Override
+    public EventPacket filterPacket(EventPacket in) {
+        if (tracker == null) throw new IllegalStateException("icp was not initialised with a sensor geometry");
+        int n = in.size();
+        if (n == 0) return in;
+        applyParameters();
+        int w = geometry().width();
+        int h = geometry().height();
+        int outside = 0;
+        IcpTracker tr = tracker;
+        for (int i = 0; i < n; i++) {
+            long t = in.t(i);
+            if (t >= nextPublishUs) tick(t);
+            int x = in.x(i) & 0xFFFF;
+            int y = in.y(i) & 0xFFFF;
+            if (x >= w || y >= h) {
+                outside++;
+                continue;
+            }
+            if (!tr.features().isEmpty()) tr.event(t, x, y, updates);
+        }
+        if (outside > 0) drops.add("outside_sensor", outside);
+        return in;
+    }
+
+    /** Event time reached {@code t}: publish the periods before it, drop starved features. */
+    private void tick(long t) {
+        long period = publishUs.get();
+        if (nextPublishUs != Long.MIN_VALUE) {
+            publish(nextPublishUs);
+            tracker.dropStarved(t, updates);
+        }
+        nextPublishUs = Math.floorDiv(t, period) * period + period;
+    }
+
+    private void publish(long tUs) {
+        boolean a = results.hasListeners(TrackUpdates.KIND);
+        boolean b = results.hasListeners(TrackUpdates.POSE_KIND);
+        if ((a || b) && updates.n > 0) {
+            TrackUpdates u = updates.build(tUs, tracker);
+            if (a) results.publish(TrackUpdates.KIND, u);
+            if (b) results.publish(TrackUpdates.POSE_KIND, u.poses());
+        }
+        updates.n = 0;
+    }
+
+    @Override
+    public void acceptFrame(Frame frame) {
+        if (tracker == null) return;
+        framesSeen++;
+        long t = frame.timestampUs();
+        if (t >= nextPublishUs) tick(t);
+        applyParameters();
+        if (!seeds.isEmpty()) {
+            startSeeds(frame);
+            return;
+        }
+        int active = tracker.features().size();
+        if (active >= maxFeatures.get() || (!replace.get() && framesSeen > 1)) return;
+        double[] ax = new double[active];
+        double[] ay = new double[active];
+        for (int k = 0; k < active; k++) {
+            ax[k] = tracker.features().get(k).x();
+            ay[k] = tracker.features().get(k).y();
+        }
+        FeatureDetector.Settings s = detection();
+        for (FeatureDetector.Candidate c : FeatureDetector.detect(frame, s, maxFeatures.get() - active, ax, ay, active)) {
+            tracker.add(nextId++, model(c), t, updates);
+        }
+    }
+
+    private PointModel model(FeatureDetector.Candidate c) {
+        return new PointModel(c.x(), c.y(), c.xs(), c.ys(), c.nx(), c.ny(), c.size(), (int) Math.ceil(gate.get()) + 2);
+    }
+
+    private void startSeeds(Frame frame) {
+        long t = frame.timestampUs();
+        FeatureDetector.Settings s = detection();
+        for (int k = 0; k < seeds.size(); k++) {
+            Seed sd = seeds.get(k);
+            if (seedUsed[k] || sd.tUs() - SEED_TOLERANCE_US > t) continue;
+            seedUsed[k] = true;
+            FeatureDetector.Candidate c = FeatureDetector.at(frame, s, sd.x(), sd.y());
+            if (c == null) {
+                lost.add("seed_without_edges", 1);
+                continue;
+            }
+            tracker.add(sd.id(), model(c), t, updates);
+        }
+    }
+
+    @Override
+    public void finish() {
+        if (tracker != null && updates.n > 0) publish(nextPublishUs);
+    }
+
+    @Override
+    public void saveState(StateWriter out) {
+        writeStateHeader(out, 1);
+        out.i32(tracker.patchSize());
+        tracker.save(out);
+        updates.save(out);
+        out.i32(nextId).i64(nextPublishUs).i64(framesSeen);
+        boolean[] used = seedUsed;
+        byte[] u = new byte[used.length];
+        for (int k = 0; k < u.length; k++) u[k] = (byte) (used[k] ? 1 : 0);
+        out.bytes(u);
+        out.dropCounts(lost);
+        out.dropCounts(drops);
+    }
+
+    @Override
+    public void restoreState(StateReader in) {
+        readStateHeader(in, 1);
+        int p = in.i32();
+        if (p != tracker.patchSize()) {
+            throw new IllegalStateException("state of icp: saved with patchSizePx " + p + ", this instance has " + tracker.patchSize());
+        }
+        tracker.restore(in);
+        updates.restore(in);
+        nextId = in.i32();
+        nextPublishUs = in.i64();
+        framesSeen = in.i64();
+        byte[] u = in.byteArray();
+        seedUsed = new boolean[seeds.size()];
+        for (int k = 0; k < Math.min(u.length, seedUsed.length); k++) seedUsed[k] = u[k] != 0;
+        in.dropCounts(lost);
+        in.dropCounts(drops);
+        in.end();
+    }
+
+    /** The updates of the current period, in reused arrays; also the sink of the tracker. */
+    private final class Updates implements IcpTracker.Sink {
+        int n;
+        int[] ids = new int[256];
+        long[] t = new long[256];
+        double[] xyTheta = new double[768];
+
+        void clear() { n = 0; }
+
+        @Override
+        public void update(IcpTracker.Feature f, long tUs) {
+            if (n == ids.length) {
+                ids = java.util.Arrays.copyOf(ids, 2 * n);
+                t = java.util.Arrays.copyOf(t, 2 * n);
+                xyTheta = java.util.Arrays.copyOf(xyTheta, 6 * n);
+            }
+            ids[n] = f.id();
+            t[n] = tUs;
+            xyTheta[3 * n] = f.x();
+            xyTheta[3 * n + 1] = f.y();
+            xyTheta[3 * n + 2] = f.theta();
+            n++;
+        }
+
+        @Override
+        public void lost(IcpTracker.Feature f, long tUs, String reason) {
+            lost.add("lost_" + reason, 1);
+        }
+
+        TrackUpdates build(long tUs, IcpTracker tr) {
+            List<IcpTracker.Feature> fs = tr.features();
+            int m = fs.size();
+            int[] fid = new int[m];
+            double[] fxy = new double[3 * m];
+            int[] start = new int[m + 1];
+            float[] trails = new float[2 * IcpTracker.TRAIL * m];
+            float[] one = new float[2 * IcpTracker.TRAIL];
+            for (int k = 0; k < m; k++) {
+                IcpTracker.Feature f = fs.get(k);
+                fid[k] = f.id();
+                fxy[3 * k] = f.x();
+                fxy[3 * k + 1] = f.y();
+                fxy[3 * k + 2] = f.theta();
+                int c = f.trail(one);
+                System.arraycopy(one, 0, trails, 2 * start[k], 2 * c);
+                start[k + 1] = start[k] + c;
+            }
+            return new TrackUpdates(tUs, n, ids, t, xyTheta, m, fid, fxy, tr.patchSize(), start, trails);
+        }
+
+        void save(StateWriter out) {
+            out.ints(ids, 0, n).longs(t, 0, n).doubles(xyTheta, 0, 3 * n);
+        }
+
+        void restore(StateReader in) {
+            ids = in.intArray();
+            t = in.longArray();
+            xyTheta = in.doubleArray();
+            n = ids.length;
+            if (ids.length == 0) {
+                ids = new int[256];
+                t = new long[256];
+                xyTheta = new double[768];
+            }
+        }
+    }
+}

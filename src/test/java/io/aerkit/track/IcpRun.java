@@ -1,0 +1,108 @@
+package io.aerkit.track;
+
+import io.aerkit.eval.FeatureTrack;
+import io.aerkit.eval.TracksEvaluator;
+import io.aerkit.event.Batch;
+import io.aerkit.pipeline.FilterChain;
+import io.aerkit.sim.MotionTruth;
+import io.aerkit.sim.Scene;
+import io.aerkit.sim.Scenes;
+import io.aerkit.sim.Simulator;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+
+/** Runs a generator scene (events and frames) through the icp filter in memory and scores the tracks against the scene's motion. */
+final class IcpRun {
+    final TracksEvaluator eval = new TracksEvaluator();
+    final Map<Integer, FeatureTrack> tracks = new TreeMap<>();
+    final List<FeatureTrack> truths = new ArrayList<>();
+    long events;
+    int firstFrameFeatures;
+    IcpFilter filter;
+
+    static IcpRun run(String sceneName, Map<String, String> sceneParams, Map<String, String> simParams,
+                      Map<String, String> filterParams, long durationUs) {
+        Scene scene = Scenes.create(sceneName);
+        sceneParams.forEach(scene.parameters()::set);
+        Simulator sim = new Simulator(scene);
+        sim.parameters().set("imuRateHz", "0");
+        simParams.forEach(sim.parameters()::set);
+        IcpFilter f = new IcpFilter();
+        filterParams.forEach(f.parameters()::set);
+        IcpRun r = new IcpRun();
+        r.filter = f;
+        sim.start(null, durationUs);
+        FilterChain chain = new FilterChain(List.of(f));
+        chain.initialize(sim.geometry());
+        Map<Integer, List<double[]>> rows = new TreeMap<>();
+        f.results().subscribe(TrackUpdates.KIND, u -> {
+            for (int i = 0; i < u.size(); i++) {
+                rows.computeIfAbsent(u.id(i), k -> new ArrayList<>()).add(new double[]{u.tUs(i), u.x(i), u.y(i), u.theta(i)});
+            }
+        });
+        Batch b = new Batch();
+        long firstFrame = Long.MIN_VALUE;
+        while (sim.next(b)) {
+            if (firstFrame == Long.MIN_VALUE && !b.frames().isEmpty()) firstFrame = b.frames().get(0).timestampUs();
+            r.events += b.events().size();
+            chain.process(b, p -> { });
+        }
+        chain.finish();
+        for (Map.Entry<Integer, List<double[]>> e : rows.entrySet()) {
+            List<double[]> l = e.getValue();
+            long[] t = new long[l.size()];
+            double[] x = new double[l.size()];
+            double[] y = new double[l.size()];
+            double[] th = new double[l.size()];
+            for (int k = 0; k < l.size(); k++) {
+                t[k] = (long) l.get(k)[0];
+                x[k] = l.get(k)[1];
+                y[k] = l.get(k)[2];
+                th[k] = l.get(k)[3];
+            }
+            FeatureTrack est = new FeatureTrack(e.getKey(), t, x, y, th);
+            r.tracks.put(e.getKey(), est);
+            if (t[0] == firstFrame) r.firstFrameFeatures++;
+            FeatureTrack truth = TracksEvaluator.trueTrack(e.getKey(), t[0], x[0], y[0], (MotionTruth) scene, sim.geometry(),
+                    durationUs, 1000);
+            r.truths.add(truth);
+            r.eval.add(est, truth);
+        }
+        return r;
+    }
+
+    public static void main(String[] a) {
+        long t0 = System.nanoTime();
+        IcpRun r = run(a[0], parse(a.length > 1 ? a[1] : ""), parse(a.length > 2 ? a[2] : ""), parse(a.length > 3 ? a[3] : ""),
+                a.length > 4 ? Long.parseLong(a[4]) : 1_000_000);
+        Map<String, Object> rep = r.eval.report();
+        Object per = rep.remove("per_track");
+        System.out.println(a[0] + " events=" + r.events + " firstFrameFeatures=" + r.firstFrameFeatures + " " + rep
+                + " lost=" + r.filter.lostCounts() + String.format(" %.1fs", (System.nanoTime() - t0) / 1e9));
+        if (a.length > 5 && a[5].equals("x")) System.out.println(per);
+        if (a.length > 5 && !a[5].equals("x")) {
+            int id = Integer.parseInt(a[5]);
+            FeatureTrack est = r.tracks.get(id);
+            FeatureTrack tr = r.truths.stream().filter(t -> t.id() == id).findFirst().orElseThrow();
+            double[] p = new double[3];
+            for (int k = 0; k < tr.size(); k += 25) {
+                est.at(tr.tUs()[k], p);
+                System.out.printf("t=%d dx=%.3f dy=%.3f dth=%.3f deg%n", tr.tUs()[k], p[0] - tr.x()[k], p[1] - tr.y()[k],
+                        Math.toDegrees(p[2] - tr.theta()[k]));
+            }
+        }
+    }
+
+    static Map<String, String> parse(String s) {
+        Map<String, String> m = new java.util.LinkedHashMap<>();
+        if (s.isBlank()) return m;
+        for (String kv : s.split(",")) {
+            String[] p = kv.split("=");
+            m.put(p[0], p[1]);
+        }
+        return m;
+    }
+}
