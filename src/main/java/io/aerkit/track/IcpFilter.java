@@ -41,8 +41,8 @@ public final class IcpFilter extends AbstractEventFilter {
     private final DoubleParam gate = params.doubleParam("gatePx", 2, 0.1, 50, "px", "Event-to-model matches farther apart are outliers");
     private final DoubleParam registerFraction = params.doubleParam("registerFraction", 0.5, 0.01, 10, "",
             "Re-register a feature after this fraction of its model size of new events");
-    private final DoubleParam tangentialWeight = params.doubleParam("tangentialWeight", 0, 0, 1, "",
-            "Weight of an event's distance along the model edge in the registration (0: point-to-line; 1: point-to-point)");
+    private final DoubleParam tangentialWeight = params.doubleParam("tangentialWeight", 0.3, 0, 1, "",
+            "Weight of an event's distance along the model edge in the registration (0: point-to-line; 1: point-to-point; 0.3 keeps a corner from sliding along an edge that fires alone)");
     private final IntParam maxIterations = params.intParam("maxIterations", 10, 1, 100, "", "ICP iterations per registration at most");
     private final DoubleParam minInliers = params.doubleParam("minInlierFraction", 0.3, 0, 1, "",
             "A feature with fewer of its data points within the gate after a registration is lost (diverged)");

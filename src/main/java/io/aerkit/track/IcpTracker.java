@@ -33,7 +33,7 @@ public final class IcpTracker {
     /** Settings read on every event; change them between packets. */
     public static final class Settings {
         public double gatePx = 2;
-        public double tangentialWeight = 0;
+        public double tangentialWeight = 0.3;
         public double registerFraction = 0.5;
         public int maxIterations = 10;
         public double tolerancePx = 0.01;
@@ -201,7 +201,7 @@ public final class IcpTracker {
         f.inliers = icp.inliers();
         f.meanErrorPx = icp.meanErrorPx();
         f.lastUpdateUs = tUs;
-        if (f.x < 0 || f.y < 0 || f.x > width - 1 || f.y > height - 1) {
+        if (f.x < -0.5 || f.y < -0.5 || f.x > width - 0.5 || f.y > height - 0.5) {
             lose(f, tUs, sink, "left_view");
             return true;
         }
