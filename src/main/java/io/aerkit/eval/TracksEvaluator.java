@@ -159,6 +159,8 @@ public final class TracksEvaluator {
     }
 
     public int tracks() { return tracks; }
+    /** One map per scored track (id, t0_us, in_view_us, age_us, relative_age, errors). */
+    public List<Map<String, Object>> perTrack() { return perTrack; }
     public double meanErrorPx() { return errCount > 0 ? errSum / errCount : Double.NaN; }
     public double maxErrorPx() { return maxErr; }
     public double meanOrientationErrorDeg() { return angCount > 0 ? angSum / angCount : Double.NaN; }

@@ -35,7 +35,7 @@ public final class FeatureDetector {
 
     /** Detection settings (see the icp filter's parameters). */
     public record Settings(int patchSize, double harrisQuality, double minDistancePx, double cannyLow, double cannyHigh,
-                           int minModelPoints) { }
+                           int minModelPoints, boolean subPixel) { }
 
     /** The 8-bit gray image of a frame (16-bit samples shifted down, colour averaged). */
     public static Mat gray8(Frame f) {
@@ -146,7 +146,7 @@ public final class FeatureDetector {
                 double g = Math.hypot(gx, gy);
                 double nx = g > 0 ? gx / g : 0;
                 double ny = g > 0 ? gy / g : 0;
-                double shift = g > 0 ? centroidShift(logImage, w, h, xx, yy, nx, ny) : 0;
+                double shift = g > 0 && s.subPixel() ? centroidShift(logImage, w, h, xx, yy, nx, ny) : 0;
                 bx[n] = xx + shift * nx + frame.positionX();
                 by[n] = yy + shift * ny + frame.positionY();
                 bnx[n] = nx;

@@ -19,7 +19,8 @@ import java.util.List;
  * square patches) until {@code maxFeatures} are tracked (on later frames only when
  * {@code replace}); between frames the events move them ({@link IcpTracker}). An analyser: it
  * passes every event unchanged and publishes, every {@code publishUs} of event time, the updates of
- * that period ({@link TrackUpdates}: tracks.txt and tracks_pose.csv). Events outside the sensor are
+ * that period ({@link TrackUpdates}: tracks.txt and tracks_pose.csv), stamped with the time of the
+ * latest of them. Events outside the sensor are
  * counted as "outside_sensor"; lost features are counted by reason ("lost_left_view",
  * "lost_diverged", "lost_starved") in {@link #lostCounts()}.
  *
@@ -55,6 +56,8 @@ public final class IcpFilter extends AbstractEventFilter {
     private final DoubleParam cannyHigh = params.doubleParam("cannyHigh", 150, 0, 1000, "", "Canny upper hysteresis threshold (8-bit frame)");
     private final IntParam minModelPoints = params.intParam("minModelPoints", 8, 3, 10_000, "",
             "A corner whose patch has fewer edge pixels is not used");
+    private final BoolParam subPixel = params.boolParam("subPixelModel", true,
+            "Move each model edge pixel to the centroid of the log-intensity gradient across its edge (false: Canny's pixel centres, as the paper)");
     private final LongParam publishUs = params.longParam("publishUs", 1000, 1, 60_000_000, "µs",
             "Event time between two published results (each holds the updates of its period)");
 
@@ -128,7 +131,7 @@ public final class IcpFilter extends AbstractEventFilter {
 
     private FeatureDetector.Settings detection() {
         return new FeatureDetector.Settings(tracker.patchSize(), harrisQuality.get(), minDistance.get(), cannyLow.get(), cannyHigh.get(),
-                minModelPoints.get());
+                minModelPoints.get(), subPixel.get());
     }
 
     @Override
@@ -160,13 +163,15 @@ public final class IcpFilter extends AbstractEventFilter {
     private void tick(long t) {
         long period = publishUs.get();
         if (nextPublishUs != Long.MIN_VALUE) {
-            publish(nextPublishUs);
+            publish();
             tracker.dropStarved(t, updates);
         }
         nextPublishUs = Math.floorDiv(t, period) * period + period;
     }
 
-    private void publish(long tUs) {
+    /** Publishes the pending updates, stamped with the latest of them. */
+    private void publish() {
+        long tUs = updates.n > 0 ? updates.t[updates.n - 1] : 0;
         boolean a = results.hasListeners(TrackUpdates.KIND);
         boolean b = results.hasListeners(TrackUpdates.POSE_KIND);
         if ((a || b) && updates.n > 0) {
@@ -224,7 +229,7 @@ public final class IcpFilter extends AbstractEventFilter {
 
     @Override
     public void finish() {
-        if (tracker != null && updates.n > 0) publish(nextPublishUs);
+        if (tracker != null && updates.n > 0) publish();
     }
 
     @Override
