@@ -45,6 +45,12 @@ final class Replay {
 
     private Replay() { }
 
+    /** The error of a replay that gave a filter needing frames none. */
+    static String missingFrames(Path input, io.aerkit.pipeline.EventFilter f) {
+        return input + ": the recording has no APS frames, and " + f.name() + " needs them to find its features"
+                + " (a DAVIS recording with frames: AEDAT 4.0 with a FRME stream, AEDAT 2.0/3.1 with APS samples, or an ECD folder with images/)";
+    }
+
     static Map<String, Object> run(Path input, FilterChain chain, Path outDir, ReadOptions options) throws IOException {
         return run(input, chain, outDir, options, Extras.NONE, BatchRunner.fingerprint(input), n -> { }, null);
     }
@@ -83,6 +89,11 @@ final class Replay {
                     }
                     chain.finish();
                     if (r != null) r.finish();
+                    if (counts[2] == 0) {
+                        for (FilterChain.Stage st : chain.stages()) {
+                            if (st.enabled() && st.filter().needsFrames()) throw new IllegalArgumentException(missingFrames(input, st.filter()));
+                        }
+                    }
                 } catch (IOException | RuntimeException e) {
                     throw new Failure(e, counts[0]);
                 }

@@ -2,6 +2,7 @@ package io.aerkit.track;
 
 import io.aerkit.eval.FeatureTrack;
 import io.aerkit.eval.TracksEvaluator;
+import io.aerkit.eval.TracksFiles;
 import io.aerkit.event.Batch;
 import io.aerkit.pipeline.FilterChain;
 import io.aerkit.sim.MotionTruth;
@@ -37,12 +38,8 @@ final class IcpRun {
         sim.start(null, durationUs);
         FilterChain chain = new FilterChain(List.of(f));
         chain.initialize(sim.geometry());
-        Map<Integer, List<double[]>> rows = new TreeMap<>();
-        f.results().subscribe(TrackUpdates.KIND, u -> {
-            for (int i = 0; i < u.size(); i++) {
-                rows.computeIfAbsent(u.id(i), k -> new ArrayList<>()).add(new double[]{u.tUs(i), u.x(i), u.y(i), u.theta(i)});
-            }
-        });
+        TrackCollector collector = new TrackCollector();
+        f.results().subscribe(TrackUpdates.KIND, collector);
         Batch b = new Batch();
         long firstFrame = Long.MIN_VALUE;
         while (sim.next(b)) {
@@ -51,23 +48,12 @@ final class IcpRun {
             chain.process(b, p -> { });
         }
         chain.finish();
-        for (Map.Entry<Integer, List<double[]>> e : rows.entrySet()) {
-            List<double[]> l = e.getValue();
-            long[] t = new long[l.size()];
-            double[] x = new double[l.size()];
-            double[] y = new double[l.size()];
-            double[] th = new double[l.size()];
-            for (int k = 0; k < l.size(); k++) {
-                t[k] = (long) l.get(k)[0];
-                x[k] = l.get(k)[1];
-                y[k] = l.get(k)[2];
-                th[k] = l.get(k)[3];
-            }
-            FeatureTrack est = new FeatureTrack(e.getKey(), t, x, y, th);
+        for (Map.Entry<Integer, List<double[]>> e : collector.rows().entrySet()) {
+            FeatureTrack est = TracksFiles.track(e.getKey(), e.getValue(), true);
             r.tracks.put(e.getKey(), est);
-            if (t[0] == firstFrame) r.firstFrameFeatures++;
-            FeatureTrack truth = TracksEvaluator.trueTrack(e.getKey(), t[0], x[0], y[0], (MotionTruth) scene, sim.geometry(),
-                    durationUs, 1000);
+            if (est.firstUs() == firstFrame) r.firstFrameFeatures++;
+            FeatureTrack truth = TracksEvaluator.trueTrack(e.getKey(), est.firstUs(), est.x()[0], est.y()[0], (MotionTruth) scene,
+                    sim.geometry(), durationUs, 1000);
             r.truths.add(truth);
             r.eval.add(est, truth);
         }
