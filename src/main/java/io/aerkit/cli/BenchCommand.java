@@ -52,8 +52,10 @@ final class BenchCommand implements Runnable {
         } else {
             String warm = r.containsKey("warmup_runs") ? " after " + r.get("warmup_runs") + " warm-up runs" : "";
             String best = r.containsKey("best_mev_per_s") ? String.format(Locale.ROOT, " (best run %.2f)", (Double) r.get("best_mev_per_s")) : "";
-            o.printf(Locale.ROOT, "%s: %,d events in %.4f s (median of %s runs%s) = %.2f M events/s%s%n", what,
-                    (Long) r.get("events"), (Double) r.get("seconds"), r.get("runs"), warm, (Double) r.get("mev_per_s"), best);
+            String cpu = r.containsKey("mev_per_cpu_s") ? String.format(Locale.ROOT, "; %.2f M events per CPU second of the thread",
+                    (Double) r.get("mev_per_cpu_s")) : "";
+            o.printf(Locale.ROOT, "%s: %,d events in %.4f s (median of %s runs%s) = %.2f M events/s%s%s%n", what,
+                    (Long) r.get("events"), (Double) r.get("seconds"), r.get("runs"), warm, (Double) r.get("mev_per_s"), best, cpu);
         }
     }
 
@@ -94,37 +96,57 @@ final class BenchCommand implements Runnable {
 
         @Override
         public Integer call() throws Exception {
-            Path in = input != null ? input : RunCommand.defaultRecording();
             io.aerkit.camera.CameraCalibration calib = calibOption.resolve(null, null);
             FilterRegistry registry = FilterRegistry.discover();
             EventFilter filter = UsageException.check(() -> registry.create(name));
             FilterChain chain = new FilterChain(List.of(filter));
             for (String s : settings) UsageException.check(() -> FilterRegistry.applySetting(chain, s));
+            boolean frames = filter.wantsFrames();
+            // a filter that needs frames and names a scene is benchmarked on that scene when no input is given
+            boolean simulate = input == null && filter.needsFrames() && !filter.exampleScene().isEmpty();
+            Path in = input != null ? input : simulate ? Path.of("sim:" + filter.exampleScene()) : RunCommand.defaultRecording();
             EventPacket all = new EventPacket(1 << 16);
+            List<io.aerkit.event.Frame> frameList = new ArrayList<>();
             SensorGeometry g;
-            try (RecordingReader r = Formats.open(in, formatOptions.apply(ReadOptions.byCount(1 << 16)))) {
+            try (RecordingReader r = simulate ? simulated(filter.exampleScene())
+                    : Formats.open(in, formatOptions.apply(ReadOptions.byCount(1 << 16)))) {
                 g = r.geometry();
                 if (calib == null) calib = r.calibration().orElse(null);
                 Batch b = new Batch();
-                while (r.read(b)) all.addAll(b.events());
+                while (r.read(b)) {
+                    all.addAll(b.events());
+                    if (frames) frameList.addAll(b.frames());
+                }
             }
             if (all.isEmpty()) throw new IllegalArgumentException(in + ": no events to benchmark on");
+            if (filter.needsFrames() && frameList.isEmpty()) throw new IllegalArgumentException(Replay.missingFrames(in, filter));
             List<EventPacket> packets = new ArrayList<>();
             for (int i = 0; i < all.size(); i += packetEvents) packets.add(all.slice(i, Math.min(all.size(), i + packetEvents)));
+            List<Batch> batches = frames ? batches(packets, frameList) : null;
             int loops = (int) Math.max(1, (minEvents + all.size() - 1) / all.size());
             chain.initialize(g, calib);
-            long sink = 0;
+            long[] sink = {0};
             double[] secs = new double[runs];
+            double[] cpu = new double[runs];
+            java.lang.management.ThreadMXBean mx = java.lang.management.ManagementFactory.getThreadMXBean();
             for (int rep = -warmup; rep < runs; rep++) {
                 filter.reset();
                 long t0 = System.nanoTime();
+                long c0 = mx.getCurrentThreadCpuTime();
                 for (int l = 0; l < loops; l++) {
-                    for (EventPacket p : packets) sink += filter.filterPacket(p).size();
+                    if (batches != null) {
+                        for (Batch b : batches) chain.process(b, p -> sink[0] += p.size());
+                    } else {
+                        for (EventPacket p : packets) sink[0] += filter.filterPacket(p).size();
+                    }
                     // successive loops restart time: reset so that time never runs backwards
                     if (l + 1 < loops) filter.reset();
                 }
                 double s = (System.nanoTime() - t0) / 1e9;
-                if (rep >= 0) secs[rep] = s;
+                if (rep >= 0) {
+                    secs[rep] = s;
+                    cpu[rep] = (mx.getCurrentThreadCpuTime() - c0) / 1e9;
+                }
             }
             double med = median(secs);
             long events = (long) all.size() * loops;
@@ -134,10 +156,36 @@ final class BenchCommand implements Runnable {
             r.put("events", events);
             r.put("seconds", med);
             r.put("mev_per_s", events / med / 1e6);
+            // on a shared host the thread's CPU time says what the filter costs, whatever else runs
+            double medCpu = median(cpu);
+            r.put("cpu_seconds", medCpu);
+            r.put("mev_per_cpu_s", events / medCpu / 1e6);
             r.put("runs", runs);
-            r.put("passed_fraction", (double) sink / ((double) events * (runs + warmup)));
+            r.put("passed_fraction", (double) sink[0] / ((double) events * (runs + warmup)));
+            if (frames) r.put("frames", (long) frameList.size() * loops);
             report(spec.commandLine().getOut(), json, r, "filter " + name);
             return 0;
+        }
+    
+
+        /** One second of a generator scene with the simulator's defaults (frames at 20 Hz), as a recording. */
+        private static RecordingReader simulated(String scene) {
+            io.aerkit.sim.Simulator sim = new io.aerkit.sim.Simulator(io.aerkit.sim.Scenes.create(scene));
+            return new io.aerkit.sim.SimulatedRecording(sim, null, 1_000_000);
+        }
+
+        /** The packets as batches, each with the frames after the previous packet's last event up to its own last. */
+        private static List<Batch> batches(List<EventPacket> packets, List<io.aerkit.event.Frame> frames) {
+            List<Batch> out = new ArrayList<>();
+            int fi = 0;
+            for (int k = 0; k < packets.size(); k++) {
+                EventPacket p = packets.get(k);
+                Batch b = new Batch(p);
+                boolean last = k == packets.size() - 1;
+                while (fi < frames.size() && (last || frames.get(fi).timestampUs() <= p.lastTimestamp())) b.frames().add(frames.get(fi++));
+                out.add(b);
+            }
+            return out;
         }
     }
 }

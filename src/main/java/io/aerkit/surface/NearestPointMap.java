@@ -17,6 +17,7 @@ public final class NearestPointMap {
     private final int y0;
     private final int w;
     private final int h;
+    private final int scale;
     private final double[] px;
     private final double[] py;
     private final int[] nearest;
@@ -27,9 +28,21 @@ public final class NearestPointMap {
      * points outside the rectangle are ignored. Needs at least one point inside.
      */
     public NearestPointMap(int x0, int y0, int w, int h, double[] xs, double[] ys, int n) {
-        if (w <= 0 || h <= 0) throw new IllegalArgumentException("map size " + w + "x" + h);
-        this.x0 = x0;
-        this.y0 = y0;
+        this(x0, y0, w, h, 1, xs, ys, n);
+    }
+
+    /**
+     * The map over {@code [x0, x0+w) × [y0, y0+h)} px in cells of 1/{@code scale} px (so
+     * {@code w·scale × h·scale} cells, the cell at index (i, j) centred on
+     * (x0 + i/scale, y0 + j/scale)), for {@link #nearestFast}, whose single look-up is then as fine.
+     */
+    public NearestPointMap(int x0, int y0, int w, int h, int scale, double[] xs, double[] ys, int n) {
+        if (w <= 0 || h <= 0 || scale <= 0) throw new IllegalArgumentException("map size " + w + "x" + h + " at scale " + scale);
+        this.x0 = x0 * scale;
+        this.y0 = y0 * scale;
+        this.scale = scale;
+        w *= scale;
+        h *= scale;
         this.w = w;
         this.h = h;
         this.px = java.util.Arrays.copyOf(xs, n);
@@ -38,8 +51,8 @@ public final class NearestPointMap {
         java.util.Arrays.fill(seed, NONE);
         int inside = 0;
         for (int i = 0; i < n; i++) {
-            int cx = (int) Math.round(xs[i]) - x0;
-            int cy = (int) Math.round(ys[i]) - y0;
+            int cx = (int) Math.round(xs[i] * scale) - this.x0;
+            int cy = (int) Math.round(ys[i] * scale) - this.y0;
             if (cx < 0 || cy < 0 || cx >= w || cy >= h) continue;
             if (seed[cy * w + cx] == NONE) inside++;
             seed[cy * w + cx] = i;
@@ -101,12 +114,13 @@ public final class NearestPointMap {
 
     private static double sq(int d) { return (double) d * d; }
 
-    public int x0() { return x0; }
-    public int y0() { return y0; }
-    public int width() { return w; }
-    public int height() { return h; }
+    /** floor for coordinates well inside the int range, without Math.floor's call where it is not an intrinsic. */
+    private static int floor(double v) {
+        int i = (int) v;
+        return v < i ? i - 1 : i;
+    }
 
-    /** Index of the point nearest to cell (x, y) (absolute coordinates), or −1 outside the map. */
+    /** Index of the point nearest to cell (x, y) (in cells: px × scale), or −1 outside the map. */
     public int nearestToCell(int x, int y) {
         int cx = x - x0;
         int cy = y - y0;
@@ -120,8 +134,8 @@ public final class NearestPointMap {
      * otherwise it can miss the true nearest point only where two points are almost equally near.
      */
     public int nearest(double x, double y) {
-        int fx = (int) Math.floor(x);
-        int fy = (int) Math.floor(y);
+        int fx = floor(x * scale);
+        int fy = floor(y * scale);
         int best = NONE;
         double bestD = Double.POSITIVE_INFINITY;
         for (int dy = 0; dy <= 1; dy++) {
@@ -135,6 +149,17 @@ public final class NearestPointMap {
             }
         }
         return best;
+    }
+
+    /**
+     * Index of the point nearest to the centre of the cell holding (x, y) (one table read), or −1
+     * outside the map: off the exact nearest point by at most half a cell's diagonal in distance.
+     */
+    public int nearestFast(double x, double y) {
+        int cx = floor(x * scale + 0.5) - x0;
+        int cy = floor(y * scale + 0.5) - y0;
+        if (cx < 0 || cy < 0 || cx >= w || cy >= h) return NONE;
+        return nearest[cy * w + cx];
     }
 
     public double pointX(int i) { return px[i]; }

@@ -40,11 +40,12 @@ public final class IcpFilter extends AbstractEventFilter {
     private final IntParam maxFeatures = params.intParam("maxFeatures", 20, 1, 1000, "", "Features tracked at most");
     private final BoolParam replace = params.boolParam("replace", true, "Detect new features on later frames to replace lost ones");
     private final DoubleParam gate = params.doubleParam("gatePx", 2, 0.1, 50, "px", "Event-to-model matches farther apart are outliers");
-    private final DoubleParam registerFraction = params.doubleParam("registerFraction", 0.5, 0.01, 10, "",
-            "Re-register a feature after this fraction of its model size of new events");
+    private final DoubleParam registerFraction = params.doubleParam("registerFraction", 1, 0.01, 10, "",
+            "Re-register a feature after this fraction of its model size of new events (the paper: 0.5)");
     private final DoubleParam tangentialWeight = params.doubleParam("tangentialWeight", 0.3, 0, 1, "",
             "Weight of an event's distance along the model edge in the registration (0: point-to-line; 1: point-to-point; 0.3 keeps a corner from sliding along an edge that fires alone)");
-    private final IntParam maxIterations = params.intParam("maxIterations", 10, 1, 100, "", "ICP iterations per registration at most");
+    private final IntParam maxIterations = params.intParam("maxIterations", 2, 1, 100, "",
+            "ICP iterations per registration at most (each starts from the last pose, so few suffice)");
     private final DoubleParam minInliers = params.doubleParam("minInlierFraction", 0.3, 0, 1, "",
             "A feature with fewer of its data points within the gate after a registration is lost (diverged)");
     private final LongParam starveUs = params.longParam("starveUs", 1_000_000, 1, 3_600_000_000L, "µs",

@@ -34,8 +34,8 @@ public final class IcpTracker {
     public static final class Settings {
         public double gatePx = 2;
         public double tangentialWeight = 0.3;
-        public double registerFraction = 0.5;
-        public int maxIterations = 10;
+        public double registerFraction = 1;
+        public int maxIterations = 2;
         public double tolerancePx = 0.01;
         public double minInlierFraction = 0.3;
         public long starveUs = 1_000_000;
@@ -72,6 +72,7 @@ public final class IcpTracker {
         final long[] trailT = new long[TRAIL];
         int trailCount;
         int trailHead;
+        int cellX0, cellX1, cellY0, cellY1;
 
         Feature(int id, PointModel model, int patchSize, long tUs) {
             this.id = id;
@@ -139,13 +140,58 @@ public final class IcpTracker {
     private final List<Feature> features = new ArrayList<>();
     private final RigidIcp icp = new RigidIcp();
     private final List<Feature> lostScratch = new ArrayList<>();
+    /**
+     * Which features' patches may hold a pixel: per 8×8 cell of the sensor a bit set over the
+     * indices of {@link #features} ({@code words} longs per cell), so that an event looks only at
+     * the features whose patch's bounding box covers its cell rather than at every feature.
+     */
+    private static final int CELL_SHIFT = 3;
+    private final int gridW;
+    private final int gridH;
+    private long[] grid = new long[0];
+    private int words;
 
     public IcpTracker(int width, int height, int patchSize, Settings settings) {
         this.width = width;
         this.height = height;
         this.patchSize = patchSize;
         this.settings = settings;
+        this.gridW = (width >> CELL_SHIFT) + 1;
+        this.gridH = (height >> CELL_SHIFT) + 1;
     }
+
+    /** Rebuilds the cell grid for the current features (after a feature was added or removed). */
+    private void rebuildGrid() {
+        int need = Math.max(1, (features.size() + 63) >> 6);
+        if (need != words || grid.length == 0) {
+            words = need;
+            grid = new long[gridW * gridH * words];
+        } else {
+            java.util.Arrays.fill(grid, 0);
+        }
+        for (int k = 0; k < features.size(); k++) mark(features.get(k), k, true);
+    }
+
+    /** Sets (or clears) feature k's bit in the cells its bounding box covers, and keeps the box's cells. */
+    private void mark(Feature f, int k, boolean set) {
+        int cx0 = set ? clampCell((int) Math.floor(f.minX) >> CELL_SHIFT, gridW) : f.cellX0;
+        int cx1 = set ? clampCell((int) Math.floor(f.maxX) >> CELL_SHIFT, gridW) : f.cellX1;
+        int cy0 = set ? clampCell((int) Math.floor(f.minY) >> CELL_SHIFT, gridH) : f.cellY0;
+        int cy1 = set ? clampCell((int) Math.floor(f.maxY) >> CELL_SHIFT, gridH) : f.cellY1;
+        int w = k >> 6;
+        long bit = 1L << (k & 63);
+        for (int cy = cy0; cy <= cy1; cy++) {
+            for (int cx = cx0; cx <= cx1; cx++) {
+                int i = (cy * gridW + cx) * words + w;
+                grid[i] = set ? grid[i] | bit : grid[i] & ~bit;
+            }
+        }
+        if (set) {
+            f.cellX0 = cx0; f.cellX1 = cx1; f.cellY0 = cy0; f.cellY1 = cy1;
+        }
+    }
+
+    private static int clampCell(int c, int n) { return Math.max(0, Math.min(n - 1, c)); }
 
     public int patchSize() { return patchSize; }
     public List<Feature> features() { return features; }
@@ -154,38 +200,55 @@ public final class IcpTracker {
     public Feature add(int id, PointModel model, long tUs, Sink sink) {
         Feature f = new Feature(id, model, patchSize, tUs);
         features.add(f);
+        rebuildGrid();
         f.trail(tUs, settings.trailSpacingUs);
         sink.update(f, tUs);
         return f;
     }
 
-    public void clear() { features.clear(); }
+    public void clear() {
+        features.clear();
+        rebuildGrid();
+    }
 
     /** One event (inside the sensor) at time {@code tUs}. */
     public void event(long tUs, int ex, int ey, Sink sink) {
         boolean lost = false;
-        for (int k = 0, n = features.size(); k < n; k++) {
-            Feature f = features.get(k);
-            if (ex < f.minX || ex > f.maxX || ey < f.minY || ey > f.maxY) continue;
-            double px = ex - f.x;
-            double py = ey - f.y;
-            double mx = f.cos * px + f.sin * py;
-            double my = -f.sin * px + f.cos * py;
-            double lim = f.half + 0.5;
-            if (mx < -lim || mx > lim || my < -lim || my > lim) continue;
-            int cap = f.dx.length;
-            f.dx[f.head] = ex;
-            f.dy[f.head] = ey;
-            f.head = f.head + 1 == cap ? 0 : f.head + 1;
-            if (f.count < cap) f.count++;
-            f.lastEventUs = tUs;
-            int every = Math.max(1, (int) Math.round(settings.registerFraction * cap));
-            if (++f.sinceRegistration >= every) {
-                f.sinceRegistration = 0;
-                lost |= register(f, tUs, sink);
+        int base = (((ey >> CELL_SHIFT) * gridW) + (ex >> CELL_SHIFT)) * words;
+        for (int w = 0; w < words; w++) {
+            long bits = grid[base + w];
+            while (bits != 0) {
+                int k = (w << 6) + Long.numberOfTrailingZeros(bits);
+                bits &= bits - 1;
+                Feature f = features.get(k);
+                if (f.count < 0 || ex < f.minX || ex > f.maxX || ey < f.minY || ey > f.maxY) continue;
+                lost |= accept(f, k, tUs, ex, ey, sink);
             }
         }
         if (lost) removeLost();
+    }
+
+    /** Feature f (index k) may hold the event: adds it when inside the patch, registers when due; true when f got lost. */
+    private boolean accept(Feature f, int k, long tUs, int ex, int ey, Sink sink) {
+        double px = ex - f.x;
+        double py = ey - f.y;
+        double mx = f.cos * px + f.sin * py;
+        double my = -f.sin * px + f.cos * py;
+        double lim = f.half + 0.5;
+        if (mx < -lim || mx > lim || my < -lim || my > lim) return false;
+        int cap = f.dx.length;
+        f.dx[f.head] = ex;
+        f.dy[f.head] = ey;
+        f.head = f.head + 1 == cap ? 0 : f.head + 1;
+        if (f.count < cap) f.count++;
+        f.lastEventUs = tUs;
+        int every = Math.max(1, (int) Math.round(settings.registerFraction * cap));
+        if (++f.sinceRegistration < every) return false;
+        f.sinceRegistration = 0;
+        mark(f, k, false);
+        boolean lost = register(f, tUs, sink);
+        if (!lost) mark(f, k, true);
+        return lost;
     }
 
     /** Registers f; true when it got lost. */
@@ -219,6 +282,7 @@ public final class IcpTracker {
     private void removeLost() {
         features.removeIf(f -> f.count < 0);
         lostScratch.clear();
+        rebuildGrid();
     }
 
     /** Drops the features no event entered for {@code starveUs} before {@code tUs}. */
@@ -283,5 +347,6 @@ public final class IcpTracker {
             f.trailHead = in.i32();
             features.add(f);
         }
+        rebuildGrid();
     }
 }

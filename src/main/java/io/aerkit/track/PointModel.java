@@ -9,6 +9,8 @@ import io.aerkit.surface.NearestPointMap;
  * margin, so that every nearest-neighbour look-up of the registration is a table read. Immutable.
  */
 public final class PointModel {
+    /** Cells per pixel of the nearest-point map (1: the model points are a pixel apart along their edges). */
+    public static final int MAP_SCALE = 1;
     private final double refX;
     private final double refY;
     private final double[] xs;
@@ -48,7 +50,7 @@ public final class PointModel {
         }
         radius = r;
         map = new NearestPointMap(minX - marginPx, minY - marginPx, maxX - minX + 1 + 2 * marginPx, maxY - minY + 1 + 2 * marginPx,
-                this.xs, this.ys, n);
+                MAP_SCALE, this.xs, this.ys, n);
     }
 
     public double refX() { return refX; }

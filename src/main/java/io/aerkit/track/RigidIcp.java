@@ -103,7 +103,7 @@ public final class RigidIcp {
                         g0 += wt2 * b0 * et; g1 += wt2 * tnx * et; g2 += wt2 * tny * et;
                     }
                 }
-                err += Math.sqrt(d2);
+                err += d2;
                 m++;
             }
             if (m < minInliers) break;
@@ -129,9 +129,9 @@ public final class RigidIcp {
             ty += d2;
             any = true;
             inliers = m;
-            meanErrorPx = err / m;
+            meanErrorPx = Math.sqrt(err / m);
             iterations = it + 1;
-            if (Math.hypot(d1, d2) + Math.abs(d0) * radius < tolPx) break;
+            if (Math.sqrt(d1 * d1 + d2 * d2) + Math.abs(d0) * radius < tolPx) break;
         }
         if (!any) return false;
         theta = th;
@@ -145,7 +145,7 @@ public final class RigidIcp {
     public double y() { return y; }
     /** Pairs within the gate at the last estimate. */
     public int inliers() { return inliers; }
-    /** Mean distance of those pairs to their model points before the last estimate, px. */
+    /** Root mean square distance of those pairs to their model points before the last estimate, px. */
     public double meanErrorPx() { return meanErrorPx; }
     public int iterations() { return iterations; }
 }
