@@ -130,7 +130,7 @@ public final class NearestPointMap {
 
     /**
      * Index of the point nearest to (x, y) (sub-pixel), taken among the nearest points of the four
-     * cells around it, or −1 when (x, y) lies outside the map. Exact for integer points and queries;
+     * cells around it, or −1 when none of them is in the map. Exact for integer points and queries;
      * otherwise it can miss the true nearest point only where two points are almost equally near.
      */
     public int nearest(double x, double y) {
