@@ -14,7 +14,7 @@ import java.util.List;
 import java.util.Map;
 
 /** Runs a generator scene through the elised filter in memory and scores the snapshots. */
-final class SimRun {
+public final class SimRun {
     final LinesEvaluator eval = new LinesEvaluator();
     final List<SegmentSnapshot> snapshots = new ArrayList<>();
     long events;
@@ -88,7 +88,8 @@ final class SimRun {
                 + String.format(" %.1fs", (System.nanoTime() - t0) / 1e9));
     }
 
-    static Map<String, String> parse(String s) {
+    /** "a=1,b=2" as a map, for the command-line harnesses. */
+    public static Map<String, String> parse(String s) {
         Map<String, String> m = new java.util.LinkedHashMap<>();
         if (s.isBlank()) return m;
         for (String kv : s.split(",")) {

@@ -82,13 +82,5 @@ final class IcpRun {
         }
     }
 
-    static Map<String, String> parse(String s) {
-        Map<String, String> m = new java.util.LinkedHashMap<>();
-        if (s.isBlank()) return m;
-        for (String kv : s.split(",")) {
-            String[] p = kv.split("=");
-            m.put(p[0], p[1]);
-        }
-        return m;
-    }
+    private static Map<String, String> parse(String s) { return io.aerkit.lines.SimRun.parse(s); }
 }
