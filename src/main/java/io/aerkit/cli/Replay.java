@@ -63,6 +63,7 @@ final class Replay {
         List<String> renders = new ArrayList<>();
         List<String> plotFiles = List.of();
         Map<String, Object> histograms = Map.of();
+        Map<String, Object> support = Map.of();
         RecordingFormatException stop = null;
         Map<String, Object> calibInfo = null;
         try (RecordingReader reader = Formats.open(input, options)) {
@@ -72,17 +73,22 @@ final class Replay {
             if (calib != null) calibInfo = CalibrationOption.describe(calib.withSizeOf(g));
             Renders r = extras.renderAtSeconds().isEmpty() ? null : new Renders(chain, g, extras, outDir);
             ResultPlots plots = extras.plots() ? new ResultPlots(chain) : null;
+            SupportMeasures measures = new SupportMeasures(chain, g);
+            java.util.function.Consumer<io.aerkit.event.EventPacket> out = measures.isEmpty()
+                    ? p -> counts[1] += p.size() : p -> { counts[1] += p.size(); measures.events(p); };
+            if (r != null) r.out = out;
             Batch batch = new Batch();
             try (ResultFiles rf = new ResultFiles(chain, outDir)) {
                 try {
                     try {
-                        readAll(reader, batch, chain, r, counts, progress, tFirstLast);
+                        readAll(reader, batch, chain, r, counts, progress, tFirstLast, out);
                     } catch (RecordingFormatException e) {
                         if (!endsTheResult(e, counts[0])) throw e;
                         stop = e; // a recording cut short or without its index: what was read is the result
                     }
                     chain.finish();
                     if (r != null) r.finish();
+                    if (!measures.isEmpty()) support = measures.finish();
                 } catch (IOException | RuntimeException e) {
                     throw new Failure(e, counts[0]);
                 }
@@ -128,6 +134,9 @@ final class Replay {
         s.put("events_out", counts[1]);
         s.put("wall_seconds", wall);
         s.put("events_per_second", wall > 0 ? counts[0] / wall : 0.0);
+        double recordingS = counts[0] > 1 ? (tFirstLast[1] - tFirstLast[0]) / 1e6 : 0;
+        // recording time over processing time: above 1, the chain keeps up with the sensor
+        s.put("real_time_factor", wall > 0 ? recordingS / wall : 0.0);
         List<Object> stages = new ArrayList<>();
         for (FilterChain.Stage st : chain.stages()) {
             Map<String, Object> f = new LinkedHashMap<>();
@@ -138,6 +147,7 @@ final class Replay {
             f.put("events_out", st.eventsOut());
             f.put("seconds", st.nanos() / 1e9);
             f.put("events_per_second", st.nanos() > 0 ? st.eventsIn() / (st.nanos() / 1e9) : 0.0);
+            f.put("real_time_factor", st.nanos() > 0 ? recordingS / (st.nanos() / 1e9) : 0.0);
             f.put("dropped", st.filter().dropped().asMap());
             f.put("parameters", st.filter().parameters().values());
             stages.add(f);
@@ -147,6 +157,7 @@ final class Replay {
         if (!renders.isEmpty()) s.put("renders", renders);
         if (!plotFiles.isEmpty()) s.put("plots", plotFiles);
         if (!histograms.isEmpty()) s.put("segment_length_histograms", histograms);
+        if (!support.isEmpty()) s.put("segment_support", support);
         Files.writeString(outDir.resolve("summary.json"), Json.write(s) + "\n");
         return s;
     }
@@ -160,7 +171,8 @@ final class Replay {
 
     /** Reads every batch through the chain (and the renders), counting events, frames, IMU samples, triggers and the time range. */
     private static void readAll(RecordingReader reader, Batch batch, FilterChain chain, Renders r, long[] counts,
-                                java.util.function.LongConsumer progress, long[] tFirstLast) throws IOException {
+                                java.util.function.LongConsumer progress, long[] tFirstLast,
+                                java.util.function.Consumer<io.aerkit.event.EventPacket> out) throws IOException {
         while (reader.read(batch)) {
             counts[0] += batch.events().size();
             progress.accept(batch.events().size());
@@ -172,7 +184,7 @@ final class Replay {
                 tFirstLast[1] = Math.max(tFirstLast[1], batch.events().lastTimestamp());
             }
             if (r != null) r.process(batch, counts);
-            else chain.process(batch, p -> counts[1] += p.size());
+            else chain.process(batch, out);
         }
     }
 
@@ -201,6 +213,8 @@ final class Replay {
         private final Batch tail = new Batch();
         private final List<String> written = new ArrayList<>();
         private long origin = Long.MIN_VALUE;
+        /** Counts (and measures) the chain's output; set by the replay. */
+        java.util.function.Consumer<io.aerkit.event.EventPacket> out = p -> { };
         private int next;
 
         Renders(FilterChain chain, SensorGeometry g, Extras extras, Path outDir) {
@@ -235,7 +249,7 @@ final class Replay {
 
         private void feed(Batch b, long[] counts) {
             chain.process(b, p -> {
-                counts[1] += p.size();
+                out.accept(p);
                 renderer.add(p);
             });
         }

@@ -22,6 +22,12 @@ import java.util.Map;
  * all edges; an id change is a matched edge whose segment id differs from the id of its previous
  * match.
  *
+ * <p>Precision: the fraction of segments at least {@value #PRECISION_MIN_LENGTH_PX} px long that
+ * lie on some true edge inside the sensor (of any length): orientation within {@code maxAngleDeg},
+ * centre projecting onto the edge, mean distance of the two endpoints from its line within
+ * {@code maxDistancePx}. One gate, {@link #GATE_PX}, is the default of the library and of
+ * {@code aerkit eval lines}.
+ *
  * <p>Coordinates: segments use the overlay convention (pixel centre at +0.5); true edges use the
  * generator's (pixel centres at integers), so edges are shifted by +0.5 before comparison.
  */
@@ -29,6 +35,12 @@ public final class LinesEvaluator {
     private final double maxAngleDeg;
     private final double minEdgePx;
     private final double maxDistancePx;
+    /** The distance gate, px: half the width of the generator's bars, so the other side of a bar never matches. */
+    public static final double GATE_PX = 5;
+    /** Segments shorter than this are left out of the precision, px. */
+    public static final double PRECISION_MIN_LENGTH_PX = 5;
+    private long scoredSegments;
+    private long onEdge;
 
     private long edges;
     private long matched;
@@ -48,8 +60,8 @@ public final class LinesEvaluator {
         this.maxDistancePx = maxDistancePx;
     }
 
-    /** The defaults: 10°, 20 px, 3 px. */
-    public LinesEvaluator() { this(10, 20, 3); }
+    /** The defaults: 10°, 20 px, {@link #GATE_PX}. */
+    public LinesEvaluator() { this(10, 20, GATE_PX); }
 
     /** Scores one snapshot against the truth at its time. */
     public void add(SegmentSnapshot s, EdgeTruth truth, SensorGeometry g) {
@@ -61,6 +73,7 @@ public final class LinesEvaluator {
         snapshots++;
         firstUs = Math.min(firstUs, s.timeUs());
         lastUs = Math.max(lastUs, s.timeUs());
+        precision(s, truth, g);
         for (TrueSegment raw : truth) {
             TrueSegment e = raw.clippedTo(g);
             if (e == null || e.length() < minEdgePx) continue;
@@ -101,6 +114,40 @@ public final class LinesEvaluator {
         }
     }
 
+    /** Counts the snapshot's segments of at least PRECISION_MIN_LENGTH_PX, and those on a true edge. */
+    private void precision(SegmentSnapshot s, List<TrueSegment> truth, SensorGeometry g) {
+        List<TrueSegment> visible = new java.util.ArrayList<>(truth.size());
+        for (TrueSegment raw : truth) {
+            TrueSegment e = raw.clippedTo(g);
+            if (e != null && e.length() > 0) visible.add(e);
+        }
+        for (int i = 0; i < s.size(); i++) {
+            if (s.lengthPx(i) < PRECISION_MIN_LENGTH_PX) continue;
+            scoredSegments++;
+            for (TrueSegment e : visible) {
+                if (onEdge(s, i, e)) {
+                    onEdge++;
+                    break;
+                }
+            }
+        }
+    }
+
+    /** Segment i of s lies on edge e (generator coordinates): angle, centre's projection, mean endpoint distance. */
+    private boolean onEdge(SegmentSnapshot s, int i, TrueSegment e) {
+        double ex0 = e.x0() + 0.5, ey0 = e.y0() + 0.5;
+        double len = e.length();
+        double ux = (e.x1() - e.x0()) / len, uy = (e.y1() - e.y0()) / len;
+        double ang = angleDiffDeg(Math.atan2(s.y2(i) - s.y1(i), s.x2(i) - s.x1(i)), Math.atan2(uy, ux));
+        if (ang > maxAngleDeg) return false;
+        double cx = 0.5 * (s.x1(i) + s.x2(i)) - ex0, cy = 0.5 * (s.y1(i) + s.y2(i)) - ey0;
+        double along = cx * ux + cy * uy;
+        if (along < 0 || along > len) return false;
+        double d1 = Math.abs(-(s.x1(i) - ex0) * uy + (s.y1(i) - ey0) * ux);
+        double d2 = Math.abs(-(s.x2(i) - ex0) * uy + (s.y2(i) - ey0) * ux);
+        return 0.5 * (d1 + d2) <= maxDistancePx;
+    }
+
     /** Difference of two undirected orientations (radians in), degrees in [0, 90]. */
     static double angleDiffDeg(double a, double b) {
         double d = Math.toDegrees(a - b) % 180;
@@ -114,6 +161,10 @@ public final class LinesEvaluator {
     public double meanOffsetPx() { return matched == 0 ? Double.NaN : offsetSum / matched; }
     public double meanAngleErrorDeg() { return matched == 0 ? Double.NaN : angleSum / matched; }
     public long idChanges() { return idChanges; }
+    /** Segments of at least PRECISION_MIN_LENGTH_PX scored for precision. */
+    public long precisionSegments() { return scoredSegments; }
+    /** The fraction of those on a true edge (NaN with none). */
+    public double precision() { return scoredSegments == 0 ? Double.NaN : (double) onEdge / scoredSegments; }
     /** Id changes of each true edge id. */
     public Map<Integer, Long> idChangesPerEdge() { return new LinkedHashMap<>(changesPerEdge); }
 
@@ -128,6 +179,9 @@ public final class LinesEvaluator {
         m.put("max_offset_px", maxOffset);
         m.put("mean_angle_error_deg", meanAngleErrorDeg());
         m.put("id_changes", idChanges);
+        m.put("precision", scoredSegments == 0 ? null : precision());
+        m.put("precision_segments", scoredSegments);
+        m.put("gate_px", maxDistancePx);
         int distinct = changesPerEdge.size();
         m.put("id_changes_per_edge", distinct == 0 ? 0.0 : (double) idChanges / distinct);
         double spanS = lastUs > firstUs ? (lastUs - firstUs) / 1e6 : 0;

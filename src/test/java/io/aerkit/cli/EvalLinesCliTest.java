@@ -49,6 +49,29 @@ class EvalLinesCliTest {
         assertTrue(offset < 1.0, ev.out());
         assertTrue(Files.size(png) > 1000, "PNG written");
 
+        assertTrue(ev.out().contains("\"precision\": "), ev.out());
+
+        // support without truth: the same measure as summary.json's (segments rounded through the CSV)
+        CliTest.Out sup = CliTest.cli("eval", "lines", "--segments", out.resolve("segments.csv").toString(), "--events", rec.toString(), "--json");
+        assertEquals(0, sup.code(), sup.err());
+        @SuppressWarnings("unchecked")
+        java.util.Map<String, Object> fromEval = (java.util.Map<String, Object>) io.aerkit.io.Json.parse(sup.out());
+        @SuppressWarnings("unchecked")
+        java.util.Map<String, Object> summary = (java.util.Map<String, Object>) io.aerkit.io.Json.parse(Files.readString(out.resolve("summary.json")));
+        @SuppressWarnings("unchecked")
+        java.util.Map<String, Object> fromRun = (java.util.Map<String, Object>) ((java.util.Map<String, Object>) summary.get("segment_support")).get("elised");
+        double s1 = ((Number) fromEval.get("support")).doubleValue(), s2 = ((Number) fromRun.get("support")).doubleValue();
+        double chance = ((Number) fromRun.get("support_chance")).doubleValue();
+        assertEquals(s2, s1, 0.01, sup.out() + " vs " + fromRun);
+        assertEquals(((Number) fromRun.get("support_snapshots")).longValue(), ((Number) fromEval.get("support_snapshots")).longValue());
+        assertTrue(s2 > chance + 0.2, fromRun.toString());
+        double rtf = ((Number) summary.get("real_time_factor")).doubleValue();
+        double span = (((Number) summary.get("t_last_us")).doubleValue() - ((Number) summary.get("t_first_us")).doubleValue()) / 1e6;
+        assertEquals(span / ((Number) summary.get("wall_seconds")).doubleValue(), rtf, 1e-4 * rtf);
+
+        CliTest.Out none = CliTest.cli("eval", "lines", "--segments", out.resolve("segments.csv").toString());
+        assertEquals(2, none.code(), none.err());
+
         CliTest.Out bad = CliTest.cli("eval", "lines", "--truth", truth.toString(), "--segments", rec.toString());
         assertEquals(1, bad.code());
         assertTrue(bad.err().contains("line 1") && bad.err().split("\n").length == 1, bad.err());

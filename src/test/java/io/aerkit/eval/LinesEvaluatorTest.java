@@ -41,6 +41,22 @@ class LinesEvaluatorTest {
     }
 
     @Test
+    void precisionCountsSegmentsOfAtLeast5PxOnSomeTrueEdge() {
+        LinesEvaluator ev = new LinesEvaluator();
+        double[] c = {
+                30.5, 52.5, 110.5, 52.5,    // 2 px off: on the edge (mean endpoint distance 2 ≤ gate)
+                30.5, 56.0, 110.5, 56.0,    // 5.5 px off: beyond the gate of 5 px
+                60.5, 45.5, 80.5, 49.5,     // 11° off: not on it
+                150.5, 50.5, 170.5, 50.5,   // on the edge's line, centre beyond its end
+                20.5, 50.5, 23.5, 50.5,     // 3 px long: not scored
+                40.5, 50.5, 60.5, 50.5};    // on it
+        ev.add(new SegmentSnapshot(1000, 6, new long[]{1, 2, 3, 4, 5, 6}, c, new int[6], new long[6]), EDGE, G);
+        assertEquals(5, ev.precisionSegments());
+        assertEquals(2.0 / 5, ev.precision(), 1e-12);
+        assertEquals(LinesEvaluator.GATE_PX, ev.report().get("gate_px"));
+    }
+
+    @Test
     void shortOrInvisibleEdgesAreNotScored() {
         LinesEvaluator ev = new LinesEvaluator();
         ev.add(snap(1000, 1, 0, 0, 1, 1), List.of(new TrueSegment(0, 10, 10, 25, 10), new TrueSegment(1, -200, 5, -100, 5)), G);

@@ -1,0 +1,49 @@
+package io.aerkit.cli;
+
+import io.aerkit.eval.SegmentSupport;
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.lines.SegmentSnapshot;
+import io.aerkit.pipeline.FilterChain;
+import io.aerkit.pipeline.ResultKind;
+
+import java.util.LinkedHashMap;
+import java.util.Map;
+
+/**
+ * The support measure ({@link SegmentSupport}) of every stage that emits line segments, for
+ * summary.json: the stage's snapshots against the chain's output events (an analyser such as
+ * {@code elised} passes every event it saw, so these are the events it analysed: a filter before
+ * it, such as {@code hotpixel}, has already removed what it removes).
+ */
+final class SupportMeasures {
+    private final Map<String, SegmentSupport> byStage = new LinkedHashMap<>();
+
+    SupportMeasures(FilterChain chain, SensorGeometry g) {
+        for (FilterChain.Stage s : chain.stages()) {
+            for (ResultKind<?> k : s.filter().results().kinds()) {
+                if (k != SegmentSnapshot.KIND) continue;
+                SegmentSupport m = new SegmentSupport(g.width(), g.height());
+                byStage.put(s.label(), m);
+                s.filter().results().subscribe(SegmentSnapshot.KIND, m::addSnapshot);
+            }
+        }
+    }
+
+    boolean isEmpty() { return byStage.isEmpty(); }
+
+    /** The chain's output events of one packet (after the stages published their snapshots for it). */
+    void events(EventPacket p) {
+        for (SegmentSupport m : byStage.values()) m.addEvents(p);
+    }
+
+    /** stage label → the measure's report, after scoring what is pending. */
+    Map<String, Object> finish() {
+        Map<String, Object> r = new LinkedHashMap<>();
+        for (Map.Entry<String, SegmentSupport> e : byStage.entrySet()) {
+            e.getValue().finish();
+            r.put(e.getKey(), e.getValue().report());
+        }
+        return r;
+    }
+}

@@ -1,0 +1,87 @@
+package io.aerkit.eval;
+
+import io.aerkit.event.EventPacket;
+import io.aerkit.lines.SegmentSnapshot;
+import org.junit.jupiter.api.Test;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+/** The support measure on hand-made events and segments, where every sample's fate is known. */
+class SegmentSupportTest {
+    private static SegmentSnapshot segments(long t, double... c) {
+        int n = c.length / 4;
+        return new SegmentSnapshot(t, n, new long[n], c, new int[n], new long[n]);
+    }
+
+    /** One event per pixel of row y, x in [x0, x1), at time t. */
+    private static void row(EventPacket p, long t, int y, int x0, int x1) {
+        for (int x = x0; x < x1; x++) p.add(t, x, y, true);
+    }
+
+    @Test
+    void supportedWhereEventsFiredWithin2PxAndChanceFromTheSegmentMoved5Px() {
+        SegmentSupport m = new SegmentSupport(128, 128);
+        EventPacket p = new EventPacket();
+        row(p, 10_000, 40, 20, 60);
+        // on the row (pixel centres at +0.5): 40 px, all supported; 1.5 px beside it: all
+        // supported; 3 px beside it: none. Moved 5 px either way none is supported.
+        m.addSnapshot(segments(20_000, 20, 40.5, 60, 40.5, 20, 42, 60, 42, 20, 43.5, 60, 43.5));
+        p.add(20_000, 0, 0, true);  // the first event at the snapshot's time scores it
+        m.addEvents(p);
+        m.finish();
+        assertEquals(1, m.snapshots());
+        assertEquals(3, m.segmentsPerSnapshot(), 1e-12);
+        assertEquals(2.0 / 3, m.support(), 1e-12);
+        // the third segment moved 5 px towards the row lies 1.5 px beside it: half of its length counts
+        assertEquals(0.5 / 3, m.chance(), 1e-12);
+    }
+
+    @Test
+    void theWindowIsTheLast1000EventsOrTheLast50MsWhicheverIsLonger() {
+        // quiet: the row fired 200 ms ago, and only 10 events since: still in the window
+        SegmentSupport quiet = new SegmentSupport(128, 128);
+        EventPacket p = new EventPacket();
+        row(p, 1000, 40, 20, 60);
+        for (int i = 0; i < 10; i++) p.add(100_000 + i, 100, 100, true);
+        quiet.addSnapshot(segments(200_000, 20, 40.5, 60, 40.5));
+        quiet.addEvents(p);
+        quiet.finish();
+        assertEquals(1.0, quiet.support(), 1e-12);
+
+        // busy: 2000 events elsewhere within the last 10 ms: the row's events have left the window
+        SegmentSupport busy = new SegmentSupport(128, 128);
+        EventPacket q = new EventPacket();
+        row(q, 1000, 40, 20, 60);
+        for (int i = 0; i < 2000; i++) q.add(190_000 + i, 100, 100, true);
+        busy.addSnapshot(segments(200_000, 20, 40.5, 60, 40.5));
+        busy.addEvents(q);
+        busy.finish();
+        assertEquals(0.0, busy.support(), 1e-12);
+
+        // busy, but the row fired within the last 50 ms: in the window though 2000 events came after
+        SegmentSupport recent = new SegmentSupport(128, 128);
+        EventPacket r = new EventPacket();
+        row(r, 160_000, 40, 20, 60);
+        for (int i = 0; i < 2000; i++) r.add(190_000 + i, 100, 100, true);
+        recent.addSnapshot(segments(200_000, 20, 40.5, 60, 40.5));
+        recent.addEvents(r);
+        recent.finish();
+        assertEquals(1.0, recent.support(), 1e-12);
+    }
+
+    @Test
+    void eventsAtOrAfterTheSnapshotAreNotItsSupportAndOneSnapshotIsScoredPer20Ms() {
+        SegmentSupport m = new SegmentSupport(128, 128);
+        m.addSnapshot(segments(20_000, 20, 40.5, 60, 40.5));
+        m.addSnapshot(segments(21_000, 20, 40.5, 60, 40.5));   // same 20 ms slot: not scored
+        EventPacket p = new EventPacket();
+        row(p, 20_000, 40, 20, 60);
+        m.addEvents(p);
+        m.addSnapshot(segments(40_000, 20, 40.5, 60, 40.5));
+        m.finish();
+        assertEquals(2, m.snapshots());
+        assertEquals(0.5, m.support(), 1e-12);
+        assertTrue(Double.isNaN(new SegmentSupport(8, 8).support()));
+    }
+}
