@@ -17,6 +17,8 @@ import java.util.Map;
 final class SimRun {
     final LinesEvaluator eval = new LinesEvaluator();
     final List<SegmentSnapshot> snapshots = new ArrayList<>();
+    /** The support measure over the whole run (every snapshot, the first ones included). */
+    io.aerkit.eval.SegmentSupport support;
     long events;
 
     /**
@@ -26,14 +28,23 @@ final class SimRun {
      */
     static SimRun run(String sceneName, Map<String, String> sceneParams, Map<String, String> filterParams,
                       long durationUs, long skipUs) {
+        return run(sceneName, sceneParams, Map.of(), filterParams, durationUs, skipUs);
+    }
+
+    /** As {@link #run(String, Map, Map, long, long)}, with the simulator's parameters (e.g. noiseRateHz) too. */
+    static SimRun run(String sceneName, Map<String, String> sceneParams, Map<String, String> simParams, Map<String, String> filterParams,
+                      long durationUs, long skipUs) {
         Scene scene = Scenes.create(sceneName);
         sceneParams.forEach(scene.parameters()::set);
         Simulator sim = eventsOnly(scene);
+        simParams.forEach(sim.parameters()::set);
         ElisedFilter f = new ElisedFilter();
         filterParams.forEach(f.parameters()::set);
         SimRun r = new SimRun();
         sim.start(null, durationUs);
         f.initialize(sim.geometry());
+        r.support = new io.aerkit.eval.SegmentSupport(sim.geometry().width(), sim.geometry().height());
+        f.results().subscribe(SegmentSnapshot.KIND, r.support::addSnapshot);
         f.results().subscribe(SegmentSnapshot.KIND, s -> {
             if (s.timeUs() < skipUs) return;
             r.snapshots.add(s);
@@ -43,7 +54,9 @@ final class SimRun {
         while (sim.next(b)) {
             r.events += b.events().size();
             f.filterPacket(b.events());
+            r.support.addEvents(b.events());
         }
+        r.support.finish();
         return r;
     }
 
@@ -82,10 +95,12 @@ final class SimRun {
         Map<String, String> sp = parse(a[1]);
         Map<String, String> fp = parse(a.length > 2 ? a[2] : "");
         long dur = a.length > 3 ? Long.parseLong(a[3]) : 500_000;
+        Map<String, String> simp = parse(a.length > 4 ? a[4] : "");
+        long skip = a.length > 5 ? Long.parseLong(a[5]) : dur / 5;
         long t0 = System.nanoTime();
-        SimRun r = run(scene, sp, fp, dur, dur / 5);
-        System.out.println(scene + " " + sp + " " + fp + " events=" + r.events + " " + r.eval.report()
-                + String.format(" %.1fs", (System.nanoTime() - t0) / 1e9));
+        SimRun r = run(scene, sp, simp, fp, dur, skip);
+        System.out.println(scene + " " + sp + " " + fp + " " + simp + " events=" + r.events + " " + r.eval.report()
+                + " " + r.support.report() + String.format(" %.1fs", (System.nanoTime() - t0) / 1e9));
     }
 
     static Map<String, String> parse(String s) {
