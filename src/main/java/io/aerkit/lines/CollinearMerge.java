@@ -21,10 +21,37 @@ final class CollinearMerge {
     double mergeDistancePx;
     double mergeGapPx;
     int minSupport;
+    /**
+     * A region is retired when a region beside it on its line (side by side, within
+     * {@code 2 · mergeDistancePx}) had events more than this after its last one: the edge has
+     * moved on to the newer region and left the older behind (ElisedConfig.memberAgeUs / 2;
+     * Long.MAX_VALUE: never).
+     */
+    long supersedeUs = Long.MAX_VALUE;
+    /** Per candidate: retired (superseded by a newer region beside it). */
+    private boolean[] retired = new boolean[64];
     private static final int GEOM = 8;
+    /** The largest overlap along the line of two merged segments, a fraction of the shorter one. */
+    static final double MAX_OVERLAP = 0.5;
     /** Slots of the regions taking part (-1: merged away), and their segments (GEOM each). */
     private int[] candidates = new int[64];
     private double[] geom = new double[GEOM * 64];
+    /** Per candidate: changed since the last apply (its pairs are tested), or not (its pairs with unchanged ones are not). */
+    private boolean[] changed = new boolean[64];
+    /**
+     * Per region slot, the region's version when its pairs were last tested. A region's fit depends
+     * on its version alone (ElisedDetector.fitTimeUs), so a pair of regions neither of which has
+     * changed since would be found as it was then: not collinear. Only pairs with a changed
+     * region are tested, so a snapshot's cost follows the regions that changed, not all of them.
+     * Not part of the saved state: a restored detector tests every pair once, with the same
+     * outcome.
+     */
+    private long[] testedVersion = new long[64];
+    /** The settings of the last apply (a change tests every pair again). */
+    private double lastCos2 = Double.NaN, lastDistance = Double.NaN, lastGap = Double.NaN;
+    private int lastMinSupport = -1;
+    private long lastSupersede = -1;
+    private boolean lastCompensated;
 
     CollinearMerge(Fit fit) {
         this.fit = fit;
@@ -36,12 +63,19 @@ final class CollinearMerge {
      * each collinear pair found and testing the survivor's new segment against the rest; another
      * pass follows a pass that merged.
      */
-    void apply(SupportPool pool, long tUs) {
+    void apply(SupportPool pool, long tUs, boolean compensated) {
         int n = pool.activeCount();
         if (candidates.length < n) {
             candidates = new int[Math.max(2 * candidates.length, n)];
             geom = new double[GEOM * candidates.length];
+            changed = new boolean[candidates.length];
+            retired = new boolean[candidates.length];
         }
+        boolean all = cos2Tolerance != lastCos2 || mergeDistancePx != lastDistance || mergeGapPx != lastGap
+                || minSupport != lastMinSupport || compensated != lastCompensated || supersedeUs != lastSupersede;
+        lastSupersede = supersedeUs;
+        lastCos2 = cos2Tolerance; lastDistance = mergeDistancePx; lastGap = mergeGapPx;
+        lastMinSupport = minSupport; lastCompensated = compensated;
         // the regions large enough to take part, with their fitted segments (a real recording
         // has hundreds of small live regions: only these few are compared pairwise)
         int nc = 0;
@@ -49,6 +83,9 @@ final class CollinearMerge {
             SupportRegion r = pool.active(i);
             if (r.size() < minSupport || !fit.fit(r, tUs)) continue;
             setGeometry(nc, fit.fitter());
+            if (r.index >= testedVersion.length) testedVersion = java.util.Arrays.copyOf(testedVersion, Math.max(2 * testedVersion.length, r.index + 1));
+            changed[nc] = all || testedVersion[r.index] != r.version;
+            retired[nc] = false;
             candidates[nc++] = r.index;
         }
         boolean merged = true;
@@ -57,11 +94,21 @@ final class CollinearMerge {
             for (int i = 0; i < nc; i++) {
                 if (candidates[i] < 0) continue;
                 for (int j = i + 1; j < nc; j++) {
-                    if (candidates[j] < 0 || !collinear(GEOM * i, GEOM * j)) continue;
+                    if (candidates[j] < 0 || !(changed[i] || changed[j])) continue;
+                    if (!collinear(GEOM * i, GEOM * j)) {
+                        if (supersedeUs != Long.MAX_VALUE && besideOnItsLine(GEOM * i, GEOM * j)) {
+                            long ti = pool.get(candidates[i]).lastUs, tj = pool.get(candidates[j]).lastUs;
+                            if (ti < tj - supersedeUs) retired[i] = true;
+                            else if (tj < ti - supersedeUs) retired[j] = true;
+                        }
+                        continue;
+                    }
                     SupportRegion s = pool.merge(pool.get(candidates[i]), pool.get(candidates[j]), tUs);
                     merged = true;
                     candidates[j] = -1;
                     candidates[i] = s.index;
+                    changed[i] = true;
+                    retired[i] = false;
                     // the survivor has a new segment: test it against all the others again
                     if (!fit.fit(s, tUs)) {
                         candidates[i] = -1;
@@ -72,6 +119,28 @@ final class CollinearMerge {
                 }
             }
         }
+        for (int i = 0; i < nc; i++) {
+            if (candidates[i] >= 0) testedVersion[candidates[i]] = pool.get(candidates[i]).version;
+        }
+        for (int i = 0; i < nc; i++) {
+            if (candidates[i] >= 0 && retired[i]) pool.dissolve(pool.get(candidates[i]), tUs);
+        }
+    }
+
+    /** Segments a and b side by side on one line: angle, overlap along it, centres within 2 · mergeDistancePx across it. */
+    private boolean besideOnItsLine(int a, int b) {
+        double[] f = geom;
+        double la = f[a + 6], lb = f[b + 6];
+        if (!(la > 0) || !(lb > 0)) return false;
+        double ux = f[a + 4], uy = f[a + 5], vx = f[b + 4], vy = f[b + 5];
+        double cos = Math.abs(ux * vx + uy * vy);
+        if (2 * cos * cos - 1 < cos2Tolerance) return false;
+        double mx = 0.5 * (f[b] + f[b + 2]) - 0.5 * (f[a] + f[a + 2]), my = 0.5 * (f[b + 1] + f[b + 3]) - 0.5 * (f[a + 1] + f[a + 3]);
+        if (Math.abs(-mx * uy + my * ux) > 2 * mergeDistancePx) return false;
+        double b1 = (f[b] - f[a]) * ux + (f[b + 1] - f[a + 1]) * uy;
+        double b2 = (f[b + 2] - f[a]) * ux + (f[b + 3] - f[a + 1]) * uy;
+        double overlap = Math.min(la, Math.max(b1, b2)) - Math.max(0, Math.min(b1, b2));
+        return overlap > MAX_OVERLAP * Math.min(la, lb);
     }
 
     private void setGeometry(int c, SegmentFitter f) {
@@ -97,6 +166,11 @@ final class CollinearMerge {
         double b1 = (f[b] - f[a]) * ux + (f[b + 1] - f[a + 1]) * uy;
         double b2 = (f[b + 2] - f[a]) * ux + (f[b + 3] - f[a + 1]) * uy;
         double gap = Math.max(Math.min(b1, b2) - la, -Math.max(b1, b2));
-        return gap <= mergeGapPx;
+        if (gap > mergeGapPx) return false;
+        // side by side rather than end to end: what the width split has just cut apart (a slow
+        // edge's smear, two sides of a thin bar); merging it back made every snapshot split and
+        // merge the same pixels again
+        double overlap = Math.min(la, Math.max(b1, b2)) - Math.max(0, Math.min(b1, b2));
+        return overlap <= MAX_OVERLAP * Math.min(la, lb);
     }
 }

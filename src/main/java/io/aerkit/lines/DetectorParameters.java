@@ -18,6 +18,8 @@ final class DetectorParameters {
     final DoubleParam toleranceDeg;
     final ChoiceParam sobelSize;
     final LongParam maxAgeUs;
+    final LongParam memberAgeUs;
+    final DoubleParam minSlownessUsPerPx;
     final IntParam minNeighbours;
     final IntParam minSupport;
     final DoubleParam widthToSplitPx;
@@ -34,6 +36,10 @@ final class DetectorParameters {
                 "Sobel kernel for the level-line angle: 3 (paper) or 5 (jAER), normalised by the taps used");
         maxAgeUs = params.longParam("maxAgeUs", d.maxAgeUs, 1, 60_000_000, "µs",
                 "Neighbours older than this are ignored in the gradient (jAER 40 ms)");
+        memberAgeUs = params.longParam("memberAgeUs", d.memberAgeUs, 0, 60_000_000, "µs",
+                "Members older than half this before their region's mean member time leave it; pixels this much older than an event are no candidates (0: never)");
+        minSlownessUsPerPx = params.doubleParam("minSlownessUsPerPx", d.minSlownessUsPerPx, 0, 1e9, "µs/px",
+                "No angle where the time surface is flatter than this (a flickering lamp's burst; 50 µs/px: an edge at 20,000 px/s; 0: off)");
         minNeighbours = params.intParam("minNeighbours", d.minNeighbours, 1, 8, "px",
                 "Candidate neighbours needed to found a new support region");
         minSupport = params.intParam("minSupport", d.minSupport, 3, 1_000_000, "px",
@@ -49,6 +55,8 @@ final class DetectorParameters {
         d.setToleranceDeg(toleranceDeg.get());
         d.setSobelSize(Integer.parseInt(sobelSize.get()));
         d.setMaxAgeUs(maxAgeUs.get());
+        d.setMemberAgeUs(memberAgeUs.get());
+        d.setMinSlownessUsPerPx(minSlownessUsPerPx.get());
         d.setMinNeighbours(minNeighbours.get());
         d.setMinSupport(minSupport.get());
         d.setWidthToSplitPx(widthToSplitPx.get());

@@ -17,6 +17,21 @@ public final class ElisedConfig {
     public int sobelSize = 3;
     /** Neighbours older than this are ignored in the gradient, µs (jAER 40 ms). */
     public long maxAgeUs = 40_000;
+    /**
+     * A member leaves its region when its latest event is older than half this before the mean
+     * time of the region's members (a region spans about this much time), and a buffered pixel
+     * this much older than an event is no candidate of its clustering, µs (aerkit; 0: never).
+     * Bounds a region to the edge's recent path when the
+     * count-based buffer spans far longer (a slow edge: 8000 events are most of a second at
+     * 10 k events/s), and keeps a region whose edge has stopped (no newer event) as it is.
+     */
+    public long memberAgeUs = 200_000;
+    /**
+     * A pixel gets no level-line angle when the time surface around it is flatter than this,
+     * µs/px (aerkit; 0: off): its neighbours fired at almost the same time, as a flickering
+     * lamp's pixels do at each dip. The default, 50 µs/px, is an edge crossing 20,000 px/s.
+     */
+    public double minSlownessUsPerPx = 50;
     /** Candidate neighbours needed to found a region. */
     public int minNeighbours = 2;
     /** Pixels a region needs before it is reported. */

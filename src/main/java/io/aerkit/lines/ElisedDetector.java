@@ -51,6 +51,18 @@ public final class ElisedDetector {
     private int splitStamp;
     /** Events outside the sensor skipped by the last {@link #addRun}. */
     int runOutside;
+    /** Events analysed so far, and their number at the last width split and collinear merge. */
+    long eventsSeen;
+    long maintainedAt;
+    /**
+     * The width split and the collinear merge run at a snapshot when at least this many events
+     * came since they last ran (or their settings changed): at every snapshot on a fast scene
+     * (hundreds of events per millisecond), every few snapshots on a slow recording (ten events
+     * per millisecond), where running them at every 1 ms snapshot cost more than the events did.
+     * Counted in events, so it follows the event rate as the count-based buffer does.
+     */
+    static final int MAINTENANCE_EVENTS = 128;
+    private int maintainedStamp = -1;
 
     // scratch, rewritten before every use (no state carried from one event or snapshot to the next)
     private final SegmentFitter fitter = new SegmentFitter();
@@ -68,6 +80,10 @@ public final class ElisedDetector {
     double cos2Tolerance;
     int sobelSize;
     long maxAgeUs;
+    /** ElisedConfig.minSlownessUsPerPx. */
+    double minSlownessUsPerPx;
+    /** ElisedConfig.memberAgeUs; Long.MAX_VALUE for 0 (never). */
+    long memberAgeUs = Long.MAX_VALUE;
     int minNeighbours;
     int minSupport;
     private double widthToSplitPx;
@@ -115,6 +131,8 @@ public final class ElisedDetector {
         setToleranceDeg(config.toleranceDeg);
         setSobelSize(config.sobelSize);
         setMaxAgeUs(config.maxAgeUs);
+        setMinSlownessUsPerPx(config.minSlownessUsPerPx);
+        setMemberAgeUs(config.memberAgeUs);
         setMinNeighbours(config.minNeighbours);
         setMinSupport(config.minSupport);
         setWidthToSplitPx(config.widthToSplitPx);
@@ -130,6 +148,14 @@ public final class ElisedDetector {
         sobelSize = size;
     }
     public void setMaxAgeUs(long us) { maxAgeUs = us; }
+    /** See {@link ElisedConfig#minSlownessUsPerPx} (0: every non-zero gradient has an angle). */
+    public void setMinSlownessUsPerPx(double v) { minSlownessUsPerPx = v; }
+    /** See {@link ElisedConfig#memberAgeUs} (0: never). */
+    public void setMemberAgeUs(long us) {
+        long v = us <= 0 ? Long.MAX_VALUE : us;
+        if (v != memberAgeUs) splitStamp++;
+        memberAgeUs = v;
+    }
     public void setMinNeighbours(int n) {
         if (n != minNeighbours) splitStamp++;
         minNeighbours = n;
@@ -172,13 +198,13 @@ public final class ElisedDetector {
      * order, the merge's and split's arrays) is rewritten before every use and is not written.
      */
     public void saveState(StateWriter out) {
-        out.tag("elised-detector 1").i32(width).i32(height).i32(buffer.capacity());
+        out.tag("elised-detector 2").i32(width).i32(height).i32(buffer.capacity());
         surface.saveState(out);
         buffer.saveState(out);
         map.saveState(out);
         pool.saveState(out);
-        out.ints(dirty, 0, dirtyCount).i32(splitStamp);
-        out.f64(cos2Tolerance).i32(sobelSize).i64(maxAgeUs).i32(minNeighbours).i32(minSupport).f64(widthToSplitPx)
+        out.ints(dirty, 0, dirtyCount).i32(splitStamp).i64(eventsSeen).i64(maintainedAt).i32(maintainedStamp);
+        out.f64(cos2Tolerance).i32(sobelSize).i64(maxAgeUs).i64(memberAgeUs).f64(minSlownessUsPerPx).i32(minNeighbours).i32(minSupport).f64(widthToSplitPx)
                 .bool(compensated).f64(mergeDistancePx).f64(mergeGapPx).bool(guardedMerges);
     }
 
@@ -187,7 +213,7 @@ public final class ElisedDetector {
      * detector to be cleared) when it was another sensor's or buffer size's, or is damaged.
      */
     public void restoreState(StateReader in) {
-        in.expectTag("elised-detector 1");
+        in.expectTag("elised-detector 2");
         int w = in.i32(), h = in.i32(), cap = in.i32();
         if (w != width || h != height)
             throw new IllegalStateException("ELiSeD state of a " + w + "×" + h + " sensor, this detector's is " + width + "×" + height);
@@ -203,9 +229,14 @@ public final class ElisedDetector {
         System.arraycopy(pending, 0, dirty, 0, pending.length);
         dirtyCount = pending.length;
         splitStamp = in.i32();
+        eventsSeen = in.i64();
+        maintainedAt = in.i64();
+        maintainedStamp = in.i32();
         cos2Tolerance = in.f64();
         sobelSize = in.i32();
         maxAgeUs = in.i64();
+        memberAgeUs = in.i64();
+        minSlownessUsPerPx = in.f64();
         minNeighbours = in.i32();
         minSupport = in.i32();
         widthToSplitPx = in.f64();
@@ -222,6 +253,9 @@ public final class ElisedDetector {
         map.clear();
         pool.clear();
         dirtyCount = 0;
+        eventsSeen = 0;
+        maintainedAt = 0;
+        maintainedStamp = -1;
     }
 
     /**
@@ -233,6 +267,7 @@ public final class ElisedDetector {
         if (x < 0 || y < 0 || x >= width || y >= height)
             throw new IllegalArgumentException("event at (" + x + ", " + y + ") outside the " + width + "×" + height + " sensor");
         ElisedEventPath.addOne(this, tUs, x, y, on);
+        eventsSeen++;
     }
 
     /**
@@ -242,7 +277,11 @@ public final class ElisedDetector {
      * ({@link ElisedFusedLoop}), the 5×5 one the reference path ({@link ElisedEventPath#addOne}).
      */
     int addRun(long[] ts, short[] xs, short[] ys, byte[] ps, int from, int to, long limitUs) {
-        if (sobelSize == 3) return ElisedFusedLoop.run(this, ts, xs, ys, ps, from, to, limitUs);
+        if (sobelSize == 3) {
+            int end = ElisedFusedLoop.run(this, ts, xs, ys, ps, from, to, limitUs);
+            eventsSeen += end - from - runOutside;
+            return end;
+        }
         int outside = 0;
         int i = from;
         for (; i < to; i++) {
@@ -253,6 +292,7 @@ public final class ElisedDetector {
             else ElisedEventPath.addOne(this, tUs, x, y, ps[i] != 0);
         }
         runOutside = outside;
+        eventsSeen += i - from - outside;
         return i;
     }
 
@@ -308,20 +348,44 @@ public final class ElisedDetector {
 
     /**
      * Splits every region wider than {@code widthToSplitPx} along its fitted line (the part with
-     * fewer pixels gets a new id), merges collinear neighbouring regions (the older id survives),
-     * then reports every region with at least {@code minSupport} pixels, fitted for time
+     * fewer pixels gets a new id) and merges collinear neighbouring regions (the older id
+     * survives), when {@link #MAINTENANCE_EVENTS} events came since they last ran; then reports every region with at least {@code minSupport} pixels, fitted for time
      * {@code tUs}, in order of id ({@code sink} null: split and merge only).
      */
     public void snapshot(long tUs, SegmentSink sink) {
         flush();
         int stamp = splitStamp;
+        boolean mergeOn = guardedMerges && mergeGapPx > 0;
+        // the split and merge settings as a stamp too: a change runs them at once
+        int settings = stamp * 31 + (mergeOn ? 1 : 0);
+        if (eventsSeen - maintainedAt >= MAINTENANCE_EVENTS || settings != maintainedStamp) {
+            maintainedAt = eventsSeen;
+            maintainedStamp = settings;
+            maintain(tUs, stamp, mergeOn);
+        }
+        if (sink == null) return;
+        emit(tUs, sink);
+    }
+
+    /**
+     * Retires the regions whose edge has left (see {@link #retireStale}), splits the regions that
+     * changed since their last check, then merges collinear ones.
+     */
+    private void maintain(long tUs, int stamp, boolean mergeOn) {
+        if (memberAgeUs != Long.MAX_VALUE) retireStale(tUs);
         for (int i = 0; i < pool.activeCount(); i++) {
             SupportRegion r = pool.active(i);
-            if (r.size() < Math.max(3, minNeighbours + 1)) continue;
             // only regions that changed since their last check: on a real recording most of the
             // hundreds of live regions are small and idle between two snapshots, and fitting all
             // of them every snapshot was most of the time spent
             if (r.checkedVersion == r.version && r.checkedStamp == stamp) continue;
+            // members the region's edge has left: older than memberAgeUs before its newest
+            if (memberAgeUs != Long.MAX_VALUE && pruneStale(r, tUs)) {
+                // r died, and the last live region took its place: look at position i again
+                i--;
+                continue;
+            }
+            if (r.size() < Math.max(3, minNeighbours + 1)) continue;
             r.checkedVersion = r.version;
             r.checkedStamp = stamp;
             // exact: a region whose pixels span less than the threshold in every direction cannot
@@ -331,15 +395,63 @@ public final class ElisedDetector {
             if (!fitFresh(r, tUs)) continue;
             if (fitter.widthPx > widthToSplitPx) widthSplit.apply(r, fitter, pool, tUs);
         }
-        if (guardedMerges && mergeGapPx > 0) {
+        if (mergeOn) {
             CollinearMerge c = collinearMerge;
             c.cos2Tolerance = cos2Tolerance;
             c.mergeDistancePx = mergeDistancePx;
             c.mergeGapPx = mergeGapPx;
             c.minSupport = minSupport;
-            c.apply(pool, tUs);
+            c.supersedeUs = memberAgeUs == Long.MAX_VALUE ? Long.MAX_VALUE : memberAgeUs / 2;
+            c.apply(pool, tUs, compensated);
         }
-        if (sink == null) return;
+    }
+
+    /**
+     * Dissolves every region with no event for memberAgeUs and none among the last quarter of the
+     * buffer's events: its edge has moved on while the recording went on elsewhere. A region
+     * whose edge has stopped while the whole scene is quiet (a pause, only noise firing) keeps
+     * its segment until that many events came, as the count-based buffer would keep it.
+     */
+    private void retireStale(long tUs) {
+        EventRingBuffer b = buffer;
+        int k = b.capacity() / 4;
+        if (b.size() < k) return;
+        int slot = b.head() + b.size() - k;
+        if (slot >= b.capacity()) slot -= b.capacity();
+        long before = Math.min(b.times()[slot], tUs - memberAgeUs);
+        for (int i = 0; i < pool.activeCount(); i++) {
+            SupportRegion r = pool.active(i);
+            if (r.lastUs >= before) continue;
+            // the region dies with its last member, and the last live region takes its place
+            pool.dissolve(r, tUs);
+            i--;
+        }
+    }
+
+    /**
+     * Detaches r's members older than memberAgeUs / 2 before the mean time of its members (so a
+     * region spans about memberAgeUs of its edge's path; the mean, not the newest, so that a
+     * single noise event joining a region whose edge has stopped does not empty it); true when r
+     * died of it.
+     */
+    private boolean pruneStale(SupportRegion r, long tUs) {
+        long limit = r.tRefUs + (long) (r.a0 / r.m00) - memberAgeUs / 2;
+        LevelLineMap m = map;
+        int p = r.head;
+        while (p != LevelLineMap.NONE) {
+            int nx = m.next(p);
+            if (m.timeUs(p) < limit) {
+                boolean last = r.count == 1;
+                pool.detach(p, tUs);
+                if (last) return true;
+            }
+            p = nx;
+        }
+        return false;
+    }
+
+    /** Reports every region of at least minSupport pixels, fitted, in order of id. */
+    private void emit(long tUs, SegmentSink sink) {
         int n = 0;
         for (int i = 0; i < pool.activeCount(); i++) {
             SupportRegion r = pool.active(i);
@@ -357,13 +469,21 @@ public final class ElisedDetector {
     }
 
     /**
+     * The time a region's compensated fit is evaluated for at snapshot time tUs: its latest
+     * member's time (never after tUs). A region with no event since then holds an edge that has
+     * stopped or left, which extrapolating to the snapshot time would move on; and the fit of a
+     * region that did not change is then the same at every snapshot, so it is fitted once, not
+     * at every snapshot (the cost of a snapshot follows the regions that changed).
+     */
+    static long fitTimeUs(SupportRegion r, long tUs) { return Math.min(tUs, r.lastUs); }
+
+    /**
      * Fits r for tUs into the fitter's endpoints, width and length; the fit of a region that has
-     * not changed since it was last fitted for the same time and mode is taken from the region
-     * (a snapshot fits a region up to three times: width check, collinear merge, output).
-     * {@link SegmentFitter#residual} is valid only after {@link #fitFresh}.
+     * not changed since it was last fitted (the same version, evaluation time and mode) is taken
+     * from the region. {@link SegmentFitter#residual} is valid only after {@link #fitFresh}.
      */
     private boolean fit(SupportRegion r, long tUs) {
-        if (r.fitVersion != r.version || r.fitUs != tUs || r.fitCompensated != compensated) return fitFresh(r, tUs);
+        if (r.fitVersion != r.version || r.fitUs != fitTimeUs(r, tUs) || r.fitCompensated != compensated) return fitFresh(r, tUs);
         if (r.fitOk) {
             SegmentFitter f = fitter;
             f.x1 = r.fitX1; f.y1 = r.fitY1; f.x2 = r.fitX2; f.y2 = r.fitY2;
@@ -374,9 +494,10 @@ public final class ElisedDetector {
 
     private boolean fitFresh(SupportRegion r, long tUs) {
         SegmentFitter f = fitter;
-        boolean ok = compensated ? f.fitCompensated(r, tUs) : f.fitPlain(r);
+        long te = fitTimeUs(r, tUs);
+        boolean ok = compensated ? f.fitCompensated(r, te) : f.fitPlain(r);
         r.fitVersion = r.version;
-        r.fitUs = tUs;
+        r.fitUs = te;
         r.fitCompensated = compensated;
         r.fitOk = ok;
         if (ok) {

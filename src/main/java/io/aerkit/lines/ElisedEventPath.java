@@ -63,7 +63,7 @@ final class ElisedEventPath {
         double r2 = gx * gx + gy * gy;
         int lab = cell[c + LevelLineMap.LABEL];
         // the gradient is non-zero exactly when r2 > 0 (gx, gy are integers times at least 1)
-        if (lab != LevelLineMap.NONE && r2 > 0
+        if (lab != LevelLineMap.NONE && r2 > 0 && !flat(d, r2, scale)
                 && (!d.guardedMerges || (state & LevelLineMap.POLARITY) == pol)) {
             float inv = (float) (1 / r2);
             float fx = (float) gx, fy = (float) gy;
@@ -93,8 +93,11 @@ final class ElisedEventPath {
         int c = LevelLineMap.CELL * idx;
         m.setTime(idx, tUs);
         m.cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY)) | pol;
-        if (!m.setAngleFromGradient(idx, gx, gy)) return;
         double r2 = gx * gx + gy * gy;
+        if (flat(d, r2, scale) || !m.setAngleFromGradient(idx, gx, gy)) {
+            m.cell[c] &= ~LevelLineMap.HAS_ANGLE;
+            return;
+        }
         m.cell[c + LevelLineMap.W] = d.compensated ? weightBits(tUs - oldestUs, r2, scale) : ONE_BITS;
         cluster(d, idx, x, y, tUs);
     }
@@ -119,6 +122,18 @@ final class ElisedEventPath {
         // chain of blends for NaN and -0.0)
         int bits = Float.floatToRawIntBits(slowness * invScale / spanUs);
         return Math.min(ONE_BITS, Math.max(MIN_BITS, bits));
+    }
+
+    /**
+     * True when the time surface around the event is flat: its gradient (scaled by
+     * {@code scale}) is below ElisedConfig.minSlownessUsPerPx, i.e. the neighbours fired within a
+     * few µs per pixel of the event, as all the pixels of a flickering lamp do at once. Such a
+     * burst has no level line, and its pixels get no angle (an edge that fast would cross the
+     * sensor in a few ms).
+     */
+    static boolean flat(ElisedDetector d, double scaledGradient2, long scale) {
+        double m = d.minSlownessUsPerPx * scale;
+        return scaledGradient2 < m * m;
     }
 
     static final int ONE_BITS = Float.floatToRawIntBits(1f);
@@ -166,6 +181,8 @@ final class ElisedEventPath {
                 int lab = m.label(q);
                 if (lab == LevelLineMap.NONE) {
                     if (c2 * m.c2(q) + s2 * m.s2(q) < thr) continue;
+                    // a pixel the edge left long ago is no candidate (ElisedConfig.memberAgeUs)
+                    if (tUs - m.timeUs(q) > d.memberAgeUs) continue;
                 } else {
                     // a region is joined on its own orientation, so a stray pixel cannot pull in a region at a corner
                     SupportRegion r = d.pool.get(lab);
@@ -254,6 +271,9 @@ final class ElisedEventPath {
             int lab = cell[cq + LevelLineMap.LABEL];
             if (lab == LevelLineMap.NONE) {
                 if (c2 * Float.intBitsToFloat(cell[cq + LevelLineMap.C2]) + s2 * Float.intBitsToFloat(cell[cq + LevelLineMap.S2]) < thr) continue;
+                // a pixel the edge left long ago is no candidate (ElisedConfig.memberAgeUs)
+                long tq = ((long) cell[cq + LevelLineMap.TIME_HI] << 32) | (cell[cq + LevelLineMap.TIME_LO] & 0xFFFFFFFFL);
+                if (tUs - tq > d.memberAgeUs) continue;
             } else {
                 // a region is joined on its own orientation, so a stray pixel cannot pull in a region at a corner
                 SupportRegion r = d.pool.get(lab);

@@ -118,11 +118,11 @@ final class ElisedFusedLoop {
             long nx = used & 0xFFFF, ny = used >>> 16;
             if (nx <= 0) nx = 1;
             if (ny <= 0) ny = 1;
-            boolean gradient = (sx | sy) != 0;
             // the gradient times an integer scale: the orientation needs no division, the weight one
             double gx = sx * ny, gy = sy * nx;
             long scale = nx * ny;
             double r2 = gx * gx + gy * gy;
+            boolean gradient = (sx | sy) != 0 && !ElisedEventPath.flat(d, r2, scale);
             int lab = cell[c + LevelLineMap.LABEL];
             if (lab != LevelLineMap.NONE) {
                 SupportRegion r = pl.get(lab);

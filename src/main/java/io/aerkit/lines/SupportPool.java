@@ -186,6 +186,11 @@ public final class SupportPool {
         else if (r.needsRecompute()) r.recompute(m);
     }
 
+    /** Detaches every member of r, which dies with the last. */
+    void dissolve(SupportRegion r, long tUs) {
+        while (r.count > 0) detach(r.head, tUs);
+    }
+
     /** Merges two regions; the survivor holds the pixels and the older id and birth time. */
     SupportRegion merge(SupportRegion a, SupportRegion b, long tUs) {
         SupportRegion big = a.count >= b.count ? a : b;

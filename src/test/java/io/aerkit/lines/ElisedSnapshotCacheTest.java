@@ -56,7 +56,7 @@ class ElisedSnapshotCacheTest {
             ElisedDetector d = f.detector();
             for (int i = 0; i < s.size(); i++) {
                 SupportRegion r = find(d.regions(), s.id(i));
-                boolean ok = compensated ? fresh.fitCompensated(r, s.timeUs()) : fresh.fitPlain(r);
+                boolean ok = compensated ? fresh.fitCompensated(r, ElisedDetector.fitTimeUs(r, s.timeUs())) : fresh.fitPlain(r);
                 assertTrue(ok);
                 String at = "segment " + s.id(i) + " at " + s.timeUs();
                 assertEquals(fresh.x1, s.x1(i), 0, at);
