@@ -49,9 +49,15 @@ public final class ElisedConfig {
     /** Event time between two snapshots of the {@code elised} filter, µs. */
     public long snapshotUs = 1000;
 
-    /** The defaults of the {@code support-regions} filter: the paper's split width on the plain (buffer) width, 5 ms snapshots. */
+    /**
+     * The defaults of the {@code support-regions} filter: the paper's split width on the plain
+     * (buffer) width, 5 ms snapshots, and the paper's membership (the whole buffer, every
+     * non-zero gradient).
+     */
     public static ElisedConfig supportRegions() {
         ElisedConfig c = new ElisedConfig();
+        c.memberAgeUs = 0;
+        c.minSlownessUsPerPx = 0;
         c.widthToSplitPx = 15;
         c.compensated = false;
         c.snapshotUs = 5000;

@@ -30,7 +30,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
  * ({@code aerkit simulate}, {@code aerkit run --chain elised}, {@code aerkit eval lines --from-us
  * 20000}): the same events (the generator's frames and IMU do not change them), the segments
  * rounded through segments.csv, the truth through its JSON file, and the evaluator with the CLI's
- * defaults (10°, 20 px, 5 px), every snapshot time from 20 ms on counted, with or without rows.
+ * defaults (10°, 20 px, LinesEvaluator.GATE_PX = 5 px), every snapshot time from 20 ms on counted, with or without rows.
  * A change that alters the table fails here; it then updates the doc and these figures together.
  */
 class ElisedAccuracyTableTest {
@@ -51,41 +51,41 @@ class ElisedAccuracyTableTest {
     @Test
     void rotatingBar180DegPerS() throws IOException {
         check("rotating-bar", "speedDegPerS", "180", 1_000_000,
-                new Row("aerkit", 1960, 0.360, 0.305, 100.00, 1),
-                new Row("plain fit", 1960, 2.388, 2.174, 100.00, 96),
-                new Row("paper", 1960, 1.622, 2.160, 100.00, 155));
+                new Row("aerkit", 1960, 0.367, 0.308, 100.00, 1),
+                new Row("plain fit", 1960, 3.172, 2.204, 100.00, 0),
+                new Row("paper", 1960, 1.633, 2.177, 100.00, 156));
     }
 
     @Test
     void rotatingBar720DegPerS() throws IOException {
         check("rotating-bar", "speedDegPerS", "720", 600_000,
-                new Row("aerkit", 1160, 0.370, 0.316, 100.00, 0),
-                new Row("plain fit", 1160, 1.634, 2.187, 100.00, 70),
-                new Row("paper", 1160, 1.635, 2.190, 100.00, 71));
+                new Row("aerkit", 1160, 0.372, 0.318, 100.00, 0),
+                new Row("plain fit", 1160, 2.443, 2.228, 100.00, 40),
+                new Row("paper", 1160, 1.635, 2.190, 100.00, 70));
     }
 
     @Test
     void rotatingBar1440DegPerS() throws IOException {
         check("rotating-bar", "speedDegPerS", "1440", 500_000,
-                new Row("aerkit", 960, 0.389, 0.332, 100.00, 0),
-                new Row("plain fit", 960, 1.913, 2.529, 100.00, 46),
+                new Row("aerkit", 960, 0.392, 0.334, 100.00, 0),
+                new Row("plain fit", 960, 2.843, 2.576, 100.00, 18),
                 new Row("paper", 960, 1.914, 2.532, 100.00, 54));
     }
 
     @Test
     void translatingBars400PxPerS() throws IOException {
         check("translating-bars", "speedPxPerS", "400", 1_000_000,
-                new Row("aerkit", 2423, 0.220, 0.015, 99.42, 9),
-                new Row("plain fit", 2423, 1.233, 0.021, 99.75, 9),
-                new Row("paper", 2423, 1.234, 0.020, 99.75, 17));
+                new Row("aerkit", 2423, 0.224, 0.014, 99.42, 12),
+                new Row("plain fit", 2423, 1.233, 0.020, 99.34, 12),
+                new Row("paper", 2423, 1.236, 0.020, 99.34, 13));
     }
 
     @Test
     void translatingBars1300PxPerS() throws IOException {
         check("translating-bars", "speedPxPerS", "1300", 500_000,
-                new Row("aerkit", 1027, 0.240, 0.019, 99.51, 11),
-                new Row("plain fit", 1027, 1.609, 0.022, 99.51, 11),
-                new Row("paper", 1027, 1.595, 0.022, 99.71, 22));
+                new Row("aerkit", 1027, 0.246, 0.017, 99.51, 10),
+                new Row("plain fit", 1027, 1.607, 0.023, 99.32, 11),
+                new Row("paper", 1027, 1.597, 0.023, 99.51, 18));
     }
 
     private void check(String sceneName, String param, String value, long durationUs, Row... rows) throws IOException {
@@ -122,7 +122,7 @@ class ElisedAccuracyTableTest {
             Files.writeString(segFile, csv.get(k));
             Map<Long, SegmentSnapshot> byTime = new HashMap<>();
             for (SegmentSnapshot s : SegmentsCsv.read(segFile)) byTime.put(s.timeUs(), s);
-            LinesEvaluator ev = new LinesEvaluator(10, 20, 5);
+            LinesEvaluator ev = new LinesEvaluator(10, 20, LinesEvaluator.GATE_PX);
             for (long t = FROM_US; t < truth.durationUs(); t += SNAPSHOT_US) {
                 SegmentSnapshot s = byTime.get(t);
                 if (s == null) s = new SegmentSnapshot(t, 0, new long[0], new double[0], new int[0], new long[0]);

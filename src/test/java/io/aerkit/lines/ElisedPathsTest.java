@@ -34,12 +34,15 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
  */
 class ElisedPathsTest {
     private static final long SNAPSHOT_US = 1000;
-    private static SimRun.Simulated bar, bars;
+    private static SimRun.Simulated bar, bars, flicker, slow;
 
     private static synchronized void simulate() {
         if (bar != null) return;
         bar = SimRun.simulate("rotating-bar", Map.of("speedDegPerS", "720"), Map.of("noiseRateHz", "2"), 150_000);
         bars = SimRun.simulate("translating-bars", Map.of(), Map.of(), 100_000);
+        // flat bursts (minSlownessUsPerPx), and a slow edge whose members age out (memberAgeUs)
+        flicker = SimRun.simulate("flicker-bars", Map.of(), Map.of(), 40_000);
+        slow = SimRun.simulate("stop-and-go-square", Map.of(), Map.of("thresholdSigma", "0.05", "noiseRateHz", "0.2"), 1_600_000);
     }
 
     record Setting(int sobel, boolean guarded, boolean compensated) {
@@ -70,6 +73,8 @@ class ElisedPathsTest {
         // a small buffer: most evictions take a member out of its region
         compare(bar, bar.events(), 300, s, "rotating bar, buffer of 300");
         compare(bars, bars.events(), 8000, s, "translating bars");
+        compare(flicker, flicker.events(), 8000, s, "flicker bars");
+        compare(slow, slow.events(), 8000, s, "stop-and-go square");
         // the surfaces' epoch moves inside a run of events
         compare(bar, shifted(bar.events(), (1L << 30) - 60_000), 8000, s, "rotating bar across an epoch move");
     }
@@ -261,6 +266,8 @@ class ElisedPathsTest {
             ElisedDetector d = new ElisedDetector(w, h, 16 + rnd.nextInt(200));
             d.setSobelSize(k);
             d.setMaxAgeUs(maxAge);
+            // the Sobel alone: no flatness test (the paths' agreement on it is checked above)
+            d.setMinSlownessUsPerPx(0);
             d.setGuardedMerges(rnd.nextBoolean());
             NaiveSurface nv = new NaiveSurface(w, h);
             int n = 2000;

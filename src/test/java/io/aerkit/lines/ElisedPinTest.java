@@ -36,15 +36,15 @@ class ElisedPinTest {
     /** setting → "rows digest". */
     private static final Map<String, String> PINS = new LinkedHashMap<>();
     static {
-        PINS.put("defaults", "2131 218507b2db7dc50b348c5de5ca3a9a2b4b38bb528c603a5e8cbe2f85264f6f0e");
-        PINS.put("sobel=3,clustering=aerkit,fit=compensated", "2131 218507b2db7dc50b348c5de5ca3a9a2b4b38bb528c603a5e8cbe2f85264f6f0e");
-        PINS.put("sobel=3,clustering=aerkit,fit=plain", "3071 b646fee420bde35fd1f767287403ed2a0df1692e6a44fa10afba1d43f1c6b44d");
-        PINS.put("sobel=3,clustering=paper,fit=compensated", "4041 af7eec6b04939b5b75b0f9124eac2ebc6d9d370296ceb60925471b8e4b57b19e");
-        PINS.put("sobel=3,clustering=paper,fit=plain", "8202 9184f65af8f981d20546cf576dcc9bde232a759a623463ed7ac31cba464ff530");
-        PINS.put("sobel=5,clustering=aerkit,fit=compensated", "2158 9d69bb9762e85dc734fbc2f845b5da67835122df5e0874a9756573e5ea5346c3");
-        PINS.put("sobel=5,clustering=aerkit,fit=plain", "4049 10dea67d3c406a8c2912784e53ed2cc78ce090d3a71a6b0a372b02b53e6e1990");
-        PINS.put("sobel=5,clustering=paper,fit=compensated", "4104 d939417a7075ac2e29e9926f5a6f7954c87fde7ca02591de174b3bcc8feffe71");
-        PINS.put("sobel=5,clustering=paper,fit=plain", "8270 b9c398bda074138e87cd25edd0348ad99e1ebbfe454899574745760e929927b7");
+        PINS.put("defaults", "2149 1062b819ef5e7123814994c957ddc58ded5b06adbe45ea514a218d25125bf527");
+        PINS.put("sobel=3,clustering=aerkit,fit=compensated", "2149 1062b819ef5e7123814994c957ddc58ded5b06adbe45ea514a218d25125bf527");
+        PINS.put("sobel=3,clustering=aerkit,fit=plain", "5972 d1e381e58cd1efd676bfd6de773d9324b086d4d24bd96718f6a34ce0320dd55f");
+        PINS.put("sobel=3,clustering=paper,fit=compensated", "4078 7d1d6fafb7a41ae883b83c1440faf6619a213138af55a71d3c532cc322f64609");
+        PINS.put("sobel=3,clustering=paper,fit=plain", "8122 f3facd13bc298695b314bd0e8b073269a8e0e3979478554ea4c9e8b5c2a42896");
+        PINS.put("sobel=5,clustering=aerkit,fit=compensated", "2201 49224a4ef3db76c7ab7f6853ab86f72ca18772b5a8337d58e3aa7a645b9fb182");
+        PINS.put("sobel=5,clustering=aerkit,fit=plain", "6986 4f40fb9d029aea75437c0b6b68d09283235b381a9affb8879c23500e166d138b");
+        PINS.put("sobel=5,clustering=paper,fit=compensated", "4108 311f0bf87f6eb6f7ffdf02377c4d48c9e7d900c8a313d205c2a8ca133694b121");
+        PINS.put("sobel=5,clustering=paper,fit=plain", "8198 d283a02d4166d82528d5aba60466b93786dab6c1f58264d17527b9e678442465");
     }
 
     @Test
