@@ -41,7 +41,7 @@ class ElisedPathsTest {
         bar = SimRun.simulate("rotating-bar", Map.of("speedDegPerS", "720"), Map.of("noiseRateHz", "2"), 150_000);
         bars = SimRun.simulate("translating-bars", Map.of(), Map.of(), 100_000);
         // flat bursts (minSlownessUsPerPx), and a slow edge whose members age out (memberAgeUs)
-        flicker = SimRun.simulate("flicker-bars", Map.of(), Map.of(), 40_000);
+        flicker = SimRun.simulate("flicker-bars", Map.of(), Map.of(), 80_000);
         slow = SimRun.simulate("stop-and-go-square", Map.of(), Map.of("thresholdSigma", "0.05", "noiseRateHz", "0.2"), 1_600_000);
     }
 
