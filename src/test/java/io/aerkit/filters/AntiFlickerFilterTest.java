@@ -30,6 +30,42 @@ class AntiFlickerFilterTest {
     }
 
     @Test
+    void removesTheRenderedLampsOfTheFlickerBarsScene() {
+        // the generator's flicker-bars: lamps rendered through the event model (a dip of the light
+        // each 10 ms), every event labelled by the scene (1 lamp, 0 bars and noise)
+        io.aerkit.sim.Simulator sim = new io.aerkit.sim.Simulator(io.aerkit.sim.Scenes.create("flicker-bars"));
+        sim.parameters().set("frameRateHz", "0");
+        sim.parameters().set("imuRateHz", "0");
+        sim.start(null, 1_000_000);
+        AntiFlickerFilter f = new AntiFlickerFilter();
+        f.initialize(sim.geometry());
+        io.aerkit.event.Batch b = new io.aerkit.event.Batch();
+        long[] in = new long[2], out = new long[2];
+        int labelled = 0;
+        while (sim.next(b)) {
+            io.aerkit.event.EventPacket e = b.events();
+            io.aerkit.event.EventPacket kept = f.filterPacket(e);
+            // the output keeps the input's order: walk both, the label of each input event from the scene's labels
+            int j = 0;
+            for (int i = 0; i < e.size(); i++) {
+                int lab = sim.labels().get(labelled + i);
+                in[lab]++;
+                if (j < kept.size() && kept.t(j) == e.t(i) && kept.x(j) == e.x(i) && kept.y(j) == e.y(i) && kept.on(j) == e.on(i)) {
+                    out[lab]++;
+                    j++;
+                }
+            }
+            assertEquals(kept.size(), j, "every kept event found in order");
+            labelled += e.size();
+        }
+        double lamps = 1 - (double) out[1] / in[1], bars = 1 - (double) out[0] / in[0];
+        System.out.printf("antiflicker on flicker-bars: %d lamp events, %.4f removed; %d others, %.4f removed%n", in[1], lamps, in[0], bars);
+        assertTrue(lamps >= 0.95, "lamp events removed: " + lamps);
+        assertTrue(bars <= 0.02, "bar events removed: " + bars);
+        assertEquals(in[0] + in[1] - out[0] - out[1], f.dropped().get("flicker"), "every removal counted as flicker");
+    }
+
+    @Test
     void outsideTheBandNothingIsRemoved() {
         LabelledStream s = barsAndLamps();
         AntiFlickerFilter f = new AntiFlickerFilter();
