@@ -127,20 +127,42 @@ final class CollinearMerge {
         }
     }
 
-    /** Segments a and b side by side on one line: angle, overlap along it, centres within 2 · mergeDistancePx across it. */
+    /** Segments a and b side by side on one line: parallel, overlapping along it, centres within 2 · mergeDistancePx across it. */
     private boolean besideOnItsLine(int a, int b) {
+        if (!parallel(a, b)) return false;
         double[] f = geom;
-        double la = f[a + 6], lb = f[b + 6];
-        if (!(la > 0) || !(lb > 0)) return false;
-        double ux = f[a + 4], uy = f[a + 5], vx = f[b + 4], vy = f[b + 5];
-        double cos = Math.abs(ux * vx + uy * vy);
-        if (2 * cos * cos - 1 < cos2Tolerance) return false;
+        double ux = f[a + 4], uy = f[a + 5];
         double mx = 0.5 * (f[b] + f[b + 2]) - 0.5 * (f[a] + f[a + 2]), my = 0.5 * (f[b + 1] + f[b + 3]) - 0.5 * (f[a + 1] + f[a + 3]);
-        if (Math.abs(-mx * uy + my * ux) > 2 * mergeDistancePx) return false;
-        double b1 = (f[b] - f[a]) * ux + (f[b + 1] - f[a + 1]) * uy;
-        double b2 = (f[b + 2] - f[a]) * ux + (f[b + 3] - f[a + 1]) * uy;
+        return Math.abs(-mx * uy + my * ux) <= 2 * mergeDistancePx && sideBySide(a, b);
+    }
+
+    /** Both segments have a length and their orientations are within ρ. */
+    private boolean parallel(int a, int b) {
+        double[] f = geom;
+        if (!(f[a + 6] > 0) || !(f[b + 6] > 0)) return false;
+        double cos = Math.abs(f[a + 4] * f[b + 4] + f[a + 5] * f[b + 5]);
+        return 2 * cos * cos - 1 >= cos2Tolerance;
+    }
+
+    /** b's endpoints projected on a's line, {b1, b2} along a from its first endpoint, into {@link #proj}. */
+    private void project(int a, int b) {
+        double[] f = geom;
+        double ux = f[a + 4], uy = f[a + 5];
+        proj[0] = (f[b] - f[a]) * ux + (f[b + 1] - f[a + 1]) * uy;
+        proj[1] = (f[b + 2] - f[a]) * ux + (f[b + 3] - f[a + 1]) * uy;
+    }
+
+    private final double[] proj = new double[2];
+
+    /**
+     * True when b overlaps a along a's line by more than MAX_OVERLAP of the shorter: side by side
+     * rather than end to end.
+     */
+    private boolean sideBySide(int a, int b) {
+        project(a, b);
+        double la = geom[a + 6], b1 = proj[0], b2 = proj[1];
         double overlap = Math.min(la, Math.max(b1, b2)) - Math.max(0, Math.min(b1, b2));
-        return overlap > MAX_OVERLAP * Math.min(la, lb);
+        return overlap > MAX_OVERLAP * Math.min(la, geom[b + 6]);
     }
 
     private void setGeometry(int c, SegmentFitter f) {
@@ -151,26 +173,21 @@ final class CollinearMerge {
         g[k + 4] = ax / la; g[k + 5] = ay / la; g[k + 6] = la;
     }
 
-    /** Segments a and b (offsets into geom) on one line: angle, distances, gap. */
+    /** Segments a and b (offsets into geom) on one line: angle, distances, gap, and end to end. */
     private boolean collinear(int a, int b) {
+        if (!parallel(a, b)) return false;
         double[] f = geom;
-        double la = f[a + 6], lb = f[b + 6];
-        if (!(la > 0) || !(lb > 0)) return false;
         double ux = f[a + 4], uy = f[a + 5], vx = f[b + 4], vy = f[b + 5];
-        double cos = Math.abs(ux * vx + uy * vy);
-        if (2 * cos * cos - 1 < cos2Tolerance) return false;
         for (int e = 0; e < 4; e += 2) {
             if (Math.abs(-(f[b + e] - f[a]) * uy + (f[b + e + 1] - f[a + 1]) * ux) > mergeDistancePx) return false;
             if (Math.abs(-(f[a + e] - f[b]) * vy + (f[a + e + 1] - f[b + 1]) * vx) > mergeDistancePx) return false;
         }
-        double b1 = (f[b] - f[a]) * ux + (f[b + 1] - f[a + 1]) * uy;
-        double b2 = (f[b + 2] - f[a]) * ux + (f[b + 3] - f[a + 1]) * uy;
-        double gap = Math.max(Math.min(b1, b2) - la, -Math.max(b1, b2));
-        if (gap > mergeGapPx) return false;
+        project(a, b);
+        double b1 = proj[0], b2 = proj[1];
+        double gap = Math.max(Math.min(b1, b2) - f[a + 6], -Math.max(b1, b2));
         // side by side rather than end to end: what the width split has just cut apart (a slow
         // edge's smear, two sides of a thin bar); merging it back made every snapshot split and
         // merge the same pixels again
-        double overlap = Math.min(la, Math.max(b1, b2)) - Math.max(0, Math.min(b1, b2));
-        return overlap <= MAX_OVERLAP * Math.min(la, lb);
+        return gap <= mergeGapPx && !sideBySide(a, b);
     }
 }

@@ -37,37 +37,26 @@ class SegmentSupportTest {
         assertEquals(0.5 / 3, m.chance(), 1e-12);
     }
 
+    /** The support at 200 ms of a segment on row 40, which fired at rowUs, with n events elsewhere from otherUs on. */
+    private static double rowThenOthers(long rowUs, long otherUs, int n) {
+        SegmentSupport m = new SegmentSupport(128, 128);
+        EventPacket p = new EventPacket();
+        row(p, rowUs, 40, 20, 60);
+        for (int i = 0; i < n; i++) p.add(otherUs + i, 100, 100, true);
+        m.addSnapshot(segments(200_000, 20, 40.5, 60, 40.5));
+        m.addEvents(p);
+        m.finish();
+        return m.support();
+    }
+
     @Test
     void theWindowIsTheLast1000EventsOrTheLast50MsWhicheverIsLonger() {
         // quiet: the row fired 200 ms ago, and only 10 events since: still in the window
-        SegmentSupport quiet = new SegmentSupport(128, 128);
-        EventPacket p = new EventPacket();
-        row(p, 1000, 40, 20, 60);
-        for (int i = 0; i < 10; i++) p.add(100_000 + i, 100, 100, true);
-        quiet.addSnapshot(segments(200_000, 20, 40.5, 60, 40.5));
-        quiet.addEvents(p);
-        quiet.finish();
-        assertEquals(1.0, quiet.support(), 1e-12);
-
+        assertEquals(1.0, rowThenOthers(1000, 100_000, 10), 1e-12);
         // busy: 2000 events elsewhere within the last 10 ms: the row's events have left the window
-        SegmentSupport busy = new SegmentSupport(128, 128);
-        EventPacket q = new EventPacket();
-        row(q, 1000, 40, 20, 60);
-        for (int i = 0; i < 2000; i++) q.add(190_000 + i, 100, 100, true);
-        busy.addSnapshot(segments(200_000, 20, 40.5, 60, 40.5));
-        busy.addEvents(q);
-        busy.finish();
-        assertEquals(0.0, busy.support(), 1e-12);
-
+        assertEquals(0.0, rowThenOthers(1000, 190_000, 2000), 1e-12);
         // busy, but the row fired within the last 50 ms: in the window though 2000 events came after
-        SegmentSupport recent = new SegmentSupport(128, 128);
-        EventPacket r = new EventPacket();
-        row(r, 160_000, 40, 20, 60);
-        for (int i = 0; i < 2000; i++) r.add(190_000 + i, 100, 100, true);
-        recent.addSnapshot(segments(200_000, 20, 40.5, 60, 40.5));
-        recent.addEvents(r);
-        recent.finish();
-        assertEquals(1.0, recent.support(), 1e-12);
+        assertEquals(1.0, rowThenOthers(160_000, 190_000, 2000), 1e-12);
     }
 
     @Test
