@@ -14,10 +14,11 @@ import java.util.List;
  * recovers), so a lamp holds no level line, only bursts. The lamps sit at the left and right of the
  * sensor, outside the bars' path.
  *
- * <p>Truth: {@link EdgeTruth}: the bars' edges only (ids as in {@code translating-bars}); labels:
+ * <p>Truth: {@link EdgeTruth}: the bars' edges only (ids as in {@code translating-bars}), and
+ * their {@link MotionTruth}; labels:
  * 1 for events at a lamp's pixels, 0 for the rest.
  */
-public final class FlickerBarsScene extends AbstractScene implements EdgeTruth {
+public final class FlickerBarsScene extends AbstractScene implements EdgeTruth, MotionTruth {
     private final DoubleParam speed = params.doubleParam("speedPxPerS", 200, 0, 100000, "px/s", "the bars' translation speed");
     private final DoubleParam lampHz = params.doubleParam("lampHz", 100, 0.1, 10000, "Hz", "flicker frequency of the lamps");
     private final DoubleParam depth = params.doubleParam("lampDepth", 0.5, 0, 0.99, "", "depth of the dip (fraction of the lamp's brightness)");
@@ -105,6 +106,10 @@ public final class FlickerBarsScene extends AbstractScene implements EdgeTruth {
 
     @Override
     public List<TrueSegment> edgesAt(double tUs) { return bars.edgesAt(tUs); }
+
+    /** The bars' motion (as in {@code translating-bars}). */
+    @Override
+    public RigidMotion motionAt(double tUs) { return bars.motionAt(tUs); }
 
     @Override public boolean hasLabels() { return true; }
 
