@@ -40,35 +40,60 @@ public class Aedat2Format implements FormatProvider {
     }
 
     /**
-     * 6 or 8 when {@code head} looks like AEDAT 1.0 or 2.0, else 0. A '#' text start without a
-     * version line is 1.0 unless a data-format line says int32 (the reader then checks the body).
+     * 6 or 8 when {@code head} looks like AEDAT 1.0 or 2.0, else 0. A file claims to be jAER's by
+     * its version line or, without one, by jAER's own header wording ("raw AE data file", "Data
+     * format is int16/int32 address"). A '#' text start with neither is taken only when its header
+     * lines are plain text and the records after them decode to non-decreasing timestamps: a note
+     * file, a script or a ROS bag ({@code #ROSBAG}) that merely starts with '#' is no recording.
      */
     static int versionGuess(Path path, byte[] head) {
         if (head.length == 0 || head[0] != '#') return 0;
         if (startsWith(head, "#!AER-DAT1.0")) return 6;
         if (startsWith(head, "#!AER-DAT2.0")) return 8;
-        if (startsWith(head, "#!")) return 0;   // AEDAT 3.x/4.0 and other versioned formats
+        if (startsWith(head, "#!")) return 0;   // AEDAT 3.x/4.0, scripts and other versioned formats
+        if (startsWith(head, "#ROSBAG")) return 0;
         String s = new String(head, 0, Math.min(head.length, 8192), StandardCharsets.ISO_8859_1);
         if (s.contains("Data format is int32 address")) return 8;
         if (s.contains("Data format is int16 address")) return 6;
-        return bodyGuess(path, head);
+        boolean jaerWording = s.contains("raw AE data file");
+        return bodyGuess(path, head, jaerWording);
     }
 
-    /** Header end within the head, then the reader's record-size test on the records there. */
-    private static int bodyGuess(Path path, byte[] head) {
+    /** Records a file without jAER's wording must show in its first bytes before it is claimed. */
+    static final int MIN_PLAUSIBLE_RECORDS = 16;
+
+    /**
+     * Header end within the head, then the reader's record-size test on the records there. Without
+     * jAER's wording the header must be text lines and the first records must decode to times that
+     * do not decrease (at most one decrease in 16, a wrap or a reset), else 0.
+     */
+    private static int bodyGuess(Path path, byte[] head, boolean jaerWording) {
         int p = 0;
         while (p < head.length && head[p] == '#') {
-            while (p < head.length && head[p] != '\n') p++;
+            int lineStart = p;
+            while (p < head.length && head[p] != '\n') {
+                int c = head[p] & 0xFF;
+                if (!jaerWording && c < 0x20 && c != '\t' && c != '\r') return 0;   // a binary line: no jAER header
+                p++;
+            }
+            if (p >= head.length && !jaerWording && p - lineStart > 4096) return 0;
             p++;
         }
-        if (p >= head.length) return 6;
+        if (p >= head.length) return jaerWording ? 6 : 0;
         long body;
         try {
             body = Files.size(path) - p;
         } catch (IOException e) {
             body = head.length - p;
         }
-        return RecordSizeGuess.guess(ByteBuffer.wrap(head, p, head.length - p).slice().order(ByteOrder.BIG_ENDIAN), body);
+        ByteBuffer b = ByteBuffer.wrap(head, p, head.length - p).slice().order(ByteOrder.BIG_ENDIAN);
+        int size = RecordSizeGuess.guess(b, body);
+        if (jaerWording) return size;
+        int records = b.limit() / size;
+        if (records < MIN_PLAUSIBLE_RECORDS) return 0;
+        int n = Math.min(records, 4096);
+        int decreases = RecordSizeGuess.decreases(b.limit(n * size), size);
+        return decreases * 16 <= n ? size : 0;
     }
 
     static int score(byte[] head) {

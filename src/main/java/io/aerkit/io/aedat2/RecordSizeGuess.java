@@ -29,7 +29,8 @@ final class RecordSizeGuess {
         return s8 < s6 ? 8 : 6;
     }
 
-    private static int decreases(ByteBuffer b, int rb) {
+    /** How often the timestamp of {@code rb}-byte records falls from one record to the next. */
+    static int decreases(ByteBuffer b, int rb) {
         int d = 0;
         long last = Long.MIN_VALUE;
         for (int p = 0; p + rb <= b.limit(); p += rb) {
