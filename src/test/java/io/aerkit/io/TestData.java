@@ -48,6 +48,23 @@ public final class TestData {
         return new Summary(n, on, first, last, xMax, yMax, trig);
     }
 
+    /**
+     * SHA-256 (hex) of events packed little-endian as (t int64 µs, x int16, y int16, p uint8, 1 =
+     * ON) in stream order, {@code tOffsetUs} added to each time: the digest of faery's 20k manifest
+     * and of conformance/datasets/manifest.json.
+     */
+    public static String packedSha256(EventPacket e, long tOffsetUs) {
+        java.nio.ByteBuffer b = java.nio.ByteBuffer.allocate(13 * e.size()).order(java.nio.ByteOrder.LITTLE_ENDIAN);
+        for (int i = 0; i < e.size(); i++) {
+            b.putLong(e.t(i) + tOffsetUs).putShort((short) e.x(i)).putShort((short) e.y(i)).put((byte) (e.on(i) ? 1 : 0));
+        }
+        try {
+            return java.util.HexFormat.of().formatHex(java.security.MessageDigest.getInstance("SHA-256").digest(b.array()));
+        } catch (java.security.NoSuchAlgorithmException x) {
+            throw new AssertionError(x);
+        }
+    }
+
     /** Every event of a recording in one packet (for small files). */
     public static EventPacket readAll(RecordingReader r) throws IOException {
         EventPacket all = new EventPacket();

@@ -26,6 +26,8 @@ final class Lz4FrameDecoder {
     /** Thrown for a malformed frame; {@code at} is the offset inside the frame. */
     static final class Lz4FormatException extends Exception {
         final int at;
+        /** Output bytes decoded (whole blocks) before the problem. */
+        int produced;
 
         Lz4FormatException(int at, String msg) {
             super(msg);
@@ -65,6 +67,7 @@ final class Lz4FrameDecoder {
         out.ensure((int) Math.min(contentSize >= 0 ? contentSize : maxOutput, Math.max(len * 4L, 1 << 16)));
         int sp = off + 4 + descLen + 1;
         int dp = 0;
+        try {
         while (true) {
             if (end - sp < 4) throw new Lz4FormatException(sp - off, "LZ4 frame ends inside a block header");
             int word = le32(src, sp);
@@ -88,6 +91,10 @@ final class Lz4FrameDecoder {
                 dp = independent ? nativeBlock(src, sp, size, dst, dp, room, off) : Lz4Block.decode(src, sp, sp + size, dst, dp, room, 0, off);
             }
             sp += size + (blockChecksum ? 4 : 0);
+        }
+        } catch (Lz4FormatException e) {
+            e.produced = dp;
+            throw e;
         }
         if (contentChecksum) {
             if (end - sp < 4) throw new Lz4FormatException(sp - off, "LZ4 frame ends before its content checksum");

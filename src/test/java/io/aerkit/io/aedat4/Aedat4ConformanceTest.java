@@ -5,12 +5,8 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 
 import java.io.IOException;
-import java.nio.ByteBuffer;
-import java.nio.ByteOrder;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.security.MessageDigest;
-import java.util.HexFormat;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
@@ -88,11 +84,7 @@ class Aedat4ConformanceTest {
         assertEquals(176, r.events().x(n));
         assertEquals(102, r.events().y(n));
         assertEquals(false, r.events().on(n));
-        ByteBuffer b = ByteBuffer.allocate(13 * r.events().size()).order(ByteOrder.LITTLE_ENDIAN);
-        for (int i = 0; i < r.events().size(); i++) {
-            b.putLong(r.events().t(i)).putShort((short) r.events().x(i)).putShort((short) r.events().y(i)).put((byte) (r.events().on(i) ? 1 : 0));
-        }
-        String sha = HexFormat.of().formatHex(MessageDigest.getInstance("SHA-256").digest(b.array()));
+        String sha = io.aerkit.io.TestData.packedSha256(r.events(), 0);
         String manifest = Files.readString(file("conformance/faery_davis346_20k_manifest.json"));
         assertEquals(true, manifest.contains("\"sha256_t_x_y_on_packed_le\": \"" + sha + "\""), "SHA-256 " + sha);
         assertEquals("ff4aecfa6bf1739380345ab48f3f923247e1e2f5c0eeab93681c39393c215daa", sha);

@@ -9,11 +9,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 import org.junit.jupiter.params.provider.ValueSource;
 
-import java.nio.ByteBuffer;
-import java.nio.ByteOrder;
 import java.nio.file.Path;
-import java.security.MessageDigest;
-import java.util.HexFormat;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
@@ -87,11 +83,7 @@ class PropheseeManifestTest {
             assertEquals(102, e.y(last));
             assertEquals(false, e.on(last));
             assertEquals(12123, e.countOn());
-            ByteBuffer b = ByteBuffer.allocate(e.size() * 13).order(ByteOrder.LITTLE_ENDIAN);
-            for (int i = 0; i < e.size(); i++) {
-                b.putLong(e.t(i) + t0).putShort((short) e.x(i)).putShort((short) e.y(i)).put((byte) (e.on(i) ? 1 : 0));
-            }
-            String sha = HexFormat.of().formatHex(MessageDigest.getInstance("SHA-256").digest(b.array()));
+            String sha = TestData.packedSha256(e, t0);
             assertEquals("ff4aecfa6bf1739380345ab48f3f923247e1e2f5c0eeab93681c39393c215daa", sha);
             assertEquals(0, r.timeClamped());
         }
