@@ -52,11 +52,14 @@ class DatasetsConformanceTest {
 
     @ParameterizedTest
     @CsvSource({
-        "rosbag1_davis346_none.bag, ROSBAG1",
-        "rosbag1_davis346_bz2.bag, ROSBAG1",
-        "rosbag1_davis346_lz4.bag, ROSBAG1",
+        // file, format, whether the layout carries frames, IMU and camera info (DSEC's has only events)
+        "rosbag1_davis346_none.bag, ROSBAG1, true",
+        "rosbag1_davis346_bz2.bag, ROSBAG1, true",
+        "rosbag1_davis346_lz4.bag, ROSBAG1, true",
+        "dsec_layout_davis346_gzip.h5, HDF5, false",
+        "dsec_layout_davis346_blosc_zstd.h5, HDF5, false",
     })
-    void readsToTheManifestsEventsFramesImuAndCameraInfo(String file, String format) throws Exception {
+    void readsToTheManifestsEventsFramesImuAndCameraInfo(String file, String format, boolean all) throws Exception {
         JsonNode m = manifest();
         Path p = TestData.file("conformance/datasets/" + file);
         Content c;
@@ -67,7 +70,8 @@ class DatasetsConformanceTest {
             c = readAll(r);
             assertEquals(0, r.dropped().total(), "dropped " + r.dropped());
             assertEquals(0, r.adjusted().total(), "adjusted " + r.adjusted());
-            assertCameraInfo(m.get("camera_info"), r.calibration().orElseThrow());
+            if (all) assertCameraInfo(m.get("camera_info"), r.calibration().orElseThrow());
+            else assertTrue(r.calibration().isEmpty());
         }
         EventPacket e = c.events();
         assertEquals(m.get("events").asLong(), e.size(), "events");
@@ -75,9 +79,9 @@ class DatasetsConformanceTest {
         assertEquals(m.get("t_first_us").asLong(), e.firstTimestamp());
         assertEquals(m.get("t_last_us").asLong(), e.lastTimestamp());
         assertEquals(m.get("event_digest_sha256").asText(), TestData.packedSha256(e, 0));
-        assertEquals(m.get("frames").asInt(), c.frames().size());
-        assertEquals(m.get("imu").asInt(), c.imu().size());
-        assertSameFramesAndImu(c);
+        assertEquals(all ? m.get("frames").asInt() : 0, c.frames().size());
+        assertEquals(all ? m.get("imu").asInt() : 0, c.imu().size());
+        if (all) assertSameFramesAndImu(c);
     }
 
     @ParameterizedTest

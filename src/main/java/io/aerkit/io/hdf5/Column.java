@@ -1,0 +1,136 @@
+package io.aerkit.io.hdf5;
+
+import io.jhdf.api.Dataset;
+import io.jhdf.api.dataset.ChunkedDataset;
+import io.jhdf.object.datatype.FixedPoint;
+
+import java.lang.reflect.Array;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+
+/**
+ * One 1-D integer dataset of the DSEC layout read in runs: for a chunked dataset each chunk is
+ * decompressed once (through jhdf's filter pipeline) and its bytes decoded straight into the
+ * caller's primitive array; a contiguous one is read through jhdf's slices.
+ */
+final class Column {
+    final String name;
+    final long length;
+    private final Dataset ds;
+    private final int elem;
+    private final boolean signed;
+    private final int chunkLen;
+    private long cachedChunk = -1;
+    private ByteBuffer chunk;
+
+    Column(String name, Dataset ds) {
+        this.name = name;
+        this.ds = ds;
+        if (!(ds.getDataType() instanceof FixedPoint fp)) {
+            throw new IllegalArgumentException(name + " is not an integer dataset (" + ds.getDataType().getClass().getSimpleName() + ")");
+        }
+        if (ds.getDimensions().length != 1) throw new IllegalArgumentException(name + " has " + ds.getDimensions().length + " dimensions, expected 1");
+        this.elem = fp.getSize();
+        if (elem != 1 && elem != 2 && elem != 4 && elem != 8) throw new IllegalArgumentException(name + " has " + elem + "-byte integers");
+        this.signed = fp.isSigned();
+        this.length = ds.getDimensionsAsLong()[0];
+        this.chunkLen = ds instanceof ChunkedDataset c ? c.getChunkDimensions()[0] : 0;
+        this.order = fp.getByteOrder();
+    }
+
+    private final ByteOrder order;
+
+    /** The value at index {@code i} as a long (unsigned types zero-extended). */
+    long get(long i) {
+        long[] one = new long[1];
+        readLongs(i, 1, one, 0, 0);
+        return one[0];
+    }
+
+    /** Values [from, from+n) plus {@code add}, into {@code dst[at..]}. */
+    void readLongs(long from, int n, long[] dst, int at, long add) {
+        read(from, n, (b, p, k, cnt) -> {
+            for (int i = 0; i < cnt; i++) dst[at + k + i] = value(b, p + i * elem) + add;
+        });
+    }
+
+    /** Values [from, from+n) as shorts into {@code dst[at..]} (the caller checks their range). */
+    void readShorts(long from, int n, short[] dst, int at) {
+        read(from, n, (b, p, k, cnt) -> {
+            if (elem == 2) {
+                for (int i = 0; i < cnt; i++) dst[at + k + i] = b.getShort(p + 2 * i);
+            } else {
+                for (int i = 0; i < cnt; i++) dst[at + k + i] = (short) Math.min(Short.MAX_VALUE, Math.max(-1, value(b, p + i * elem)));
+            }
+        });
+    }
+
+    /** Values [from, from+n) as 0/1 (non-zero = 1) into {@code dst[at..]}. */
+    void readFlags(long from, int n, byte[] dst, int at) {
+        read(from, n, (b, p, k, cnt) -> {
+            for (int i = 0; i < cnt; i++) dst[at + k + i] = value(b, p + i * elem) != 0 ? (byte) 1 : 0;
+        });
+    }
+
+    private long value(ByteBuffer b, int p) {
+        return switch (elem) {
+            case 1 -> signed ? b.get(p) : b.get(p) & 0xFFL;
+            case 2 -> signed ? b.getShort(p) : b.getShort(p) & 0xFFFFL;
+            case 4 -> signed ? b.getInt(p) : b.getInt(p) & 0xFFFFFFFFL;
+            default -> b.getLong(p);
+        };
+    }
+
+    /** Receives a run of {@code cnt} elements at byte {@code p} of {@code b}, for output index {@code k}. */
+    private interface Run { void take(ByteBuffer b, int p, int k, int cnt); }
+
+    private void read(long from, int n, Run run) {
+        if (from < 0 || n < 0 || from + n > length) throw new IndexOutOfBoundsException(name + " [" + from + ", " + (from + n) + ") of " + length);
+        int k = 0;
+        while (k < n) {
+            long i = from + k;
+            if (chunkLen > 0) {
+                long c = i / chunkLen;
+                ByteBuffer b = chunk(c);
+                int inChunk = (int) (i - c * chunkLen);
+                int avail = (int) Math.min(chunkLen - inChunk, length - i);
+                if ((long) (inChunk + avail) * elem > b.limit()) {
+                    throw new IllegalStateException(name + ": chunk " + c + " holds " + b.limit() + " bytes, fewer than its " + chunkLen + " elements");
+                }
+                int cnt = Math.min(avail, n - k);
+                run.take(b, inChunk * elem, k, cnt);
+                k += cnt;
+            } else {
+                int cnt = Math.min(n - k, 1 << 20);
+                Object a = ds.getData(new long[] {i}, new int[] {cnt});
+                ByteBuffer b = ByteBuffer.allocate(cnt * 8).order(ByteOrder.LITTLE_ENDIAN);
+                for (int j = 0; j < cnt; j++) b.putLong(8 * j, ((Number) Array.get(a, j)).longValue());
+                for (int j = 0; j < cnt; j++) {
+                    long v = b.getLong(8 * j);
+                    // re-encode at the element size so that the runs decode as for chunks
+                    putValue(b, j, v);
+                }
+                run.take(b, 0, k, cnt);
+                k += cnt;
+            }
+        }
+    }
+
+    private void putValue(ByteBuffer b, int j, long v) {
+        switch (elem) {
+            case 1 -> b.put(j, (byte) v);
+            case 2 -> b.putShort(2 * j, (short) v);
+            case 4 -> b.putInt(4 * j, (int) v);
+            default -> b.putLong(8 * j, v);
+        }
+    }
+
+    private ByteBuffer chunk(long c) {
+        if (c != cachedChunk) {
+            byte[] bytes = ((ChunkedDataset) ds).getDecompressedChunk(new int[] {(int) (c * chunkLen)});
+            chunk = ByteBuffer.wrap(bytes).order(order);
+            cachedChunk = c;
+        }
+        return chunk;
+    }
+}

@@ -1,0 +1,185 @@
+package io.aerkit.io.hdf5;
+
+import io.aerkit.event.Batch;
+import io.aerkit.event.DropCounts;
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.io.AbstractRecordingReader;
+import io.aerkit.io.ReadOptions;
+import io.aerkit.io.RecordingFormatException;
+import io.jhdf.HdfFile;
+import io.jhdf.api.Attribute;
+import io.jhdf.api.Dataset;
+import io.jhdf.api.Node;
+import io.jhdf.exceptions.HdfException;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+/**
+ * HDF5 in the DSEC layout: {@code events/x}, {@code events/y} (pixels), {@code events/t} (µs,
+ * relative to the scalar {@code t_offset}, which may be absent: 0), {@code events/p} (non-zero =
+ * ON), and {@code ms_to_idx} (the index of the first event at or after each millisecond from
+ * t_offset) for seeking. Read through jhdf, chunk by chunk straight into the packet arrays; Blosc
+ * chunks through {@link BloscFilter}.
+ *
+ * <p>DSEC files carry no sensor size: it comes from {@code width}/{@code height} attributes of the
+ * root or the events group when present, else the format option {@code hdf5.size=WxH}, else the
+ * largest x and y in the file (one pass over those two columns at open).
+ */
+public final class DsecReader extends AbstractRecordingReader {
+    private final HdfFile file;
+    private final Column x, y, t, p;
+    private final Column msToIdx;
+    private final long tOffset;
+    private final long n;
+    private final SensorGeometry geometry;
+    private final DropCounts adjusted = new DropCounts();
+    private long next;
+    private long lastT = Long.MIN_VALUE;
+
+    DsecReader(Path path, ReadOptions options) throws IOException {
+        super(path, options);
+        HdfFile f;
+        try {
+            f = new HdfFile(path);
+        } catch (HdfException | IllegalArgumentException | IndexOutOfBoundsException | java.nio.BufferUnderflowException e) {
+            throw RecordingFormatException.of(path, -1, Files.size(path) < 1024 ? RecordingFormatException.Kind.TRUNCATED : RecordingFormatException.Kind.DAMAGED,
+                    "not a readable HDF5 file: " + e.getMessage(), e);
+        }
+        this.file = f;
+        try {
+            x = column(f, "events/x");
+            y = column(f, "events/y");
+            t = column(f, "events/t");
+            p = column(f, "events/p");
+            n = x.length;
+            for (Column c : new Column[] {y, t, p}) {
+                if (c.length != n) throw new RecordingFormatException(path, -1, "DSEC layout: events/" + c.name + " has " + c.length + " values, events/x " + n);
+            }
+            Node off = node(f, "t_offset");
+            tOffset = off instanceof Dataset d ? ((Number) d.getData()).longValue() : 0;
+            Node m = node(f, "ms_to_idx");
+            msToIdx = m instanceof Dataset d ? new Column("ms_to_idx", d) : null;
+            geometry = geometry(f, options);
+        } catch (HdfException | IllegalArgumentException | IllegalStateException | ClassCastException e) {
+            f.close();
+            throw new RecordingFormatException(path, -1, "DSEC layout: " + e.getMessage(), e);
+        } catch (IOException | RuntimeException e) {
+            f.close();
+            throw e;
+        }
+    }
+
+    private Column column(HdfFile f, String name) throws RecordingFormatException {
+        Node nd = node(f, name);
+        if (!(nd instanceof Dataset d)) {
+            throw new RecordingFormatException(path, -1, "an HDF5 file without the DSEC layout: no dataset '" + name
+                    + "' (expected events/x, events/y, events/t, events/p)");
+        }
+        return new Column(name.substring(name.indexOf('/') + 1), d);
+    }
+
+    private SensorGeometry geometry(HdfFile f, ReadOptions options) throws RecordingFormatException {
+        for (Node nd : new Node[] {f, node(f, "events")}) {
+            if (nd == null) continue;
+            Attribute w = nd.getAttribute("width"), h = nd.getAttribute("height");
+            if (w != null && h != null) return SensorGeometry.of(((Number) w.getData()).intValue(), ((Number) h.getData()).intValue());
+        }
+        String size = options.formatOption("hdf5.size", null);
+        if (size != null) {
+            String[] wh = size.toLowerCase().split("x");
+            try {
+                return SensorGeometry.of(Integer.parseInt(wh[0].trim()), Integer.parseInt(wh[1].trim()));
+            } catch (RuntimeException e) {
+                throw new io.aerkit.io.FormatOptionException("hdf5.size must be WIDTHxHEIGHT, got '" + size + "'");
+            }
+        }
+        int xm = 0, ym = 0;
+        short[] buf = new short[1 << 16];
+        for (long i = 0; i < n; i += buf.length) {
+            int k = (int) Math.min(buf.length, n - i);
+            x.readShorts(i, k, buf, 0);
+            for (int j = 0; j < k; j++) xm = Math.max(xm, buf[j]);
+            y.readShorts(i, k, buf, 0);
+            for (int j = 0; j < k; j++) ym = Math.max(ym, buf[j]);
+        }
+        return SensorGeometry.of(xm + 1, ym + 1);
+    }
+
+    /** The node at {@code p}, or null when there is none. */
+    private static Node node(HdfFile f, String p) {
+        try {
+            return f.getByPath(p);
+        } catch (io.jhdf.exceptions.HdfInvalidPathException e) {
+            return null;
+        }
+    }
+
+    @Override public String format() { return "HDF5"; }
+    @Override public SensorGeometry geometry() { return geometry; }
+    @Override public DropCounts adjusted() { return adjusted; }
+    @Override public boolean canSeek() { return msToIdx != null; }
+
+    /** t_offset in µs (0 when the file has none). */
+    public long tOffsetUs() { return tOffset; }
+
+    @Override
+    public void seek(long timeUs) throws IOException {
+        if (msToIdx == null) throw new UnsupportedOperationException("this DSEC file has no ms_to_idx to seek by");
+        discardPending();
+        long ms = Math.floorDiv(timeUs - tOffset, 1000L);
+        long i;
+        try {
+            i = ms < 0 ? 0 : ms >= msToIdx.length ? n : Math.min(n, msToIdx.get(ms));
+            // within the millisecond: forward to the first event at or after timeUs
+            while (i < n && t.get(i) + tOffset < timeUs) i++;
+        } catch (HdfException | IllegalStateException e) {
+            throw new RecordingFormatException(path, -1, "seeking by ms_to_idx: " + e.getMessage(), e);
+        }
+        next = i;
+        lastT = Long.MIN_VALUE;
+    }
+
+    @Override
+    protected boolean decodeNext(Batch chunk) throws IOException {
+        if (next >= n) return false;
+        int k = (int) Math.min(n - next, Math.max(4096, Math.min(options.maxEvents(), 1 << 20)));
+        EventPacket ev = chunk.events();
+        ev.ensureCapacity(k);
+        long[] ts = ev.timestamps();
+        short[] xs = ev.xs();
+        short[] ys = ev.ys();
+        byte[] ps = ev.polarities();
+        try {
+            t.readLongs(next, k, ts, 0, tOffset);
+            x.readShorts(next, k, xs, 0);
+            y.readShorts(next, k, ys, 0);
+            p.readFlags(next, k, ps, 0);
+        } catch (HdfException | IllegalStateException | IndexOutOfBoundsException e) {
+            throw new RecordingFormatException(path, -1, "events [" + next + ", " + (next + k) + "): " + e.getMessage(), e);
+        }
+        int w = geometry.width(), h = geometry.height();
+        int out = 0;
+        long last = lastT, clamped = 0, outside = 0;
+        for (int i = 0; i < k; i++) {
+            int xi = xs[i], yi = ys[i];
+            if (xi < 0 || yi < 0 || xi >= w || yi >= h) { outside++; continue; }
+            long ti = ts[i];
+            if (ti < last) { ti = last; clamped++; }
+            last = ti;
+            ts[out] = ti; xs[out] = (short) xi; ys[out] = (short) yi; ps[out] = ps[i];
+            out++;
+        }
+        ev.setSize(out);
+        lastT = last;
+        next += k;
+        dropped.add("outside_sensor", outside);
+        adjusted.add("time_clamped", clamped);
+        return true;
+    }
+
+    @Override
+    public void close() { file.close(); }
+}
