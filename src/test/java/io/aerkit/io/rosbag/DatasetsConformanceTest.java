@@ -56,6 +56,10 @@ class DatasetsConformanceTest {
         "rosbag1_davis346_none.bag, ROSBAG1, true",
         "rosbag1_davis346_bz2.bag, ROSBAG1, true",
         "rosbag1_davis346_lz4.bag, ROSBAG1, true",
+        "rosbag2_davis346_sqlite3, ROSBAG2, true",
+        "rosbag2_davis346_mcap, ROSBAG2, true",
+        "rosbag2_davis346_sqlite3/rosbag2_davis346_sqlite3.db3, ROSBAG2, true",
+        "rosbag2_davis346_mcap/rosbag2_davis346_mcap.mcap, ROSBAG2, true",
         "dsec_layout_davis346_gzip.h5, HDF5, false",
         "dsec_layout_davis346_blosc_zstd.h5, HDF5, false",
     })
@@ -87,6 +91,7 @@ class DatasetsConformanceTest {
     @ParameterizedTest
     @CsvSource({
         "rosbag1_evt3_packets.bag, ROSBAG1",
+        "rosbag2_evt3_packets_mcap, ROSBAG2",
     })
     void evt3PacketsReadToTheEventsOfTheRawFile(String file, String format) throws Exception {
         EventPacket want;
