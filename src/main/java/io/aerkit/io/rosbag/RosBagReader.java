@@ -15,12 +15,18 @@ import java.util.Optional;
 /**
  * Reads the events, frames, IMU samples and camera info of a ROS 1 or ROS 2 bag from a
  * {@link MessageSource}, one storage piece per {@link #decodeNext} call. At open the first pieces
- * are looked through for the sensor size (the first event message's width and height, else the
- * CameraInfo's) and the CameraInfo, then reading starts again from the first message.
+ * are decoded (and kept for the first reads) until the sensor size (the first event message's width
+ * and height, else the CameraInfo's) and the CameraInfo are known; a CameraInfo further in is
+ * looked for in the next pieces, and reading goes on from where the decoding stopped.
  */
 public final class RosBagReader extends AbstractRecordingReader {
     /** How many pieces the open-time look goes through for a CameraInfo after the size is known. */
     private static final int PEEK_PIECES = 64;
+    /** Pieces decoded and kept at open, after the first event message, while no CameraInfo came. */
+    private static final int PREFETCH_PIECES = 2;
+
+    private final java.util.ArrayDeque<Batch> prefetched = new java.util.ArrayDeque<>();
+    private RecordingFormatException prefetchError;
 
     private final String format;
     private final MessageSource source;
@@ -32,20 +38,31 @@ public final class RosBagReader extends AbstractRecordingReader {
         super(path, options);
         this.format = format;
         this.source = source;
+        this.topics = new RosTopics(options, dropped, String.valueOf(path.getFileName()));
         try {
-            RosTopics look = new RosTopics(options, new DropCounts(), String.valueOf(path.getFileName()));
-            int pieces = 0;
-            try {
-                while ((look.width() == 0 || look.calibration() == null && pieces < PEEK_PIECES)
-                        && source.next((t, ty, b, off, len, cdr) -> look.peek(t, ty, b, off, len, cdr))) {
-                    if (look.width() > 0) pieces++;
+            // the first pieces are decoded for real and kept, until an event message gave the size
+            // and a CameraInfo the calibration (or PREFETCH_PIECES more pieces showed none)
+            int after = 0;
+            while (topics.width() == 0 || topics.calibration() == null && after < PREFETCH_PIECES) {
+                Batch b = new Batch();
+                prefetched.add(b);
+                boolean more;
+                try {
+                    more = source.next((t, ty, bb, off, len, cdr) -> topics.message(t, ty, bb, off, len, cdr, b));
+                } catch (RecordingFormatException e) {
+                    if (topics.width() == 0) throw e;   // damage before any event message: nothing to read
+                    prefetchError = e;
+                    break;
                 }
-            } catch (RecordingFormatException e) {
-                if (look.width() == 0) throw e;   // damage before any event message: nothing to read
+                if (!more) {
+                    prefetched.removeLast();
+                    break;
+                }
+                if (topics.width() > 0) after++;
             }
-            source.rewind();
-            CameraCalibration cal = look.calibration();
-            int w = look.width(), h = look.height();
+            CameraCalibration cal = topics.calibration();
+            if (cal == null && prefetchError == null && topics.width() > 0) cal = lookFurther(options, path);
+            int w = topics.width(), h = topics.height();
             if (w == 0 && cal != null && cal.hasImageSize()) {
                 w = cal.width();
                 h = cal.height();
@@ -57,11 +74,30 @@ public final class RosBagReader extends AbstractRecordingReader {
             }
             this.geometry = SensorGeometry.of(w, h);
             this.calibration = cal;
-            this.topics = new RosTopics(options, dropped, String.valueOf(path.getFileName()));
         } catch (IOException | RuntimeException e) {
             source.close();
             throw e;
         }
+    }
+
+    /**
+     * A CameraInfo later in the bag: up to PEEK_PIECES more pieces are looked through (sizes and
+     * CameraInfo only), then the source goes back to where the prefetch stopped.
+     */
+    private CameraCalibration lookFurther(ReadOptions options, Path path) throws IOException {
+        RosTopics look = new RosTopics(options, new DropCounts(), String.valueOf(path.getFileName()));
+        int pieces = 0;
+        try {
+            while (look.calibration() == null && pieces < PEEK_PIECES
+                    && source.next((t, ty, b, off, len, cdr) -> look.peek(t, ty, b, off, len, cdr))) {
+                pieces++;
+            }
+        } catch (RecordingFormatException e) {
+            // met again, in order, when reading gets there
+        }
+        source.rewind();
+        for (int k = 0; k < prefetched.size(); k++) source.next((t, ty, b, off, len, cdr) -> { });
+        return look.calibration();
     }
 
     @Override public String format() { return format; }
@@ -74,6 +110,19 @@ public final class RosBagReader extends AbstractRecordingReader {
 
     @Override
     protected boolean decodeNext(Batch chunk) throws IOException {
+        Batch kept = prefetched.poll();
+        if (kept != null) {
+            chunk.events().swapContents(kept.events());
+            chunk.frames().addAll(kept.frames());
+            chunk.imu().addAll(kept.imu());
+            chunk.triggers().addAll(kept.triggers());
+            return true;
+        }
+        if (prefetchError != null) {
+            RecordingFormatException e = prefetchError;
+            prefetchError = null;
+            throw e;
+        }
         return source.next((t, ty, b, off, len, cdr) -> topics.message(t, ty, b, off, len, cdr, chunk));
     }
 
