@@ -36,6 +36,8 @@ final class Column {
         this.length = ds.getDimensionsAsLong()[0];
         this.chunkLen = ds instanceof ChunkedDataset c ? c.getChunkDimensions()[0] : 0;
         this.order = fp.getByteOrder();
+        this.ownFilter = ownFilter(ds);
+        this.ownPipeline = ownFilter > 0;
     }
 
     private final ByteOrder order;
@@ -127,10 +129,60 @@ final class Column {
 
     private ByteBuffer chunk(long c) {
         if (c != cachedChunk) {
-            byte[] bytes = ((ChunkedDataset) ds).getDecompressedChunk(new int[] {(int) (c * chunkLen)});
-            chunk = ByteBuffer.wrap(bytes).order(order);
+            int[] offset = {(int) (c * chunkLen)};
+            if (ownPipeline) {
+                chunk = ownDecode(((ChunkedDataset) ds).getRawChunkBuffer(offset));
+            } else {
+                chunk = ByteBuffer.wrap(((ChunkedDataset) ds).getDecompressedChunk(offset)).order(order);
+            }
             cachedChunk = c;
         }
         return chunk;
+    }
+
+    /**
+     * gzip alone, or Blosc alone (DSEC's two layouts), decoded here into a reused buffer: jhdf's
+     * own pipeline allocates and copies each chunk several times, which took about twice the
+     * inflate time itself. Other pipelines go through jhdf.
+     */
+    private final boolean ownPipeline;
+    private final int ownFilter;
+    private final java.util.zip.Inflater inflater = new java.util.zip.Inflater();
+    private byte[] in = new byte[0];
+    private byte[] out = new byte[0];
+
+    private static int ownFilter(Dataset ds) {
+        if (!(ds instanceof ChunkedDataset)) return -1;
+        java.util.List<io.jhdf.filter.PipelineFilterWithData> f = ds.getFilters();
+        if (f.size() != 1) return -1;
+        int id = f.get(0).getId();
+        return id == 1 || id == BloscFilter.ID ? id : -1;
+    }
+
+    private ByteBuffer ownDecode(ByteBuffer raw) {
+        int len = raw.remaining();
+        if (ownFilter == BloscFilter.ID) {
+            byte[] a = new byte[len];
+            raw.get(a);
+            return ByteBuffer.wrap(BloscFilter.decodeChunk(a)).order(order);
+        }
+        if (in.length < len) in = new byte[len];
+        raw.get(in, 0, len);
+        int want = chunkLen * elem;
+        if (out.length < want) out = new byte[want];
+        inflater.reset();
+        inflater.setInput(in, 0, len);
+        int got;
+        try {
+            got = 0;
+            while (got < want && !inflater.finished()) {
+                int r = inflater.inflate(out, got, want - got);
+                if (r == 0 && (inflater.needsInput() || inflater.needsDictionary())) break;
+                got += r;
+            }
+        } catch (java.util.zip.DataFormatException e) {
+            throw new IllegalStateException(name + ": a gzip chunk does not inflate: " + e.getMessage(), e);
+        }
+        return ByteBuffer.wrap(out, 0, got).slice().order(order);
     }
 }

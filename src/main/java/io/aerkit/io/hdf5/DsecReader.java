@@ -38,6 +38,7 @@ public final class DsecReader extends AbstractRecordingReader {
     private final DropCounts adjusted = new DropCounts();
     private long next;
     private long lastT = Long.MIN_VALUE;
+    private java.util.concurrent.ExecutorService worker;
 
     DsecReader(Path path, ReadOptions options) throws IOException {
         super(path, options);
@@ -64,10 +65,10 @@ public final class DsecReader extends AbstractRecordingReader {
             msToIdx = m instanceof Dataset d ? new Column("ms_to_idx", d) : null;
             geometry = geometry(f, options);
         } catch (HdfException | IllegalArgumentException | IllegalStateException | ClassCastException e) {
-            f.close();
+            close();
             throw new RecordingFormatException(path, -1, "DSEC layout: " + e.getMessage(), e);
         } catch (IOException | RuntimeException e) {
-            f.close();
+            close();
             throw e;
         }
     }
@@ -96,16 +97,50 @@ public final class DsecReader extends AbstractRecordingReader {
                 throw new io.aerkit.io.FormatOptionException("hdf5.size must be WIDTHxHEIGHT, got '" + size + "'");
             }
         }
-        int xm = 0, ym = 0;
+        java.util.concurrent.Future<Integer> xm = worker().submit(() -> max(x));
+        int ym = max(y);
+        return SensorGeometry.of(join(xm) + 1, ym + 1);
+    }
+
+    private int max(Column c) {
+        int m = 0;
         short[] buf = new short[1 << 16];
         for (long i = 0; i < n; i += buf.length) {
             int k = (int) Math.min(buf.length, n - i);
-            x.readShorts(i, k, buf, 0);
-            for (int j = 0; j < k; j++) xm = Math.max(xm, buf[j]);
-            y.readShorts(i, k, buf, 0);
-            for (int j = 0; j < k; j++) ym = Math.max(ym, buf[j]);
+            c.readShorts(i, k, buf, 0);
+            for (int j = 0; j < k; j++) m = Math.max(m, buf[j]);
         }
-        return SensorGeometry.of(xm + 1, ym + 1);
+        return m;
+    }
+
+    /**
+     * The second thread: the columns are decompressed two at a time (t there, x, y and p here),
+     * which is where the time goes (zlib or zstd; the copying into the packet is a small part).
+     */
+    private java.util.concurrent.ExecutorService worker() {
+        if (worker == null) {
+            worker = java.util.concurrent.Executors.newSingleThreadExecutor(r -> {
+                Thread th = new Thread(r, "aerkit-hdf5-column");
+                th.setDaemon(true);
+                return th;
+            });
+        }
+        return worker;
+    }
+
+    /** The task's value; its exception as the one thrown here. */
+    private static <T> T join(java.util.concurrent.Future<T> f) {
+        try {
+            return f.get();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted while decompressing a column", e);
+        } catch (java.util.concurrent.ExecutionException e) {
+            Throwable c = e.getCause();
+            if (c instanceof RuntimeException re) throw re;
+            if (c instanceof Error er) throw er;
+            throw new IllegalStateException(c);
+        }
     }
 
     /** The node at {@code p}, or null when there is none. */
@@ -153,10 +188,15 @@ public final class DsecReader extends AbstractRecordingReader {
         short[] ys = ev.ys();
         byte[] ps = ev.polarities();
         try {
-            t.readLongs(next, k, ts, 0, tOffset);
-            x.readShorts(next, k, xs, 0);
-            y.readShorts(next, k, ys, 0);
-            p.readFlags(next, k, ps, 0);
+            final long from = next;
+            java.util.concurrent.Future<?> ft = worker().submit(() -> t.readLongs(from, k, ts, 0, tOffset));
+            try {
+                x.readShorts(next, k, xs, 0);
+                y.readShorts(next, k, ys, 0);
+                p.readFlags(next, k, ps, 0);
+            } finally {
+                join(ft);
+            }
         } catch (HdfException | IllegalStateException | IndexOutOfBoundsException e) {
             throw new RecordingFormatException(path, -1, "events [" + next + ", " + (next + k) + "): " + e.getMessage(), e);
         }
@@ -181,5 +221,8 @@ public final class DsecReader extends AbstractRecordingReader {
     }
 
     @Override
-    public void close() { file.close(); }
+    public void close() {
+        if (worker != null) worker.shutdownNow();
+        file.close();
+    }
 }
