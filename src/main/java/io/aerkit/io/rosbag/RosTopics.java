@@ -100,7 +100,7 @@ final class RosTopics {
         Kind k = kindOf(type);
         if (k == null) return;
         if (!selected(topic, k)) {
-            dropped.increment("other_topic");
+            dropped.increment("other_topic:" + topic);
             return;
         }
         RosMsg m = msg.reset(b, off, len, cdr);
