@@ -39,6 +39,8 @@
     <dependency><groupId>org.xerial</groupId><artifactId>sqlite-jdbc</artifactId><version>3.54.1.0</version></dependency>
     <!-- HDF5 (DSEC); Blosc is added as a jhdf filter plug-in (io.aerkit.io.hdf5.BloscFilter) -->
     <dependency><groupId>io.jhdf</groupId><artifactId>jhdf</artifactId><version>0.13.0</version></dependency>
+    <!-- libdeflate (native, bundled for Linux, macOS, Windows) inflates HDF5 gzip chunks about 1.7x faster than the JDK's zlib -->
+    <dependency><groupId>com.fulcrumgenomics</groupId><artifactId>jlibdeflate</artifactId><version>0.1.0</version></dependency>
     <!-- jhdf logs through slf4j: without a provider it warns on every run -->
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-nop</artifactId><version>2.0.18</version><scope>runtime</scope></dependency>
 

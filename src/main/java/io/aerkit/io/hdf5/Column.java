@@ -52,7 +52,14 @@ final class Column {
     /** Values [from, from+n) plus {@code add}, into {@code dst[at..]}. */
     void readLongs(long from, int n, long[] dst, int at, long add) {
         read(from, n, (b, p, k, cnt) -> {
-            for (int i = 0; i < cnt; i++) dst[at + k + i] = value(b, p + i * elem) + add;
+            int o = at + k;
+            if (elem == 4 && !signed) {
+                for (int i = 0; i < cnt; i++) dst[o + i] = (b.getInt(p + 4 * i) & 0xFFFFFFFFL) + add;
+            } else if (elem == 8) {
+                for (int i = 0; i < cnt; i++) dst[o + i] = b.getLong(p + 8 * i) + add;
+            } else {
+                for (int i = 0; i < cnt; i++) dst[o + i] = value(b, p + i * elem) + add;
+            }
         });
     }
 
@@ -70,7 +77,12 @@ final class Column {
     /** Values [from, from+n) as 0/1 (non-zero = 1) into {@code dst[at..]}. */
     void readFlags(long from, int n, byte[] dst, int at) {
         read(from, n, (b, p, k, cnt) -> {
-            for (int i = 0; i < cnt; i++) dst[at + k + i] = value(b, p + i * elem) != 0 ? (byte) 1 : 0;
+            int o = at + k;
+            if (elem == 1) {
+                for (int i = 0; i < cnt; i++) dst[o + i] = b.get(p + i) != 0 ? (byte) 1 : 0;
+            } else {
+                for (int i = 0; i < cnt; i++) dst[o + i] = value(b, p + i * elem) != 0 ? (byte) 1 : 0;
+            }
         });
     }
 
@@ -170,6 +182,15 @@ final class Column {
         raw.get(in, 0, len);
         int want = chunkLen * elem;
         if (out.length < want) out = new byte[want];
+        Inflate fast = Inflate.get();
+        if (fast != null) {
+            try {
+                int got = fast.zlib(in, len, out, want);
+                return ByteBuffer.wrap(out, 0, got).slice().order(order);
+            } catch (RuntimeException e) {
+                throw new IllegalStateException(name + ": a gzip chunk does not inflate: " + e.getMessage(), e);
+            }
+        }
         inflater.reset();
         inflater.setInput(in, 0, len);
         int got;
@@ -184,5 +205,34 @@ final class Column {
             throw new IllegalStateException(name + ": a gzip chunk does not inflate: " + e.getMessage(), e);
         }
         return ByteBuffer.wrap(out, 0, got).slice().order(order);
+    }
+
+    /**
+     * libdeflate through jlibdeflate, one decompressor per thread; null when its native library
+     * does not load on this platform (then the JDK's Inflater is used).
+     */
+    static final class Inflate {
+        private static final boolean AVAILABLE;
+        private static final ThreadLocal<Inflate> PER_THREAD;
+
+        static {
+            boolean ok;
+            try {
+                new com.fulcrumgenomics.jlibdeflate.LibdeflateDecompressor().close();
+                ok = true;
+            } catch (LinkageError | RuntimeException e) {
+                ok = false;
+            }
+            AVAILABLE = ok;
+            PER_THREAD = ThreadLocal.withInitial(Inflate::new);
+        }
+
+        private final com.fulcrumgenomics.jlibdeflate.LibdeflateDecompressor d = new com.fulcrumgenomics.jlibdeflate.LibdeflateDecompressor();
+
+        static Inflate get() { return AVAILABLE ? PER_THREAD.get() : null; }
+
+        int zlib(byte[] src, int n, byte[] dst, int max) {
+            return d.zlibDecompressEx(src, 0, n, dst, 0, max).outputBytesProduced();
+        }
     }
 }
