@@ -40,6 +40,29 @@ public final class FuzzOracle {
         assertNoAerkitBug(e);
     }
 
+    /**
+     * The fuzz tests' read: {@code f} opened with {@code p} and read to the end in batches of at
+     * most {@code maxEvents} (again after {@code seek(seekUs)} when the reader can seek); a
+     * {@link RecordingFormatException} is the only exception allowed, and it must hide no bug of
+     * aerkit's (and, with {@code namesFile}, start with the file's path). Returns true when such an
+     * error ended the read.
+     */
+    public static boolean readOrCleanError(FormatProvider p, Path f, int maxEvents, long seekUs, boolean namesFile) throws java.io.IOException {
+        try (RecordingReader r = p.openReader(f, ReadOptions.byCount(maxEvents))) {
+            io.aerkit.event.Batch b = new io.aerkit.event.Batch();
+            while (r.read(b)) assertTrue(b.events().size() <= maxEvents);
+            if (r.canSeek()) {
+                r.seek(seekUs);
+                while (r.read(b)) assertTrue(b.events().size() <= maxEvents);
+            }
+            return false;
+        } catch (RecordingFormatException expected) {
+            if (namesFile) assertCleanFormatError(expected, f);
+            else assertNoAerkitBug(expected);
+            return true;
+        }
+    }
+
     /** Asserts that {@code e}'s causes hold no exception the rule above rejects. */
     public static void assertNoAerkitBug(RecordingFormatException e) {
         String bug = aerkitBug(e);

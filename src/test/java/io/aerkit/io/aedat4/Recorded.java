@@ -22,16 +22,16 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /** Everything a recording holds, read in full (test helper). */
-record Recorded(String format, SensorGeometry geometry, EventPacket events, List<Frame> frames, ImuPacket imu,
+public record Recorded(String format, SensorGeometry geometry, EventPacket events, List<Frame> frames, ImuPacket imu,
                 TriggerPacket triggers, Map<String, Long> dropped) {
 
     static final Path DATA = Path.of("..", "shared", "data");
 
     static boolean dataPresent() { return Files.isDirectory(DATA); }
 
-    static Recorded read(Path p) throws IOException { return read(p, ReadOptions.DEFAULT); }
+    public static Recorded read(Path p) throws IOException { return read(p, ReadOptions.DEFAULT); }
 
-    static Recorded read(Path p, ReadOptions o) throws IOException {
+    public static Recorded read(Path p, ReadOptions o) throws IOException {
         try (RecordingReader r = Formats.open(p, o)) {
             EventPacket ev = new EventPacket(1 << 16);
             List<Frame> fr = new ArrayList<>();

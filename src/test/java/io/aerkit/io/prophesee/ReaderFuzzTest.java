@@ -88,19 +88,8 @@ class ReaderFuzzTest {
         Path f = which == 4 ? work.resolve("events.txt") : work.resolve("f" + which);
         Files.write(f, data);
         FormatProvider p = Formats.byName(FORMATS[which]);
-        assertTimeoutPreemptively(Duration.ofSeconds(10), () -> {
-            try (RecordingReader r = p.openReader(f, ReadOptions.byCount(MAX_EVENTS))) {
-                Batch b = new Batch();
-                while (r.read(b)) assertTrue(b.events().size() <= MAX_EVENTS);
-                if (r.canSeek()) {
-                    r.seek(1000);
-                    while (r.read(b)) assertTrue(b.events().size() <= MAX_EVENTS);
-                }
-            } catch (RecordingFormatException expected) {
-                // the only exception a reader may throw for bad content, hiding no bug of aerkit's
-                io.aerkit.io.FuzzOracle.assertNoAerkitBug(expected);
-            }
-        });
+        // the only exception a reader may throw for bad content is a format error hiding no bug of aerkit's
+        assertTimeoutPreemptively(Duration.ofSeconds(10), () -> io.aerkit.io.FuzzOracle.readOrCleanError(p, f, MAX_EVENTS, 1000, false));
     }
 
     @AfterProperty

@@ -99,17 +99,7 @@ class DatasetReadersFuzzTest {
         Files.write(f, data);
         FormatProvider p = Formats.byName(SEEDS[which][1]);
         assertTimeoutPreemptively(Duration.ofSeconds(20), () -> {
-            try (RecordingReader r = p.openReader(f, ReadOptions.byCount(MAX_EVENTS))) {
-                Batch b = new Batch();
-                while (r.read(b)) assertTrue(b.events().size() <= MAX_EVENTS);
-                if (r.canSeek()) {
-                    r.seek(1633953691000000L);
-                    while (r.read(b)) assertTrue(b.events().size() <= MAX_EVENTS);
-                }
-            } catch (RecordingFormatException expected) {
-                ERRORS.incrementAndGet();
-                FuzzOracle.assertCleanFormatError(expected, f);
-            }
+            if (FuzzOracle.readOrCleanError(p, f, MAX_EVENTS, 1633953691000000L, true)) ERRORS.incrementAndGet();
         });
     }
 

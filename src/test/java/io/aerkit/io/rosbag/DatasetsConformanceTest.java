@@ -10,12 +10,12 @@ import io.aerkit.event.ImuPacket;
 import io.aerkit.io.Formats;
 import io.aerkit.io.RecordingReader;
 import io.aerkit.io.TestData;
+import io.aerkit.io.aedat4.Recorded;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 
 import java.io.IOException;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 
@@ -31,20 +31,11 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
  */
 class DatasetsConformanceTest {
     /** Everything one reader returns, kept whole (the files are small). */
-    record Content(EventPacket events, List<Frame> frames, ImuPacket imu, RecordingReader reader) { }
-
-    static Content readAll(RecordingReader r) throws IOException {
-        EventPacket all = new EventPacket();
-        List<Frame> frames = new ArrayList<>();
-        ImuPacket imu = new ImuPacket();
-        Batch b = new Batch();
-        while (r.read(b)) {
-            all.addAll(b.events());
-            frames.addAll(b.frames());
-            imu.addAll(b.imu());
-        }
-        return new Content(all, frames, imu, r);
+    record Content(EventPacket events, List<Frame> frames, ImuPacket imu) {
+        static Content of(Recorded r) { return new Content(r.events(), r.frames(), r.imu()); }
     }
+
+    static Content readAll(Path p) throws IOException { return Content.of(Recorded.read(p)); }
 
     static JsonNode manifest() throws IOException {
         return new ObjectMapper().readTree(TestData.file("conformance/datasets/manifest.json").toFile());
@@ -71,12 +62,13 @@ class DatasetsConformanceTest {
             assertEquals(format, r.format());
             assertEquals(m.get("width").asInt(), r.geometry().width());
             assertEquals(m.get("height").asInt(), r.geometry().height());
-            c = readAll(r);
+            while (r.read(new Batch())) { }
             assertEquals(0, r.dropped().total(), "dropped " + r.dropped());
             assertEquals(0, r.adjusted().total(), "adjusted " + r.adjusted());
             if (all) assertCameraInfo(m.get("camera_info"), r.calibration().orElseThrow());
             else assertTrue(r.calibration().isEmpty());
         }
+        c = readAll(p);
         EventPacket e = c.events();
         assertEquals(m.get("events").asLong(), e.size(), "events");
         assertEquals(m.get("on").asLong(), e.countOn(), "ON events");
@@ -127,10 +119,7 @@ class DatasetsConformanceTest {
 
     /** Frames (time and pixels) and IMU (time, accelerometer in g, gyroscope in °/s) as in the AEDAT 4.0 source. */
     static void assertSameFramesAndImu(Content c) throws IOException {
-        Content src;
-        try (RecordingReader r = Formats.open(TestData.file("real/aestream_davis.aedat4"))) {
-            src = readAll(r);
-        }
+        Content src = readAll(TestData.file("real/aestream_davis.aedat4"));
         assertEquals(src.frames().size(), c.frames().size());
         for (int i = 0; i < src.frames().size(); i++) {
             Frame a = src.frames().get(i), b = c.frames().get(i);
