@@ -23,7 +23,7 @@ import java.util.Optional;
 public interface RecordingReader extends AutoCloseable {
     Path path();
 
-    /** Format name as {@code aerkit info} reports it: AEDAT1.0, AEDAT2.0, AEDAT3.1, AEDAT4.0, ECD, EVT2, EVT3, DAT, CSV. */
+    /** Format name as {@code aerkit info} reports it: AEDAT1.0, AEDAT2.0, AEDAT3.1, AEDAT4.0, ECD, EVT2, EVT3, DAT, CSV, ROSBAG1, ROSBAG2, HDF5. */
     String format();
 
     /** Sensor size and camera name (from the header, or the format's default). */
@@ -33,8 +33,8 @@ public interface RecordingReader extends AutoCloseable {
     boolean read(Batch into) throws IOException;
 
     /**
-     * The camera's calibration the recording carries (ECD's calib.txt; later the CameraInfo of ROS
-     * bags), if any. {@code --calib} takes precedence over it.
+     * The camera's calibration the recording carries (ECD's calib.txt, the first CameraInfo of a ROS
+     * bag), if any. {@code --calib} takes precedence over it.
      */
     default Optional<CameraCalibration> calibration() { return Optional.empty(); }
 

@@ -52,11 +52,22 @@ public class Aedat2Format implements FormatProvider {
         if (startsWith(head, "#!AER-DAT2.0")) return 8;
         if (startsWith(head, "#!")) return 0;   // AEDAT 3.x/4.0, scripts and other versioned formats
         if (startsWith(head, "#ROSBAG")) return 0;
-        String s = new String(head, 0, Math.min(head.length, 8192), StandardCharsets.ISO_8859_1);
+        String s = headerLines(head);
         if (s.contains("Data format is int32 address")) return 8;
         if (s.contains("Data format is int16 address")) return 6;
         boolean jaerWording = s.contains("raw AE data file");
         return bodyGuess(path, head, jaerWording);
+    }
+
+    /** The leading lines that start with '#' (within the first 8 KiB): where jAER's wording must stand. */
+    private static String headerLines(byte[] head) {
+        int n = Math.min(head.length, 8192);
+        int p = 0;
+        while (p < n && head[p] == '#') {
+            while (p < n && head[p] != '\n') p++;
+            p++;
+        }
+        return new String(head, 0, Math.min(p, n), StandardCharsets.ISO_8859_1);
     }
 
     /** Records a file without jAER's wording must show in its first bytes before it is claimed. */
@@ -98,7 +109,7 @@ public class Aedat2Format implements FormatProvider {
 
     static int score(byte[] head) {
         if (startsWith(head, "#!AER-DAT")) return 100;
-        String s = new String(head, 0, Math.min(head.length, 8192), StandardCharsets.ISO_8859_1);
+        String s = headerLines(head);
         // an unversioned '#' file: fairly sure only when jAER's own wording is there
         return s.contains("raw AE data file") || s.contains("Data format is int") ? 70 : 10;
     }

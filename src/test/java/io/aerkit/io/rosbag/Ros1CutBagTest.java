@@ -21,7 +21,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 /**
  * A ROS 1 bag cut short (a recording interrupted: no index, the last chunk cut) is read by scanning
  * its chunks: every event read is the source's, in order, every complete chunk's messages come out,
- * and the error names the file, the chunk's offset and the truncation.
+ * and the error names the file, the chunk's offset and the truncation. The same for a cut MCAP file.
  */
 class Ros1CutBagTest {
     @TempDir Path dir;
@@ -58,6 +58,34 @@ class Ros1CutBagTest {
             assertTrue(got.contentEquals(all.slice(0, got.size())));
             assertTrue(got.size() >= previous, got.size() + " after " + previous);
             if (frac >= 0.7) assertTrue(got.size() > 0, "nothing from a bag cut at " + frac);
+            previous = got.size();
+        }
+    }
+
+    @ParameterizedTest
+    @ValueSource(strings = {"rosbag2_davis346_mcap/rosbag2_davis346_mcap.mcap"})
+    void aCutMcapFileGivesItsCompleteMessagesThenATruncationError(String file) throws Exception {
+        Path src = TestData.file("conformance/datasets/" + file);
+        EventPacket all;
+        try (RecordingReader r = Formats.open(src)) {
+            all = TestData.readAll(r);
+        }
+        byte[] bytes = Files.readAllBytes(src);
+        int previous = 0;
+        // its three chunks end at 49 %, 97 % and 100 % of the file: messages come out chunk by chunk
+        for (double frac : new double[] {0.6, 0.99}) {
+            Path p = Files.write(dir.resolve("cut.mcap"), Arrays.copyOf(bytes, (int) (bytes.length * frac)));
+            EventPacket got = new EventPacket();
+            RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> {
+                try (RecordingReader r = Formats.byName("ROSBAG2").openReader(p, io.aerkit.io.ReadOptions.DEFAULT)) {
+                    Batch b = new Batch();
+                    while (r.read(b)) got.addAll(b.events());
+                }
+            });
+            assertEquals(RecordingFormatException.Kind.TRUNCATED, e.kind(), e.getMessage());
+            assertTrue(e.getMessage().startsWith(p.toString()), e.getMessage());
+            assertTrue(got.size() > previous && got.size() < all.size(), got.size() + " of " + all.size());
+            assertTrue(got.contentEquals(all.slice(0, got.size())));
             previous = got.size();
         }
     }
