@@ -51,6 +51,21 @@ class RosbagConvertTest {
         }
     }
 
+    /** A bag's CameraInfo is the recording's calibration: undistort runs on it without --calib; DSEC's layout has none. */
+    @Test
+    void theCameraInfoIsHandedToTheFilters() throws Exception {
+        Path bag = TestData.file("conformance/datasets/rosbag2_davis346_sqlite3");
+        CliTest.Out ok = CliTest.cli("run", bag.toString(), "-c", "undistort", "-o", dir.resolve("u").toString());
+        assertEquals(0, ok.code(), ok.err());
+        Path h5 = TestData.file("conformance/datasets/dsec_layout_davis346_gzip.h5");
+        CliTest.Out no = CliTest.cli("run", h5.toString(), "-c", "undistort", "-o", dir.resolve("v").toString());
+        assertTrue(no.code() != 0, no.out());
+        assertTrue((no.err() + no.out()).contains("undistort needs a camera calibration"), no.err());
+        CliTest.Out info = CliTest.cli("info", bag.toString());
+        assertEquals(0, info.code(), info.err());
+        assertTrue(info.out().contains("fx=250.0000 fy=250.0000 cx=173.0000 cy=130.0000, radtan k1=-0.100000"), info.out());
+    }
+
     @ParameterizedTest
     @CsvSource({
         "conformance/datasets/rosbag1_davis346_lz4.bag, AEDAT2.0, m.aedat",
