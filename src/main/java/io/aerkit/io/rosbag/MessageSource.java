@@ -22,4 +22,10 @@ interface MessageSource extends Closeable {
 
     /** Back to the first message. */
     void rewind() throws IOException;
+
+    /**
+     * The message types of every topic in the storage, when it lists them up front (a ROS 1 bag's
+     * index, the .db3 topics table); null when only reading to the end would tell.
+     */
+    default java.util.Set<String> types() throws IOException { return null; }
 }

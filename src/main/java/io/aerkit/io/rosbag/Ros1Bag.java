@@ -77,6 +77,39 @@ final class Ros1Bag implements MessageSource {
         pos = MAGIC.length;
     }
 
+    /**
+     * The types of the connection records of the index (at the bag header's index_pos), or null
+     * when the bag has no readable index (a bag cut short, or before the header was read).
+     */
+    @Override
+    public java.util.Set<String> types() {
+        if (indexPos <= MAGIC.length || indexPos >= size) return null;
+        java.util.Set<String> types = new java.util.HashSet<>();
+        try {
+            long at = indexPos;
+            while (at + 8 <= size) {
+                int hl = readAt(small, at, 4).getInt(0);
+                if (hl < 0 || hl > MAX_HEADER || size - at - 4 < (long) hl + 4) return null;
+                ByteBuffer h = readAt(raw = grow(raw, hl), at + 4, hl);
+                parseHeader(h, 0, hl, at);
+                int op = hdr.op;
+                long dl = readAt(small, at + 4 + hl, 4).getInt(0) & 0xFFFFFFFFL;
+                if (size - at - 8 - hl < dl) return null;
+                if (op == OP_CONNECTION) {
+                    if (dl > MAX_HEADER) return null;
+                    int conn = hdr.conn;
+                    String topic = hdr.topic;
+                    connection(conn, topic, readAt(raw = grow(raw, (int) dl), at + 8 + hl, (int) dl), 0, (int) dl, at);
+                    types.add(conns.get(conn).type());
+                }
+                at += 8 + hl + dl;
+            }
+        } catch (IOException e) {
+            return null;
+        }
+        return types;
+    }
+
     /** The chunk count of the bag header (0 in a bag whose recording was cut), or -1 before it was read. */
     long chunkCount() { return chunkCount; }
 

@@ -61,7 +61,7 @@ public final class RosBagReader extends AbstractRecordingReader {
                 if (topics.width() > 0) after++;
             }
             CameraCalibration cal = topics.calibration();
-            if (cal == null && prefetchError == null && topics.width() > 0) cal = lookFurther(options, path);
+            if (cal == null && prefetchError == null && topics.width() > 0 && mayHaveCameraInfo()) cal = lookFurther(options, path);
             int w = topics.width(), h = topics.height();
             if (w == 0 && cal != null && cal.hasImageSize()) {
                 w = cal.width();
@@ -78,6 +78,14 @@ public final class RosBagReader extends AbstractRecordingReader {
             source.close();
             throw e;
         }
+    }
+
+    /** False when the storage lists its topics' types and none is a CameraInfo. */
+    private boolean mayHaveCameraInfo() throws IOException {
+        java.util.Set<String> types = source.types();
+        if (types == null) return true;
+        for (String t : types) if (RosTopics.kindOf(t) == RosTopics.Kind.CAMERA_INFO) return true;
+        return false;
     }
 
     /**

@@ -52,6 +52,13 @@ final class SqliteBag implements MessageSource {
     }
 
     @Override
+    public java.util.Set<String> types() {
+        java.util.Set<String> t = new java.util.HashSet<>();
+        for (Topic x : topics.values()) t.add(x.type);
+        return t;
+    }
+
+    @Override
     public void rewind() throws IOException {
         try {
             if (rows != null) rows.close();
