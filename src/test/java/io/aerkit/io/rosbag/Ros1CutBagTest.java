@@ -3,11 +3,13 @@ package io.aerkit.io.rosbag;
 import io.aerkit.event.Batch;
 import io.aerkit.event.EventPacket;
 import io.aerkit.io.Formats;
+import io.aerkit.io.ReadOptions;
 import io.aerkit.io.RecordingFormatException;
 import io.aerkit.io.RecordingReader;
 import io.aerkit.io.TestData;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
 import org.junit.jupiter.params.provider.ValueSource;
 
 import java.nio.file.Files;
@@ -26,9 +28,20 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 class Ros1CutBagTest {
     @TempDir Path dir;
 
+    /**
+     * A bz2 chunk's messages come out only once its bz2 blocks (900 kB of plain data) are whole, so an
+     * early cut may give nothing; the cuts from {@code firstWithEvents} on lie past the first chunk.
+     * The MCAP file's three chunks end at 49 %, 97 % and 100 % of it: messages come out chunk by chunk.
+     */
     @ParameterizedTest
-    @ValueSource(strings = {"rosbag1_davis346_none.bag", "rosbag1_davis346_bz2.bag", "rosbag1_davis346_lz4.bag"})
-    void aCutBagGivesItsCompleteMessagesThenATruncationError(String file) throws Exception {
+    @CsvSource({
+        "rosbag1_davis346_none.bag, ROSBAG1, 0.3 0.7 0.85 0.97, 0.7",
+        "rosbag1_davis346_bz2.bag, ROSBAG1, 0.3 0.7 0.85 0.97, 0.7",
+        "rosbag1_davis346_lz4.bag, ROSBAG1, 0.3 0.7 0.85 0.97, 0.7",
+        "rosbag2_davis346_mcap/rosbag2_davis346_mcap.mcap, ROSBAG2, 0.6 0.99, 0.6",
+    })
+    void aCutBagGivesItsCompleteMessagesThenATruncationError(String file, String format, String fractions, double firstWithEvents)
+            throws Exception {
         Path src = TestData.file("conformance/datasets/" + file);
         EventPacket all;
         try (RecordingReader r = Formats.open(src)) {
@@ -36,15 +49,13 @@ class Ros1CutBagTest {
         }
         byte[] bytes = Files.readAllBytes(src);
         int previous = 0;
-        // a bz2 chunk's messages come out only once its bz2 blocks (900 kB of plain data) are whole,
-        // so an early cut may give nothing; the later cuts lie past the first chunk in every file
-        for (double frac : new double[] {0.3, 0.7, 0.85, 0.97}) {
+        for (String f : fractions.split(" ")) {
+            double frac = Double.parseDouble(f);
             int cut = (int) (bytes.length * frac);
-            Path p = Files.write(dir.resolve("cut-" + file), Arrays.copyOf(bytes, cut));
+            Path p = Files.write(dir.resolve("cut-" + src.getFileName()), Arrays.copyOf(bytes, cut));
             EventPacket got = new EventPacket();
             RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> {
-                try (RecordingReader r = Formats.open(p)) {
-                    assertEquals("ROSBAG1", r.format());
+                try (RecordingReader r = Formats.byName(format).openReader(p, ReadOptions.DEFAULT)) {
                     Batch b = new Batch();
                     while (r.read(b)) got.addAll(b.events());
                 }
@@ -57,35 +68,7 @@ class Ros1CutBagTest {
             assertTrue(got.size() < all.size(), got.size() + " of " + all.size());
             assertTrue(got.contentEquals(all.slice(0, got.size())));
             assertTrue(got.size() >= previous, got.size() + " after " + previous);
-            if (frac >= 0.7) assertTrue(got.size() > 0, "nothing from a bag cut at " + frac);
-            previous = got.size();
-        }
-    }
-
-    @ParameterizedTest
-    @ValueSource(strings = {"rosbag2_davis346_mcap/rosbag2_davis346_mcap.mcap"})
-    void aCutMcapFileGivesItsCompleteMessagesThenATruncationError(String file) throws Exception {
-        Path src = TestData.file("conformance/datasets/" + file);
-        EventPacket all;
-        try (RecordingReader r = Formats.open(src)) {
-            all = TestData.readAll(r);
-        }
-        byte[] bytes = Files.readAllBytes(src);
-        int previous = 0;
-        // its three chunks end at 49 %, 97 % and 100 % of the file: messages come out chunk by chunk
-        for (double frac : new double[] {0.6, 0.99}) {
-            Path p = Files.write(dir.resolve("cut.mcap"), Arrays.copyOf(bytes, (int) (bytes.length * frac)));
-            EventPacket got = new EventPacket();
-            RecordingFormatException e = assertThrows(RecordingFormatException.class, () -> {
-                try (RecordingReader r = Formats.byName("ROSBAG2").openReader(p, io.aerkit.io.ReadOptions.DEFAULT)) {
-                    Batch b = new Batch();
-                    while (r.read(b)) got.addAll(b.events());
-                }
-            });
-            assertEquals(RecordingFormatException.Kind.TRUNCATED, e.kind(), e.getMessage());
-            assertTrue(e.getMessage().startsWith(p.toString()), e.getMessage());
-            assertTrue(got.size() > previous && got.size() < all.size(), got.size() + " of " + all.size());
-            assertTrue(got.contentEquals(all.slice(0, got.size())));
+            if (frac >= firstWithEvents) assertTrue(got.size() > 0, "nothing from a bag cut at " + frac);
             previous = got.size();
         }
     }
