@@ -88,19 +88,8 @@ class ReaderFuzzTest {
         Path f = which == 4 ? work.resolve("events.txt") : work.resolve("f" + which);
         Files.write(f, data);
         FormatProvider p = Formats.byName(FORMATS[which]);
-        assertTimeoutPreemptively(Duration.ofSeconds(10), () -> {
-            try (RecordingReader r = p.openReader(f, ReadOptions.byCount(MAX_EVENTS))) {
-                Batch b = new Batch();
-                while (r.read(b)) assertTrue(b.events().size() <= MAX_EVENTS);
-                if (r.canSeek()) {
-                    r.seek(1000);
-                    while (r.read(b)) assertTrue(b.events().size() <= MAX_EVENTS);
-                }
-            } catch (RecordingFormatException expected) {
-                // the only exception a reader may throw for bad content, hiding no bug of aerkit's
-                io.aerkit.io.FuzzOracle.assertNoAerkitBug(expected);
-            }
-        });
+        // the only exception a reader may throw for bad content is a format error hiding no bug of aerkit's
+        assertTimeoutPreemptively(Duration.ofSeconds(10), () -> io.aerkit.io.FuzzOracle.readOrCleanError(p, f, MAX_EVENTS, 1000, false));
     }
 
     @AfterProperty
@@ -113,29 +102,6 @@ class ReaderFuzzTest {
         work = null;
     }
 
-    /** One to eight mutations of a copy of {@code src}. */
-    static byte[] mutate(byte[] src, Random r) {
-        byte[] d = src.clone();
-        int rounds = 1 + r.nextInt(8);
-        for (int k = 0; k < rounds && d.length > 0; k++) {
-            int at = r.nextInt(d.length);
-            switch (r.nextInt(5)) {
-                case 0 -> d[at] ^= (byte) (1 << r.nextInt(8));
-                case 1 -> {
-                    int len = Math.min(d.length - at, 1 + r.nextInt(64));
-                    for (int i = 0; i < len; i++) d[at + i] = (byte) r.nextInt(256);
-                }
-                case 2 -> d = Arrays.copyOf(d, at);
-                case 3 -> {
-                    int len = Math.min(d.length - at, 1 + r.nextInt(256));
-                    byte[] n = new byte[d.length + len];
-                    System.arraycopy(d, 0, n, 0, at + len);
-                    System.arraycopy(d, at, n, at + len, d.length - at);
-                    d = n;
-                }
-                default -> Arrays.fill(d, at, Math.min(d.length, at + 1 + r.nextInt(32)), (byte) (r.nextBoolean() ? 0xFF : 0));
-            }
-        }
-        return d;
-    }
+    /** One to eight mutations of a copy of {@code src} ({@link io.aerkit.io.FuzzMutations#mutate}). */
+    static byte[] mutate(byte[] src, Random r) { return io.aerkit.io.FuzzMutations.mutate(src, r); }
 }
