@@ -16,7 +16,7 @@ import java.util.Map;
 
 /**
  * The message types aerkit reads from ROS 1 and ROS 2 bags, decoded into a {@link Batch}:
- * dvs_msgs/EventArray, event_camera_msgs/EventPacket (encoding evt3), sensor_msgs/Image (mono8;
+ * dvs_msgs/EventArray, event_camera_msgs/EventPacket (encodings evt3 and mono), sensor_msgs/Image (mono8;
  * rgb8, bgr8 to grey), sensor_msgs/Imu (to g and °/s) and sensor_msgs/CameraInfo (to a
  * {@link CameraCalibration}). One topic per kind is used: the one the format option names, else the
  * first topic of the type that delivers a message; messages of the same types on other topics are
@@ -198,10 +198,15 @@ final class RosTopics {
         long w = m.u32("width");
         setSize(w, h);
         m.u64("seq");
-        m.u64("time_base");
+        long timeBase = m.u64("time_base");
         String encoding = m.string("encoding");
-        m.u8("is_bigendian");
+        boolean bigEndian = m.u8("is_bigendian") != 0;
         int n = m.length(1, "events[]");
+        if (encoding.equals("mono")) {
+            mono(m.buffer(), m.position(), n, timeBase, bigEndian, out.events());
+            m.position(m.position() + n);
+            return;
+        }
         if (!encoding.equals("evt3")) {
             dropped.increment("event_packet_encoding_" + encoding);
             return;
@@ -214,6 +219,42 @@ final class RosTopics {
         evt3.flushCounts(dropped);
         adjusted.add("time_clamped", evt3.clamped() - clampedBefore);
         if (ev.size() > before) lastEventT = ev.t(ev.size() - 1);
+    }
+
+    /**
+     * The {@code mono} encoding of event_camera_msgs (libcaer_driver's): one 64-bit word per event in
+     * the message's byte order, bits 0–31 the time after {@code time_base} in ns, 32–47 x, 48–62 y,
+     * bit 63 the polarity; times in ns, here µs. A word cut off at the end of the data is counted
+     * ({@code mono_partial_word}), as are events outside the sensor; a time before the last event's
+     * is clamped like every other message's.
+     */
+    private void mono(ByteBuffer b, int p, int n, long timeBaseNs, boolean bigEndian, EventPacket ev) {
+        ByteBuffer words = b.duplicate().order(bigEndian ? java.nio.ByteOrder.BIG_ENDIAN : java.nio.ByteOrder.LITTLE_ENDIAN);
+        int count = n / 8;
+        if (n % 8 != 0) dropped.increment("mono_partial_word");
+        ev.ensureCapacity(ev.size() + count);
+        long[] ts = ev.timestamps();
+        short[] xs = ev.xs();
+        short[] ys = ev.ys();
+        byte[] ps = ev.polarities();
+        int k = ev.size();
+        long last = lastEventT;
+        long clamped = 0, outside = 0;
+        for (int i = 0; i < count; i++, p += 8) {
+            long w = words.getLong(p);
+            int x = (int) (w >>> 32) & 0xFFFF;
+            int y = (int) (w >>> 48) & 0x7FFF;
+            long t = Math.floorDiv(timeBaseNs + (w & 0xFFFFFFFFL), 1000L);
+            if (x >= width || y >= height) { outside++; continue; }
+            if (t < last) { t = last; clamped++; }
+            last = t;
+            ts[k] = t; xs[k] = (short) x; ys[k] = (short) y; ps[k] = (byte) (w >>> 63);
+            k++;
+        }
+        ev.setSize(k);
+        lastEventT = last;
+        adjusted.add("time_clamped", clamped);
+        dropped.add("outside_sensor", outside);
     }
 
     private static final String[] IMAGE_ENCODINGS = {"mono8", "8uc1", "rgb8", "bgr8"};
