@@ -63,17 +63,6 @@ public final class SegmentSnapshot implements Result {
         }
     }
 
-    /** Three decimals without String.format (locale-free and cheap: this runs for every row). */
-    static void appendFixed3(double v, StringBuilder out) {
-        long milli = Math.round(v * 1000);
-        if (milli < 0) {
-            out.append('-');
-            milli = -milli;
-        }
-        out.append(milli / 1000).append('.');
-        long frac = milli % 1000;
-        if (frac < 100) out.append('0');
-        if (frac < 10) out.append('0');
-        out.append(frac);
-    }
+    /** Three decimals, see {@link ResultKind#appendFixed3}. */
+    static void appendFixed3(double v, StringBuilder out) { ResultKind.appendFixed3(v, out); }
 }

@@ -32,4 +32,18 @@ public record ResultKind<R extends Result>(String name, String fileName, String 
     public void appendRows(Result r, StringBuilder out) {
         rows.append(type.cast(r), out);
     }
+
+    /** Appends {@code v} with three decimals, without String.format (locale-free and cheap: this runs for every row). */
+    public static void appendFixed3(double v, StringBuilder out) {
+        long milli = Math.round(v * 1000);
+        if (milli < 0) {
+            out.append('-');
+            milli = -milli;
+        }
+        out.append(milli / 1000).append('.');
+        long frac = milli % 1000;
+        if (frac < 100) out.append('0');
+        if (frac < 10) out.append('0');
+        out.append(frac);
+    }
 }
