@@ -54,6 +54,7 @@ public final class ArucoDecoder {
         }
     }
 
+    private static final boolean DEBUG = Boolean.getBoolean("aruco.debug");
     /** Cell-boundary Gaussian, in cells. */
     private static final double SIGMA_CELLS = 0.15;
     /** Bins of the contrast maximisation, px. */
@@ -375,6 +376,7 @@ public final class ArucoDecoder {
         // extent along the edges: coverage of the edges' events along b
         double[] ext = extent(vn, vt, fOn, fOff, halfB);
         if (ext == null) return;
+        if (DEBUG) System.err.printf("vn %.1f vt %.1f ext %.2f %.2f len %.2f on %.2f off %.2f%n", vn * 1e6, vt * 1e6, ext[0], ext[1], ext[1] - ext[0], fOn[0], fOff[0]);
         double bLo = ext[0];
         double bHi = ext[1];
         double[] qa = {fOn[0] + fOn[1] * bLo, fOff[0] + fOff[1] * bLo, fOff[0] + fOff[1] * bHi, fOn[0] + fOn[1] * bHi};
@@ -635,14 +637,22 @@ public final class ArucoDecoder {
         int hi = best;
         while (lo - 1 >= 0 && (hist[lo - 1] > 0.1 * med || (lo - 2 >= 0 && hist[lo - 2] > 0.5 * med))) lo--;
         while (hi + 1 < nb && (hist[hi + 1] > 0.1 * med || (hi + 2 < nb && hist[hi + 2] > 0.5 * med))) hi++;
+        // the edges' density per px: the median of 4-px windows inside the run (1-px bins alone can
+        // split a pixel row between two bins, the window cannot)
+        int nw = 0;
+        for (int i = lo; i + 4 <= hi + 1; i++) {
+            sorted[nw++] = hist[i] + hist[i + 1] + hist[i + 2] + hist[i + 3];
+        }
+        if (nw < 4) return null;
+        Arrays.sort(sorted, 0, nw);
+        double density = sorted[nw / 2] / 4.0;
         double len = 0;
         double mom = 0;
         for (int i = lo; i <= hi; i++) {
-            double c = Math.min(1.0, hist[i] / med);
+            double c = Math.min(hist[i], 2 * density) / density;
             len += c;
             mom += c * (i - halfB);
         }
-        if (len < 4) return null;
         double mid = mom / len;
         return new double[]{mid - 0.5 * len, mid + 0.5 * len};
     }
