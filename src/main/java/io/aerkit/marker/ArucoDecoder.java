@@ -55,6 +55,8 @@ public final class ArucoDecoder {
     }
 
     private static final boolean DEBUG = Boolean.getBoolean("aruco.debug");
+    /** The smallest cell read, px. */
+    private static final double MIN_CELL_PX = 2.5;
     /** Cell-boundary Gaussian, in cells. */
     private static final double SIGMA_CELLS = 0.15;
     /** Bins of the contrast maximisation, px. */
@@ -73,7 +75,7 @@ public final class ArucoDecoder {
     private int touchedCount;
     private Mat mat;
     private LineSegmentDetector lsd;
-    private final Mat lines = new Mat();
+    private Mat lines;
 
     // segments of the current packet: x1, y1, x2, y2
     private float[] segOn = new float[0];
@@ -93,6 +95,7 @@ public final class ArucoDecoder {
     private int[] hist2 = new int[256];
 
     private int lastCandidates;
+    private double lastCost;
 
     public ArucoDecoder(int width, int height) {
         this.w = width;
@@ -112,6 +115,7 @@ public final class ArucoDecoder {
         OpenCvNative.load();
         mat = new Mat(h, w, CvType.CV_8UC1);
         lsd = Imgproc.createLineSegmentDetector();
+        lines = new Mat();
     }
 
     /** Candidates (quads read out) of the last {@link #decode} call. */
@@ -379,6 +383,11 @@ public final class ArucoDecoder {
         if (DEBUG) System.err.printf("vn %.1f vt %.1f ext %.2f %.2f len %.2f on %.2f off %.2f%n", vn * 1e6, vt * 1e6, ext[0], ext[1], ext[1] - ext[0], fOn[0], fOff[0]);
         double bLo = ext[0];
         double bHi = ext[1];
+        // a square marker seen from the front or at a moderate slant: sides within a factor 2
+        double sideA = 0.5 * ((fOff[0] - fOn[0]) * 2 + (fOff[1] - fOn[1]) * (bLo + bHi));
+        double sideB = bHi - bLo;
+        if (sideA < 0.5 * sideB || sideB < 0.5 * sideA) return;
+        double minSide = Math.min(sideA, sideB);
         double[] qa = {fOn[0] + fOn[1] * bLo, fOff[0] + fOff[1] * bLo, fOff[0] + fOff[1] * bHi, fOn[0] + fOn[1] * bHi};
         double[] qb = {bLo, bLo, bHi, bHi};
         double[] quad = new double[8];
@@ -421,6 +430,7 @@ public final class ArucoDecoder {
             int m = d.markerSize();
             if (tried[m]) continue;
             tried[m] = true;
+            if (minSide < MIN_CELL_PX * (m + 2)) continue; // cells too small to read
             boolean rowsFirst = Math.abs(du) >= Math.abs(dw);
             for (int pass = 0; pass < 2; pass++) {
                 boolean rows = rowsFirst == (pass == 0);
@@ -452,6 +462,7 @@ public final class ArucoDecoder {
                 c[2 * i + 1] = quad[2 * k + 1];
             }
             out.add(new MarkerDetections.Marker(d.name(), id, c));
+            if (DEBUG) System.err.printf("decoded %s #%d cost %.3f%n", d.name(), id, lastCost);
             return true;
         }
         return false;
@@ -732,7 +743,8 @@ public final class ArucoDecoder {
                 if (c > 0) b = from[c * 2 + b];
             }
         }
-        if (total / (s * (s + 1) * amp * amp) > maxCost) return null;
+        lastCost = total / (s * (s + 1) * amp * amp);
+        if (lastCost > maxCost) return null;
         return cells;
     }
 

@@ -19,7 +19,8 @@ import java.util.List;
  * of {@code packetUs} of event time ({@code [k·packetUs, (k+1)·packetUs)}); every packet from the
  * first event's on gets a row of packets.csv ({@link MarkerPackets}), its detections rows of
  * markers.csv ({@link MarkerDetections}), and, with a camera calibration and {@code markerLengthM},
- * their poses ({@link MarkerPoses}). The last, partial packet is decoded at {@link #finish}.
+ * their poses ({@link MarkerPoses}). The last, partial packet is decoded at {@link #finish}, its end
+ * the stream's last event time.
  * Events outside the sensor are passed but not analysed, counted as "outside_sensor".
  */
 public final class ArucoFilter extends AbstractEventFilter {
@@ -36,7 +37,7 @@ public final class ArucoFilter extends AbstractEventFilter {
             "refinement: a pixel of the timestamp image stays when this many 3×3 neighbours fired with its polarity");
     private final DoubleParam maxSpeed = params.doubleParam("maxSpeedPxPerS", 2000, 1, 100_000, "px/s",
             "fastest marker motion searched by the age correction");
-    private final DoubleParam maxFitCost = params.doubleParam("maxFitCost", 0.15, 0, 10, "",
+    private final DoubleParam maxFitCost = params.doubleParam("maxFitCost", 0.05, 0, 10, "",
             "largest mean squared misfit of the cell boundaries' responses to a binary marker (relative to the edge response)");
     private final DoubleParam markerLength = params.doubleParam("markerLengthM", 0, 0, 1000, "m",
             "side of the marker (black border included) for the pose; 0: no pose (needs a camera calibration too)");
@@ -123,8 +124,10 @@ public final class ArucoFilter extends AbstractEventFilter {
     @Override
     public void finish() {
         if (started && !buffer.isEmpty()) {
-            emit(packetStart, packetStart + packetUs.get());
-            packetStart += packetUs.get();
+            // the last packet is cut at the stream's last event (so no result lies after the input)
+            long end = buffer.lastTimestamp();
+            emit(packetStart, end);
+            packetStart = end;
         }
     }
 
