@@ -33,8 +33,10 @@ public final class MarkersCsv {
                 throw new IllegalArgumentException(file + ": line 1: expected the header '" + header + "', found '" + (h == null ? "" : h) + "'");
             }
             String line;
-            while ((line = r.readLine()) != null) {
+            while (true) {
                 no++;
+                line = r.readLine();
+                if (line == null) break;
                 if (line.isBlank()) continue;
                 String[] f = line.split(",", -1);
                 if (f.length != fields) throw new IllegalArgumentException(file + ": line " + no + ": expected " + fields + " fields, found " + f.length);
@@ -45,7 +47,7 @@ public final class MarkersCsv {
                 }
             }
         } catch (CharacterCodingException e) {
-            throw new IllegalArgumentException(file + ": line " + (no + 1) + ": not UTF-8 text");
+            throw new IllegalArgumentException(file + ": line " + no + ": not UTF-8 text");
         }
     }
 
