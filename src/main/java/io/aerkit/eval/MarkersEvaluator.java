@@ -45,7 +45,7 @@ public final class MarkersEvaluator {
         long t1 = p.endUs();
         double mid = 0.5 * (t0 + t1);
         boolean visible = truth.fullyVisibleAt(t0) && truth.fullyVisibleAt(mid) && truth.fullyVisibleAt(t1);
-        boolean contiguous = t0 == lastEndUs;
+        boolean contiguous = lastEndUs != Long.MIN_VALUE && visibleBetween(truth, lastEndUs, t0);
         lastEndUs = t1;
         if (visible && !(inPass && contiguous)) closeAndOpenPass();
         if (!visible && inPass) closePass();
@@ -77,6 +77,12 @@ public final class MarkersEvaluator {
                 passHit = true;
             }
         }
+    }
+
+    /** True when the marker stays fully visible from {@code a} to {@code b} (checked every 500 µs), so one pass goes on across a gap between packets (frames). */
+    private static boolean visibleBetween(MarkerTruth truth, long a, long b) {
+        for (long t = a; t < b; t += 500) if (!truth.fullyVisibleAt(t)) return false;
+        return truth.fullyVisibleAt(b);
     }
 
     private void closeAndOpenPass() {

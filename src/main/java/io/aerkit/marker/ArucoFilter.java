@@ -6,7 +6,6 @@ import io.aerkit.pipeline.AbstractEventFilter;
 import io.aerkit.pipeline.Parameter.DoubleParam;
 import io.aerkit.pipeline.Parameter.IntParam;
 import io.aerkit.pipeline.Parameter.LongParam;
-import io.aerkit.pipeline.Parameter.StringParam;
 import io.aerkit.pipeline.StateReader;
 import io.aerkit.pipeline.StateWriter;
 
@@ -24,12 +23,7 @@ import java.util.List;
  * Events outside the sensor are passed but not analysed, counted as "outside_sensor".
  */
 public final class ArucoFilter extends AbstractEventFilter {
-    private final StringParam dictionary = params.stringParam("dictionary", "DICT_ARUCO_MIP_36h12",
-            "OpenCV dictionary name, or a comma-separated list (DICT_4X4_50, DICT_ARUCO_ORIGINAL, DICT_APRILTAG_36h11 …)");
-    private final IntParam maxBitErrors = params.intParam("maxBitErrors", 0, 0, 32, "bits",
-            "bit errors tolerated by the dictionary look-up (0: exact match)");
-    private final DoubleParam borderRate = params.doubleParam("maxErroneousBorderRate", MarkerBorder.DEFAULT_MAX_ERRONEOUS_RATE, 0, 1, "",
-            "white border cells tolerated, as a fraction of the data cells (OpenCV's maxErroneousBitsInBorderRate)");
+    private final MarkerParameters common = new MarkerParameters(params);
     private final LongParam packetUs = params.longParam("packetUs", 10_000, 100, 10_000_000, "µs", "event time of one packet");
     private final DoubleParam minSegmentPx = params.doubleParam("minSegmentPx", 10, 1, 10_000, "px",
             "LSD segments shorter than this are dropped");
@@ -39,11 +33,7 @@ public final class ArucoFilter extends AbstractEventFilter {
             "fastest marker motion searched by the age correction");
     private final DoubleParam maxFitCost = params.doubleParam("maxFitCost", 0.05, 0, 10, "",
             "largest mean squared misfit of the cell boundaries' responses to a binary marker (relative to the edge response)");
-    private final DoubleParam markerLength = params.doubleParam("markerLengthM", 0, 0, 1000, "m",
-            "side of the marker (black border included) for the pose; 0: no pose (needs a camera calibration too)");
-
     private ArucoDecoder decoder;
-    private MarkerPose pose;
     private final EventPacket buffer = new EventPacket(1 << 14);
     private boolean started;
     private long packetStart;
@@ -53,9 +43,7 @@ public final class ArucoFilter extends AbstractEventFilter {
 
     public ArucoFilter() {
         super("aruco", "Square binary markers (ArUco, AprilTag) decoded from events alone (Sarmadi 2021); passes events");
-        results.declare(MarkerDetections.KIND);
-        results.declare(MarkerPackets.KIND);
-        results.declare(MarkerPoses.KIND);
+        MarkerParameters.declare(results);
     }
 
     /** A marker passing the sensor, so the conformance suite compares real results. */
@@ -65,7 +53,6 @@ public final class ArucoFilter extends AbstractEventFilter {
     @Override
     protected void onInitialize(SensorGeometry g) {
         decoder = new ArucoDecoder(g.width(), g.height());
-        pose = null;
         reset();
     }
 
@@ -77,10 +64,10 @@ public final class ArucoFilter extends AbstractEventFilter {
     }
 
     private ArucoDecoder.Config config() {
-        String key = dictionary.get() + "|" + maxBitErrors.get() + "|" + borderRate.get() + "|" + minSegmentPx.get() + "|"
+        String key = common.dictionary.get() + "|" + common.maxBitErrors.get() + "|" + common.borderRate.get() + "|" + minSegmentPx.get() + "|"
                 + minNeighbours.get() + "|" + maxSpeed.get() + "|" + maxFitCost.get();
         if (!key.equals(configKey)) {
-            config = new ArucoDecoder.Config(MarkerDictionary.parseList(dictionary.get()), maxBitErrors.get(), borderRate.get(),
+            config = new ArucoDecoder.Config(common.dictionaries(), common.maxBitErrors.get(), common.borderRate.get(),
                     minSegmentPx.get(), minNeighbours.get(), maxSpeed.get(), maxFitCost.get());
             configKey = key;
         }
@@ -137,14 +124,7 @@ public final class ArucoFilter extends AbstractEventFilter {
         decoder.decode(buffer.timestamps(), buffer.xs(), buffer.ys(), buffer.polarities(), buffer.offset(), buffer.offset() + n,
                 t0, t1, config(), found);
         buffer.clear();
-        results.publish(MarkerPackets.KIND, new MarkerPackets(t0, t1, n, decoder.lastCandidates(), found.size()));
-        if (found.isEmpty()) return;
-        results.publish(MarkerDetections.KIND, new MarkerDetections(t1, found));
-        double len = markerLength.get();
-        if (len > 0 && calibration().isPresent() && results.hasListeners(MarkerPoses.KIND)) {
-            if (pose == null) pose = new MarkerPose(calibration().get());
-            results.publish(MarkerPoses.KIND, new MarkerPoses(t1, pose.estimate(found, len)));
-        }
+        common.publish(results, calibration(), t0, t1, n, decoder.lastCandidates(), found);
     }
 
     @Override
