@@ -54,6 +54,12 @@ final class BenchCommand implements Runnable {
             String best = r.containsKey("best_mev_per_s") ? String.format(Locale.ROOT, " (best run %.2f)", (Double) r.get("best_mev_per_s")) : "";
             o.printf(Locale.ROOT, "%s: %,d events in %.4f s (median of %s runs%s) = %.2f M events/s%s%n", what,
                     (Long) r.get("events"), (Double) r.get("seconds"), r.get("runs"), warm, (Double) r.get("mev_per_s"), best);
+            for (Map.Entry<String, Object> e : r.entrySet()) {
+                if (!e.getKey().startsWith("ms_per_")) continue;
+                String kind = e.getKey().substring(7);
+                o.printf(Locale.ROOT, "  %.3f ms per %s result, %.3f ms of the thread's CPU time (%s per run)%n", (Double) e.getValue(), kind,
+                        (Double) r.get("cpu_ms_per_" + kind), r.get(kind + "_per_run"));
+            }
         }
     }
 
@@ -113,10 +119,23 @@ final class BenchCommand implements Runnable {
             for (int i = 0; i < all.size(); i += packetEvents) packets.add(all.slice(i, Math.min(all.size(), i + packetEvents)));
             int loops = (int) Math.max(1, (minEvents + all.size() - 1) / all.size());
             chain.initialize(g, calib);
+            // results per run by kind, so a filter that cuts the stream into packets (aruco) reports time per packet
+            Map<String, long[]> resultCounts = new LinkedHashMap<>();
+            for (io.aerkit.pipeline.ResultKind<?> k : filter.results().kinds()) resultCounts.put(k.name(), new long[1]);
+            Map<Class<?>, long[]> byType = new java.util.HashMap<>();
+            for (io.aerkit.pipeline.ResultKind<?> k : filter.results().kinds()) byType.put(k.type(), resultCounts.get(k.name()));
+            filter.results().subscribeAll(res -> {
+                long[] c = byType.get(res.getClass());
+                if (c != null) c[0]++;
+            });
             long sink = 0;
             double[] secs = new double[runs];
+            double[] cpu = new double[runs];
+            java.lang.management.ThreadMXBean mx = java.lang.management.ManagementFactory.getThreadMXBean();
             for (int rep = -warmup; rep < runs; rep++) {
                 filter.reset();
+                for (long[] c : resultCounts.values()) c[0] = 0;
+                long c0 = mx.getCurrentThreadCpuTime();
                 long t0 = System.nanoTime();
                 for (int l = 0; l < loops; l++) {
                     for (EventPacket p : packets) sink += filter.filterPacket(p).size();
@@ -124,9 +143,14 @@ final class BenchCommand implements Runnable {
                     if (l + 1 < loops) filter.reset();
                 }
                 double s = (System.nanoTime() - t0) / 1e9;
-                if (rep >= 0) secs[rep] = s;
+                double cs = (mx.getCurrentThreadCpuTime() - c0) / 1e9;
+                if (rep >= 0) {
+                    secs[rep] = s;
+                    cpu[rep] = cs;
+                }
             }
             double med = median(secs);
+            double medCpu = median(cpu);
             long events = (long) all.size() * loops;
             Map<String, Object> r = new LinkedHashMap<>();
             r.put("filter", name);
@@ -136,6 +160,13 @@ final class BenchCommand implements Runnable {
             r.put("mev_per_s", events / med / 1e6);
             r.put("runs", runs);
             r.put("passed_fraction", (double) sink / ((double) events * (runs + warmup)));
+            r.put("thread_cpu_seconds", medCpu);
+            for (Map.Entry<String, long[]> e : resultCounts.entrySet()) {
+                if (e.getValue()[0] == 0) continue;
+                r.put(e.getKey() + "_per_run", e.getValue()[0]);
+                r.put("ms_per_" + e.getKey(), med * 1000 / e.getValue()[0]);
+                r.put("cpu_ms_per_" + e.getKey(), medCpu * 1000 / e.getValue()[0]);
+            }
             report(spec.commandLine().getOut(), json, r, "filter " + name);
             return 0;
         }

@@ -55,6 +55,7 @@ public final class ArucoDecoder {
     }
 
     private static final boolean DEBUG = Boolean.getBoolean("aruco.debug");
+    private static final double COS_MAX_ANGLE = Math.cos(Math.toRadians(12));
     /** The smallest cell read, px. */
     private static final double MIN_CELL_PX = 2.5;
     /** Cell-boundary Gaussian, in cells. */
@@ -92,6 +93,10 @@ public final class ArucoDecoder {
     private float[] lw = new float[1024];
     private int ln;
     private int[] hist = new int[256];
+    // the compact events of one speed search: position − lo, time, polarity offset
+    private float[] sq = new float[0];
+    private float[] st = new float[0];
+    private int[] sp = new int[0];
     private int[] hist2 = new int[256];
 
     private int lastCandidates;
@@ -147,10 +152,21 @@ public final class ArucoDecoder {
         nOff = segments(tsOff, cfg, false);
         double tm = 0.5 * (t0Us + t1Us);
         double maxSpeed = cfg.maxSpeedPxPerS() * 1e-6;
+        // the plausible pairs, longest first: the outer edges are a marker's longest, so the marker is
+        // decoded first and the pairs of its inner cell boundaries are skipped as inside it
+        int np = 0;
+        long[] order = new long[nOn * nOff];
         for (int a = 0; a < nOn; a++) {
             for (int b = 0; b < nOff; b++) {
-                pairAndDecode(a, b, t, xs, ys, ps, from, to, tm, span, maxSpeed, cfg, out);
+                double len = pairAndDecode(a, b, true, t, xs, ys, ps, from, to, tm, span, maxSpeed, cfg, out);
+                if (len > 0) order[np++] = ((long) Math.round(len * 1000) << 32) | ((long) a << 16) | b;
             }
+        }
+        Arrays.sort(order, 0, np);
+        for (int k = np - 1; k >= 0; k--) {
+            int a = (int) (order[k] >>> 16) & 0xFFFF;
+            int b = (int) order[k] & 0xFFFF;
+            pairAndDecode(a, b, false, t, xs, ys, ps, from, to, tm, span, maxSpeed, cfg, out);
         }
     }
 
@@ -288,7 +304,8 @@ public final class ArucoDecoder {
         return kept;
     }
 
-    private void pairAndDecode(int a, int b, long[] t, short[] xs, short[] ys, byte[] ps, int from, int to,
+    /** With {@code test}: the pair's total length when it is a plausible candidate, else −1; otherwise decodes it. */
+    private double pairAndDecode(int a, int b, boolean test, long[] t, short[] xs, short[] ys, byte[] ps, int from, int to,
                                double tm, double span, double maxSpeed, Config cfg, List<MarkerDetections.Marker> out) {
         double ax1 = segOn[4 * a];
         double ay1 = segOn[4 * a + 1];
@@ -300,13 +317,13 @@ public final class ArucoDecoder {
         double by2 = segOff[4 * b + 3];
         double la0 = Math.hypot(ax2 - ax1, ay2 - ay1);
         double lb0 = Math.hypot(bx2 - bx1, by2 - by1);
-        if (Math.min(la0, lb0) < 0.6 * Math.max(la0, lb0)) return;
+        if (Math.min(la0, lb0) < 0.6 * Math.max(la0, lb0)) return -1;
         double tax = (ax2 - ax1) / la0;
         double tay = (ay2 - ay1) / la0;
         double tbx = (bx2 - bx1) / lb0;
         double tby = (by2 - by1) / lb0;
         double dot = tax * tbx + tay * tby;
-        if (Math.abs(dot) < Math.cos(Math.toRadians(12))) return;
+        if (Math.abs(dot) < COS_MAX_ANGLE) return -1;
         if (dot < 0) { tbx = -tbx; tby = -tby; }
         double tx = tax + tbx;
         double ty = tay + tby;
@@ -323,14 +340,16 @@ public final class ArucoDecoder {
         if (sep < 0) { nx = -nx; ny = -ny; sep = -sep; }
         double along = (mbx - max) * tx + (mby - may) * ty;
         double s0 = Math.max(la0, lb0);
-        if (sep < 0.5 * s0 || sep > 1.6 * s0 || Math.abs(along) > 0.35 * s0) return;
+        if (sep < 0.5 * s0 || sep > 1.6 * s0 || Math.abs(along) > 0.35 * s0) return -1;
+        if (test) return la0 + lb0;
         double cx = 0.5 * (max + mbx);
         double cy = 0.5 * (may + mby);
         for (MarkerDetections.Marker m : out) {
-            if (Math.hypot(m.centreX() - cx, m.centreY() - cy) < 0.3 * s0) return; // this marker is decoded already
+            if (Math.hypot(m.centreX() - cx, m.centreY() - cy) < 0.3 * s0) return 0; // this marker is decoded already
         }
         lastCandidates++;
         decodeCandidate(cx, cy, nx, ny, tx, ty, s0, sep, t, xs, ys, ps, from, to, tm, span, maxSpeed, cfg, out);
+        return 0;
     }
 
     private void decodeCandidate(double cx, double cy, double nx, double ny, double tx, double ty, double s0, double sep,
@@ -524,41 +543,78 @@ public final class ArucoDecoder {
         }
     }
 
-    /** The speed in [vMin, vMax] (px/µs) whose compensated projections are sharpest (sum of squared bins, both polarities). */
+    /**
+     * The speed in [vMin, vMax] (px/µs) whose compensated projections are sharpest (sum of squared
+     * bins, both polarities): the selected events are copied once into compact arrays, then a coarse
+     * scan and a fine one around its best.
+     */
     private double sharpest(boolean normal, double vMin, double vMax, double lo, int nbins, double bLimit,
                             double vnFixed, double aMin, double aMax) {
-        if (hist.length < nbins) {
-            hist = new int[nbins];
-            hist2 = new int[nbins];
+        int n = 0;
+        if (sq.length < ln) {
+            sq = new float[la.length];
+            st = new float[la.length];
+            sp = new int[la.length];
         }
+        for (int k = 0; k < ln; k++) {
+            double q;
+            if (normal) {
+                if (Math.abs(lb[k]) >= bLimit) continue;
+                q = la[k];
+            } else {
+                double a = la[k] - vnFixed * lt[k];
+                if (a < aMin || a > aMax) continue;
+                q = lb[k];
+            }
+            sq[n] = (float) (q - lo);
+            st[n] = lt[k];
+            sp[n] = lp[k] != 0 ? nbins : 0;
+            n++;
+        }
+        if (hist.length < 2 * nbins) {
+            hist = new int[2 * nbins];
+            hist2 = new int[2 * nbins];
+        }
+        // coarse: 24 steps; fine: 11 steps around the best (a coarser or subsampled search loses
+        // slow, noisy packets: measured 93.5 % → 77-87 % on DICT_5X5_100 vertical 200 px/s noisy)
         int steps = 24;
         double step = (vMax - vMin) / steps;
         double best = vMin;
         double bestScore = -1;
-        double zeroScore = -1;
         for (int s = 0; s <= steps; s++) {
             double v = vMin + s * step;
-            double sc = sharpness(normal, v, lo, nbins, bLimit, vnFixed, aMin, aMax);
+            double sc = sharpness(v, nbins, n, 1);
             if (sc > bestScore) { bestScore = sc; best = v; }
-            if (Math.abs(v) < 1e-12) zeroScore = sc;
         }
         double c = best;
         for (int s = -5; s <= 5; s++) {
             double v = c + s * step / 5;
-            if (v < vMin || v > vMax) continue;
-            double sc = sharpness(normal, v, lo, nbins, bLimit, vnFixed, aMin, aMax);
+            if (s == 0 || v < vMin || v > vMax) continue;
+            double sc = sharpness(v, nbins, n, 1);
             if (sc > bestScore) { bestScore = sc; best = v; }
         }
-        if (!normal && zeroScore >= 0 && bestScore < 1.05 * zeroScore) return 0; // no tangential structure
+        if (!normal && vMin < 0 && vMax > 0) {
+            double z = sharpness(0, nbins, n, 1);
+            if (bestScore < 1.05 * z) return 0; // no tangential structure
+        }
         return best;
     }
 
-    private double sharpness(boolean normal, double v, double lo, int nbins, double bLimit, double vnFixed,
-                             double aMin, double aMax) {
-        fillHist(normal, v, lo, nbins, bLimit, vnFixed, aMin, aMax, (byte) 1, hist);
-        fillHist(normal, v, lo, nbins, bLimit, vnFixed, aMin, aMax, (byte) 0, hist2);
+    /** Sum of squared bins of the compact events {@code [0, n)} (every {@code stride}-th) moved by speed {@code v}. */
+    private double sharpness(double v, int nbins, int n, int stride) {
+        int[] hi = hist;
+        Arrays.fill(hi, 0, 2 * nbins, 0);
+        float inv = (float) (1 / BIN);
+        float fv = (float) v;
+        float[] q = sq;
+        float[] tt = st;
+        int[] pp = sp;
+        for (int k = 0; k < n; k += stride) {
+            int i = (int) ((q[k] - fv * tt[k]) * inv);
+            if (i >= 0 && i < nbins) hi[pp[k] + i]++;
+        }
         double s = 0;
-        for (int i = 0; i < nbins; i++) s += (double) hist[i] * hist[i] + (double) hist2[i] * hist2[i];
+        for (int i = 0, e = 2 * nbins; i < e; i++) s += (double) hi[i] * hi[i];
         return s;
     }
 
