@@ -113,6 +113,12 @@ class DocsMatchTheCodeTest {
     }
 
     @Test
+    void arucoParameterTableIsTheFiltersDefaults() throws Exception {
+        String doc = read("docs/markers.md");
+        checkTable(builtInFilters().get("aruco"), table(doc, "### Parameters (`aruco`)"), "docs/markers.md ### Parameters (`aruco`)");
+    }
+
+    @Test
     void supportRegionsDefaultsInTheProseAreTheFilters() throws Exception {
         String doc = read("docs/elised.md");
         int h = doc.indexOf("### `support-regions`");
