@@ -22,7 +22,15 @@ final class MarkerRun {
     /** The simulator's noisy setting of issue 21: threshold spread σ 0.05, 2 Hz/pixel noise, 500 µs refractory period. */
     static final Map<String, String> NOISY = Map.of("thresholdSigma", "0.05", "noiseRateHz", "2", "refractoryUs", "500");
 
+    final List<MarkerPoses> poses = new ArrayList<>();
+
     static MarkerRun run(Map<String, String> sceneParams, Map<String, String> simParams, EventFilter f, long durationUs) {
+        return run(sceneParams, simParams, f, durationUs, null);
+    }
+
+    /** With a camera calibration ({@code null}: none) given to the filter. */
+    static MarkerRun run(Map<String, String> sceneParams, Map<String, String> simParams, EventFilter f, long durationUs,
+                         io.aerkit.camera.CameraCalibration calibration) {
         Scene scene = Scenes.create("marker");
         sceneParams.forEach(scene.parameters()::set);
         Simulator sim = new Simulator(scene);
@@ -30,8 +38,9 @@ final class MarkerRun {
         sim.parameters().set("imuRateHz", "0");
         simParams.forEach(sim.parameters()::set);
         sim.start(null, durationUs);
-        f.initialize(sim.geometry());
+        f.initialize(sim.geometry(), calibration);
         MarkerRun r = new MarkerRun();
+        f.results().subscribe(MarkerPoses.KIND, r.poses::add);
         f.results().subscribe(MarkerPackets.KIND, r.packets::add);
         f.results().subscribe(MarkerDetections.KIND, r.detections::add);
         Batch b = new Batch();
