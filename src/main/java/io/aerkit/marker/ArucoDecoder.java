@@ -184,6 +184,23 @@ public final class ArucoDecoder {
         touchedCount = 0;
     }
 
+    /** The refinement: pixel {@code i} fired and at least {@code minNb} of its 3×3 neighbours fired with the same polarity. */
+    private boolean kept(float[] ts, int i, int minNb) {
+        int x = i % w;
+        int y = i / w;
+        int nb = 0;
+        for (int dy = -1; dy <= 1; dy++) {
+            int yy = y + dy;
+            if (yy < 0 || yy >= h) continue;
+            for (int dx = -1; dx <= 1; dx++) {
+                int xx = x + dx;
+                if ((dx | dy) == 0 || xx < 0 || xx >= w) continue;
+                if (ts[yy * w + xx] != 0) nb++;
+            }
+        }
+        return nb >= minNb;
+    }
+
     /** Refinement, masked smoothing and LSD on one polarity's timestamp image; returns the segment count. */
     private int segments(float[] ts, Config cfg, boolean on) {
         int minNb = cfg.minNeighbours();
@@ -195,19 +212,9 @@ public final class ArucoDecoder {
         for (int k = 0; k < touchedCount; k++) {
             int i = touched[k];
             if (ts[i] == 0) continue;
+            if (!kept(ts, i, minNb)) continue;
             int x = i % w;
             int y = i / w;
-            int nb = 0;
-            for (int dy = -1; dy <= 1; dy++) {
-                int yy = y + dy;
-                if (yy < 0 || yy >= h) continue;
-                for (int dx = -1; dx <= 1; dx++) {
-                    int xx = x + dx;
-                    if ((dx | dy) == 0 || xx < 0 || xx >= w) continue;
-                    if (ts[yy * w + xx] != 0) nb++;
-                }
-            }
-            if (nb < minNb) continue;
             if (x < x0) x0 = x;
             if (x > x1) x1 = x;
             if (y < y0) y0 = y;
@@ -231,19 +238,7 @@ public final class ArucoDecoder {
         for (int k = 0; k < touchedCount; k++) {
             int i = touched[k];
             if (ts[i] == 0) continue;
-            int x = i % w;
-            int y = i / w;
-            int nb = 0;
-            for (int dy = -1; dy <= 1; dy++) {
-                int yy = y + dy;
-                if (yy < 0 || yy >= h) continue;
-                for (int dx = -1; dx <= 1; dx++) {
-                    int xx = x + dx;
-                    if ((dx | dy) == 0 || xx < 0 || xx >= w) continue;
-                    if (ts[yy * w + xx] != 0) nb++;
-                }
-            }
-            if (nb < minNb) continue;
+            if (!kept(ts, i, minNb)) continue;
             num[i] = ts[i];
             den[i] = 1;
         }

@@ -1,17 +1,10 @@
 package io.aerkit.cli;
 
-import io.aerkit.event.Batch;
-import io.aerkit.io.Formats;
-import io.aerkit.io.RecordingWriter;
-import io.aerkit.io.WriteOptions;
-import io.aerkit.sim.GroundTruthWriter;
 import io.aerkit.sim.Scene;
 import io.aerkit.sim.Scenes;
-import io.aerkit.sim.Simulator;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-import java.io.Writer;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
@@ -24,19 +17,9 @@ class EvalLinesCliTest {
     void runThenEvalLines(@TempDir Path dir) throws Exception {
         Scene scene = Scenes.create("rotating-bar");
         scene.parameters().set("speedDegPerS", "720");
-        Simulator sim = new Simulator(scene);
-        sim.parameters().set("frameRateHz", "0");
-        sim.parameters().set("imuRateHz", "0");
         Path rec = dir.resolve("bar.aedat4");
         Path truth = dir.resolve("bar.json");
-        sim.start(null, 60_000);
-        try (RecordingWriter w = Formats.forOutput(rec).openWriter(rec, WriteOptions.of(sim.geometry()))) {
-            Batch b = new Batch();
-            while (sim.next(b)) w.write(b);
-        }
-        try (Writer w = Files.newBufferedWriter(truth)) {
-            GroundTruthWriter.write(w, sim, 1000);
-        }
+        SimFiles.write(scene, 60_000, rec, truth);
         Path out = dir.resolve("out");
         CliTest.Out run = CliTest.cli("run", "--chain", "elised", "--input", rec.toString(), "--out", out.toString());
         assertEquals(0, run.code(), run.err());

@@ -1,17 +1,10 @@
 package io.aerkit.cli;
 
-import io.aerkit.event.Batch;
-import io.aerkit.io.Formats;
-import io.aerkit.io.RecordingWriter;
-import io.aerkit.io.WriteOptions;
-import io.aerkit.sim.GroundTruthWriter;
 import io.aerkit.sim.Scene;
 import io.aerkit.sim.Scenes;
-import io.aerkit.sim.Simulator;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-import java.io.Writer;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -31,19 +24,9 @@ class EvalMarkersCliTest {
         scene.parameters().set("dictionary", "DICT_6X6_250");
         scene.parameters().set("id", "17");
         scene.parameters().set("speedPxPerS", "1000");
-        Simulator sim = new Simulator(scene);
-        sim.parameters().set("frameRateHz", "0");
-        sim.parameters().set("imuRateHz", "0");
         Path rec = dir.resolve("m.aedat4");
         Path truth = dir.resolve("m.json");
-        sim.start(null, 160_000);
-        try (RecordingWriter w = Formats.forOutput(rec).openWriter(rec, WriteOptions.of(sim.geometry()))) {
-            Batch b = new Batch();
-            while (sim.next(b)) w.write(b);
-        }
-        try (Writer w = Files.newBufferedWriter(truth)) {
-            GroundTruthWriter.write(w, sim, 1000);
-        }
+        SimFiles.write(scene, 160_000, rec, truth);
         Path out = dir.resolve("out");
         CliTest.Out run = CliTest.cli("run", "--chain", "aruco", "--set", "aruco.dictionary=DICT_6X6_250", "--input", rec.toString(),
                 "--out", out.toString());
