@@ -28,7 +28,8 @@ final class MarkerParameters {
 
     MarkerParameters(Parameters params) {
         dictionary = params.stringParam("dictionary", "DICT_ARUCO_MIP_36h12",
-                "OpenCV dictionary name, or a comma-separated list (DICT_4X4_50, DICT_ARUCO_ORIGINAL, DICT_APRILTAG_36h11 …)");
+                "OpenCV dictionary name, or a comma-separated list (DICT_4X4_50, DICT_ARUCO_ORIGINAL, DICT_APRILTAG_36h11 …)")
+                .withExamples("DICT_4X4_50", "DICT_4X4_50,DICT_ARUCO_MIP_36h12");
         maxBitErrors = params.intParam("maxBitErrors", 0, 0, 32, "bits", "bit errors tolerated by the dictionary look-up (0: exact match)");
         borderRate = params.doubleParam("maxErroneousBorderRate", MarkerBorder.DEFAULT_MAX_ERRONEOUS_RATE, 0, 1, "",
                 "white border cells tolerated, as a fraction of the data cells (OpenCV's maxErroneousBitsInBorderRate)");

@@ -261,6 +261,7 @@ public abstract class Parameter {
     public static final class StringParam extends Parameter {
         private final String def;
         private volatile String value;
+        private volatile java.util.List<String> examples = java.util.List.of();
 
         public StringParam(String name, String def, String description) {
             super(name, "", description);
@@ -276,5 +277,14 @@ public abstract class Parameter {
         @Override public String rangeAsString() { return ""; }
         @Override public void reset() { set(def); }
         @Override public void setFromString(String text) { set(text); }
+
+        /**
+         * Declares other valid values (e.g. other dictionary names), so that tools that must pick a
+         * different value (the conformance suite's parameter checks) can; returns this parameter.
+         */
+        public StringParam withExamples(String... values) { examples = java.util.List.of(values); return this; }
+
+        /** The other valid values declared by {@link #withExamples}, possibly none. */
+        public java.util.List<String> examples() { return examples; }
     }
 }

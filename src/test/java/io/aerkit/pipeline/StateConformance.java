@@ -144,8 +144,11 @@ public final class StateConformance {
                     if (v >= q.min() && v <= q.max() && v != d) out.add(Double.toString(v));
                 }
             }
-            default -> org.junit.jupiter.api.Assumptions.abort(p.qualifiedName()
-                    + " is free text: the suite cannot choose another valid value");
+            default -> {
+                for (String v : ((Parameter.StringParam) p).examples()) if (!v.equals(cur)) out.add(v);
+                if (out.isEmpty()) org.junit.jupiter.api.Assumptions.abort(p.qualifiedName()
+                        + " is free text without examples: the suite cannot choose another valid value");
+            }
         }
         if (out.isEmpty()) throw new IllegalArgumentException(p.qualifiedName() + ": its range holds one value only");
         return new java.util.ArrayList<>(out);
