@@ -22,6 +22,8 @@ public class RecordingFormatException extends IOException {
     }
 
     private final transient Path file;
+    /** How the message names the source: the file's path, or a stream's address. */
+    private final String name;
     private final long offset;
     private final long line;
     private final Kind kind;
@@ -38,7 +40,12 @@ public class RecordingFormatException extends IOException {
 
     /** @param line 1-based line for text formats, else -1 (then the message names the byte offset, when known) */
     protected RecordingFormatException(Path file, long offset, long line, Kind kind, String problem, Throwable cause) {
-        super(file + (line >= 0 ? ": line " + line : offset >= 0 ? ": byte " + offset : "") + ": " + problem, cause);
+        this(file, String.valueOf(file), offset, line, kind, problem, cause);
+    }
+
+    private RecordingFormatException(Path file, String name, long offset, long line, Kind kind, String problem, Throwable cause) {
+        super(name + (line >= 0 ? ": line " + line : offset >= 0 ? ": byte " + offset : "") + ": " + problem, cause);
+        this.name = name;
         this.file = file;
         this.offset = offset;
         this.line = line;
@@ -63,8 +70,20 @@ public class RecordingFormatException extends IOException {
 
     /** The same error, known to be a file cut short at its offset. */
     public static RecordingFormatException truncated(RecordingFormatException e) {
-        return new RecordingFormatException(e.file, e.offset, e.line, Kind.TRUNCATED, e.problem, e.getCause());
+        return new RecordingFormatException(e.file, e.name, e.offset, e.line, Kind.TRUNCATED, e.problem, e.getCause());
     }
+
+    /**
+     * Bad content on a live stream ({@code tcp://HOST:PORT}, {@code unix:/path}): the message names
+     * the stream as given, the byte offset in what its current connection sent, and the problem.
+     * {@link #file()} is then the stream's name as a path (only for identification).
+     */
+    public static RecordingFormatException ofStream(String stream, long offset, Kind kind, String problem, Throwable cause) {
+        return new RecordingFormatException(Path.of(stream), stream, offset, -1, kind, problem, cause);
+    }
+
+    /** How the message names the source: a file's path, or a live stream's address. */
+    public String source() { return name; }
 
     /** An error of the given kind at a byte offset, with the exception that revealed it (may be null). */
     public static RecordingFormatException of(Path file, long offset, Kind kind, String problem, Throwable cause) {

@@ -86,32 +86,42 @@ final class Aedat4Header {
         }
         if (len > MAX_HEADER_BYTES) throw new RecordingFormatException(path, MAGIC.length, "impossible IOHeader length " + len);
         ByteBuffer hb = w.readAt(hdrStart, (int) len);
-        String xml;
         long dtp;
         try {
-            FbTable t = new FbTable().at(root(hb, 0, (int) len, "IOHE"), hb);
-            int code = t.getInt(IOH_COMPRESSION, 0);
-            h.compression = Compression.ofCode(code);
-            if (h.compression == null) throw new FbException(0, "unknown compression code " + code + " (0..4 are defined)");
-            dtp = t.getLong(IOH_DATA_TABLE_POSITION, -1);
-            xml = t.string(IOH_INFO_NODE, (int) len);
-            if (xml == null) throw new FbException(0, "IOHeader has no infoNode (stream declarations)");
+            dtp = h.parseIoHeader(hb, (int) len);
         } catch (FbException e) {
             throw new RecordingFormatException(path, hdrStart + e.at, "corrupt IOHeader: " + e.getMessage());
         } catch (IndexOutOfBoundsException | IllegalArgumentException e) {
             throw new RecordingFormatException(path, hdrStart, "corrupt IOHeader: an offset points outside its " + len + " bytes", e);
         }
-        try {
-            h.streams = StreamInfo.parse(xml);
-        } catch (IllegalArgumentException e) {
-            throw new RecordingFormatException(path, hdrStart, "corrupt IOHeader: " + e.getMessage(), e);
-        }
-        h.geometry = geometryOf(h.streams);
         h.firstPacket = hdrStart + len;
         h.tablePosition = dtp;
         h.packetsEnd = fileSize;
         if (dtp >= 0) h.readTable(path, w, fileSize);
         return h;
+    }
+
+    /**
+     * Parses the IOHeader FlatBuffer in {@code hb[0, len)} (as files and DV network streams carry it
+     * after its length): compression, streams and sensor; returns the data table position (-1 when
+     * none). Throws FbException for a broken FlatBuffer or an unusable infoNode (at 0), and
+     * IndexOutOfBoundsException or IllegalArgumentException for an offset outside it.
+     */
+    long parseIoHeader(ByteBuffer hb, int len) throws FbException {
+        FbTable t = new FbTable().at(root(hb, 0, len, "IOHE"), hb);
+        int code = t.getInt(IOH_COMPRESSION, 0);
+        compression = Compression.ofCode(code);
+        if (compression == null) throw new FbException(0, "unknown compression code " + code + " (0..4 are defined)");
+        long dtp = t.getLong(IOH_DATA_TABLE_POSITION, -1);
+        String xml = t.string(IOH_INFO_NODE, len);
+        if (xml == null) throw new FbException(0, "IOHeader has no infoNode (stream declarations)");
+        try {
+            streams = StreamInfo.parse(xml);
+        } catch (IllegalArgumentException e) {
+            throw new FbException(0, e.getMessage());
+        }
+        geometry = geometryOf(streams);
+        return dtp;
     }
 
     private void readTable(Path path, FileWindow w, long fileSize) throws IOException {

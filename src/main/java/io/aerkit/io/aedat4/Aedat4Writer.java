@@ -1,6 +1,5 @@
 package io.aerkit.io.aedat4;
 
-import com.google.flatbuffers.FlatBufferBuilder;
 import io.aerkit.event.Batch;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.Frame;
@@ -33,9 +32,8 @@ public final class Aedat4Writer implements RecordingWriter {
 
     private final FileChannel ch;
     private final Compression compression;
-    private final Codec codec;
+    private final PacketEncoder encoder;
     private final String infoNode;
-    private final FlatBufferBuilder fb = new FlatBufferBuilder(1 << 16);
     private final ByteBuffer stage = ByteBuffer.allocate(STAGE_BYTES).order(ByteOrder.LITTLE_ENDIAN);
     private final DataTable table = new DataTable();
     private final int headerLength;
@@ -44,7 +42,7 @@ public final class Aedat4Writer implements RecordingWriter {
 
     public Aedat4Writer(Path path, WriteOptions options) throws IOException {
         compression = Compression.parse(options.compression());
-        codec = new Codec(compression);
+        encoder = new PacketEncoder(compression);
         SensorGeometry g = options.geometry();
         String src = g.camera().isEmpty() ? "aerkit" : g.camera();
         infoNode = StreamInfo.write(List.of(
@@ -53,148 +51,30 @@ public final class Aedat4Writer implements RecordingWriter {
                 new StreamInfo(2, "IMUS", "imu", 0, 0, src),
                 new StreamInfo(3, "TRIG", "triggers", 0, 0, src)), compression.name());
         ch = FileChannel.open(path, StandardOpenOption.CREATE, StandardOpenOption.TRUNCATE_EXISTING, StandardOpenOption.WRITE);
-        ByteBuffer h = header(-1);
+        ByteBuffer h = PacketEncoder.ioHeader(compression, infoNode, -1);
         headerLength = h.remaining();
         put(ByteBuffer.wrap(MAGIC));
         putInts(headerLength);
         put(h);
     }
 
-    /** The IOHeader; built with forced defaults so that its size does not depend on the table position. */
-    private ByteBuffer header(long tablePosition) {
-        FlatBufferBuilder b = new FlatBufferBuilder(8192).forceDefaults(true);
-        int info = b.createString(infoNode);
-        b.startTable(3);
-        b.addLong(IOH_DATA_TABLE_POSITION, tablePosition, -1);
-        b.addOffset(IOH_INFO_NODE, info, 0);
-        b.addInt(IOH_COMPRESSION, compression.code(), 0);
-        b.finish(b.endTable(), "IOHE");
-        return b.dataBuffer();
-    }
-
     @Override
     public void write(Batch batch) throws IOException {
         if (closed) throw new IllegalStateException("writer is closed");
         EventPacket ev = batch.events();
-        for (int i = 0; i < ev.size(); i += EVENTS_PER_PACKET) writeEvents(ev, i, Math.min(ev.size(), i + EVENTS_PER_PACKET));
-        for (Frame f : batch.frames()) writeFrame(f);
-        if (!batch.imu().isEmpty()) writeImu(batch.imu());
-        if (!batch.triggers().isEmpty()) writeTriggers(batch.triggers());
-    }
-
-    private void writeEvents(EventPacket ev, int from, int to) throws IOException {
-        int n = to - from;
-        fb.clear();
-        ByteBuffer v = fb.createUnintializedVector(EVENT_BYTES, n, 8);
-        long[] t = ev.timestamps();
-        short[] x = ev.xs();
-        short[] y = ev.ys();
-        byte[] p = ev.polarities();
-        for (int i = 0, j = ev.offset() + from; i < n; i++, j++) {
-            int o = i * EVENT_BYTES;
-            v.putLong(o, t[j]);
-            v.putShort(o + 8, x[j]);
-            v.putShort(o + 10, y[j]);
-            v.putInt(o + 12, p[j] != 0 ? 1 : 0);
+        for (int i = 0; i < ev.size(); i += EVENTS_PER_PACKET) {
+            int to = Math.min(ev.size(), i + EVENTS_PER_PACKET);
+            packet(0, encoder.events(ev, i, to), to - i, ev.t(i), ev.t(to - 1));
         }
-        finishElements(fb.endVector(), "EVTS");
-        packet(0, n, ev.t(from), ev.t(to - 1));
+        for (Frame f : batch.frames()) packet(1, encoder.frame(f), 1, f.timestampUs(), f.timestampUs());
+        ImuPacket imu = batch.imu();
+        if (!imu.isEmpty()) packet(2, encoder.imu(imu), imu.size(), imu.t(0), imu.t(imu.size() - 1));
+        TriggerPacket tr = batch.triggers();
+        if (!tr.isEmpty()) packet(3, encoder.triggers(tr), tr.size(), tr.t(0), tr.t(tr.size() - 1));
     }
 
-    private void writeImu(ImuPacket imu) throws IOException {
-        int n = imu.size();
-        fb.clear();
-        int[] elems = new int[n];
-        for (int i = 0; i < n; i++) {
-            fb.startTable(IMU_FIELDS);
-            fb.addLong(IMU_T, imu.t(i), 0);
-            fb.addFloat(IMU_TEMP, imu.temperature(i), 0);
-            fb.addFloat(IMU_AX, imu.ax(i), 0);
-            fb.addFloat(IMU_AX + 1, imu.ay(i), 0);
-            fb.addFloat(IMU_AX + 2, imu.az(i), 0);
-            fb.addFloat(IMU_GX, imu.gx(i), 0);
-            fb.addFloat(IMU_GX + 1, imu.gy(i), 0);
-            fb.addFloat(IMU_GX + 2, imu.gz(i), 0);
-            fb.addFloat(IMU_MX, imu.mx(i), 0);
-            fb.addFloat(IMU_MX + 1, imu.my(i), 0);
-            fb.addFloat(IMU_MX + 2, imu.mz(i), 0);
-            elems[i] = fb.endTable();
-        }
-        finishElements(tableVector(elems), "IMUS");
-        packet(2, n, imu.t(0), imu.t(n - 1));
-    }
-
-    private void writeTriggers(TriggerPacket tr) throws IOException {
-        int n = tr.size();
-        fb.clear();
-        int[] elems = new int[n];
-        for (int i = 0; i < n; i++) {
-            fb.startTable(2);
-            fb.addLong(TRIG_T, tr.t(i), 0);
-            fb.addByte(TRIG_TYPE, (byte) tr.type(i), 0);
-            elems[i] = fb.endTable();
-        }
-        finishElements(tableVector(elems), "TRIG");
-        packet(3, n, tr.t(0), tr.t(n - 1));
-    }
-
-    private int tableVector(int[] elems) {
-        fb.startVector(4, elems.length, 4);
-        for (int i = elems.length - 1; i >= 0; i--) fb.addOffset(elems[i]);
-        return fb.endVector();
-    }
-
-    private void finishElements(int vector, String id) {
-        fb.startTable(1);
-        fb.addOffset(ELEMENTS, vector, 0);
-        fb.finishSizePrefixed(fb.endTable(), id);
-    }
-
-    private void writeFrame(Frame f) throws IOException {
-        fb.clear();
-        int pix;
-        int depth;
-        if (f.bitsPerSample() == 8) {
-            pix = fb.createByteVector(f.data8());
-            depth = 0;
-        } else {
-            short[] s = f.data16();
-            ByteBuffer v = fb.createUnintializedVector(1, s.length * 2, 8);
-            for (int i = 0; i < s.length; i++) v.putShort(2 * i, s[i]);
-            pix = fb.endVector();
-            depth = 2;
-        }
-        fb.startTable(FR_FIELDS);
-        fb.addLong(FR_T, f.timestampUs(), 0);
-        // aerkit's Frame keeps the exposure only: the frame readout span is written as the exposure's
-        fb.addLong(FR_T_START_FRAME, f.exposureStartUs(), 0);
-        fb.addLong(FR_T_END_FRAME, f.exposureEndUs(), 0);
-        fb.addLong(FR_T_START_EXP, f.exposureStartUs(), 0);
-        fb.addLong(FR_T_END_EXP, f.exposureEndUs(), 0);
-        fb.addLong(FR_EXPOSURE, f.exposureEndUs() - f.exposureStartUs(), 0);
-        fb.addOffset(FR_PIXELS, pix, 0);
-        fb.addShort(FR_SIZE_X, (short) f.width(), 0);
-        fb.addShort(FR_SIZE_Y, (short) f.height(), 0);
-        fb.addShort(FR_POS_X, (short) f.positionX(), 0);
-        fb.addShort(FR_POS_Y, (short) f.positionY(), 0);
-        fb.addByte(FR_FORMAT, (byte) (((f.channels() - 1) << 3) | depth), 0);
-        fb.finishSizePrefixed(fb.endTable(), "FRME");
-        packet(1, 1, f.timestampUs(), f.timestampUs());
-    }
-
-    /** Writes the FlatBuffer just finished in {@link #fb} as one packet of {@code streamId}. */
-    private void packet(int streamId, long elements, long tStart, long tEnd) throws IOException {
-        ByteBuffer data = fb.dataBuffer();
-        byte[] a = data.array();
-        int off = data.arrayOffset() + data.position();
-        int len = data.capacity() - data.position();
-        ByteBuffer payload;
-        if (compression == Compression.NONE) {
-            payload = ByteBuffer.wrap(a, off, len);
-        } else {
-            int n = codec.compress(a, off, len);
-            payload = ByteBuffer.wrap(codec.output().array(), 0, n);
-        }
+    /** Writes {@code payload} as one packet of {@code streamId}, listed in the data table. */
+    private void packet(int streamId, ByteBuffer payload, long elements, long tStart, long tEnd) throws IOException {
         int size = payload.remaining();
         putInts(streamId, size);
         table.add(pos, streamId, size, elements, tStart, tEnd);
@@ -230,22 +110,15 @@ public final class Aedat4Writer implements RecordingWriter {
         closed = true;
         try {
             long tablePos = pos;
-            ByteBuffer t = table.write(fb);
-            if (compression == Compression.NONE) {
-                put(t);
-            } else {
-                byte[] a = t.array();
-                int off = t.arrayOffset() + t.position();
-                int n = codec.compress(a, off, t.capacity() - t.position());
-                put(ByteBuffer.wrap(codec.output().array(), 0, n));
-            }
+            ByteBuffer t = table.write(encoder.builder());
+            put(encoder.compress(t.array(), t.arrayOffset() + t.position(), t.capacity() - t.position()));
             flush();
-            ByteBuffer h = header(tablePos);
+            ByteBuffer h = PacketEncoder.ioHeader(compression, infoNode, tablePos);
             if (h.remaining() != headerLength) throw new IllegalStateException("IOHeader changed size");
             int at = MAGIC.length + 4;
             while (h.hasRemaining()) at += ch.write(h, at);
         } finally {
-            codec.close();
+            encoder.close();
             ch.close();
         }
     }

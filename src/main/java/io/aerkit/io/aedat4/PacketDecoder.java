@@ -1,5 +1,6 @@
 package io.aerkit.io.aedat4;
 
+import io.aerkit.event.Batch;
 import io.aerkit.event.DropCounts;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.Frame;
@@ -75,6 +76,33 @@ final class PacketDecoder {
         lastImuT = Math.max(lastImuT, run.lastImuT);
         lastTriggerT = Math.max(lastTriggerT, run.lastTriggerT);
         lastFrameT = Math.max(lastFrameT, run.lastFrameT);
+    }
+
+    /**
+     * Decodes one complete packet body, {@code raw[0, size)}, of {@code kind} (0 events, 1 frame,
+     * 2 IMU, 3 triggers) into {@code into}: decompressed with {@code codec} into {@code unpacked}
+     * first unless the stream is uncompressed. Files and DV network streams both come here: their
+     * framing differs, their packets do not. Errors: the codec's, the FlatBuffer's, and
+     * IndexOutOfBounds/IllegalArgument exceptions for an offset outside the packet.
+     */
+    void packet(int kind, Codec codec, GrowableBytes raw, int size, GrowableBytes unpacked, Batch into) throws Codec.DecodeException, FbException {
+        ByteBuffer bb;
+        int len;
+        if (codec.compression == Compression.NONE) {
+            bb = raw.buffer();
+            len = size;
+        } else {
+            len = codec.decompress(raw.array(), 0, size, unpacked);
+            bb = unpacked.buffer();
+        }
+        // reads past the packet fail: the view ends where the packet does
+        bb.limit(len);
+        switch (kind) {
+            case 0 -> events(bb, 0, len, into.events());
+            case 1 -> frame(bb, 0, len, into.frames());
+            case 2 -> imu(bb, 0, len, into.imu());
+            default -> triggers(bb, 0, len, into.triggers());
+        }
     }
 
     /** Appends the events of an EVTS FlatBuffer at {@code [start, start+len)} of {@code bb}. */

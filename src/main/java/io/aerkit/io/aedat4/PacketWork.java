@@ -129,29 +129,11 @@ final class PacketWork implements AutoCloseable {
             CutPacket.decode(raw.buffer(), size, declared, decoder, into.events());
             return;
         }
-        ByteBuffer bb;
-        int len;
-        if (compression == Compression.NONE) {
-            bb = raw.buffer();
-            len = size;
-        } else {
-            try {
-                len = codec.decompress(raw.array(), 0, size, unpacked);
-            } catch (Codec.DecodeException e) {
-                throw new RecordingFormatException(path, at + 8 + e.at, "undecodable " + compression + " packet of "
-                        + size + " bytes at byte " + at + ": " + e.getMessage());
-            }
-            bb = unpacked.buffer();
-        }
-        // reads past the packet fail: the view ends where the packet does
-        bb.limit(len);
         try {
-            switch (kind) {
-                case 0 -> decoder.events(bb, 0, len, into.events());
-                case 1 -> decoder.frame(bb, 0, len, into.frames());
-                case 2 -> decoder.imu(bb, 0, len, into.imu());
-                default -> decoder.triggers(bb, 0, len, into.triggers());
-            }
+            decoder.packet(kind, codec, raw, size, unpacked, into);
+        } catch (Codec.DecodeException e) {
+            throw new RecordingFormatException(path, at + 8 + e.at, "undecodable " + compression + " packet of "
+                    + size + " bytes at byte " + at + ": " + e.getMessage());
         } catch (FbException e) {
             throw corrupt(at, e.at, e.getMessage(), null);
         } catch (IndexOutOfBoundsException | IllegalArgumentException e) {
