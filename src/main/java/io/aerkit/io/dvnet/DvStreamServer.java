@@ -1,0 +1,256 @@
+package io.aerkit.io.dvnet;
+
+import io.aerkit.event.Batch;
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.io.aedat4.Aedat4Stream;
+import io.aerkit.io.aedat4.Compression;
+
+import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.channels.ClosedChannelException;
+import java.nio.channels.ServerSocketChannel;
+import java.nio.channels.SocketChannel;
+import java.nio.file.Files;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.ArrayBlockingQueue;
+import java.util.concurrent.BlockingQueue;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicLong;
+
+/**
+ * Serves one stream (events, frames, IMU or triggers: one server per stream, as DV's "Net TCP
+ * Server") as a DV network stream that dv-processing's {@code NetworkReader} and DV read: each
+ * client gets the header, then the packets from the moment it connected. Several clients at once;
+ * each has a queue of {@value #CLIENT_QUEUE_PACKETS} packets and a sending thread, so a slow client
+ * never blocks the chain: packets that find its queue full are dropped for it alone and counted.
+ * {@link #send} encodes each packet once for all clients.
+ */
+public final class DvStreamServer implements AutoCloseable {
+    /** Packets queued per client before the chain's newer packets are dropped for it. */
+    static final int CLIENT_QUEUE_PACKETS = 256;
+
+    /** The kinds of stream a server serves, as typeIdentifier and the option's word. */
+    public enum Kind {
+        EVENTS("EVTS", "events"), FRAMES("FRME", "frames"), IMU("IMUS", "imu"), TRIGGERS("TRIG", "triggers");
+
+        final String type;
+        final String word;
+
+        Kind(String type, String word) {
+            this.type = type;
+            this.word = word;
+        }
+
+        public String word() { return word; }
+
+        public static Kind parse(String w) {
+            for (Kind k : values()) if (k.word.equals(w)) return k;
+            throw new IllegalArgumentException("unknown stream kind '" + w + "' (events, frames, imu or triggers)");
+        }
+    }
+
+    private final DvAddress address;
+    private final Kind kind;
+    private final ServerSocketChannel server;
+    private final byte[] header;
+    private final Aedat4Stream.Encoder encoder;
+    private final List<Client> clients = new CopyOnWriteArrayList<>();
+    private final List<Map<String, Object>> finished = new CopyOnWriteArrayList<>();
+    private final Thread acceptor;
+    private final AtomicLong packetsSent = new AtomicLong();
+    private volatile boolean closed;
+
+    /** One connected client: its queue, its sender thread, what it was sent and dropped. */
+    private final class Client implements Runnable {
+        final SocketChannel ch;
+        final String peer;
+        final BlockingQueue<byte[]> queue = new ArrayBlockingQueue<>(CLIENT_QUEUE_PACKETS);
+        final AtomicLong sent = new AtomicLong();
+        final AtomicLong droppedPackets = new AtomicLong();
+        final AtomicLong droppedEvents = new AtomicLong();
+        volatile boolean gone;
+        volatile String end = "connected";
+
+        Client(SocketChannel ch) throws IOException {
+            this.ch = ch;
+            String p;
+            try {
+                p = String.valueOf(ch.getRemoteAddress());
+            } catch (IOException e) {
+                p = "?";
+            }
+            peer = p;
+        }
+
+        void offer(byte[] packet, int events) {
+            if (gone) return;
+            if (!queue.offer(packet)) {
+                droppedPackets.incrementAndGet();
+                droppedEvents.addAndGet(events);
+            }
+        }
+
+        @Override
+        public void run() {
+            try {
+                write(ByteBuffer.wrap(header));
+                while (!closed || !queue.isEmpty()) {
+                    byte[] p = queue.poll(50, TimeUnit.MILLISECONDS);
+                    if (p == null) continue;
+                    write(ByteBuffer.wrap(p));
+                    sent.incrementAndGet();
+                }
+                end = "server closed";
+            } catch (IOException e) {
+                end = "client left (" + e.getMessage() + ")";
+            } catch (InterruptedException e) {
+                end = "server closed";
+            } finally {
+                gone = true;
+                try {
+                    ch.close();
+                } catch (IOException ignored) {
+                    // closing
+                }
+                clients.remove(this);
+                finished.add(report());
+            }
+        }
+
+        private void write(ByteBuffer b) throws IOException {
+            while (b.hasRemaining()) ch.write(b);
+        }
+
+        Map<String, Object> report() {
+            Map<String, Object> m = new LinkedHashMap<>();
+            m.put("peer", peer);
+            m.put("packets_sent", sent.get());
+            m.put("packets_dropped", droppedPackets.get());
+            m.put("events_dropped", droppedEvents.get());
+            m.put("status", end);
+            return m;
+        }
+    }
+
+    /** Listens on {@code address} (port 0: a free port, see {@link #address()}) for clients of a {@code kind} stream of sensor {@code g}. */
+    public DvStreamServer(DvAddress address, Kind kind, SensorGeometry g, Compression compression) throws IOException {
+        this.kind = kind;
+        if (address.isUnix() && Files.exists(address.socket())) {
+            throw new IOException("cannot listen on " + address + ": the file exists (remove it if it is a stale socket)");
+        }
+        server = address.bind();
+        this.address = address.isUnix() ? address : address.withPort(((java.net.InetSocketAddress) server.getLocalAddress()).getPort());
+        header = Aedat4Stream.serverHeader(kind.type, kind.word, g, compression);
+        encoder = new Aedat4Stream.Encoder(compression);
+        acceptor = new Thread(this::accept, "aerkit-stream-out " + this.address);
+        acceptor.setDaemon(true);
+        acceptor.start();
+    }
+
+    /** The address clients connect to (with the port given for port 0). */
+    public DvAddress address() { return address; }
+
+    public Kind kind() { return kind; }
+
+    /** Clients connected now. */
+    public int clientCount() { return clients.size(); }
+
+    private void accept() {
+        while (!closed) {
+            try {
+                SocketChannel ch = server.accept();
+                ch.configureBlocking(true);
+                if (!address.isUnix()) ch.socket().setTcpNoDelay(true);
+                Client c = new Client(ch);
+                clients.add(c);
+                Thread t = new Thread(c, "aerkit-stream-out client " + c.peer);
+                t.setDaemon(true);
+                t.start();
+            } catch (ClosedChannelException e) {
+                return;
+            } catch (IOException e) {
+                if (closed) return;
+            }
+        }
+    }
+
+    /**
+     * Sends what of {@code b} this server serves: for an events server, {@code passed} (the
+     * chain's output; may be null for none), else the batch's frames, IMU samples or triggers.
+     * Never blocks. Call from one thread.
+     */
+    public void send(Batch b, EventPacket passed) {
+        if (clients.isEmpty()) return;
+        if (kind == Kind.EVENTS) {
+            if (passed == null || passed.isEmpty()) return;
+            for (int i = 0; i < passed.size(); i += Aedat4Stream.EVENTS_PER_PACKET) {
+                int to = Math.min(passed.size(), i + Aedat4Stream.EVENTS_PER_PACKET);
+                int n = to - i;
+                encoder.events(passed.slice(i, to), p -> deliver(p, n));
+            }
+        } else {
+            encoder.packets(b, kind.type, p -> deliver(p, 0));
+        }
+    }
+
+    private void deliver(byte[] packet, int events) {
+        packetsSent.incrementAndGet();
+        for (Client c : clients) c.offer(packet, events);
+    }
+
+    /** Per client (connected now or gone): packets sent and dropped. */
+    public List<Map<String, Object>> clientReport() {
+        List<Map<String, Object>> l = new ArrayList<>(finished);
+        for (Client c : clients) l.add(c.report());
+        return l;
+    }
+
+    /** Packets handed to the clients' queues so far. */
+    public long packets() { return packetsSent.get(); }
+
+    /** Stops accepting; each client is sent what is queued for it (for at most {@code lingerMs}), then closed. */
+    public void close(long lingerMs) {
+        closed = true;
+        try {
+            server.close();
+        } catch (IOException ignored) {
+            // closing
+        }
+        long deadline = System.nanoTime() + lingerMs * 1_000_000;
+        while (!clients.isEmpty() && System.nanoTime() < deadline) {
+            try {
+                Thread.sleep(10);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                break;
+            }
+        }
+        for (Client c : clients) {
+            try {
+                c.ch.close();
+            } catch (IOException ignored) {
+                // closing
+            }
+        }
+        encoder.close();
+        if (address.isUnix()) {
+            try {
+                Files.deleteIfExists(address.socket());
+            } catch (IOException ignored) {
+                // the socket file stays
+            }
+        }
+    }
+
+    @Override
+    public void close() { close(2000); }
+
+    @Override
+    public String toString() { return String.format(Locale.ROOT, "%s (%s)", address, kind.word); }
+}
