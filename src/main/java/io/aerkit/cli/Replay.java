@@ -45,6 +45,28 @@ final class Replay {
 
     private Replay() { }
 
+    /** Hooks of a live run ({@code aerkit run --input tcp://...}); null for a file. */
+    interface LiveHooks {
+        /** The stream is open (its sensor known): open the --stream-out servers. */
+        void opened(RecordingReader reader) throws IOException;
+
+        /** Each output packet of the chain (valid only during the call). */
+        void passed(io.aerkit.event.EventPacket p);
+
+        /** After each batch went through the chain. */
+        void processed(Batch b, RecordingReader reader);
+
+        /** The summary's "live" member. */
+        Map<String, Object> summary(RecordingReader reader);
+
+        void close();
+    }
+
+    /** Opens what a replay reads. */
+    interface Opener {
+        RecordingReader open(ReadOptions options) throws IOException;
+    }
+
     static Map<String, Object> run(Path input, FilterChain chain, Path outDir, ReadOptions options) throws IOException {
         return run(input, chain, outDir, options, Extras.NONE, BatchRunner.fingerprint(input), n -> { }, null);
     }
@@ -55,6 +77,26 @@ final class Replay {
     static Map<String, Object> run(Path input, FilterChain chain, Path outDir, ReadOptions options, Extras extras,
                                    Map<String, Object> fingerprint, java.util.function.LongConsumer progress,
                                    io.aerkit.camera.CameraCalibration calibration) throws IOException {
+        return run(input.toString(), input, o -> Formats.open(input, o), chain, outDir, options, extras, fingerprint, progress, calibration, null);
+    }
+
+    /**
+     * The replay of what {@code opener} opens, named {@code name} in the summary ({@code input}:
+     * the file, or null for a live stream), with the hooks of a live run (or null).
+     */
+    static Map<String, Object> run(String name, Path input, Opener opener, FilterChain chain, Path outDir, ReadOptions options, Extras extras,
+                                   Map<String, Object> fingerprint, java.util.function.LongConsumer progress,
+                                   io.aerkit.camera.CameraCalibration calibration, LiveHooks live) throws IOException {
+        try {
+            return runOnce(name, input, opener, chain, outDir, options, extras, fingerprint, progress, calibration, live);
+        } finally {
+            if (live != null) live.close();
+        }
+    }
+
+    private static Map<String, Object> runOnce(String name, Path input, Opener opener, FilterChain chain, Path outDir, ReadOptions options, Extras extras,
+                                   Map<String, Object> fingerprint, java.util.function.LongConsumer progress,
+                                   io.aerkit.camera.CameraCalibration calibration, LiveHooks live) throws IOException {
         long t0 = System.nanoTime();
         long[] counts = new long[5]; // events, events out, frames, imu, triggers
         long[] tFirstLast = {Long.MAX_VALUE, Long.MIN_VALUE};
@@ -65,18 +107,19 @@ final class Replay {
         Map<String, Object> histograms = Map.of();
         RecordingFormatException stop = null;
         Map<String, Object> calibInfo = null;
-        try (RecordingReader reader = Formats.open(input, options)) {
+        try (RecordingReader reader = opener.open(options)) {
             SensorGeometry g = reader.geometry();
             io.aerkit.camera.CameraCalibration calib = calibration != null ? calibration : reader.calibration().orElse(null);
             chain.initialize(g, calib);
+            if (live != null) live.opened(reader);
             if (calib != null) calibInfo = CalibrationOption.describe(calib.withSizeOf(g));
-            Renders r = extras.renderAtSeconds().isEmpty() ? null : new Renders(chain, g, extras, outDir);
+            Renders r = extras.renderAtSeconds().isEmpty() ? null : new Renders(chain, g, extras, outDir, live);
             ResultPlots plots = extras.plots() ? new ResultPlots(chain) : null;
             Batch batch = new Batch();
             try (ResultFiles rf = new ResultFiles(chain, outDir)) {
                 try {
                     try {
-                        readAll(reader, batch, chain, r, counts, progress, tFirstLast);
+                        readAll(reader, batch, chain, r, counts, progress, tFirstLast, live);
                     } catch (RecordingFormatException e) {
                         if (!endsTheResult(e, counts[0])) throw e;
                         stop = e; // a recording cut short or without its index: what was read is the result
@@ -90,7 +133,7 @@ final class Replay {
             }
             if (r != null) renders.addAll(r.written);
             if (plots != null && !plots.isEmpty()) {
-                plotFiles = plots.write(outDir, input.getFileName().toString());
+                plotFiles = plots.write(outDir, input != null ? input.getFileName().toString() : name);
                 histograms = plots.data();
             }
             readerInfo.put("format", reader.format());
@@ -100,15 +143,17 @@ final class Replay {
             readerInfo.put("dropped", reader.dropped().asMap());
             if (!reader.adjusted().asMap().isEmpty()) readerInfo.put("adjusted", reader.adjusted().asMap());
             if (calibInfo != null) readerInfo.put("calibration", calibInfo);
+            if (live != null) readerInfo.put("live", live.summary(reader));
         }
         double wall = (System.nanoTime() - t0) / 1e9;
 
         Map<String, Object> s = new LinkedHashMap<>();
-        s.put("input", input.toString());
+        s.put("input", name);
         s.put("status", stop != null && stop.kind() == RecordingFormatException.Kind.TRUNCATED ? "truncated" : "ok");
         if (stop != null && stop.kind() == RecordingFormatException.Kind.TRUNCATED) {
             Map<String, Object> t = new LinkedHashMap<>();
-            if (!stop.file().equals(input)) t.put("file", stop.file().toString());
+            if (input == null) t.put("stream", stop.source());
+            else if (!stop.file().equals(input)) t.put("file", stop.file().toString());
             t.put("offset", stop.offset());
             if (stop.line() >= 0) t.put("line", stop.line());
             t.put("reason", stop.problem());
@@ -160,7 +205,7 @@ final class Replay {
 
     /** Reads every batch through the chain (and the renders), counting events, frames, IMU samples, triggers and the time range. */
     private static void readAll(RecordingReader reader, Batch batch, FilterChain chain, Renders r, long[] counts,
-                                java.util.function.LongConsumer progress, long[] tFirstLast) throws IOException {
+                                java.util.function.LongConsumer progress, long[] tFirstLast, LiveHooks live) throws IOException {
         while (reader.read(batch)) {
             counts[0] += batch.events().size();
             progress.accept(batch.events().size());
@@ -172,7 +217,12 @@ final class Replay {
                 tFirstLast[1] = Math.max(tFirstLast[1], batch.events().lastTimestamp());
             }
             if (r != null) r.process(batch, counts);
-            else chain.process(batch, p -> counts[1] += p.size());
+            else if (live == null) chain.process(batch, p -> counts[1] += p.size());
+            else chain.process(batch, p -> {
+                counts[1] += p.size();
+                live.passed(p);
+            });
+            if (live != null) live.processed(batch, reader);
         }
     }
 
@@ -192,6 +242,7 @@ final class Replay {
      */
     private static final class Renders {
         private final FilterChain chain;
+        private final LiveHooks live;
         private final SliceRenderer renderer;
         private final Extras extras;
         private final Path dir;
@@ -203,7 +254,8 @@ final class Replay {
         private long origin = Long.MIN_VALUE;
         private int next;
 
-        Renders(FilterChain chain, SensorGeometry g, Extras extras, Path outDir) {
+        Renders(FilterChain chain, SensorGeometry g, Extras extras, Path outDir, LiveHooks live) {
+            this.live = live;
             this.chain = chain;
             this.renderer = new SliceRenderer(g);
             this.extras = extras;
@@ -237,6 +289,7 @@ final class Replay {
             chain.process(b, p -> {
                 counts[1] += p.size();
                 renderer.add(p);
+                if (live != null) live.passed(p);
             });
         }
 

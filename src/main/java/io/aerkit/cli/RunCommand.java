@@ -27,7 +27,8 @@ final class RunCommand implements Callable<Integer> {
     /** The chain used when none is given. */
     static final String DEFAULT_CHAIN = "elised";
 
-    @Option(names = {"-i", "--input"}, description = "Recording, directory (searched recursively) or glob; repeatable (default: the bundled test-data/default recording).")
+    @Option(names = {"-i", "--input"}, description = {"Recording, directory (searched recursively) or glob; repeatable (default: the bundled test-data/default recording).",
+            "Or a live DV network stream: tcp://HOST:PORT or unix:/path (several servers, merged in time order: tcp://h:7777,tcp://h:7778)."})
     List<String> inputOptions = new ArrayList<>();
 
     @CommandLine.Parameters(arity = "0..*", paramLabel = "INPUT", description = "More inputs, as --input.")
@@ -81,6 +82,9 @@ final class RunCommand implements Callable<Integer> {
     @picocli.CommandLine.Mixin
     CalibrationOption calibOption = new CalibrationOption();
 
+    @picocli.CommandLine.Mixin
+    LiveOption live = new LiveOption();
+
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
@@ -100,6 +104,14 @@ final class RunCommand implements Callable<Integer> {
         io.aerkit.camera.CameraCalibration calib = calibOption.resolve(chainText, chainFile);
         List<String> args = new ArrayList<>(inputOptions);
         args.addAll(inputArgs);
+        live.check();
+        if (args.stream().anyMatch(io.aerkit.io.dvnet.DvAddress::isLive)) {
+            if (args.size() != 1) throw new CommandLine.ParameterException(spec.commandLine(), "a live stream (tcp://, unix:) is the only input of a run; merge servers with commas: tcp://h:7777,tcp://h:7778");
+            return runLive(args.get(0), registry, chainText, calib, o);
+        }
+        if (live.streamOut.size() > 0 && args.size() != 1) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--stream-out serves one replay: give one input");
+        }
         boolean bundled = args.isEmpty();
         if (bundled) args.add(defaultRecording().toString());
         InputExpander ex = new InputExpander();
@@ -112,6 +124,14 @@ final class RunCommand implements Callable<Integer> {
         Replay.Extras extras = new Replay.Extras(renderAt, renderWindowUs, 3, !noPlots);
         // one recording named directly writes straight into --out; directories, globs and lists get a folder per input
         boolean single = args.size() == 1 && ex.inputs().size() == 1 && ex.inputs().get(0).path().equals(Path.of(args.get(0)));
+        if (!live.streamOut.isEmpty()) {
+            // one file served as it is replayed (at the reader's speed)
+            Path in = ex.inputs().get(0).path();
+            Map<String, Object> s = Replay.run(in.toString(), in, o2 -> io.aerkit.io.Formats.open(in, o2), buildChain(registry, chainText), mkdirs(out), ro,
+                    extras, BatchRunner.fingerprint(in), n2 -> { }, calib, live.hooks(spec.commandLine().getErr()));
+            printSummary(s, o);
+            return "truncated".equals(s.get("status")) && strict ? 1 : 0;
+        }
         int n = jobs != null ? jobs : Runtime.getRuntime().availableProcessors();
         if (n < 1) throw new IllegalArgumentException("--jobs must be at least 1, got " + n);
         boolean terminal = System.console() != null;
@@ -135,6 +155,73 @@ final class RunCommand implements Callable<Integer> {
             return 0;
         }
         return BatchReport.write(outcomes, ex.skipped(), out, o, n, strict);
+    }
+
+    private static Path mkdirs(Path p) throws IOException {
+        Files.createDirectories(p);
+        Files.deleteIfExists(p.resolve("summary.json"));
+        return p;
+    }
+
+    /**
+     * {@code run --input tcp://...}: one live stream (servers merged) through the chain until it
+     * ends or Ctrl-C; then the result files and summary.json, as for a file. On Ctrl-C the stream
+     * is stopped and everything received is still processed and written before the JVM exits.
+     */
+    private int runLive(String address, FilterRegistry registry, String chainText, io.aerkit.camera.CameraCalibration calib, PrintWriter o)
+            throws Exception {
+        io.aerkit.io.dvnet.LiveOptions lo = live.options();
+        UsageException.check(() -> io.aerkit.io.dvnet.DvAddress.parseList(address));
+        ReadOptions ro = formatOptions.apply(new ReadOptions(packetEvents, packetUs));
+        if (packetUs > 0) throw new CommandLine.ParameterException(spec.commandLine(), "--packet-us does not apply to a live stream (it is read packet by packet)");
+        Replay.Extras extras = new Replay.Extras(renderAt, renderWindowUs, 3, !noPlots);
+        java.util.concurrent.atomic.AtomicReference<io.aerkit.io.dvnet.DvStreamReader> reader = new java.util.concurrent.atomic.AtomicReference<>();
+        java.util.concurrent.CountDownLatch done = new java.util.concurrent.CountDownLatch(1);
+        Thread hook = new Thread(() -> {
+            io.aerkit.io.dvnet.DvStreamReader r = reader.get();
+            if (r != null) r.stop();
+            try {
+                done.await(60, java.util.concurrent.TimeUnit.SECONDS);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }, "aerkit-live-stop");
+        Runtime.getRuntime().addShutdownHook(hook);
+        Path dir = mkdirs(out);
+        Map<String, Object> s;
+        try {
+            s = Replay.run(address, null, opts -> {
+                io.aerkit.io.dvnet.DvStreamReader r = new io.aerkit.io.dvnet.DvStreamReader(address, opts, lo);
+                reader.set(r);
+                if (!quiet) {
+                    spec.commandLine().getErr().println("aerkit run: reading " + address + " (" + r.geometry().width() + "x" + r.geometry().height()
+                            + "); Ctrl-C ends the stream and writes the results");
+                    spec.commandLine().getErr().flush();
+                }
+                return r;
+            }, buildChain(registry, chainText), dir, ro, extras, Map.of(), n -> { }, calib, live.hooks(spec.commandLine().getErr()));
+        } catch (Replay.Failure e) {
+            Map<String, Object> f = new java.util.LinkedHashMap<>();
+            f.put("input", address);
+            f.put("status", "failed");
+            f.put("error", e.getMessage());
+            f.put("events_before_error", e.eventsBefore);
+            Files.writeString(dir.resolve("summary.json"), io.aerkit.io.Json.write(f) + "\n");
+            throw e;
+        } finally {
+            done.countDown();
+            try {
+                Runtime.getRuntime().removeShutdownHook(hook);
+            } catch (IllegalStateException e) {
+                // shutting down (Ctrl-C): the hook is running
+            }
+        }
+        printSummary(s, o);
+        if ("truncated".equals(s.get("status")) && strict) {
+            spec.commandLine().getErr().println("aerkit run: " + address + " ended inside a packet (--strict)");
+            return 1;
+        }
+        return 0;
     }
 
     /**
