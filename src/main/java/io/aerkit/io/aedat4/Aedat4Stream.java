@@ -134,7 +134,7 @@ public final class Aedat4Stream {
         public boolean declares(int streamId) { return header.h.streams().containsKey(streamId); }
 
         /**
-         * A little-endian buffer of at least {@code size} bytes, position 0 and limit {@code size},
+         * A little-endian buffer of at least {@code size} bytes (grown keeping what it held), position 0 and limit {@code size},
          * for the caller to fill with the next packet body before {@link #decode}.
          */
         public ByteBuffer body(int size) {

@@ -183,9 +183,18 @@ final class DvConnection implements Runnable {
                     throw RecordingFormatException.ofStream(name, at, Kind.DAMAGED, "packet declares " + Integer.toUnsignedString(size)
                             + " bytes, over the limit of " + Aedat4Stream.MAX_PACKET_BYTES, null);
                 }
-                ByteBuffer body = decoder.body(size);
                 try {
-                    readFully(body, false);
+                    // the buffer grows as the bytes arrive: a size claimed but not sent costs nothing
+                    int filled = 0;
+                    int cap = Math.min(size, 1 << 16);
+                    while (true) {
+                        ByteBuffer body = decoder.body(cap);
+                        body.position(filled);
+                        readFully(body, false);
+                        filled = cap;
+                        if (filled == size) break;
+                        cap = (int) Math.min(size, cap * 2L);
+                    }
                 } catch (EOFException e) {
                     throw RecordingFormatException.ofStream(name, at, Kind.TRUNCATED, "the connection ended " + (offset - at - 8)
                             + " bytes into a packet of " + size + " bytes (packet lost)", null);
