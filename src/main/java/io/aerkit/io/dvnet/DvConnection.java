@@ -47,7 +47,7 @@ final class DvConnection implements Runnable {
     private Aedat4Stream.Header header;
     private Aedat4Stream.Decoder decoder;
     private SocketChannel channel;
-    private Selector selector;
+    private volatile Selector selector;
     /** Bytes received on the current connection (the offset errors name). */
     private long offset;
     private long packets;
@@ -102,8 +102,11 @@ final class DvConnection implements Runnable {
     /** Ends the connection: what was queued stays to be read, then the end. */
     void stop() {
         stopping = true;
-        closeChannel();
-        if (thread != null) thread.interrupt();
+        // the connection's thread ends at the next packet boundary (so the packet it is reading is
+        // not lost) and closes its own channel: wake it where it waits for bytes
+        Selector sel = selector;
+        if (sel != null) sel.wakeup();
+        if (thread == null) closeChannel();
     }
 
     /** Stops, and forgets what is queued. */
@@ -111,6 +114,7 @@ final class DvConnection implements Runnable {
         closed = true;
         stop();
         queue.clear();
+        if (thread != null) thread.interrupt();
     }
 
     void join(long ms) throws InterruptedException {
@@ -222,6 +226,9 @@ final class DvConnection implements Runnable {
             return e;
         } catch (IOException e) {
             return stopping ? new EOFException(name + ": stopped") : new IOException(name + ": connection lost at byte " + offset + ": " + message(e), e);
+        } catch (java.nio.channels.ClosedSelectorException e) {
+            if (stopping) return new EOFException(name + ": stopped");
+            throw e;
         }
     }
 
