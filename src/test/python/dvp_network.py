@@ -52,7 +52,8 @@ def drain(w):
     deadline = time.time() + 60
     while w.getQueuedPacketCount() > 0 and time.time() < deadline:
         time.sleep(0.005)
-    time.sleep(0.2)
+    # the last packet taken from the queue may still be on its way into the socket
+    time.sleep(1.0)
 
 
 def end_with(w):

@@ -27,7 +27,7 @@ import java.util.concurrent.Callable;
 
 /** {@code aerkit bench}: throughput of filters and readers (median of repetitions after warm-up). */
 @Command(name = "bench", mixinStandardHelpOptions = true, description = "Measure throughput of a filter or a reader.",
-        subcommands = {BenchCommand.FilterBench.class, ReadBench.class, SimulateBench.class})
+        subcommands = {BenchCommand.FilterBench.class, ReadBench.class, SimulateBench.class, LiveBench.class})
 final class BenchCommand implements Runnable {
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;

@@ -158,6 +158,13 @@ public final class DvStreamServer implements AutoCloseable {
 
     public Kind kind() { return kind; }
 
+    /** The longest queue of packets waiting for a client now (a harness that must not outrun its clients waits on it). */
+    public int longestQueue() {
+        int m = 0;
+        for (Client c : clients) m = Math.max(m, c.queue.size());
+        return m;
+    }
+
     /** Clients connected now. */
     public int clientCount() { return clients.size(); }
 

@@ -1,0 +1,206 @@
+package io.aerkit.cli;
+
+import io.aerkit.event.Batch;
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.io.ReadOptions;
+import io.aerkit.io.WriteOptions;
+import io.aerkit.io.aedat4.Aedat4Writer;
+import io.aerkit.io.aedat4.Compression;
+import io.aerkit.io.dvnet.DvAddress;
+import io.aerkit.io.dvnet.DvStreamReader;
+import io.aerkit.io.dvnet.DvStreamServer;
+import io.aerkit.io.dvnet.LatencyStats;
+import io.aerkit.io.dvnet.LiveOptions;
+import io.aerkit.pipeline.FilterChain;
+import io.aerkit.pipeline.FilterRegistry;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Random;
+import java.util.concurrent.Callable;
+import java.util.concurrent.TimeUnit;
+
+/**
+ * {@code aerkit bench live}: a DV network stream on loopback into a chain. A server (aerkit's own,
+ * or dv-processing's {@code NetworkWriter} through src/test/python/dvp_network.py) sends random
+ * events on a DAVIS346-sized sensor, one packet per {@code --packet-us} of event time, paced to
+ * {@code --rate} events per second of wall time (or as fast as it can: {@code --rate max}); the
+ * client feeds the chain packet by packet. Reports the throughput (events from the first packet's
+ * arrival to the last output) and the latency from each packet's arrival to the chain's output.
+ */
+@Command(name = "live", mixinStandardHelpOptions = true, description = "Latency and throughput of a live DV network stream on loopback through a chain.")
+final class LiveBench implements Callable<Integer> {
+    @Option(names = {"-c", "--chain"}, defaultValue = "refractory", description = "Chain (default: ${DEFAULT-VALUE}).")
+    String chain;
+
+    @Option(names = "--rate", defaultValue = "1000000", description = "Events per second the server sends, or 'max' (default: ${DEFAULT-VALUE}).")
+    String rate;
+
+    @Option(names = "--seconds", defaultValue = "5", description = "Seconds of stream (event time) (default: ${DEFAULT-VALUE}).")
+    double seconds;
+
+    @Option(names = "--packet-us", defaultValue = "1000", description = "Event time per packet, µs, with --rate N (default: ${DEFAULT-VALUE}; with max: 32768 events per packet).")
+    long packetUs;
+
+    @Option(names = "--server", defaultValue = "aerkit", description = "aerkit (its own server) or dvp (dv-processing's NetworkWriter, needs python3 with dv_processing) (default: ${DEFAULT-VALUE}).")
+    String server;
+
+    @Option(names = "--json", description = "Print one JSON object.")
+    boolean json;
+
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    private static final SensorGeometry G = new SensorGeometry(346, 260, "bench");
+
+    @Override
+    public Integer call() throws Exception {
+        boolean max = rate.equalsIgnoreCase("max");
+        long perSecond = max ? 0 : UsageException.check(() -> {
+            long r = Math.round(Double.parseDouble(rate));
+            if (r < 1000 || r > 1_000_000_000L) throw new IllegalArgumentException("--rate must be 1000..1e9 events/s or max, not " + rate);
+            return r;
+        });
+        if (!(seconds > 0 && seconds <= 600)) throw new CommandLine.ParameterException(spec.commandLine(), "--seconds must be in (0, 600]");
+        if (!server.equals("aerkit") && !server.equals("dvp")) throw new CommandLine.ParameterException(spec.commandLine(), "--server must be aerkit or dvp");
+        if (server.equals("dvp") && max) throw new CommandLine.ParameterException(spec.commandLine(), "--server dvp paces from a file: give --rate N");
+        FilterChain fc = UsageException.check(() -> FilterRegistry.discover().chain(chain, List.of()));
+        int perPacket = max ? 32_768 : (int) Math.max(1, perSecond * packetUs / 1_000_000);
+        long total = max ? Math.round(seconds * 50e6) : Math.round(seconds * perSecond);
+        int packets = (int) Math.max(1, total / perPacket);
+        long t0 = 1_700_000_000_000_000L;
+        // a pool of packets, reused with later timestamps (aerkit's server encodes each as it sends)
+        Random rnd = new Random(1);
+        int pool = Math.min(packets, 256);
+        List<EventPacket> ps = new ArrayList<>();
+        long span = max ? 1000 : packetUs;
+        for (int k = 0; k < pool; k++) {
+            EventPacket p = new EventPacket(perPacket);
+            for (int i = 0; i < perPacket; i++) p.add(t0 + k * span + (long) i * span / perPacket, rnd.nextInt(G.width()), rnd.nextInt(G.height()), rnd.nextBoolean());
+            ps.add(p);
+        }
+        Process py = null;
+        DvStreamServer own = null;
+        String address;
+        Path file = null;
+        Thread sender = null;
+        long[] sendSeconds = new long[1];
+        if (server.equals("dvp")) {
+            file = Files.createTempFile("aerkit-live-bench", ".aedat4");
+            try (Aedat4Writer w = new Aedat4Writer(file, new WriteOptions(G, "NONE"))) {
+                Batch b = new Batch();
+                for (int k = 0; k < packets; k++) {
+                    b.clear();
+                    EventPacket p = ps.get(k % pool);
+                    long shift = (long) (k / pool) * pool * span;
+                    for (int i = 0; i < p.size(); i++) b.events().add(p.t(i) + shift, p.x(i), p.y(i), p.on(i));
+                    w.write(b);
+                }
+            }
+            int port;
+            try (java.net.ServerSocket s = new java.net.ServerSocket(0)) {
+                port = s.getLocalPort();
+            }
+            Path script = Path.of(System.getProperty("aerkit.home", "."), "src", "test", "python", "dvp_network.py");
+            if (!Files.isRegularFile(script)) throw new IOException(script + ": not found (bench live --server dvp runs it from the aerkit source tree)");
+            py = new ProcessBuilder("python3", script.toString(), "pace", Integer.toString(port), file.toString())
+                    .redirectOutput(ProcessBuilder.Redirect.DISCARD).redirectError(ProcessBuilder.Redirect.PIPE).start();
+            java.io.BufferedReader err = new java.io.BufferedReader(new java.io.InputStreamReader(py.getErrorStream(), java.nio.charset.StandardCharsets.UTF_8));
+            String line = err.readLine();
+            if (!"listening".equals(line)) throw new IOException("dvp_network.py pace did not start: " + line);
+            address = "tcp://127.0.0.1:" + port;
+        } else {
+            own = new DvStreamServer(DvAddress.parse("tcp://127.0.0.1:0"), DvStreamServer.Kind.EVENTS, G, Compression.NONE);
+            address = own.address().toString();
+        }
+        LiveOptions lo = new LiveOptions(LiveOptions.Overflow.BLOCK, 64, 0, 10, 20);
+        LatencyStats latency = new LatencyStats();
+        long events = 0;
+        long passed = 0;
+        long first = 0;
+        long last = 0;
+        Map<String, Long> drops;
+        try (DvStreamReader r = new DvStreamReader(address, new ReadOptions(1 << 16, 0), lo)) {
+            fc.initialize(r.geometry(), null);
+            if (own != null) {
+                DvStreamServer s = own;
+                while (s.clientCount() < 1) Thread.sleep(1);
+                sender = new Thread(() -> {
+                    long start = System.nanoTime();
+                    for (int k = 0; k < packets; k++) {
+                        EventPacket p = ps.get(k % pool);
+                        if (k > 0 && k % pool == 0) {
+                            for (EventPacket q : ps) {
+                                long[] tq = q.timestamps();
+                                for (int i = 0; i < q.size(); i++) tq[q.offset() + i] += pool * span;
+                            }
+                        }
+                        if (!max) {
+                            long due = start + Math.round(k * (double) perPacket / perSecond * 1e9);
+                            long wait;
+                            while ((wait = due - System.nanoTime()) > 0) {
+                                java.util.concurrent.locks.LockSupport.parkNanos(Math.min(wait, 200_000));
+                            }
+                        }
+                        // as fast as the client takes them: aerkit's server would drop for a client this slow
+                        if (max) while (s.longestQueue() > 64) java.util.concurrent.locks.LockSupport.parkNanos(50_000);
+                        s.send(null, p);
+                    }
+                    sendSeconds[0] = System.nanoTime() - start;
+                    s.close(60_000);
+                }, "aerkit-bench-sender");
+                sender.start();
+            }
+            Batch b = new Batch();
+            long[] out = new long[1];
+            while (r.read(b)) {
+                if (first == 0) first = r.lastArrivalNanos();
+                events += b.events().size();
+                fc.process(b, p -> out[0] += p.size());
+                last = System.nanoTime();
+                latency.add(last - r.lastArrivalNanos());
+            }
+            passed = out[0];
+            drops = new LinkedHashMap<>(r.dropped().asMap());
+        } finally {
+            if (sender != null) sender.join(60_000);
+            if (py != null) {
+                py.waitFor(30, TimeUnit.SECONDS);
+                py.destroy();
+            }
+            if (file != null) Files.deleteIfExists(file);
+        }
+        double secs = (last - first) / 1e9;
+        Map<String, Object> res = new LinkedHashMap<>();
+        res.put("server", server);
+        res.put("chain", chain);
+        res.put("rate", max ? "max" : perSecond);
+        res.put("events_per_packet", perPacket);
+        res.put("events", events);
+        res.put("events_out", passed);
+        res.put("seconds", secs);
+        res.put("mev_per_s", secs > 0 ? events / secs / 1e6 : 0.0);
+        res.put("latency_arrival_to_output", latency.summary());
+        res.put("dropped", drops);
+        if (json) {
+            spec.commandLine().getOut().println(io.aerkit.io.Json.writeLine(res));
+        } else {
+            Map<String, Object> l = latency.summary();
+            spec.commandLine().getOut().printf(Locale.ROOT, "live %s → %s, %s: %,d events in %.3f s = %.2f M events/s; latency arrival→output median %s ms, p99 %s ms, max %s ms%s%n",
+                    server, chain, max ? "as fast as possible" : String.format(Locale.ROOT, "%,d events/s", perSecond), events, secs,
+                    events / Math.max(secs, 1e-9) / 1e6, l.get("median_ms"), l.get("p99_ms"), l.get("max_ms"), drops.isEmpty() ? "" : "; dropped " + drops);
+        }
+        // every event sent arrived (block mode loses nothing)
+        return events == (long) packets * perPacket ? 0 : 1;
+    }
+}
