@@ -20,7 +20,8 @@ import java.util.concurrent.Callable;
         description = {"Open the desktop event viewer.",
                 "With --screenshot: play to --at as fast as possible, save the window as PNG and exit."})
 final class ViewCommand implements Callable<Integer> {
-    @Parameters(arity = "0..1", paramLabel = "FILE", description = "Recording to open (any format aerkit reads), or sim:SCENE for a generated stream, e.g. sim:rotating-bar.")
+    @Parameters(arity = "0..1", paramLabel = "FILE", description = {"Recording to open (any format aerkit reads), sim:SCENE for a generated stream, e.g. sim:rotating-bar,",
+            "or a live DV network stream: tcp://HOST:PORT or unix:/path (servers merged: tcp://h:7777,tcp://h:7778)."})
     Path file;
 
     @Option(names = {"-c", "--chain"}, description = "Comma-separated filter names (default: the chain saved by the last session).")
@@ -65,10 +66,17 @@ final class ViewCommand implements Callable<Integer> {
     @picocli.CommandLine.Mixin
     CalibrationOption calibOption = new CalibrationOption();
 
+    @picocli.CommandLine.Mixin
+    LiveOption live = new LiveOption();
+
     @Override
     public Integer call() throws Exception {
         if (chain != null && chainFile != null) throw new CommandLine.ParameterException(spec.commandLine(), "give --chain or --chain-file, not both");
-        if (file != null && !file.toString().startsWith("sim:") && !Files.exists(file)) throw new NoSuchFileException(file.toString());
+        boolean liveInput = file != null && (file.toString().startsWith("tcp:/") || file.toString().startsWith("unix:"));
+        if (file != null && !liveInput && !file.toString().startsWith("sim:") && !Files.exists(file)) throw new NoSuchFileException(file.toString());
+        live.check();
+        if (live.waitClients > 0) throw new CommandLine.ParameterException(spec.commandLine(), "--stream-out-wait applies to run, not view");
+        io.aerkit.io.dvnet.LiveOptions lo = live.options();
         if ((screenshot != null || playToEnd) && file == null) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--screenshot and --play-to-end need a FILE");
         }
@@ -81,7 +89,8 @@ final class ViewCommand implements Callable<Integer> {
         String chainText = chainFile != null ? Files.readString(chainFile) : null;
         Viewer.Options o = new Viewer.Options(file, chain, chainFile, settings, screenshot, atSeconds, parseSize(), parseSpeed(),
                 playToEnd, null, new Viewer.Display(windowMs, surface, frames), calibOption.resolve(chainText, chainFile));
-        return Viewer.run(o, spec.commandLine().getOut(), formatOptions.map());
+        return Viewer.run(o, spec.commandLine().getOut(), formatOptions.map(), lo, live.streamOut,
+                io.aerkit.io.aedat4.Compression.parse(live.streamOutCompression));
     }
 
     private Dimension parseSize() {

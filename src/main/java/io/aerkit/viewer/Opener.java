@@ -13,4 +13,7 @@ public interface Opener {
 
     /** The length when the source knows it without reading (generated streams), else −1. */
     default long knownDurationUs(Path file) { return -1; }
+
+    /** True for a live stream: no duration, no seeking, played as it arrives. */
+    default boolean isLive(Path file) { return false; }
 }

@@ -70,6 +70,12 @@ public final class Player implements AutoCloseable {
     private volatile long eventsIn;
     private final RateMeter rates = new RateMeter();
     private final Opener opener;
+    /** The open source is a live stream (played as it arrives; no seeking, no duration scan). */
+    private boolean live;
+    /** {@code --stream-out} of view: the servers' specs (empty: none), and the servers of the open source. */
+    private volatile List<String> streamOutSpecs = List.of();
+    private volatile io.aerkit.io.aedat4.Compression streamOutCompression = io.aerkit.io.aedat4.Compression.NONE;
+    private volatile io.aerkit.io.dvnet.StreamOut streamOut;
     /** {@code --calib}: takes precedence over the recording's calibration; null when not given. */
     private volatile io.aerkit.camera.CameraCalibration calibrationOverride;
     /** The calibration of the chain file loaded from the menu (playback thread only); null: none. */
@@ -187,6 +193,23 @@ public final class Player implements AutoCloseable {
         return reader.calibration().orElse(null);
     }
 
+    /**
+     * Serves the chain's passed events (and frames, IMU, triggers by spec) as DV network streams
+     * while a source plays ({@code view --stream-out}); applies from the next source opened.
+     */
+    public void setStreamOut(List<String> specs, io.aerkit.io.aedat4.Compression compression) {
+        streamOutSpecs = List.copyOf(specs);
+        streamOutCompression = compression;
+    }
+
+    /** Clients connected now to the {@code --stream-out} servers (any thread). */
+    int streamOutClients() {
+        io.aerkit.io.dvnet.StreamOut o = streamOut;
+        int n = 0;
+        if (o != null) for (io.aerkit.io.dvnet.DvStreamServer s : o.servers()) n += s.clientCount();
+        return n;
+    }
+
     /** Resets one stage's state and forgets its results. */
     public void resetStage(FilterChain.Stage s) { submit(() -> { s.filter().reset(); results.clearStage(s.label()); dirty = true; }); }
 
@@ -277,7 +300,15 @@ public final class Player implements AutoCloseable {
     private void process(Batch b) {
         eventsIn += b.events().size();
         rates.countInput(b.events().size());
-        chain.process(b, image::accumulate);
+        io.aerkit.io.dvnet.StreamOut out = streamOut;
+        if (out == null) chain.process(b, image::accumulate);
+        else {
+            chain.process(b, p -> {
+                image.accumulate(p);
+                out.events(p);
+            });
+            out.aux(b);
+        }
         for (Frame f : b.frames()) image.acceptFrame(f);
         long last = b.lastTimestamp();
         if (last != Long.MIN_VALUE && last > nowUs) nowUs = last;
@@ -295,6 +326,7 @@ public final class Player implements AutoCloseable {
     }
 
     private void pace() {
+        if (live) return; // a live stream arrives in real time: show it as it comes
         long wait = clock.untilDue(nowUs, speed);
         while (wait > 0 && commands.isEmpty() && !closed) {
             sleepNanos(Math.min(wait, 20_000_000L));
@@ -337,9 +369,12 @@ public final class Player implements AutoCloseable {
         image = null;
         path = file;
         message = null;
-        reader = opener.open(file, new ReadOptions(1 << 16, READ_SLICE_US));
+        live = opener.isLive(file);
+        // a live stream is read packet by packet (the reader returns what arrived), not in slices
+        reader = opener.open(file, live ? ReadOptions.byCount(1 << 16) : new ReadOptions(1 << 16, READ_SLICE_US));
         SensorGeometry g = reader.geometry();
         image = new EventImage(g);
+        if (!streamOutSpecs.isEmpty()) streamOut = io.aerkit.io.dvnet.StreamOut.open(streamOutSpecs, g, streamOutCompression);
         // --calib first, then the loaded chain file's calib line, then what the recording carries, else none
         chain.initialize(g, effectiveCalibration(chainCalibration));
         results.clear();
@@ -353,12 +388,23 @@ public final class Player implements AutoCloseable {
         eventsIn = 0;
         clock.clearStatistics();
         atEnd = !pending;
-        startDurationScan(file);
+        if (live) {
+            durationUs = -1; // the timeline grows with the stream
+            playing = pending;
+            reanchor();
+        } else {
+            startDurationScan(file);
+        }
         dirty = true;
     }
 
     private void doSeek(long targetUs) {
         if (reader == null) return;
+        if (live) {
+            message = path + ": a live stream cannot seek";
+            dirty = true;
+            return;
+        }
         stopPrefetch();
         try {
             if (reader.canSeek()) {
@@ -394,7 +440,13 @@ public final class Player implements AutoCloseable {
     }
 
     private void closeReader() {
+        // a live stream's read waits for the next packet: end the stream first so that the prefetch thread returns
+        if (reader instanceof io.aerkit.io.dvnet.DvStreamReader d) d.stop();
         stopPrefetch();
+        if (streamOut != null) {
+            streamOut.close(500);
+            streamOut = null;
+        }
         if (reader == null) return;
         try { reader.close(); } catch (IOException ignored) {
             // closing a read-only file cannot lose data; nothing to report

@@ -13,7 +13,8 @@ import java.nio.file.Path;
 /**
  * What the viewer can open: any recording {@link Formats} detects, and {@code sim:SCENE} (for
  * example {@code sim:rotating-bar}), the generator's scene with its default parameters for
- * {@value #SIM_SECONDS} s, so the viewer shows synthetic streams without writing a file first.
+ * {@value #SIM_SECONDS} s, so the viewer shows synthetic streams without writing a file first, and
+ * live DV network streams ({@code tcp://HOST:PORT}, {@code unix:/path}).
  */
 final class Sources implements Opener {
     static final String SIM_PREFIX = "sim:";
@@ -24,9 +25,29 @@ final class Sources implements Opener {
 
     Sources() { this(java.util.Map.of()); }
 
-    Sources(java.util.Map<String, String> formatOptions) { this.formatOptions = java.util.Map.copyOf(formatOptions); }
+    /** How live streams are read. */
+    private final io.aerkit.io.dvnet.LiveOptions live;
+
+    Sources(java.util.Map<String, String> formatOptions) { this(formatOptions, io.aerkit.io.dvnet.LiveOptions.DEFAULT); }
+
+    Sources(java.util.Map<String, String> formatOptions, io.aerkit.io.dvnet.LiveOptions live) {
+        this.formatOptions = java.util.Map.copyOf(formatOptions);
+        this.live = live;
+    }
 
     static boolean isSimulation(Path p) { return p.toString().startsWith(SIM_PREFIX); }
+
+    /**
+     * A live DV network stream: {@code tcp://HOST:PORT} or {@code unix:/path} (comma-separated for
+     * several servers). As a Path the two slashes of {@code tcp://} are one; {@link #address} restores them.
+     */
+    static boolean isLiveStream(Path p) { return p.toString().startsWith("tcp:/") || p.toString().startsWith("unix:"); }
+
+    /** The stream address a live path stands for. */
+    static String address(Path p) { return p.toString().replaceAll("tcp:/+", "tcp://"); }
+
+    @Override
+    public boolean isLive(Path file) { return isLiveStream(file); }
 
     @Override
     public RecordingReader open(Path file, ReadOptions options) throws IOException {
@@ -38,6 +59,7 @@ final class Sources implements Opener {
                 throw new IOException(file + ": " + e.getMessage(), e);
             }
         }
+        if (isLiveStream(file)) return new io.aerkit.io.dvnet.DvStreamReader(address(file), options, live);
         return Formats.open(file, formatOptions.isEmpty() ? options : options.withFormatOptions(formatOptions));
     }
 

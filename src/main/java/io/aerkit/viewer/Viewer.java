@@ -74,8 +74,23 @@ public final class Viewer {
         return run(o, out, FilterRegistry.discover(), new Sources(formatOptions));
     }
 
+    /**
+     * Runs the viewer with these format options, reading live streams ({@code tcp://},
+     * {@code unix:}) as {@code live} says and serving {@code streamOut} ({@code [KIND=]ADDRESS},
+     * possibly empty) with {@code compression} while a source plays.
+     */
+    public static int run(Options o, PrintWriter out, java.util.Map<String, String> formatOptions, io.aerkit.io.dvnet.LiveOptions live,
+                          List<String> streamOut, io.aerkit.io.aedat4.Compression compression) throws Exception {
+        return run(o, out, FilterRegistry.discover(), new Sources(formatOptions, live), streamOut, compression);
+    }
+
     /** Runs with a given filter registry and reader source (tests). */
     static int run(Options o, PrintWriter out, FilterRegistry registry, Opener opener) throws Exception {
+        return run(o, out, registry, opener, List.of(), io.aerkit.io.aedat4.Compression.NONE);
+    }
+
+    static int run(Options o, PrintWriter out, FilterRegistry registry, Opener opener, List<String> streamOut,
+                   io.aerkit.io.aedat4.Compression compression) throws Exception {
         if (GraphicsEnvironment.isHeadless()) {
             throw new IllegalStateException("no display: the viewer needs a graphical display (set DISPLAY, or run under xvfb-run -a)");
         }
@@ -106,6 +121,7 @@ public final class Viewer {
         });
         frame.player.setSpeed(o.speed());
         frame.player.setCalibration(o.calibration());
+        frame.player.setStreamOut(streamOut, compression);
         if (o.file() != null) {
             try {
                 frame.openFile(o.file()).get();
