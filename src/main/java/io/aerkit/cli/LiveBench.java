@@ -181,6 +181,26 @@ final class LiveBench implements Callable<Integer> {
             if (file != null) Files.deleteIfExists(file);
         }
         double secs = (last - first) / 1e9;
+        // the same chain over the same packets in memory, in the same minutes: what the network path adds
+        FilterChain alone = UsageException.check(() -> FilterRegistry.discover().chain(chain, List.of()));
+        alone.initialize(G, null);
+        long[] sink = new long[1];
+        long shift0 = ps.get(0).firstTimestamp() - t0;
+        for (EventPacket q : ps) {
+            long[] tq = q.timestamps();
+            for (int i = 0; i < q.size(); i++) tq[q.offset() + i] -= shift0; // back to the first timestamps
+        }
+        long a0 = System.nanoTime();
+        for (int k = 0; k < packets; k++) {
+            if (k > 0 && k % pool == 0) {
+                for (EventPacket q : ps) {
+                    long[] tq = q.timestamps();
+                    for (int i = 0; i < q.size(); i++) tq[q.offset() + i] += pool * span;
+                }
+            }
+            sink[0] += alone.process(ps.get(k % pool)).size();
+        }
+        double aloneSecs = (System.nanoTime() - a0) / 1e9;
         Map<String, Object> res = new LinkedHashMap<>();
         res.put("server", server);
         res.put("chain", chain);
@@ -191,14 +211,16 @@ final class LiveBench implements Callable<Integer> {
         res.put("seconds", secs);
         res.put("mev_per_s", secs > 0 ? events / secs / 1e6 : 0.0);
         res.put("latency_arrival_to_output", latency.summary());
+        res.put("chain_alone_mev_per_s", (double) packets * perPacket / aloneSecs / 1e6);
+        res.put("chain_alone_events_out", sink[0]);
         res.put("dropped", drops);
         if (json) {
             spec.commandLine().getOut().println(io.aerkit.io.Json.writeLine(res));
         } else {
             Map<String, Object> l = latency.summary();
-            spec.commandLine().getOut().printf(Locale.ROOT, "live %s → %s, %s: %,d events in %.3f s = %.2f M events/s; latency arrival→output median %s ms, p99 %s ms, max %s ms%s%n",
+            spec.commandLine().getOut().printf(Locale.ROOT, "live %s → %s, %s: %,d events in %.3f s = %.2f M events/s (the chain alone on the same packets: %.2f); latency arrival→output median %s ms, p99 %s ms, max %s ms%s%n",
                     server, chain, max ? "as fast as possible" : String.format(Locale.ROOT, "%,d events/s", perSecond), events, secs,
-                    events / Math.max(secs, 1e-9) / 1e6, l.get("median_ms"), l.get("p99_ms"), l.get("max_ms"), drops.isEmpty() ? "" : "; dropped " + drops);
+                    events / Math.max(secs, 1e-9) / 1e6, (double) packets * perPacket / aloneSecs / 1e6, l.get("median_ms"), l.get("p99_ms"), l.get("max_ms"), drops.isEmpty() ? "" : "; dropped " + drops);
         }
         // every event sent arrived (block mode loses nothing)
         return events == (long) packets * perPacket ? 0 : 1;

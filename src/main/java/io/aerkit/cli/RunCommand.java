@@ -262,6 +262,19 @@ final class RunCommand implements Callable<Integer> {
         if (s.get("truncation") instanceof Map<?, ?> t) {
             o.printf(Locale.ROOT, "  %s; the results cover the %,d events before it%n", Replay.truncationText(t), (Long) t.get("events_read"));
         }
+        if (s.get("live") instanceof Map<?, ?> live) {
+            if (live.get("latency_arrival_to_output") instanceof Map<?, ?> l && l.get("median_ms") != null) {
+                o.printf(Locale.ROOT, "  live: %s batches, latency from arrival to the chain's output median %s ms, p99 %s ms%n",
+                        l.get("batches"), l.get("median_ms"), l.get("p99_ms"));
+            }
+            if (live.get("stream_out") instanceof List<?> servers) {
+                for (Object x : servers) {
+                    Map<String, Object> m = (Map<String, Object>) x;
+                    o.printf(Locale.ROOT, "  served %s on %s: %s packets, %d clients%n", m.get("stream"), m.get("address"), m.get("packets"),
+                            ((List<?>) m.get("clients")).size());
+                }
+            }
+        }
         if (s.get("note") != null) o.println("  note: " + s.get("note"));
     }
 

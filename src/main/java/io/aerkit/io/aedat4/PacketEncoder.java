@@ -6,7 +6,10 @@ import io.aerkit.event.Frame;
 import io.aerkit.event.ImuPacket;
 import io.aerkit.event.TriggerPacket;
 
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
 import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
 
 import static io.aerkit.io.aedat4.Aedat4Schema.*;
 
@@ -18,6 +21,8 @@ import static io.aerkit.io.aedat4.Aedat4Schema.*;
  * thread-safe.
  */
 final class PacketEncoder implements AutoCloseable {
+    private static final VarHandle LONG_LE = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
+    private static final VarHandle INT_LE = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.LITTLE_ENDIAN);
     private final Compression compression;
     private final Codec codec;
     private final FlatBufferBuilder fb = new FlatBufferBuilder(1 << 16);
@@ -51,12 +56,25 @@ final class PacketEncoder implements AutoCloseable {
         short[] x = ev.xs();
         short[] y = ev.ys();
         byte[] p = ev.polarities();
-        for (int i = 0, j = ev.offset() + from; i < n; i++, j++) {
-            int o = i * EVENT_BYTES;
-            v.putLong(o, t[j]);
-            v.putShort(o + 8, x[j]);
-            v.putShort(o + 10, y[j]);
-            v.putInt(o + 12, p[j] != 0 ? 1 : 0);
+        if (v.hasArray()) {
+            // straight into the builder's array: no bounds check per field (the vector holds n events)
+            byte[] a = v.array();
+            int base = v.arrayOffset() + v.position();
+            for (int i = 0, j = ev.offset() + from; i < n; i++, j++) {
+                int o = base + i * EVENT_BYTES;
+                LONG_LE.set(a, o, t[j]);
+                // x and y as one little-endian int32, then the polarity word
+                INT_LE.set(a, o + 8, (x[j] & 0xFFFF) | (y[j] << 16));
+                INT_LE.set(a, o + 12, p[j] != 0 ? 1 : 0);
+            }
+        } else {
+            for (int i = 0, j = ev.offset() + from; i < n; i++, j++) {
+                int o = i * EVENT_BYTES;
+                v.putLong(o, t[j]);
+                v.putShort(o + 8, x[j]);
+                v.putShort(o + 10, y[j]);
+                v.putInt(o + 12, p[j] != 0 ? 1 : 0);
+            }
         }
         finishElements(fb.endVector(), "EVTS");
         return finished();
