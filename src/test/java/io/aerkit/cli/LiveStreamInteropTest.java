@@ -32,7 +32,6 @@ import java.util.concurrent.TimeUnit;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 /**
  * aerkit against dv-processing's own network classes, on loopback: a Python {@code NetworkWriter}
@@ -47,15 +46,7 @@ class LiveStreamInteropTest {
 
     @BeforeAll
     static void needsDvProcessing() throws Exception {
-        boolean ok;
-        try {
-            Process p = new ProcessBuilder("python3", "-c", "import dv_processing").redirectErrorStream(true).start();
-            p.getInputStream().readAllBytes();
-            ok = p.waitFor(60, TimeUnit.SECONDS) && p.exitValue() == 0;
-        } catch (IOException e) {
-            ok = false;
-        }
-        assumeTrue(ok, "skipped: python3 cannot import dv_processing (pip install dv-processing)");
+        io.aerkit.io.aedat4.DvProcessing.assumeInstalled();
     }
 
     static int freePort() throws IOException {

@@ -9,7 +9,6 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
 
-import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.charset.StandardCharsets;
@@ -21,7 +20,6 @@ import java.util.Locale;
 import java.util.concurrent.TimeUnit;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 /**
  * Files aerkit writes open in dv-processing (the reference AEDAT 4.0 implementation) with the
@@ -34,15 +32,7 @@ class Aedat4DvProcessingInteropTest {
 
     @BeforeAll
     static void needsDvProcessing() throws Exception {
-        boolean ok;
-        try {
-            Process p = new ProcessBuilder("python3", "-c", "import dv_processing").redirectErrorStream(true).start();
-            p.getInputStream().readAllBytes();
-            ok = p.waitFor(60, TimeUnit.SECONDS) && p.exitValue() == 0;
-        } catch (IOException e) {
-            ok = false;
-        }
-        assumeTrue(ok, "skipped: python3 cannot import dv_processing (pip install dv-processing)");
+        DvProcessing.assumeInstalled();
     }
 
     @ParameterizedTest
