@@ -186,6 +186,9 @@ final class RunCommand implements Callable<Integer> {
                 Thread.currentThread().interrupt();
             }
         }, "aerkit-live-stop");
+        // the results are written while the JVM may be shutting down (Ctrl-C): ImageIO's file cache
+        // registers a shutdown hook of its own per stream, which then fails, so plots use memory
+        javax.imageio.ImageIO.setUseCache(false);
         Runtime.getRuntime().addShutdownHook(hook);
         Path dir = mkdirs(out);
         Map<String, Object> s;

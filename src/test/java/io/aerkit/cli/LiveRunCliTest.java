@@ -183,7 +183,7 @@ class LiveRunCliTest {
         Path out = tmp.resolve("sigterm");
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
         Process p = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"), "io.aerkit.cli.Main", "run", "--input", s.address().toString(),
-                "--chain", "refractory,elised", "--out", out.toString(), "-q").redirectErrorStream(true).redirectOutput(tmp.resolve("log.txt").toFile()).start();
+                "--chain", "refractory,elised", "--out", out.toString()).redirectErrorStream(true).redirectOutput(tmp.resolve("log.txt").toFile()).start();
         try {
             DvLoopbackTestAccess.awaitClients(s, 1);
             List<Batch> bs = batches(file);

@@ -34,6 +34,8 @@ import java.util.concurrent.atomic.AtomicLong;
 public final class DvStreamServer implements AutoCloseable {
     /** Packets queued per client before the chain's newer packets are dropped for it. */
     static final int CLIENT_QUEUE_PACKETS = 256;
+    /** How long a closing server waits for each client to close its side. */
+    static final long CLOSE_WAIT_MS = 5000;
 
     /** The kinds of stream a server serves, as typeIdentifier and the option's word. */
     public enum Kind {
@@ -107,6 +109,7 @@ public final class DvStreamServer implements AutoCloseable {
                     sent.incrementAndGet();
                 }
                 end = "server closed";
+                closeGracefully();
             } catch (IOException e) {
                 end = "client left (" + e.getMessage() + ")";
             } catch (InterruptedException e) {
@@ -120,6 +123,29 @@ public final class DvStreamServer implements AutoCloseable {
                 }
                 clients.remove(this);
                 finished.add(report());
+            }
+        }
+
+        /**
+         * Ends the stream without losing its tail: half-closes, then reads until the client closes
+         * (for at most {@value #CLOSE_WAIT_MS} ms). Closing outright while the client's own bytes
+         * are unread here would reset the connection, and a reset makes the client's kernel drop
+         * the packets it had received but not yet read (dv-processing's NetworkReader sends bytes).
+         */
+        private void closeGracefully() throws IOException {
+            ch.shutdownOutput();
+            ch.configureBlocking(false);
+            try (java.nio.channels.Selector sel = java.nio.channels.Selector.open()) {
+                ch.register(sel, java.nio.channels.SelectionKey.OP_READ);
+                ByteBuffer junk = ByteBuffer.allocate(4096);
+                long deadline = System.nanoTime() + CLOSE_WAIT_MS * 1_000_000L;
+                long left;
+                while ((left = deadline - System.nanoTime()) > 0) {
+                    sel.select(Math.max(1, left / 1_000_000));
+                    sel.selectedKeys().clear();
+                    junk.clear();
+                    if (ch.read(junk) < 0) break;
+                }
             }
         }
 
