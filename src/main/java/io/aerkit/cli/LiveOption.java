@@ -129,7 +129,7 @@ final class LiveOption {
                 m.put("latency_arrival_to_output", latency.summary());
             }
             if (out != null) {
-                out.close(2000); // each client gets what is queued for it first: the report is final
+                out.close(StreamOut.CLOSE_WAIT_MS * 2 + 5000); // each client gets what is queued for it first: the report is final
                 m.put("stream_out", out.report());
             }
             return m;

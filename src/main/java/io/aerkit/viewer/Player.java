@@ -444,7 +444,7 @@ public final class Player implements AutoCloseable {
         if (reader instanceof io.aerkit.io.dvnet.DvStreamReader d) d.stop();
         stopPrefetch();
         if (streamOut != null) {
-            streamOut.close(500);
+            streamOut.close(io.aerkit.io.dvnet.StreamOut.CLOSE_WAIT_MS * 2 + 1000);
             streamOut = null;
         }
         if (reader == null) return;

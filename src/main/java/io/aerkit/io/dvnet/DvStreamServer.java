@@ -34,8 +34,6 @@ import java.util.concurrent.atomic.AtomicLong;
 public final class DvStreamServer implements AutoCloseable {
     /** Packets queued per client before the chain's newer packets are dropped for it. */
     static final int CLIENT_QUEUE_PACKETS = 256;
-    /** How long a closing server waits for each client to close its side. */
-    static final long CLOSE_WAIT_MS = 5000;
 
     /** The kinds of stream a server serves, as typeIdentifier and the option's word. */
     public enum Kind {
@@ -67,6 +65,8 @@ public final class DvStreamServer implements AutoCloseable {
     private final Thread acceptor;
     private final AtomicLong packetsSent = new AtomicLong();
     private volatile boolean closed;
+    /** At the end, how long each client may take to close its side before the server ends the stream. */
+    private final long closeWaitMs;
 
     /** One connected client: its queue, its sender thread, what it was sent and dropped. */
     private final class Client implements Runnable {
@@ -127,26 +127,35 @@ public final class DvStreamServer implements AutoCloseable {
         }
 
         /**
-         * Ends the stream without losing its tail: half-closes, then reads until the client closes
-         * (for at most {@value #CLOSE_WAIT_MS} ms). Closing outright while the client's own bytes
-         * are unread here would reset the connection, and a reset makes the client's kernel drop
-         * the packets it had received but not yet read (dv-processing's NetworkReader sends bytes).
+         * Ends the stream without losing its tail: waits up to {@link #closeWaitMs} for the client
+         * to close its side (dv-processing 2.0.4's NetworkReader drops every packet it has queued
+         * but not handed out once the server closes: seen here on loopback), then half-closes and
+         * reads until the client closes (for at most as long again). Closing outright while the
+         * client's own bytes are unread here would reset the connection, and a reset makes the
+         * client's system drop what it received but did not read yet.
          */
         private void closeGracefully() throws IOException {
-            ch.shutdownOutput();
             ch.configureBlocking(false);
             try (java.nio.channels.Selector sel = java.nio.channels.Selector.open()) {
                 ch.register(sel, java.nio.channels.SelectionKey.OP_READ);
-                ByteBuffer junk = ByteBuffer.allocate(4096);
-                long deadline = System.nanoTime() + CLOSE_WAIT_MS * 1_000_000L;
-                long left;
-                while ((left = deadline - System.nanoTime()) > 0) {
-                    sel.select(Math.max(1, left / 1_000_000));
-                    sel.selectedKeys().clear();
-                    junk.clear();
-                    if (ch.read(junk) < 0) break;
-                }
+                if (untilClientCloses(sel, closeWaitMs)) return;
+                ch.shutdownOutput();
+                untilClientCloses(sel, Math.max(closeWaitMs, 500));
             }
+        }
+
+        /** Reads (and ignores) what the client sends until it closes (true) or {@code ms} pass. */
+        private boolean untilClientCloses(java.nio.channels.Selector sel, long ms) throws IOException {
+            ByteBuffer junk = ByteBuffer.allocate(4096);
+            long deadline = System.nanoTime() + ms * 1_000_000L;
+            long left;
+            while ((left = deadline - System.nanoTime()) > 0) {
+                sel.select(Math.max(1, left / 1_000_000));
+                sel.selectedKeys().clear();
+                junk.clear();
+                if (ch.read(junk) < 0) return true;
+            }
+            return false;
         }
 
         private void write(ByteBuffer b) throws IOException {
@@ -166,6 +175,16 @@ public final class DvStreamServer implements AutoCloseable {
 
     /** Listens on {@code address} (port 0: a free port, see {@link #address()}) for clients of a {@code kind} stream of sensor {@code g}. */
     public DvStreamServer(DvAddress address, Kind kind, SensorGeometry g, Compression compression) throws IOException {
+        this(address, kind, g, compression, 0);
+    }
+
+    /**
+     * As above; at the end, each client may take {@code closeWaitMs} to close its side before the
+     * server closes (for clients that lose their queue when the server closes first, as
+     * dv-processing's NetworkReader does); 0: the server closes as soon as a client was sent everything.
+     */
+    public DvStreamServer(DvAddress address, Kind kind, SensorGeometry g, Compression compression, long closeWaitMs) throws IOException {
+        this.closeWaitMs = closeWaitMs;
         this.kind = kind;
         if (address.isUnix() && Files.exists(address.socket())) {
             throw new IOException("cannot listen on " + address + ": the file exists (remove it if it is a stale socket)");

@@ -42,11 +42,22 @@ public final class StreamOut implements AutoCloseable {
 
     /** Opens a server for each spec, for a sensor {@code g}; nothing stays open when one fails. */
     public static StreamOut open(List<String> specs, SensorGeometry g, Compression compression) throws IOException {
+        return open(specs, g, compression, CLOSE_WAIT_MS);
+    }
+
+    /**
+     * How long, at the end, each client may take to close its side first: dv-processing's
+     * NetworkReader drops what it has queued but not handed out when the server closes first.
+     */
+    public static final long CLOSE_WAIT_MS = 2000;
+
+    /** As above, with the clients' close wait (0: none). */
+    public static StreamOut open(List<String> specs, SensorGeometry g, Compression compression, long closeWaitMs) throws IOException {
         StreamOut o = new StreamOut();
         try {
             for (String spec : specs) {
                 Object[] p = parse(spec);
-                o.servers.add(new DvStreamServer((DvAddress) p[1], (DvStreamServer.Kind) p[0], g, compression));
+                o.servers.add(new DvStreamServer((DvAddress) p[1], (DvStreamServer.Kind) p[0], g, compression, closeWaitMs));
             }
         } catch (IOException | RuntimeException e) {
             o.close(0);

@@ -190,6 +190,61 @@ class DvLoopbackTest {
     }
 
     @Test
+    void aClientThatDoesNotReadNeverBlocksTheServerNorTheOthers() throws Exception {
+        Sent s = synthetic(8, 1_000_000);
+        DvStreamServer sv = serve(DvStreamServer.Kind.EVENTS, Compression.NONE);
+        // a client that connects and never reads a byte
+        try (java.net.Socket stuck = new java.net.Socket("127.0.0.1", sv.address().port());
+             DvStreamReader r = new DvStreamReader(sv.address().toString(), ReadOptions.DEFAULT, noReconnect())) {
+            awaitClients(sv, 2);
+            EventPacket got = new EventPacket();
+            Thread reader = new Thread(() -> {
+                try {
+                    Batch b = new Batch();
+                    while (r.read(b)) got.addAll(b.events());
+                } catch (IOException e) {
+                    throw new IllegalStateException(e);
+                }
+            });
+            reader.start();
+            // 1,000 packets of 1,000 events: far more than the stuck client's queue and socket buffers hold
+            // paced to the reading client (whose own queue would overflow in a burst), never to the stuck one
+            long k = 0;
+            for (Batch b : s.batches()) {
+                for (int i = 0; i < b.events().size(); i += 1000) {
+                    while (k - mostSent(sv) > 100) Thread.sleep(1);
+                    sv.send(null, b.events().slice(i, Math.min(b.events().size(), i + 1000)));
+                    k++;
+                }
+            }
+            long sent = sv.packets();
+            // the reading client has everything before the server closes
+            long deadline = System.nanoTime() + 30_000_000_000L;
+            while (got.size() < s.events().size() && System.nanoTime() < deadline) Thread.sleep(5);
+            List<java.util.Map<String, Object>> clients = sv.clientReport();
+            sv.close(500);
+            reader.join(30_000);
+            assertTrue(s.events().contentEquals(got), "the reading client got every event: " + got.size() + " of " + s.events().size());
+            long dropped = 0;
+            long delivered = 0;
+            for (java.util.Map<String, Object> c : clients) {
+                dropped += (Long) c.get("packets_dropped");
+                delivered += (Long) c.get("packets_dropped") == 0 ? 1 : 0;
+            }
+            assertTrue(dropped > 0, "the stuck client's packets are dropped and counted: " + clients);
+            assertEquals(1, delivered, "only the stuck client dropped: " + clients);
+            assertTrue(sent >= 1000, "every packet was handed to the clients: " + sent);
+        }
+    }
+
+    /** The most packets any client of {@code sv} was sent. */
+    private static long mostSent(DvStreamServer sv) {
+        long m = 0;
+        for (java.util.Map<String, Object> c : sv.clientReport()) m = Math.max(m, (Long) c.get("packets_sent"));
+        return m;
+    }
+
+    @Test
     void blockModeLosesNothingBehindASlowChain() throws Exception {
         Sent s = synthetic(4, 100_000);
         DvStreamServer sv = serve(DvStreamServer.Kind.EVENTS, Compression.NONE);
