@@ -3,8 +3,10 @@ package io.aerkit.cli;
 import io.aerkit.event.Batch;
 import io.aerkit.event.EventPacket;
 import io.aerkit.event.SensorGeometry;
+import io.aerkit.io.Formats;
 import io.aerkit.io.ReadOptions;
 import io.aerkit.io.WriteOptions;
+import io.aerkit.io.aedat4.Aedat4Stream;
 import io.aerkit.io.aedat4.Aedat4Writer;
 import io.aerkit.io.aedat4.Compression;
 import io.aerkit.io.dvnet.DvAddress;
@@ -37,6 +39,27 @@ import java.util.concurrent.TimeUnit;
  * {@code --rate} events per second of wall time (or as fast as it can: {@code --rate max}); the
  * client feeds the chain packet by packet. Reports the throughput (events from the first packet's
  * arrival to the last output) and the latency from each packet's arrival to the chain's output.
+ *
+ * <p>With {@code --input FILE} the events are a recording's instead (read once into memory with
+ * {@link Formats#open}, its sensor geometry): cut into packets of the same number of events
+ * (the remainder of the recording left out), repeated with timestamps shifted by the span of
+ * the packets used, as many times as the requested amount of events needs.
+ *
+ * <p>What aerkit's server does (it runs in this JVM, on the same CPUs as the client and the
+ * chain): by default it sends <em>pre-encoded</em> packets, as a separate server process (DV, a
+ * camera) would cost the client's host nothing. Before the timed part, the packets of a ring of
+ * at least 128 packets (a whole number of repetitions of the pool; the whole run when it is
+ * shorter) are encoded once each through {@link Aedat4Stream.Encoder} (uncompressed AEDAT 4.0
+ * EVTS, 32,768 events at most per packet). During the run the sender thread hands these same
+ * arrays to {@link DvStreamServer#sendEncoded}; when the ring wraps, the slot about to be resent
+ * gets its 8-byte timestamps rewritten in place ({@link Aedat4Stream.Encoder#shiftEventTimestamps}:
+ * one add per event, after the sender has waited until no client still holds that slot's bytes)
+ * and nothing else. The server's per-packet cost is then that rewrite, a queue hand-off and the
+ * client thread's socket write. With {@code --server-encodes} it encodes every packet as it
+ * sends, through {@link DvStreamServer#send} (as {@code stream-out} does), as before.
+ *
+ * <p>Exit status 0 only when every event sent arrived and the chain's output count equals that
+ * of the same chain over the same packets in memory.
  */
 @Command(name = "live", mixinStandardHelpOptions = true, description = "Latency and throughput of a live DV network stream on loopback through a chain.")
 final class LiveBench implements Callable<Integer> {
@@ -55,13 +78,21 @@ final class LiveBench implements Callable<Integer> {
     @Option(names = "--server", defaultValue = "aerkit", description = "aerkit (its own server) or dvp (dv-processing's NetworkWriter, needs python3 with dv_processing) (default: ${DEFAULT-VALUE}).")
     String server;
 
+    @Option(names = "--input", paramLabel = "FILE", description = "Stream the events of this recording (read into memory, repeated with shifted timestamps) instead of random events.")
+    Path input;
+
+    @Option(names = "--server-encodes", description = "aerkit's server encodes each packet as it sends it (default: packets are encoded once before the timed part and resent as bytes, as by a separate server process).")
+    boolean serverEncodes;
+
     @Option(names = "--json", description = "Print one JSON object.")
     boolean json;
 
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
-    private static final SensorGeometry G = new SensorGeometry(346, 260, "bench");
+    private static final SensorGeometry RANDOM_SENSOR = new SensorGeometry(346, 260, "bench");
+    /** Pre-encoded packets kept at least (a whole number of repetitions of the pool). */
+    private static final int RING_PACKETS = 128;
 
     @Override
     public Integer call() throws Exception {
@@ -75,20 +106,48 @@ final class LiveBench implements Callable<Integer> {
         if (!server.equals("aerkit") && !server.equals("dvp")) throw new CommandLine.ParameterException(spec.commandLine(), "--server must be aerkit or dvp");
         if (server.equals("dvp") && max) throw new CommandLine.ParameterException(spec.commandLine(), "--server dvp paces from a file: give --rate N");
         FilterChain fc = UsageException.check(() -> FilterRegistry.discover().chain(chain, List.of()));
-        int perPacket = max ? 32_768 : (int) Math.max(1, perSecond * packetUs / 1_000_000);
+        int perPacket0 = max ? 32_768 : (int) Math.max(1, perSecond * packetUs / 1_000_000);
         long total = max ? Math.round(seconds * 50e6) : Math.round(seconds * perSecond);
-        int packets = (int) Math.max(1, total / perPacket);
         long t0 = 1_700_000_000_000_000L;
-        // a pool of packets, reused with later timestamps (aerkit's server encodes each as it sends)
-        Random rnd = new Random(1);
-        int pool = Math.min(packets, 256);
+        // a pool of packets, reused with later timestamps: packet k is ps[k % pool] shifted by (k / pool) * cycle
         List<EventPacket> ps = new ArrayList<>();
-        long span = max ? 1000 : packetUs;
-        for (int k = 0; k < pool; k++) {
-            EventPacket p = new EventPacket(perPacket);
-            for (int i = 0; i < perPacket; i++) p.add(t0 + k * span + (long) i * span / perPacket, rnd.nextInt(G.width()), rnd.nextInt(G.height()), rnd.nextBoolean());
-            ps.add(p);
+        SensorGeometry g;
+        long cycle0;
+        if (input == null) {
+            g = RANDOM_SENSOR;
+            Random rnd = new Random(1);
+            int pool = (int) Math.min(Math.max(1, total / perPacket0), 256);
+            long span = max ? 1000 : packetUs;
+            for (int k = 0; k < pool; k++) {
+                EventPacket p = new EventPacket(perPacket0);
+                for (int i = 0; i < perPacket0; i++) p.add(t0 + k * span + (long) i * span / perPacket0, rnd.nextInt(g.width()), rnd.nextInt(g.height()), rnd.nextBoolean());
+                ps.add(p);
+            }
+            cycle0 = pool * span;
+        } else {
+            EventPacket all = new EventPacket(1 << 16);
+            try (io.aerkit.io.RecordingReader rr = Formats.open(input)) {
+                g = rr.geometry();
+                Batch b = new Batch();
+                while (rr.read(b)) all.addAll(b.events());
+            }
+            if (all.isEmpty()) throw new CommandLine.ParameterException(spec.commandLine(), input + ": no events");
+            perPacket0 = Math.min(perPacket0, all.size());
+            long first = all.firstTimestamp();
+            for (int k = 0; (k + 1) * perPacket0 <= all.size() && (long) k * perPacket0 < total; k++) {
+                EventPacket p = all.slice(k * perPacket0, (k + 1) * perPacket0).copy();
+                long[] tp = p.timestamps();
+                for (int i = 0; i < p.size(); i++) tp[p.offset() + i] += t0 - first;
+                ps.add(p);
+            }
+            cycle0 = ps.get(ps.size() - 1).lastTimestamp() - t0 + 1;
         }
+        final int perPacket = perPacket0;
+        final long cycle = cycle0;
+        final int pool = ps.size();
+        final int packets = (int) Math.max(1, total / perPacket);
+        final SensorGeometry G = g;
+        final boolean preEncoded = server.equals("aerkit") && !serverEncodes;
         Process py = null;
         DvStreamServer own = null;
         String address;
@@ -102,7 +161,7 @@ final class LiveBench implements Callable<Integer> {
                 for (int k = 0; k < packets; k++) {
                     b.clear();
                     EventPacket p = ps.get(k % pool);
-                    long shift = (long) (k / pool) * pool * span;
+                    long shift = (long) (k / pool) * cycle;
                     for (int i = 0; i < p.size(); i++) b.events().add(p.t(i) + shift, p.x(i), p.y(i), p.on(i));
                     w.write(b);
                 }
@@ -123,6 +182,26 @@ final class LiveBench implements Callable<Integer> {
             own = new DvStreamServer(DvAddress.parse("tcp://127.0.0.1:0"), DvStreamServer.Kind.EVENTS, G, Compression.NONE);
             address = own.address().toString();
         }
+        // pre-encoded: ring slot j holds packet j (then j + ring, j + 2 ring, ...) as the framed packets the server sends
+        final int ring = preEncoded ? (int) Math.min(packets, (long) pool * ((RING_PACKETS + pool - 1) / pool)) : 0;
+        final List<List<byte[]>> encoded = new ArrayList<>();
+        final int[][] pieceEvents = new int[ring][];
+        if (preEncoded) {
+            try (Aedat4Stream.Encoder enc = new Aedat4Stream.Encoder(Compression.NONE)) {
+                for (int j = 0; j < ring; j++) {
+                    EventPacket q = ps.get(j % pool).copy();
+                    long[] tq = q.timestamps();
+                    long shift = (long) (j / pool) * cycle;
+                    for (int i = 0; i < q.size(); i++) tq[q.offset() + i] += shift;
+                    List<byte[]> pieces = new ArrayList<>();
+                    enc.events(q, pieces::add);
+                    encoded.add(pieces);
+                    pieceEvents[j] = new int[pieces.size()];
+                    for (int i = 0; i < pieces.size(); i++) pieceEvents[j][i] = Math.min(Aedat4Stream.EVENTS_PER_PACKET, q.size() - i * Aedat4Stream.EVENTS_PER_PACKET);
+                }
+            }
+        }
+        final long ringShift = preEncoded ? (long) (ring / pool) * cycle : 0;
         LiveOptions lo = new LiveOptions(LiveOptions.Overflow.BLOCK, 64, 0, 10, 20);
         LatencyStats latency = new LatencyStats();
         long events = 0;
@@ -137,12 +216,20 @@ final class LiveBench implements Callable<Integer> {
                 while (s.clientCount() < 1) Thread.sleep(1);
                 sender = new Thread(() -> {
                     long start = System.nanoTime();
+                    long delivered = 0; // framed packets handed to the server so far
+                    long[] lastPiece = new long[ring]; // the sequence number of each ring slot's last piece
                     for (int k = 0; k < packets; k++) {
                         EventPacket p = ps.get(k % pool);
-                        if (k > 0 && k % pool == 0) {
+                        if (preEncoded && k >= ring) {
+                            // resend slot k % ring with later timestamps once no client still holds its bytes:
+                            // a queue of q packets means every piece older than the last q + 1 was written out
+                            int slot = k % ring;
+                            while (s.longestQueue() >= delivered - lastPiece[slot] - 1) java.util.concurrent.locks.LockSupport.parkNanos(20_000);
+                            for (byte[] piece : encoded.get(slot)) Aedat4Stream.Encoder.shiftEventTimestamps(piece, ringShift);
+                        } else if (!preEncoded && k > 0 && k % pool == 0) {
                             for (EventPacket q : ps) {
                                 long[] tq = q.timestamps();
-                                for (int i = 0; i < q.size(); i++) tq[q.offset() + i] += pool * span;
+                                for (int i = 0; i < q.size(); i++) tq[q.offset() + i] += cycle;
                             }
                         }
                         if (!max) {
@@ -154,7 +241,15 @@ final class LiveBench implements Callable<Integer> {
                         }
                         // as fast as the client takes them: aerkit's server would drop for a client this slow
                         if (max) while (s.longestQueue() > 64) java.util.concurrent.locks.LockSupport.parkNanos(50_000);
-                        s.send(null, p);
+                        if (preEncoded) {
+                            int slot = k % ring;
+                            List<byte[]> pieces = encoded.get(slot);
+                            for (int i = 0; i < pieces.size(); i++) s.sendEncoded(pieces.get(i), pieceEvents[slot][i]);
+                            delivered += pieces.size();
+                            lastPiece[slot] = delivered - 1;
+                        } else {
+                            s.send(null, p);
+                        }
                     }
                     sendSeconds[0] = System.nanoTime() - start;
                     s.close(60_000);
@@ -195,7 +290,7 @@ final class LiveBench implements Callable<Integer> {
             if (k > 0 && k % pool == 0) {
                 for (EventPacket q : ps) {
                     long[] tq = q.timestamps();
-                    for (int i = 0; i < q.size(); i++) tq[q.offset() + i] += pool * span;
+                    for (int i = 0; i < q.size(); i++) tq[q.offset() + i] += cycle;
                 }
             }
             sink[0] += alone.process(ps.get(k % pool)).size();
@@ -203,6 +298,9 @@ final class LiveBench implements Callable<Integer> {
         double aloneSecs = (System.nanoTime() - a0) / 1e9;
         Map<String, Object> res = new LinkedHashMap<>();
         res.put("server", server);
+        res.put("server_encodes", server.equals("dvp") ? "dv-processing" : preEncoded ? "no (pre-encoded once, " + ring + " packets, timestamps rewritten)" : "yes (each packet as it is sent)");
+        res.put("input", input == null ? "random events" : input.toString());
+        res.put("sensor", G.width() + "x" + G.height());
         res.put("chain", chain);
         res.put("rate", max ? "max" : perSecond);
         res.put("events_per_packet", perPacket);
@@ -222,7 +320,9 @@ final class LiveBench implements Callable<Integer> {
                     server, chain, max ? "as fast as possible" : String.format(Locale.ROOT, "%,d events/s", perSecond), events, secs,
                     events / Math.max(secs, 1e-9) / 1e6, (double) packets * perPacket / aloneSecs / 1e6, l.get("median_ms"), l.get("p99_ms"), l.get("max_ms"), drops.isEmpty() ? "" : "; dropped " + drops);
         }
-        // every event sent arrived (block mode loses nothing)
-        return events == (long) packets * perPacket ? 0 : 1;
+        // every event sent arrived (block mode loses nothing), and the chain passed what it passes in memory
+        boolean ok = events == (long) packets * perPacket && passed == sink[0];
+        if (!ok) spec.commandLine().getErr().printf(Locale.ROOT, "bench live: %d events of %d arrived; the chain passed %d, alone %d%n", events, (long) packets * perPacket, passed, sink[0]);
+        return ok ? 0 : 1;
     }
 }

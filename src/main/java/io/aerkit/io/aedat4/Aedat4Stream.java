@@ -199,6 +199,32 @@ public final class Aedat4Stream {
             for (int i = 0; i < ev.size(); i += EVENTS_PER_PACKET) sink.accept(framed(enc.events(ev, i, Math.min(ev.size(), i + EVENTS_PER_PACKET))));
         }
 
+        /**
+         * Adds {@code deltaUs} in place to the timestamp of every event of {@code packet}, an
+         * uncompressed EVTS packet as {@link #events} makes them (int32 stream id, int32 size, the
+         * size-prefixed FlatBuffer): the 8-byte timestamps at the offsets the FlatBuffer's root
+         * table and vector give, nothing else touched. Returns the number of events. For a harness
+         * that resends one encoded packet with later timestamps instead of encoding it again.
+         */
+        public static int shiftEventTimestamps(byte[] packet, long deltaUs) {
+            ByteBuffer b = ByteBuffer.wrap(packet).order(ByteOrder.LITTLE_ENDIAN);
+            int fb = 12; // after the stream id, the size and the FlatBuffer's own size prefix
+            if (packet.length < fb + 8 || packet[fb + 4] != 'E' || packet[fb + 5] != 'V' || packet[fb + 6] != 'T' || packet[fb + 7] != 'S') {
+                throw new IllegalArgumentException("not an uncompressed EVTS packet");
+            }
+            int root = fb + b.getInt(fb);
+            int vt = root - b.getInt(root);
+            int vtBytes = b.getShort(vt) & 0xFFFF;
+            int field = 4 + 2 * Aedat4Schema.ELEMENTS < vtBytes ? b.getShort(vt + 4 + 2 * Aedat4Schema.ELEMENTS) & 0xFFFF : 0;
+            if (field == 0) return 0;
+            int ref = root + field;
+            int vec = ref + b.getInt(ref);
+            int n = b.getInt(vec);
+            if (n < 0 || vec + 4 + (long) n * Aedat4Schema.EVENT_BYTES > packet.length) throw new IllegalArgumentException("EVTS vector outside the packet");
+            for (int i = 0, o = vec + 4; i < n; i++, o += Aedat4Schema.EVENT_BYTES) b.putLong(o, b.getLong(o) + deltaUs);
+            return n;
+        }
+
         private static byte[] framed(ByteBuffer body) {
             ByteBuffer out = ByteBuffer.allocate(8 + body.remaining()).order(ByteOrder.LITTLE_ENDIAN);
             out.putInt(0).putInt(body.remaining()).put(body);

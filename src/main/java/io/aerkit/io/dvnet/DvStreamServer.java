@@ -251,6 +251,18 @@ public final class DvStreamServer implements AutoCloseable {
         }
     }
 
+    /**
+     * Queues {@code packet} for every client as it is: a whole packet already framed and encoded
+     * for this server's stream ({@code int32 streamId 0, int32 size, body} in its compression,
+     * as {@link Aedat4Stream.Encoder} makes them) of {@code events} events. No encoding: the bytes
+     * are shared by the clients' queues and must not change until every client has written them.
+     * Never blocks. Call from one thread.
+     */
+    public void sendEncoded(byte[] packet, int events) {
+        if (clients.isEmpty()) return;
+        deliver(packet, events);
+    }
+
     private void deliver(byte[] packet, int events) {
         packetsSent.incrementAndGet();
         for (Client c : clients) c.offer(packet, events);
