@@ -182,13 +182,19 @@ final class EvalTracksCommand implements Callable<Integer> {
             try (RecordingReader reader = Formats.open(events)) {
                 chain.initialize(reader.geometry(), reader.calibration().orElse(null));
                 Batch b = new Batch();
-                while (reader.read(b)) {
-                    frames += b.frames().size();
-                    chain.process(b, p -> { });
+                long read = 0;
+                try {
+                    while (reader.read(b)) {
+                        read += b.events().size();
+                        frames += b.frames().size();
+                        chain.process(b, p -> { });
+                    }
+                } catch (io.aerkit.io.RecordingFormatException e) {
+                    if (!Replay.endsTheResult(e, read)) throw e; // a cut recording is scored on what was read, as with --out
                 }
                 chain.finish();
             }
-            if (frames == 0) throw new IllegalArgumentException(Replay.missingFrames(events, icp));
+            Replay.requireFrames(events.toString(), chain, frames);
         }
         Map<Integer, FeatureTrack> out = new LinkedHashMap<>();
         for (Map.Entry<Integer, List<double[]>> e : collector.rows().entrySet()) out.put(e.getKey(), TracksFiles.track(e.getKey(), e.getValue(), true));

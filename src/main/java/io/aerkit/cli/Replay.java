@@ -45,10 +45,18 @@ final class Replay {
 
     private Replay() { }
 
-    /** The error of a replay that gave a filter needing frames none. */
-    static String missingFrames(Path input, io.aerkit.pipeline.EventFilter f) {
-        return input + ": the recording has no APS frames, and " + f.name() + " needs them to find its features"
-                + " (a DAVIS recording with frames: AEDAT 4.0 with a FRME stream, AEDAT 2.0/3.1 with APS samples, or an ECD folder with images/)";
+    /**
+     * Fails, naming {@code name} and the filter, when a recording gave no frames to an enabled
+     * stage that needs them (a frame-seeded tracker): run, eval and bench all check it here.
+     */
+    static void requireFrames(String name, FilterChain chain, long frames) {
+        if (frames > 0) return;
+        for (FilterChain.Stage st : chain.stages()) {
+            if (st.enabled() && st.filter().needsFrames()) {
+                throw new IllegalArgumentException(name + ": the recording has no APS frames, and " + st.filter().name() + " needs them to find its features"
+                        + " (a DAVIS recording with frames: AEDAT 4.0 with a FRME stream, AEDAT 2.0/3.1 with APS samples, or an ECD folder with images/)");
+            }
+        }
     }
 
     /** Hooks of a live run ({@code aerkit run --input tcp://...}); null for a file. */
@@ -137,11 +145,7 @@ final class Replay {
                     }
                     chain.finish();
                     if (r != null) r.finish();
-                    if (counts[2] == 0) {
-                        for (FilterChain.Stage st : chain.stages()) {
-                            if (st.enabled() && st.filter().needsFrames()) throw new IllegalArgumentException(missingFrames(input, st.filter()));
-                        }
-                    }
+                    requireFrames(name, chain, counts[2]);
                     if (!measures.isEmpty()) support = measures.finish();
                 } catch (IOException | RuntimeException e) {
                     throw new Failure(e, counts[0]);
