@@ -125,7 +125,7 @@ final class BenchCommand implements Runnable {
                 }
             }
             if (all.isEmpty()) throw new IllegalArgumentException(in + ": no events to benchmark on");
-            if (filter.needsFrames() && frameList.isEmpty()) throw new IllegalArgumentException(Replay.missingFrames(in, filter));
+            Replay.requireFrames(in.toString(), chain, frameList.size());
             List<EventPacket> packets = new ArrayList<>();
             for (int i = 0; i < all.size(); i += packetEvents) packets.add(all.slice(i, Math.min(all.size(), i + packetEvents)));
             List<Batch> batches = frames ? batches(packets, frameList) : null;
@@ -134,13 +134,11 @@ final class BenchCommand implements Runnable {
             long[] sink = {0};
             // results per run by kind, so a filter that cuts the stream into packets (aruco) reports time per packet
             Map<String, long[]> resultCounts = new LinkedHashMap<>();
-            for (io.aerkit.pipeline.ResultKind<?> k : filter.results().kinds()) resultCounts.put(k.name(), new long[1]);
-            Map<Class<?>, long[]> byType = new java.util.HashMap<>();
-            for (io.aerkit.pipeline.ResultKind<?> k : filter.results().kinds()) byType.put(k.type(), resultCounts.get(k.name()));
-            filter.results().subscribeAll(res -> {
-                long[] c = byType.get(res.getClass());
-                if (c != null) c[0]++;
-            });
+            for (io.aerkit.pipeline.ResultKind<?> k : filter.results().kinds()) {
+                long[] c = new long[1];
+                resultCounts.put(k.name(), c);
+                filter.results().subscribe(k, res -> c[0]++);
+            }
             double[] secs = new double[runs];
             double[] cpu = new double[runs];
             java.lang.management.ThreadMXBean mx = java.lang.management.ManagementFactory.getThreadMXBean();
