@@ -33,17 +33,24 @@ public record ResultKind<R extends Result>(String name, String fileName, String 
         rows.append(type.cast(r), out);
     }
 
-    /** Appends {@code v} with three decimals, without String.format (locale-free and cheap: this runs for every row). */
-    public static void appendFixed3(double v, StringBuilder out) {
-        long milli = Math.round(v * 1000);
-        if (milli < 0) {
+    /** Appends {@code v} with three decimals, see {@link #appendFixed}. */
+    public static void appendFixed3(double v, StringBuilder out) { appendFixed(v, 3, out); }
+
+    /**
+     * Appends {@code v} with {@code digits} decimals (1 to 9), without String.format (locale-free
+     * and cheap: this runs for every row of the result files).
+     */
+    public static void appendFixed(double v, int digits, StringBuilder out) {
+        long scale = 10;
+        for (int k = 1; k < digits; k++) scale *= 10;
+        long r = Math.round(v * scale);
+        if (r < 0) {
             out.append('-');
-            milli = -milli;
+            r = -r;
         }
-        out.append(milli / 1000).append('.');
-        long frac = milli % 1000;
-        if (frac < 100) out.append('0');
-        if (frac < 10) out.append('0');
+        out.append(r / scale).append('.');
+        long frac = r % scale;
+        for (long p = scale / 10; p > 1 && frac < p; p /= 10) out.append('0');
         out.append(frac);
     }
 }

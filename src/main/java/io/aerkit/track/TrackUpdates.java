@@ -103,9 +103,9 @@ public final class TrackUpdates implements Result {
             out.append(u.ids[i]).append(' ');
             appendSeconds(u.t[i], out);
             out.append(' ');
-            appendFixed(u.xyTheta[3 * i], 4, out);
+            ResultKind.appendFixed(u.xyTheta[3 * i], 4, out);
             out.append(' ');
-            appendFixed(u.xyTheta[3 * i + 1], 4, out);
+            ResultKind.appendFixed(u.xyTheta[3 * i + 1], 4, out);
             out.append('\n');
         }
     }
@@ -122,21 +122,6 @@ public final class TrackUpdates implements Result {
         out.append(frac);
     }
 
-    /** {@code v} with {@code digits} decimals, locale-free. */
-    static void appendFixed(double v, int digits, StringBuilder out) {
-        long scale = 1;
-        for (int k = 0; k < digits; k++) scale *= 10;
-        long r = Math.round(v * scale);
-        if (r < 0) {
-            out.append('-');
-            r = -r;
-        }
-        out.append(r / scale).append('.');
-        String frac = Long.toString(r % scale);
-        for (int k = frac.length(); k < digits; k++) out.append('0');
-        out.append(frac);
-    }
-
     /** The updates as tracks_pose.csv rows; draws nothing (the tracks kind draws the features). */
     public final class Poses implements Result {
         @Override public long timeUs() { return timeUs; }
@@ -147,11 +132,11 @@ public final class TrackUpdates implements Result {
             TrackUpdates u = p.updates();
             for (int i = 0; i < u.n; i++) {
                 out.append(u.ids[i]).append(',').append(u.t[i]).append(',');
-                appendFixed(u.xyTheta[3 * i], 4, out);
+                ResultKind.appendFixed(u.xyTheta[3 * i], 4, out);
                 out.append(',');
-                appendFixed(u.xyTheta[3 * i + 1], 4, out);
+                ResultKind.appendFixed(u.xyTheta[3 * i + 1], 4, out);
                 out.append(',');
-                appendFixed(u.xyTheta[3 * i + 2], 6, out);
+                ResultKind.appendFixed(u.xyTheta[3 * i + 2], 6, out);
                 out.append('\n');
             }
         }
