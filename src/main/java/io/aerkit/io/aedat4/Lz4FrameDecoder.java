@@ -68,36 +68,41 @@ final class Lz4FrameDecoder {
         int sp = off + 4 + descLen + 1;
         int dp = 0;
         try {
-        while (true) {
-            if (end - sp < 4) throw new Lz4FormatException(sp - off, "LZ4 frame ends inside a block header");
-            int word = le32(src, sp);
-            sp += 4;
-            if (word == 0) break;
-            boolean stored = word < 0;
-            int size = word & 0x7FFFFFFF;
-            if (size > blockMax) throw new Lz4FormatException(sp - 4 - off, "LZ4 block of " + size + " bytes exceeds the frame's maximum of " + blockMax);
-            if (size > end - sp - (blockChecksum ? 4 : 0)) throw new Lz4FormatException(sp - 4 - off, "LZ4 frame ends inside a block of " + size + " bytes");
-            if (blockChecksum && XXH.hash(src, sp, size, 0) != le32(src, sp + size)) {
-                throw new Lz4FormatException(sp - off, "LZ4 block checksum mismatch");
+            while (true) {
+                if (end - sp < 4) throw new Lz4FormatException(sp - off, "LZ4 frame ends inside a block header");
+                int word = le32(src, sp);
+                sp += 4;
+                if (word == 0) break;
+                boolean stored = word < 0;
+                int size = word & 0x7FFFFFFF;
+                if (size > blockMax) throw new Lz4FormatException(sp - 4 - off, "LZ4 block of " + size + " bytes exceeds the frame's maximum of " + blockMax);
+                if (size > end - sp - (blockChecksum ? 4 : 0)) throw new Lz4FormatException(sp - 4 - off, "LZ4 frame ends inside a block of " + size + " bytes");
+                if (blockChecksum && XXH.hash(src, sp, size, 0) != le32(src, sp + size)) {
+                    throw new Lz4FormatException(sp - off, "LZ4 block checksum mismatch");
+                }
+                int room = (int) Math.min((long) dp + blockMax, maxOutput);
+                if (stored && size > room - dp) throw new Lz4FormatException(sp - off, "LZ4 frame decodes to more than the limit of " + maxOutput + " bytes");
+                out.ensure(room + Lz4Block.SLACK);
+                byte[] dst = out.array();
+                if (stored) {
+                    System.arraycopy(src, sp, dst, dp, size);
+                    dp += size;
+                } else {
+                    dp = independent ? nativeBlock(src, sp, size, dst, dp, room, off) : Lz4Block.decode(src, sp, sp + size, dst, dp, room, 0, off);
+                }
+                sp += size + (blockChecksum ? 4 : 0);
             }
-            int room = (int) Math.min((long) dp + blockMax, maxOutput);
-            if (stored && size > room - dp) throw new Lz4FormatException(sp - off, "LZ4 frame decodes to more than the limit of " + maxOutput + " bytes");
-            out.ensure(room + Lz4Block.SLACK);
-            byte[] dst = out.array();
-            if (stored) {
-                System.arraycopy(src, sp, dst, dp, size);
-                dp += size;
-            } else {
-                dp = independent ? nativeBlock(src, sp, size, dst, dp, room, off) : Lz4Block.decode(src, sp, sp + size, dst, dp, room, 0, off);
-            }
-            sp += size + (blockChecksum ? 4 : 0);
-        }
         } catch (Lz4FormatException e) {
             e.produced = dp;
             throw e;
         }
         if (contentChecksum) {
-            if (end - sp < 4) throw new Lz4FormatException(sp - off, "LZ4 frame ends before its content checksum");
+            if (end - sp < 4) {
+                // cut inside the checksum: every byte of the content was decoded, so it stays usable
+                Lz4FormatException e = new Lz4FormatException(sp - off, "LZ4 frame ends before its content checksum");
+                e.produced = dp;
+                throw e;
+            }
             if (XXH.hash(out.array(), 0, dp, 0) != le32(src, sp)) throw new Lz4FormatException(sp - off, "LZ4 content checksum mismatch");
         }
         if (contentSize >= 0 && contentSize != dp) {
