@@ -47,15 +47,19 @@ public final class MarkerPose {
             Mat rvec = new Mat();
             Mat tvec = new Mat();
             MatOfPoint2f image = new MatOfPoint2f(pts);
-            if (!Calib3d.solvePnP(object, image, k, noDistortion, rvec, tvec, false, Calib3d.SOLVEPNP_IPPE_SQUARE)) continue;
-            double[] r = new double[3];
-            double[] t = new double[3];
-            rvec.get(0, 0, r);
-            tvec.get(0, 0, t);
-            out.add(new MarkerPoses.Pose(m.id(), r, t));
-            rvec.release();
-            tvec.release();
-            image.release();
+            try {
+                if (!Calib3d.solvePnP(object, image, k, noDistortion, rvec, tvec, false, Calib3d.SOLVEPNP_IPPE_SQUARE)) continue;
+                double[] r = new double[3];
+                double[] t = new double[3];
+                rvec.get(0, 0, r);
+                tvec.get(0, 0, t);
+                out.add(new MarkerPoses.Pose(m.id(), r, t));
+            } finally {
+                // native memory: released on every path, a failed solve included
+                rvec.release();
+                tvec.release();
+                image.release();
+            }
         }
         object.release();
         return out;
