@@ -12,6 +12,7 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.Locale;
+import java.util.List;
 import java.util.Map;
 import java.util.concurrent.Callable;
 
@@ -39,7 +40,15 @@ final class EvalMarkersCommand implements Callable<Integer> {
     public Integer call() throws Exception {
         GroundTruth truth = GroundTruth.read(truthFile);
         if (!truth.hasMarker()) throw new IllegalArgumentException(truthFile + ": the scene '" + truth.scene() + "' has no marker truth");
-        MarkersEvaluator ev = MarkersEvaluator.score(MarkersCsv.readPackets(packetsFile), MarkersCsv.readMarkers(markersFile), truth);
+        List<io.aerkit.marker.MarkerPackets> packets = MarkersCsv.readPackets(packetsFile);
+        List<io.aerkit.marker.MarkerDetections> detections = MarkersCsv.readMarkers(markersFile);
+        MarkersEvaluator ev;
+        try {
+            ev = MarkersEvaluator.score(packets, detections, truth);
+        } catch (IllegalArgumentException e) {
+            // the two files do not belong together: say which ones
+            throw new IllegalArgumentException(markersFile + " vs " + packetsFile + ": " + e.getMessage(), e);
+        }
         Map<String, Object> r = new LinkedHashMap<>();
         r.put("truth", truthFile.toString());
         r.put("markers", markersFile.toString());
