@@ -56,25 +56,15 @@ final class PacketEncoder implements AutoCloseable {
         short[] x = ev.xs();
         short[] y = ev.ys();
         byte[] p = ev.polarities();
-        if (v.hasArray()) {
-            // straight into the builder's array: no bounds check per field (the vector holds n events)
-            byte[] a = v.array();
-            int base = v.arrayOffset() + v.position();
-            for (int i = 0, j = ev.offset() + from; i < n; i++, j++) {
-                int o = base + i * EVENT_BYTES;
-                LONG_LE.set(a, o, t[j]);
-                // x and y as one little-endian int32, then the polarity word
-                INT_LE.set(a, o + 8, (x[j] & 0xFFFF) | (y[j] << 16));
-                INT_LE.set(a, o + 12, p[j] != 0 ? 1 : 0);
-            }
-        } else {
-            for (int i = 0, j = ev.offset() + from; i < n; i++, j++) {
-                int o = i * EVENT_BYTES;
-                v.putLong(o, t[j]);
-                v.putShort(o + 8, x[j]);
-                v.putShort(o + 10, y[j]);
-                v.putInt(o + 12, p[j] != 0 ? 1 : 0);
-            }
+        // straight into the builder's array (a heap buffer, as finished() relies on): no bounds check per field
+        byte[] a = v.array();
+        int base = v.arrayOffset() + v.position();
+        for (int i = 0, j = ev.offset() + from; i < n; i++, j++) {
+            int o = base + i * EVENT_BYTES;
+            LONG_LE.set(a, o, t[j]);
+            // x and y as one little-endian int32, then the polarity word
+            INT_LE.set(a, o + 8, (x[j] & 0xFFFF) | (y[j] << 16));
+            INT_LE.set(a, o + 12, p[j] != 0 ? 1 : 0);
         }
         finishElements(fb.endVector(), "EVTS");
         return finished();
