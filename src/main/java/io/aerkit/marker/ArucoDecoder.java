@@ -97,7 +97,6 @@ public final class ArucoDecoder {
     private float[] sq = new float[0];
     private float[] st = new float[0];
     private int[] sp = new int[0];
-    private int[] hist2 = new int[256];
 
     private int lastCandidates;
     private double lastCost;
@@ -566,10 +565,7 @@ public final class ArucoDecoder {
             sp[n] = lp[k] != 0 ? nbins : 0;
             n++;
         }
-        if (hist.length < 2 * nbins) {
-            hist = new int[2 * nbins];
-            hist2 = new int[2 * nbins];
-        }
+        if (hist.length < 2 * nbins) hist = new int[2 * nbins];
         // coarse: 24 steps; fine: 11 steps around the best (a coarser or subsampled search loses
         // slow, noisy packets: measured 93.5 % → 77-87 % on DICT_5X5_100 vertical 200 px/s noisy)
         int steps = 24;
@@ -667,10 +663,7 @@ public final class ArucoDecoder {
      */
     private double[] extent(double vn, double vt, double[] fOn, double[] fOff, double halfB) {
         int nb = (int) Math.ceil(2 * halfB) + 1;
-        if (hist.length < nb) {
-            hist = new int[nb];
-            hist2 = new int[nb];
-        }
+        if (hist.length < nb) hist = new int[nb];
         Arrays.fill(hist, 0, nb, 0);
         for (int k = 0; k < ln; k++) {
             double b = lb[k] - vt * lt[k];

@@ -139,7 +139,6 @@ public final class IcpTracker {
     private final Settings settings;
     private final List<Feature> features = new ArrayList<>();
     private final RigidIcp icp = new RigidIcp();
-    private final List<Feature> lostScratch = new ArrayList<>();
     /**
      * Which features' patches may hold a pixel: per 8×8 cell of the sensor a bit set over the
      * indices of {@link #features} ({@code words} longs per cell), so that an event looks only at
@@ -275,13 +274,11 @@ public final class IcpTracker {
 
     private void lose(Feature f, long tUs, Sink sink, String reason) {
         f.count = -1; // marks it for removal
-        lostScratch.add(f);
         sink.lost(f, tUs, reason);
     }
 
     private void removeLost() {
         features.removeIf(f -> f.count < 0);
-        lostScratch.clear();
         rebuildGrid();
     }
 
