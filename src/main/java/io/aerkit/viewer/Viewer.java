@@ -101,7 +101,8 @@ public final class Viewer {
         ViewerFrame frame = onEdt(() -> {
             FlatDarkLaf.setup();
             ViewerFrame f = new ViewerFrame(registry, settings, opener);
-            f.pack();
+            // No pack(): it would create the native window at the preferred size first, and on X11 a
+            // late configure event of that size can overwrite the size set next (seen under Xvfb).
             if (o.size() != null) {
                 f.setSize(o.size());
             } else if (settings.getInt("window.width", 0) > 200) {

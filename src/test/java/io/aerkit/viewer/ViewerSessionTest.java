@@ -82,6 +82,8 @@ class ViewerSessionTest {
         assertTrue(restored.stages().get(1).enabled());
         assertEquals(7000, g.player.windowUs());
         assertEquals(EventImage.Mode.TIME_SURFACE, g.player.mode());
+        // the X server confirms a window's size asynchronously: allow it a moment to settle
+        for (int i = 0; i < 40 && g.getWidth() != 900; i++) Thread.sleep(50);
         assertEquals(900, g.getWidth());
         assertTrue(ViewerSettings.load(settings).recent().get(0).endsWith("bars.synthetic"));
         close(g);
