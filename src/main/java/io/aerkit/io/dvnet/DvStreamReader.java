@@ -150,7 +150,9 @@ public final class DvStreamReader implements RecordingReader {
             Pending p = pending[i];
             DvConnection c = connections.get(i);
             DvConnection.Chunk ch;
-            while (p.batch.events().size() < max && (ch = c.queue.poll()) != null) {
+            // one connection: a chunk at a time, handed over by swapping arrays (appending a second
+            // chunk would copy it, and the next read takes it at once anyway)
+            while (p.batch.events().size() < max && !(pending.length == 1 && !p.batch.isEmpty()) && (ch = c.queue.poll()) != null) {
                 c.taken();
                 if (ch.end()) {
                     p.ended = true;
