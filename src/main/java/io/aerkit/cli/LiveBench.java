@@ -224,7 +224,7 @@ final class LiveBench implements Callable<Integer> {
                             // resend slot k % ring with later timestamps once no client still holds its bytes:
                             // a queue of q packets means every piece older than the last q + 1 was written out
                             int slot = k % ring;
-                            while (s.longestQueue() >= delivered - lastPiece[slot] - 1) java.util.concurrent.locks.LockSupport.parkNanos(20_000);
+                            while (s.longestQueue() >= delivered - lastPiece[slot] - 1) java.util.concurrent.locks.LockSupport.parkNanos(500_000);
                             for (byte[] piece : encoded.get(slot)) Aedat4Stream.Encoder.shiftEventTimestamps(piece, ringShift);
                         } else if (!preEncoded && k > 0 && k % pool == 0) {
                             for (EventPacket q : ps) {
@@ -240,7 +240,9 @@ final class LiveBench implements Callable<Integer> {
                             }
                         }
                         // as fast as the client takes them: aerkit's server would drop for a client this slow
-                        if (max) while (s.longestQueue() > 64) java.util.concurrent.locks.LockSupport.parkNanos(50_000);
+                        // (a queue of 64 packets holds tens of ms: waking every 1 ms keeps it full at a
+                        // fraction of the CPU that a 50 µs poll took from the client on 2 cores)
+                        if (max) while (s.longestQueue() > 64) java.util.concurrent.locks.LockSupport.parkNanos(1_000_000);
                         if (preEncoded) {
                             int slot = k % ring;
                             List<byte[]> pieces = encoded.get(slot);
