@@ -29,7 +29,7 @@ final class McapBag implements MessageSource {
             OP_CHUNK = 0x06, OP_DATA_END = 0x0F;
     private static final long MAX_RECORD = 1L << 30;
 
-    private record Channel(String topic, String type, boolean cdr) { }
+    private record Channel(String topic, String type, String encoding) { }
 
     private final Path path;
     private final FileChannel ch;
@@ -197,16 +197,20 @@ final class McapBag implements MessageSource {
                     String enc = string(b, p, end, at);
                     String type = schemas.get(schema);
                     if (type == null) throw new RecordingFormatException(path, at, "MCAP channel " + id + " (" + topic + ")" + where + " names schema " + schema + ", not declared before it");
-                    channels.put(id, new Channel(topic, type, enc.equals("cdr")));
+                    channels.put(id, new Channel(topic, type, enc));
                 }
                 case OP_MESSAGE -> {
                     if (len < 22) throw new RecordingFormatException(path, at, "MCAP message" + where + " of " + len + " bytes is shorter than its 22-byte header");
                     int id = b.getShort(off) & 0xFFFF;
                     Channel c = channels.get(id);
                     if (c == null) throw new RecordingFormatException(path, at, "MCAP message" + where + " on channel " + id + ", not declared before it");
-                    if (!c.cdr) return;
+                    boolean cdr = c.encoding.equals("cdr");
+                    if (!cdr && !c.encoding.equals("ros1")) {
+                        sink.undecodable(c.topic, c.type, c.encoding);
+                        return;
+                    }
                     try {
-                        sink.message(c.topic, c.type, b, off + 22, len - 22, true);
+                        sink.message(c.topic, c.type, b, off + 22, len - 22, cdr);
                     } catch (RosMsg.TooShort e) {
                         throw new RecordingFormatException(path, at, "MCAP message" + where + " (" + c.topic + ", " + c.type + "): " + e.getMessage());
                     }

@@ -15,6 +15,12 @@ interface MessageSource extends Closeable {
     @FunctionalInterface
     interface Sink {
         void message(String topic, String type, ByteBuffer buf, int off, int len, boolean cdr) throws RosMsg.TooShort;
+
+        /**
+         * A message aerkit cannot decode (an MCAP channel or a rosbag2 topic in a serialisation
+         * other than CDR and ROS 1, or a row without data), so it can be counted, not lost silently.
+         */
+        default void undecodable(String topic, String type, String encoding) { }
     }
 
     /** Hands the messages of the next piece to {@code sink}; false at the end (having handed none). */

@@ -48,7 +48,7 @@ public final class RosBagReader extends AbstractRecordingReader {
                 prefetched.add(b);
                 boolean more;
                 try {
-                    more = source.next((t, ty, bb, off, len, cdr) -> topics.message(t, ty, bb, off, len, cdr, b));
+                    more = source.next(reading(b));
                 } catch (RecordingFormatException e) {
                     if (topics.width() == 0) throw e;   // damage before any event message: nothing to read
                     prefetchError = e;
@@ -131,7 +131,20 @@ public final class RosBagReader extends AbstractRecordingReader {
             prefetchError = null;
             throw e;
         }
-        return source.next((t, ty, b, off, len, cdr) -> topics.message(t, ty, b, off, len, cdr, chunk));
+        return source.next(reading(chunk));
+    }
+
+    /** The sink that decodes into {@code out} and counts what cannot be decoded. */
+    private MessageSource.Sink reading(Batch out) {
+        return new MessageSource.Sink() {
+            @Override
+            public void message(String topic, String type, java.nio.ByteBuffer buf, int off, int len, boolean cdr) throws RosMsg.TooShort {
+                topics.message(topic, type, buf, off, len, cdr, out);
+            }
+
+            @Override
+            public void undecodable(String topic, String type, String encoding) { topics.undecodable(topic, type, encoding); }
+        };
     }
 
     @Override

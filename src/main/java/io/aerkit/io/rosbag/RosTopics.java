@@ -114,6 +114,18 @@ final class RosTopics {
         }
     }
 
+    /** Counts a message of a kind aerkit reads, on a read topic, that could not be decoded. */
+    void undecodable(String topic, String type, String encoding) {
+        Kind k = kindOf(type);
+        if (k == null) return;
+        String c = chosen[k.ordinal()];
+        if (c != null && !c.equals(topic)) {   // (not chosen here: a topic aerkit cannot decode is no choice)
+            dropped.increment("other_topic:" + topic);
+            return;
+        }
+        dropped.increment("undecodable_message:" + topic + " (" + encoding + ")");
+    }
+
     /**
      * Only the size of an event message (for the geometry at open): width and height of the first
      * EventArray or EventPacket, and the calibration of a CameraInfo.

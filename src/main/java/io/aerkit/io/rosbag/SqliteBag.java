@@ -23,7 +23,7 @@ import java.util.Map;
 final class SqliteBag implements MessageSource {
     private static final int ROWS_PER_PIECE = 256;
 
-    private record Topic(String name, String type, boolean cdr) { }
+    private record Topic(String name, String type, String encoding) { }
 
     private final Path path;
     private final Connection db;
@@ -43,7 +43,7 @@ final class SqliteBag implements MessageSource {
             throw new RecordingFormatException(path, 0, "not a readable SQLite database: " + e.getMessage(), e);
         }
         try (Statement s = db.createStatement(); ResultSet r = s.executeQuery("SELECT id, name, type, serialization_format FROM topics")) {
-            while (r.next()) topics.put(r.getLong(1), new Topic(r.getString(2), r.getString(3), "cdr".equals(r.getString(4))));
+            while (r.next()) topics.put(r.getLong(1), new Topic(r.getString(2), r.getString(3), String.valueOf(r.getString(4))));
         } catch (SQLException e) {
             close();
             throw new RecordingFormatException(path, 0, "a SQLite database without rosbag2's topics table: " + e.getMessage(), e);
@@ -89,7 +89,10 @@ final class SqliteBag implements MessageSource {
                 byte[] data = rows.getBytes(3);
                 n++;
                 if (t == null) throw new RecordingFormatException(path, -1, "message row id " + id + " names topic id " + rows.getLong(2) + ", which the topics table lacks");
-                if (!t.cdr || data == null) continue;
+                if (!t.encoding.equals("cdr") || data == null) {
+                    sink.undecodable(t.name, t.type, data == null ? "no data" : t.encoding);
+                    continue;
+                }
                 ByteBuffer b = ByteBuffer.wrap(data).order(ByteOrder.LITTLE_ENDIAN);
                 try {
                     sink.message(t.name, t.type, b, 0, data.length, true);
