@@ -130,6 +130,25 @@ final class Column {
         }
     }
 
+    /**
+     * The end of the readable run of [from, to): the first index whose chunk cannot be read or
+     * decompressed (a file cut inside its data), or {@code to} when every chunk can.
+     */
+    long readableUpTo(long from, long to) {
+        if (chunkLen <= 0) return to;
+        for (long c = from / chunkLen; c * chunkLen < to; c++) {
+            try {
+                ByteBuffer b = chunk(c);
+                long want = Math.min(chunkLen, length - c * chunkLen) * elem;
+                if (b.limit() < want) return Math.max(from, c * chunkLen);
+            } catch (RuntimeException e) {
+                cachedChunk = -1;
+                return Math.max(from, c * chunkLen);
+            }
+        }
+        return to;
+    }
+
     private void putValue(ByteBuffer b, int j, long v) {
         switch (elem) {
             case 1 -> b.put(j, (byte) v);
@@ -142,10 +161,18 @@ final class Column {
     private ByteBuffer chunk(long c) {
         if (c != cachedChunk) {
             int[] offset = {(int) (c * chunkLen)};
-            if (ownPipeline) {
-                chunk = ownDecode(((ChunkedDataset) ds).getRawChunkBuffer(offset));
-            } else {
-                chunk = ByteBuffer.wrap(((ChunkedDataset) ds).getDecompressedChunk(offset)).order(order);
+            try {
+                if (ownPipeline) {
+                    chunk = ownDecode(((ChunkedDataset) ds).getRawChunkBuffer(offset));
+                } else {
+                    chunk = ByteBuffer.wrap(((ChunkedDataset) ds).getDecompressedChunk(offset)).order(order);
+                }
+            } catch (IllegalStateException e) {
+                throw e;
+            } catch (RuntimeException e) {
+                // the codecs' own exceptions (zstd-jni's "Data corruption detected", jhdf's) name no column
+                throw new IllegalStateException(name + ": chunk " + c + " (elements from " + offset[0] + ") cannot be decoded: "
+                        + (e.getMessage() != null ? e.getMessage() : e.getClass().getSimpleName()), e);
             }
             cachedChunk = c;
         }

@@ -40,12 +40,17 @@ public final class DsecReader extends AbstractRecordingReader {
     private long lastT = Long.MIN_VALUE;
     private java.util.concurrent.ExecutorService worker;
 
+    /** Why the file is shorter than its superblock says ("cut at byte S of E"), or null. */
+    private final String cut;
+
     DsecReader(Path path, ReadOptions options) throws IOException {
         super(path, options);
+        cut = truncation(path);
         HdfFile f;
         try {
             f = new HdfFile(path);
         } catch (HdfException | IllegalArgumentException | IndexOutOfBoundsException | java.nio.BufferUnderflowException e) {
+            if (cut != null) throw truncated("its metadata cannot be read (" + e.getMessage() + ")", e);
             throw RecordingFormatException.of(path, -1, Files.size(path) < 1024 ? RecordingFormatException.Kind.TRUNCATED : RecordingFormatException.Kind.DAMAGED,
                     "not a readable HDF5 file: " + e.getMessage(), e);
         }
@@ -66,6 +71,7 @@ public final class DsecReader extends AbstractRecordingReader {
             geometry = geometry(f, options);
         } catch (HdfException | IllegalArgumentException | IllegalStateException | ClassCastException e) {
             close();
+            if (cut != null) throw truncated("its groups cannot be read, so no event can (" + e.getMessage() + ")", e);
             throw new RecordingFormatException(path, -1, "DSEC layout: " + e.getMessage(), e);
         } catch (IOException | RuntimeException e) {
             close();
@@ -102,15 +108,61 @@ public final class DsecReader extends AbstractRecordingReader {
         return SensorGeometry.of(join(xm) + 1, ym + 1);
     }
 
+    /**
+     * The largest value of {@code c}, over the part before the first chunk that cannot be read
+     * (reading then returns those events and reports the damage where it starts).
+     */
     private int max(Column c) {
         int m = 0;
         short[] buf = new short[1 << 16];
         for (long i = 0; i < n; i += buf.length) {
             int k = (int) Math.min(buf.length, n - i);
-            c.readShorts(i, k, buf, 0);
+            try {
+                c.readShorts(i, k, buf, 0);
+            } catch (HdfException | IllegalStateException e) {
+                k = (int) (c.readableUpTo(i, i + k) - i);
+                if (k > 0) c.readShorts(i, k, buf, 0);
+                for (int j = 0; j < k; j++) m = Math.max(m, buf[j]);
+                break;
+            }
             for (int j = 0; j < k; j++) m = Math.max(m, buf[j]);
         }
         return m;
+    }
+
+    /**
+     * Compares the file's size with the end of file its superblock records (jhdf reads the
+     * superblock; it does not check the size). The superblock sits at byte 0 or, after a user
+     * block, at 512, 1024, 2048, ...
+     */
+    private static String truncation(Path path) {
+        try (java.nio.channels.FileChannel fc = java.nio.channels.FileChannel.open(path)) {
+            long size = fc.size();
+            for (long at = 0; at + 8 <= size; at = at == 0 ? 512 : at * 2) {
+                io.jhdf.Superblock sb;
+                try {
+                    sb = io.jhdf.Superblock.readSuperblock(fc, at);
+                } catch (RuntimeException e) {
+                    continue;
+                }
+                long end = sb.getBaseAddressByte() + sb.getEndOfFileAddress();
+                return size < end ? "cut at byte " + size + " of " + end : null;
+            }
+        } catch (IOException | RuntimeException e) {
+            return null;
+        }
+        return null;
+    }
+
+    private RecordingFormatException truncated(String what, Throwable cause) {
+        long size = -1;
+        try {
+            size = Files.size(path);
+        } catch (IOException ignored) {
+            // the size is in the message anyway
+        }
+        return RecordingFormatException.of(path, size, RecordingFormatException.Kind.TRUNCATED,
+                "truncated HDF5 file (" + cut + ", the end its superblock records): " + what, cause);
     }
 
     /**
@@ -188,17 +240,22 @@ public final class DsecReader extends AbstractRecordingReader {
         short[] ys = ev.ys();
         byte[] ps = ev.polarities();
         try {
-            final long from = next;
-            java.util.concurrent.Future<?> ft = worker().submit(() -> t.readLongs(from, k, ts, 0, tOffset));
-            try {
-                x.readShorts(next, k, xs, 0);
-                y.readShorts(next, k, ys, 0);
-                p.readFlags(next, k, ps, 0);
-            } finally {
-                join(ft);
-            }
+            readColumns(k, ts, xs, ys, ps);
         } catch (HdfException | IllegalStateException | IndexOutOfBoundsException e) {
-            throw new RecordingFormatException(path, -1, "events [" + next + ", " + (next + k) + "): " + e.getMessage(), e);
+            // a chunk that cannot be read: return the events before it, then the error
+            long upTo = next + k;
+            for (Column c : new Column[] {x, y, t, p}) upTo = Math.min(upTo, c.readableUpTo(next, upTo));
+            String problem = "events from index " + upTo + " of " + n + " cannot be read: " + e.getMessage();
+            RecordingFormatException err = cut != null ? truncated("events from index " + upTo + " of " + n + " are lost (" + e.getMessage() + ")", e)
+                    : new RecordingFormatException(path, -1, problem, e);
+            if (upTo <= next) throw err;
+            k = (int) (upTo - next);
+            try {
+                readColumns(k, ts, xs, ys, ps);
+            } catch (HdfException | IllegalStateException | IndexOutOfBoundsException e2) {
+                throw err;
+            }
+            failAfterPending(err);
         }
         int w = geometry.width(), h = geometry.height();
         int out = 0;
@@ -218,6 +275,18 @@ public final class DsecReader extends AbstractRecordingReader {
         dropped.add("outside_sensor", outside);
         adjusted.add("time_clamped", clamped);
         return true;
+    }
+
+    private void readColumns(int k, long[] ts, short[] xs, short[] ys, byte[] ps) {
+        final long from = next;
+        java.util.concurrent.Future<?> ft = worker().submit(() -> t.readLongs(from, k, ts, 0, tOffset));
+        try {
+            x.readShorts(from, k, xs, 0);
+            y.readShorts(from, k, ys, 0);
+            p.readFlags(from, k, ps, 0);
+        } finally {
+            join(ft);
+        }
     }
 
     @Override
