@@ -85,10 +85,13 @@ final class BatchRunner {
     private Outcome runOne(InputExpander.Input in, Path dir, Progress progress) {
         long bytes = size(in.path());
         Map<String, Object> fingerprint = fingerprint(in.path());
+        fingerprint.put("settings_sha256", settingsDigest());
         if (resume) {
             Map<String, Object> previous = SummaryFiles.readFlat(dir.resolve("summary.json"));
+            // skipped only when the input and everything else that decides the outputs are as before
             if (previous != null && fingerprint.get("input_bytes").equals(previous.get("input_bytes"))
-                    && fingerprint.get("input_modified_ms").equals(previous.get("input_modified_ms"))) {
+                    && fingerprint.get("input_modified_ms").equals(previous.get("input_modified_ms"))
+                    && fingerprint.get("settings_sha256").equals(previous.get("settings_sha256"))) {
                 Object status = previous.getOrDefault("status", "ok");
                 progress.fileDone(in, bytes, "skipped");
                 return new Outcome(in, dir, "ok".equals(status) ? "skipped" : "truncated".equals(status) ? "skipped-truncated" : "skipped-failed",
@@ -122,6 +125,26 @@ final class BatchRunner {
             progress.fileDone(in, bytes, "failed");
             return new Outcome(in, dir, "failed", s, msg, secs);
         }
+    }
+
+    private String settings;
+
+    /**
+     * SHA-256 over what decides an input's outputs besides the input: the chain with every
+     * parameter and flag, the read options, the --calib calibration and the rendering extras.
+     */
+    private synchronized String settingsDigest() {
+        if (settings == null) {
+            String text = io.aerkit.pipeline.ChainFile.format(chains.get()) + "\nread " + options + "\nextras " + extras
+                    + "\ncalib " + (calibration == null ? "none" : calibration + " #" + calibration.hashCode());
+            try {
+                byte[] h = java.security.MessageDigest.getInstance("SHA-256").digest(text.getBytes(java.nio.charset.StandardCharsets.UTF_8));
+                settings = java.util.HexFormat.of().formatHex(h);
+            } catch (java.security.NoSuchAlgorithmException e) {
+                throw new IllegalStateException(e);
+            }
+        }
+        return settings;
     }
 
     static Map<String, Object> fingerprint(Path p) {

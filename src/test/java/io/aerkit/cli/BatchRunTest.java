@@ -14,6 +14,8 @@ import java.util.Map;
 
 import static io.aerkit.cli.CliTest.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /**
@@ -91,5 +93,14 @@ class BatchRunTest {
         for (Map<String, Object> f : (List<Map<String, Object>>) (List<?>) json(out.resolve("summary.json")).get("results")) {
             assertTrue(((String) f.get("status")).startsWith("skipped"), f.get("input") + " was run again: " + f.get("status"));
         }
+
+        // --resume with a changed parameter: the outputs no longer fit, so every input runs again
+        CliTest.Out changed = cli("run", in.toString(), REAL.toString(), "--jobs", "2", "--chain", "ba,refractory", "--out", out.toString(), "-q",
+                "--resume", "--set", "refractory.periodUs=2000");
+        assertEquals(1, changed.code());
+        for (Map<String, Object> f : (List<Map<String, Object>>) (List<?>) json(out.resolve("summary.json")).get("results")) {
+            assertFalse(((String) f.get("status")).startsWith("skipped"), f.get("input") + " was skipped after the chain changed");
+        }
+        assertNotEquals(before, Files.getLastModifiedTime(marker), "bar.aedat4 was not run again");
     }
 }
