@@ -60,6 +60,8 @@ public final class ArucoDecoder {
     private static final double MIN_CELL_PX = 2.5;
     /** Cell-boundary Gaussian, in cells. */
     private static final double SIGMA_CELLS = 0.15;
+    /** The smallest typical outer-edge response (Gaussian-weighted events on one row's edge) a read needs. */
+    private static final double MIN_EDGE_RESPONSE = 12;
     /** Bins of the contrast maximisation, px. */
     private static final double BIN = 0.5;
 
@@ -100,6 +102,7 @@ public final class ArucoDecoder {
 
     private int lastCandidates;
     private double lastCost;
+    private double lastAmp;
 
     public ArucoDecoder(int width, int height) {
         this.w = width;
@@ -149,6 +152,7 @@ public final class ArucoDecoder {
         }
         nOn = segments(tsOn, cfg, true);
         nOff = segments(tsOff, cfg, false);
+        if (DEBUG) System.err.printf("packet [%d, %d): %d events, %d ON and %d OFF segments%n", t0Us, t1Us, to - from, nOn, nOff);
         double tm = 0.5 * (t0Us + t1Us);
         double maxSpeed = cfg.maxSpeedPxPerS() * 1e-6;
         // the plausible pairs, longest first: the outer edges are a marker's longest, so the marker is
@@ -370,6 +374,7 @@ public final class ArucoDecoder {
             lp[ln] = ps[j];
             ln++;
         }
+        if (DEBUG) System.err.printf("candidate at (%.1f, %.1f) normal (%.2f, %.2f) side %.1f sep %.1f: %d events%n", cx, cy, nx, ny, s0, sep, ln);
         if (ln < 32) return;
         int nbins = (int) Math.ceil(2 * halfA / BIN) + 1;
         // normal speed: the sharpest projection on the normal, of the events between the edges' ends
@@ -475,7 +480,7 @@ public final class ArucoDecoder {
                 c[2 * i + 1] = quad[2 * k + 1];
             }
             out.add(new MarkerDetections.Marker(d.name(), id, c));
-            if (DEBUG) System.err.printf("decoded %s #%d cost %.3f%n", d.name(), id, lastCost);
+            if (DEBUG) System.err.printf("decoded %s #%d cost %.3f amp %.2f events %d%n", d.name(), id, lastCost, lastAmp, ln);
             return true;
         }
         return false;
@@ -560,7 +565,10 @@ public final class ArucoDecoder {
                 if (a < aMin || a > aMax) continue;
                 q = lb[k];
             }
-            sq[n] = (float) (q - lo);
+            // spread over the pixel's footprint (a low-discrepancy offset in [-0.5, 0.5) px): pixel
+            // positions are integers, so without it standing still piles each pixel row into one bin
+            // and out-scores a slow true motion (measured: v = 0 won on slow noisy vertical passes)
+            sq[n] = (float) (q - lo + footprint(n));
             st[n] = lt[k];
             sp[n] = lp[k] != 0 ? nbins : 0;
             n++;
@@ -589,6 +597,12 @@ public final class ArucoDecoder {
             if (bestScore < 1.05 * z) return 0; // no tangential structure
         }
         return best;
+    }
+
+    /** A low-discrepancy offset in [-0.5, 0.5) for the {@code k}-th event (the golden-ratio sequence). */
+    private static double footprint(int k) {
+        double f = k * 0.6180339887498949;
+        return f - Math.floor(f) - 0.5;
     }
 
     /** Sum of squared bins of the compact events {@code [0, n)} (every {@code stride}-th) moved by speed {@code v}. */
@@ -740,7 +754,10 @@ public final class ArucoDecoder {
         for (int r = 0; r < s; r++) outer[r] = 0.5 * (Math.abs(resp[r * (s + 1)]) + Math.abs(resp[r * (s + 1) + s]));
         Arrays.sort(outer);
         double amp = outer[s / 2];
-        if (amp < 2) return null;
+        // too few events to tell a step from none: a response of n events varies by about √n, so a
+        // read needs the typical outer edge well above that (true reads on the generator's passes,
+        // noisy and 200 px/s included: ≥ 72; the one false read left on the real recordings: 4.2)
+        if (amp < MIN_EDGE_RESPONSE) return null;
         // a boundary where brightness steps by +1 (black to white) along the motion gives OFF
         double sign = positive ? -1 : 1;
         boolean[] cells = new boolean[s * s];
@@ -788,6 +805,7 @@ public final class ArucoDecoder {
             }
         }
         lastCost = total / (s * (s + 1) * amp * amp);
+        lastAmp = amp;
         if (lastCost > maxCost) return null;
         return cells;
     }

@@ -74,12 +74,13 @@ class ArucoGeneratorTest {
     }
 
     /**
-     * Slow and noisy: 2 px of motion per packet with a 500 µs refractory period leaves few events per
-     * boundary. Measured 29 of 31 packets (93.5 %): below the issue's 97 %, asserted at what it does.
+     * Slow and noisy: 2 px of motion per packet with a 500 µs refractory period. Standing still used to
+     * out-score the true speed here (integer pixel positions pile into single bins at speed 0): 29 of 31
+     * packets before the age correction spread each event over its pixel's footprint, 31 of 31 after.
      */
     @Test
-    void slowNoisyVerticalPassFallsShortOfTheTarget() {
-        assertTargets(pass("DICT_5X5_100", 42, "vertical", 200, false, true, 1).eval, 0.93, "5X5_100 vertical 200 noisy");
+    void slowNoisyVerticalPassMeetsTheTarget() {
+        assertTargets(pass("DICT_5X5_100", 42, "vertical", 200, false, true, 1).eval, 0.97, "5X5_100 vertical 200 noisy");
     }
 
     @ParameterizedTest(name = "{0} id {1} diagonal {2} px/s noisy={3}")
