@@ -52,6 +52,13 @@ public final class ArucoDecoder {
             dictionaries = List.copyOf(dictionaries);
             if (dictionaries.isEmpty()) throw new IllegalArgumentException("no dictionary");
         }
+
+        /** The fewest data cells across a side among the dictionaries. */
+        public int smallestMarkerSize() {
+            int m = Integer.MAX_VALUE;
+            for (MarkerDictionary d : dictionaries) m = Math.min(m, d.markerSize());
+            return m;
+        }
     }
 
     private static final boolean DEBUG = Boolean.getBoolean("aruco.debug");
@@ -62,6 +69,10 @@ public final class ArucoDecoder {
     private static final double SIGMA_CELLS = 0.15;
     /** The smallest typical outer-edge response (Gaussian-weighted events on one row's edge) a read needs. */
     private static final double MIN_EDGE_RESPONSE = 12;
+    /** The golden ratio's fractional part: a low-discrepancy sequence of sub-pixel offsets. */
+    private static final double GOLDEN = 0.6180339887498949;
+    /** Intervals of the age correction's coarse speed grid. */
+    private static final int COARSE_STEPS = 12;
     /** Bins of the contrast maximisation, px. */
     private static final double BIN = 0.5;
 
@@ -75,6 +86,8 @@ public final class ArucoDecoder {
     private final float[] tmpNum;
     private final float[] tmpDen;
     private int[] touched = new int[4096];
+    /** The pixels the refinement kept, of one polarity (sized with {@link #touched}). */
+    private int[] keptPx = new int[4096];
     private int touchedCount;
     private Mat mat;
     private LineSegmentDetector lsd;
@@ -94,6 +107,17 @@ public final class ArucoDecoder {
     private float[] lu = new float[1024];
     private float[] lw = new float[1024];
     private int ln;
+    /** Candidate events {@code [0, lnOn)} are ON, {@code [lnOn, ln)} OFF. */
+    private int lnOn;
+    // the candidate's events compensated to the packet's middle (a, b)
+    private float[] ca = new float[1024];
+    private float[] cb = new float[1024];
+    // the packet's events, ON first: x, y, time from the packet's middle
+    private float[] px = new float[0];
+    private float[] py = new float[0];
+    private float[] pt = new float[0];
+    private int pOn;
+    private int pN;
     private int[] hist = new int[256];
     // the compact events of one speed search: position − lo, time, polarity offset
     private float[] sq = new float[0];
@@ -139,21 +163,44 @@ public final class ArucoDecoder {
         if (to - from < 16) return;
         ensureNative();
         double span = Math.max(1, t1Us - t0Us);
+        double invSpan = 1 / span;
+        double tm = 0.5 * (t0Us + t1Us);
         clearImages();
+        // the timestamp images, and the packet's events as floats for the candidates: ON from the
+        // front, OFF from the back (so each polarity is one range, read without a test per event)
+        int n = to - from;
+        if (px.length < n) {
+            px = new float[n];
+            py = new float[n];
+            pt = new float[n];
+        }
+        int kOn = 0;
+        int kOff = n;
         for (int j = from; j < to; j++) {
             int x = xs[j] & 0xFFFF;
             int y = ys[j] & 0xFFFF;
             if (x >= w || y >= h) continue;
             int i = y * w + x;
-            float v = (float) (0.05 + 0.95 * Math.min(1.0, Math.max(0.0, (t[j] - t0Us) / span)));
-            float[] ts = ps[j] != 0 ? tsOn : tsOff;
+            float v = (float) (0.05 + 0.95 * Math.min(1.0, Math.max(0.0, (t[j] - t0Us) * invSpan)));
+            boolean on = ps[j] != 0;
+            float[] ts = on ? tsOn : tsOff;
             if (tsOn[i] == 0 && tsOff[i] == 0) addTouched(i);
             if (v > ts[i]) ts[i] = v;
+            int k = on ? kOn++ : --kOff;
+            px[k] = x;
+            py[k] = y;
+            pt[k] = (float) (t[j] - tm);
         }
+        pOn = kOn;
+        // close the gap the events outside the sensor left between the two ranges
+        int nOffEvents = n - kOff;
+        System.arraycopy(px, kOff, px, kOn, nOffEvents);
+        System.arraycopy(py, kOff, py, kOn, nOffEvents);
+        System.arraycopy(pt, kOff, pt, kOn, nOffEvents);
+        pN = kOn + nOffEvents;
         nOn = segments(tsOn, cfg, true);
         nOff = segments(tsOff, cfg, false);
         if (DEBUG) System.err.printf("packet [%d, %d): %d events, %d ON and %d OFF segments%n", t0Us, t1Us, to - from, nOn, nOff);
-        double tm = 0.5 * (t0Us + t1Us);
         double maxSpeed = cfg.maxSpeedPxPerS() * 1e-6;
         // the plausible pairs, longest first: the outer edges are a marker's longest, so the marker is
         // decoded first and the pairs of its inner cell boundaries are skipped as inside it
@@ -161,7 +208,7 @@ public final class ArucoDecoder {
         long[] order = new long[nOn * nOff];
         for (int a = 0; a < nOn; a++) {
             for (int b = 0; b < nOff; b++) {
-                double len = pairAndDecode(a, b, true, t, xs, ys, ps, from, to, tm, span, maxSpeed, cfg, out);
+                double len = pairAndDecode(a, b, true, span, maxSpeed, cfg, out);
                 if (len > 0) order[np++] = ((long) Math.round(len * 1000) << 32) | ((long) a << 16) | b;
             }
         }
@@ -169,12 +216,15 @@ public final class ArucoDecoder {
         for (int k = np - 1; k >= 0; k--) {
             int a = (int) (order[k] >>> 16) & 0xFFFF;
             int b = (int) order[k] & 0xFFFF;
-            pairAndDecode(a, b, false, t, xs, ys, ps, from, to, tm, span, maxSpeed, cfg, out);
+            pairAndDecode(a, b, false, span, maxSpeed, cfg, out);
         }
     }
 
     private void addTouched(int i) {
-        if (touchedCount == touched.length) touched = Arrays.copyOf(touched, 2 * touchedCount);
+        if (touchedCount == touched.length) {
+            touched = Arrays.copyOf(touched, 2 * touchedCount);
+            keptPx = new int[touched.length];
+        }
         touched[touchedCount++] = i;
     }
 
@@ -212,10 +262,12 @@ public final class ArucoDecoder {
         int x1 = -1;
         int y1 = -1;
         // refinement: keep pixels with enough same-polarity neighbours (num holds T·M, den M)
+        int nKept = 0;
         for (int k = 0; k < touchedCount; k++) {
             int i = touched[k];
             if (ts[i] == 0) continue;
             if (!kept(ts, i, minNb)) continue;
+            keptPx[nKept++] = i;
             int x = i % w;
             int y = i / w;
             if (x < x0) x0 = x;
@@ -238,10 +290,8 @@ public final class ArucoDecoder {
                 image[i] = 0;
             }
         }
-        for (int k = 0; k < touchedCount; k++) {
-            int i = touched[k];
-            if (ts[i] == 0) continue;
-            if (!kept(ts, i, minNb)) continue;
+        for (int k = 0; k < nKept; k++) {
+            int i = keptPx[k];
             num[i] = ts[i];
             den[i] = 1;
         }
@@ -303,8 +353,8 @@ public final class ArucoDecoder {
     }
 
     /** With {@code test}: the pair's total length when it is a plausible candidate, else −1; otherwise decodes it. */
-    private double pairAndDecode(int a, int b, boolean test, long[] t, short[] xs, short[] ys, byte[] ps, int from, int to,
-                               double tm, double span, double maxSpeed, Config cfg, List<MarkerDetections.Marker> out) {
+    private double pairAndDecode(int a, int b, boolean test, double span, double maxSpeed, Config cfg,
+                                 List<MarkerDetections.Marker> out) {
         double ax1 = segOn[4 * a];
         double ay1 = segOn[4 * a + 1];
         double ax2 = segOn[4 * a + 2];
@@ -346,23 +396,20 @@ public final class ArucoDecoder {
             if (Math.hypot(m.centreX() - cx, m.centreY() - cy) < 0.3 * s0) return 0; // this marker is decoded already
         }
         lastCandidates++;
-        decodeCandidate(cx, cy, nx, ny, tx, ty, s0, sep, t, xs, ys, ps, from, to, tm, span, maxSpeed, cfg, out);
+        decodeCandidate(cx, cy, nx, ny, tx, ty, s0, sep, span, maxSpeed, cfg, out);
         return 0;
     }
 
     private void decodeCandidate(double cx, double cy, double nx, double ny, double tx, double ty, double s0, double sep,
-                                 long[] t, short[] xs, short[] ys, byte[] ps, int from, int to, double tm, double span,
-                                 double maxSpeed, Config cfg, List<MarkerDetections.Marker> out) {
+                                 double span, double maxSpeed, Config cfg, List<MarkerDetections.Marker> out) {
         double halfA = 0.5 * sep + 0.5 * s0 + maxSpeed * span + 4;
         double halfB = 0.8 * s0 + maxSpeed * span + 4;
         // gather the events near the candidate, in its frame (a along the normal, b along the edges)
         ln = 0;
-        for (int j = from; j < to; j++) {
-            int x = xs[j] & 0xFFFF;
-            int y = ys[j] & 0xFFFF;
-            if (x >= w || y >= h) continue;
-            double dx = x - cx;
-            double dy = y - cy;
+        for (int j = 0; j < pN; j++) {
+            if (j == pOn) lnOn = ln;
+            double dx = px[j] - cx;
+            double dy = py[j] - cy;
             double a = dx * nx + dy * ny;
             if (a < -halfA || a > halfA) continue;
             double b = dx * tx + dy * ty;
@@ -370,33 +417,45 @@ public final class ArucoDecoder {
             if (ln == la.length) grow();
             la[ln] = (float) a;
             lb[ln] = (float) b;
-            lt[ln] = (float) (t[j] - tm);
-            lp[ln] = ps[j];
+            lt[ln] = pt[j];
+            lp[ln] = (byte) (j < pOn ? 1 : 0);
             ln++;
         }
+        if (pOn == pN) lnOn = ln;
         if (DEBUG) System.err.printf("candidate at (%.1f, %.1f) normal (%.2f, %.2f) side %.1f sep %.1f: %d events%n", cx, cy, nx, ny, s0, sep, ln);
         if (ln < 32) return;
         int nbins = (int) Math.ceil(2 * halfA / BIN) + 1;
         // normal speed: the sharpest projection on the normal, of the events between the edges' ends
         double vn = sharpest(true, 0, maxSpeed, -halfA, nbins, 0.5 * s0, 0, Double.NaN, Double.NaN);
         // the outer edges at the packet's middle: rearmost ON ridge, frontmost OFF ridge
-        fillHist(true, vn, -halfA, nbins, 0.5 * s0, 0, Double.NaN, Double.NaN, (byte) 1, hist);
+        fillHist(vn, -halfA, nbins, 0.5 * s0, true, hist);
         int on = ridge(hist, nbins, false);
-        fillHist(true, vn, -halfA, nbins, 0.5 * s0, 0, Double.NaN, Double.NaN, (byte) 0, hist);
+        fillHist(vn, -halfA, nbins, 0.5 * s0, false, hist);
         int off = ridge(hist, nbins, true);
         if (on < 0 || off < 0) return;
         double aOn = -halfA + (on + 0.5) * BIN;
         double aOff = -halfA + (off + 0.5) * BIN;
         if (aOff - aOn < 0.5 * s0) return;
+        // the side along the motion already says whether the smallest marker's cells could be read:
+        // most candidates (a partly visible marker's inner cells) end here, before the tangential search
+        if (aOff - aOn < MIN_CELL_PX * (cfg.smallestMarkerSize() + 2) - 2 * BIN) return;
         // tangential speed, from the events between the two edges
         int nbinsB = (int) Math.ceil(2 * halfB / BIN) + 1;
         double vt = sharpest(false, -maxSpeed, maxSpeed, -halfB, nbinsB, Double.NaN, vn, aOn - 1.5, aOff + 1.5);
+        if (ca.length < la.length) {
+            ca = new float[la.length];
+            cb = new float[la.length];
+        }
+        for (int k = 0; k < ln; k++) {
+            ca[k] = (float) (la[k] - vn * lt[k]);
+            cb[k] = (float) (lb[k] - vt * lt[k]);
+        }
         // line fits a = α + γ·b of each outer edge, on the compensated events near it
-        double[] fOn = fitEdge(vn, vt, aOn, (byte) 1, 0.5 * s0);
-        double[] fOff = fitEdge(vn, vt, aOff, (byte) 0, 0.5 * s0);
+        double[] fOn = fitEdge(aOn, true, 0.5 * s0);
+        double[] fOff = fitEdge(aOff, false, 0.5 * s0);
         if (fOn == null || fOff == null) return;
         // extent along the edges: coverage of the edges' events along b
-        double[] ext = extent(vn, vt, fOn, fOff, halfB);
+        double[] ext = extent(fOn, fOff, halfB);
         if (ext == null) return;
         if (DEBUG) System.err.printf("vn %.1f vt %.1f ext %.2f %.2f len %.2f on %.2f off %.2f%n", vn * 1e6, vt * 1e6, ext[0], ext[1], ext[1] - ext[0], fOn[0], fOff[0]);
         double bLo = ext[0];
@@ -432,8 +491,8 @@ public final class ArucoDecoder {
         dst.release();
         hm.release();
         for (int k = 0; k < ln; k++) {
-            double a = la[k] - vn * lt[k];
-            double b = lb[k] - vt * lt[k];
+            double a = ca[k];
+            double b = cb[k];
             double z = hh[6] * a + hh[7] * b + hh[8];
             lu[k] = (float) ((hh[0] * a + hh[1] * b + hh[2]) / z);
             lw[k] = (float) ((hh[3] * a + hh[4] * b + hh[5]) / z);
@@ -517,26 +576,16 @@ public final class ArucoDecoder {
     }
 
     /**
-     * Fills {@code hi} with the compensated projections of one polarity's events ({@code pol} 1 ON,
-     * 0 OFF, −1 both) on the normal ({@code normal}) or along the edges. Events are selected by
-     * |b| &lt; bLimit (normal projections) or by the compensated a in [aMin, aMax] (tangential).
+     * Fills {@code hi} with the compensated projections on the normal of one polarity's events with
+     * |b| &lt; bLimit.
      */
-    private void fillHist(boolean normal, double v, double lo, int nbins, double bLimit, double vnFixed,
-                          double aMin, double aMax, byte pol, int[] hi) {
+    private void fillHist(double v, double lo, int nbins, double bLimit, boolean on, int[] hi) {
         if (hi.length < nbins) throw new IllegalStateException();
         Arrays.fill(hi, 0, nbins, 0);
         double inv = 1 / BIN;
-        for (int k = 0; k < ln; k++) {
-            if (pol >= 0 && lp[k] != pol) continue;
-            double q;
-            if (normal) {
-                if (Math.abs(lb[k]) >= bLimit) continue;
-                q = la[k] - v * lt[k];
-            } else {
-                double a = la[k] - vnFixed * lt[k];
-                if (a < aMin || a > aMax) continue;
-                q = lb[k] - v * lt[k];
-            }
+        for (int k = on ? 0 : lnOn, e = on ? lnOn : ln; k < e; k++) {
+            if (Math.abs(lb[k]) >= bLimit) continue;
+            double q = la[k] - v * lt[k];
             int i = (int) ((q - lo) * inv);
             if (i >= 0 && i < nbins) hi[i]++;
         }
@@ -555,6 +604,7 @@ public final class ArucoDecoder {
             st = new float[la.length];
             sp = new int[la.length];
         }
+        double foot = -0.5; // the footprint offsets: the golden-ratio sequence, shifted to [-0.5, 0.5)
         for (int k = 0; k < ln; k++) {
             double q;
             if (normal) {
@@ -568,55 +618,59 @@ public final class ArucoDecoder {
             // spread over the pixel's footprint (a low-discrepancy offset in [-0.5, 0.5) px): pixel
             // positions are integers, so without it standing still piles each pixel row into one bin
             // and out-scores a slow true motion (measured: v = 0 won on slow noisy vertical passes)
-            sq[n] = (float) (q - lo + footprint(n));
+            sq[n] = (float) (q - lo + foot);
+            foot += GOLDEN;
+            if (foot >= 0.5) foot -= 1;
             st[n] = lt[k];
             sp[n] = lp[k] != 0 ? nbins : 0;
             n++;
         }
         if (hist.length < 2 * nbins) hist = new int[2 * nbins];
-        // coarse: 24 steps; fine: 11 steps around the best (a coarser or subsampled search loses
-        // slow, noisy packets: measured 93.5 % → 77-87 % on DICT_5X5_100 vertical 200 px/s noisy)
-        int steps = 24;
-        double step = (vMax - vMin) / steps;
+        // coarse to fine: a grid of COARSE_STEPS over the range scored with bins of 2·BIN (one step
+        // moves the packet's ends by about a bin there, so the peak is not stepped over), then the
+        // step halved around the best at BIN until it is a tenth of the grid's; 22 scorings where a
+        // full grid at the final step would take 120 (the former 24 + 10 took 34)
+        double step = (vMax - vMin) / COARSE_STEPS;
         double best = vMin;
         double bestScore = -1;
-        for (int s = 0; s <= steps; s++) {
+        for (int s = 0; s <= COARSE_STEPS; s++) {
             double v = vMin + s * step;
-            double sc = sharpness(v, nbins, n, 1);
+            double sc = sharpness(v, nbins, n, 2, 2);
             if (sc > bestScore) { bestScore = sc; best = v; }
         }
-        double c = best;
-        for (int s = -5; s <= 5; s++) {
-            double v = c + s * step / 5;
-            if (s == 0 || v < vMin || v > vMax) continue;
-            double sc = sharpness(v, nbins, n, 1);
-            if (sc > bestScore) { bestScore = sc; best = v; }
+        bestScore = sharpness(best, nbins, n, 1, 1);
+        for (double d = step / 2; d >= step / 10; d /= 2) {
+            double c = best;
+            for (int sgn = -1; sgn <= 1; sgn += 2) {
+                double v = c + sgn * d;
+                if (v < vMin || v > vMax) continue;
+                double sc = sharpness(v, nbins, n, 1, 1);
+                if (sc > bestScore) { bestScore = sc; best = v; }
+            }
         }
         if (!normal && vMin < 0 && vMax > 0) {
-            double z = sharpness(0, nbins, n, 1);
+            double z = sharpness(0, nbins, n, 1, 1);
             if (bestScore < 1.05 * z) return 0; // no tangential structure
         }
         return best;
     }
 
-    /** A low-discrepancy offset in [-0.5, 0.5) for the {@code k}-th event (the golden-ratio sequence). */
-    private static double footprint(int k) {
-        double f = k * 0.6180339887498949;
-        return f - Math.floor(f) - 0.5;
-    }
-
-    /** Sum of squared bins of the compact events {@code [0, n)} (every {@code stride}-th) moved by speed {@code v}. */
-    private double sharpness(double v, int nbins, int n, int stride) {
+    /**
+     * Sum of squared bins of the compact events {@code [0, n)} (every {@code stride}-th) moved by speed
+     * {@code v}, with bins of {@code scale}·BIN (the two polarities binned apart).
+     */
+    private double sharpness(double v, int nbins, int n, int scale, int stride) {
         int[] hi = hist;
         Arrays.fill(hi, 0, 2 * nbins, 0);
-        float inv = (float) (1 / BIN);
+        float inv = (float) (1 / (BIN * scale));
         float fv = (float) v;
         float[] q = sq;
         float[] tt = st;
         int[] pp = sp;
+        int nb = nbins / scale;
         for (int k = 0; k < n; k += stride) {
             int i = (int) ((q[k] - fv * tt[k]) * inv);
-            if (i >= 0 && i < nbins) hi[pp[k] + i]++;
+            if (i >= 0 && i < nb) hi[pp[k] + i]++;
         }
         double s = 0;
         for (int i = 0, e = 2 * nbins; i < e; i++) s += (double) hi[i] * hi[i];
@@ -639,7 +693,7 @@ public final class ArucoDecoder {
     }
 
     /** Least-squares a = α + γ·b over one polarity's compensated events within 1.2 px of {@code a0}; null when too few. */
-    private double[] fitEdge(double vn, double vt, double a0, byte pol, double bLimit) {
+    private double[] fitEdge(double a0, boolean on, double bLimit) {
         double sa = 0;
         double sb = 0;
         double sbb = 0;
@@ -654,11 +708,10 @@ public final class ArucoDecoder {
                 alpha = (sa - gamma * sb) / n;
             }
             sa = 0; sb = 0; sbb = 0; sab = 0; n = 0;
-            for (int k = 0; k < ln; k++) {
-                if (lp[k] != pol) continue;
-                double b = lb[k] - vt * lt[k];
+            for (int k = on ? 0 : lnOn, e = on ? lnOn : ln; k < e; k++) {
+                double b = cb[k];
                 if (Math.abs(b) >= bLimit) continue;
-                double a = la[k] - vn * lt[k];
+                double a = ca[k];
                 if (Math.abs(a - (alpha + gamma * b)) > 1.2) continue;
                 sa += a; sb += b; sbb += b * b; sab += a * b; n++;
             }
@@ -675,14 +728,14 @@ public final class ArucoDecoder {
      * (1 px), each bin counting at most the edges' typical (median) bin; the run's weighted length
      * and centre give [bLo, bHi].
      */
-    private double[] extent(double vn, double vt, double[] fOn, double[] fOff, double halfB) {
+    private double[] extent(double[] fOn, double[] fOff, double halfB) {
         int nb = (int) Math.ceil(2 * halfB) + 1;
         if (hist.length < nb) hist = new int[nb];
         Arrays.fill(hist, 0, nb, 0);
         for (int k = 0; k < ln; k++) {
-            double b = lb[k] - vt * lt[k];
-            double a = la[k] - vn * lt[k];
-            double[] f = lp[k] != 0 ? fOn : fOff;
+            double b = cb[k];
+            double a = ca[k];
+            double[] f = k < lnOn ? fOn : fOff;
             if (Math.abs(a - (f[0] + f[1] * b)) > 1.2) continue;
             int i = (int) Math.floor(b + halfB + 0.5);
             if (i >= 0 && i < nb) hist[i]++;
