@@ -71,6 +71,8 @@ public final class ArucoDecoder {
     private static final double MIN_EDGE_RESPONSE = 12;
     /** The golden ratio's fractional part: a low-discrepancy sequence of sub-pixel offsets. */
     private static final double GOLDEN = 0.6180339887498949;
+    /** About how many of a candidate's events the age correction's speed search scores. */
+    private static final int SEARCH_EVENTS = 2048;
     /** Intervals of the age correction's coarse speed grid. */
     private static final int COARSE_STEPS = 12;
     /** Bins of the contrast maximisation, px. */
@@ -103,7 +105,6 @@ public final class ArucoDecoder {
     private float[] la = new float[1024];
     private float[] lb = new float[1024];
     private float[] lt = new float[1024];
-    private byte[] lp = new byte[1024];
     private float[] lu = new float[1024];
     private float[] lw = new float[1024];
     private int ln;
@@ -199,7 +200,7 @@ public final class ArucoDecoder {
         System.arraycopy(pt, kOff, pt, kOn, nOffEvents);
         pN = kOn + nOffEvents;
         nOn = segments(tsOn, cfg, true);
-        nOff = segments(tsOff, cfg, false);
+        nOff = nOn == 0 ? 0 : segments(tsOff, cfg, false); // no ON segment: no pair, no need for LSD on OFF
         if (DEBUG) System.err.printf("packet [%d, %d): %d events, %d ON and %d OFF segments%n", t0Us, t1Us, to - from, nOn, nOff);
         double maxSpeed = cfg.maxSpeedPxPerS() * 1e-6;
         // the plausible pairs, longest first: the outer edges are a marker's longest, so the marker is
@@ -418,7 +419,6 @@ public final class ArucoDecoder {
             la[ln] = (float) a;
             lb[ln] = (float) b;
             lt[ln] = pt[j];
-            lp[ln] = (byte) (j < pOn ? 1 : 0);
             ln++;
         }
         if (pOn == pN) lnOn = ln;
@@ -570,7 +570,6 @@ public final class ArucoDecoder {
         la = Arrays.copyOf(la, n);
         lb = Arrays.copyOf(lb, n);
         lt = Arrays.copyOf(lt, n);
-        lp = Arrays.copyOf(lp, n);
         lu = Arrays.copyOf(lu, n);
         lw = Arrays.copyOf(lw, n);
     }
@@ -605,7 +604,9 @@ public final class ArucoDecoder {
             sp = new int[la.length];
         }
         double foot = -0.5; // the footprint offsets: the golden-ratio sequence, shifted to [-0.5, 0.5)
-        for (int k = 0; k < ln; k++) {
+        // a speed needs far fewer events than the fits: at most about SEARCH_EVENTS of them, evenly
+        int every = Math.max(1, ln / SEARCH_EVENTS);
+        for (int k = 0; k < ln; k += every) {
             double q;
             if (normal) {
                 if (Math.abs(lb[k]) >= bLimit) continue;
@@ -622,14 +623,16 @@ public final class ArucoDecoder {
             foot += GOLDEN;
             if (foot >= 0.5) foot -= 1;
             st[n] = lt[k];
-            sp[n] = lp[k] != 0 ? nbins : 0;
+            sp[n] = k < lnOn ? nbins : 0;
             n++;
         }
         if (hist.length < 2 * nbins) hist = new int[2 * nbins];
-        // coarse to fine: a grid of COARSE_STEPS over the range scored with bins of 2·BIN (one step
-        // moves the packet's ends by about a bin there, so the peak is not stepped over), then the
-        // step halved around the best at BIN until it is a tenth of the grid's; 22 scorings where a
-        // full grid at the final step would take 120 (the former 24 + 10 took 34)
+        // coarse to fine: a grid of COARSE_STEPS over the range scored with bins of 2·BIN on every
+        // second event (one step moves the packet's ends by about such a bin, so the peak is not
+        // stepped over), then the step halved three times around the best at BIN on every event: the
+        // work of about 14 full scorings, where the former fixed grid (24 steps, then 10 around the
+        // best at a fifth of the step) took 34; the final step is an eighth of the grid's (21 px/s
+        // for the default 2000 px/s, the former 17)
         double step = (vMax - vMin) / COARSE_STEPS;
         double best = vMin;
         double bestScore = -1;
@@ -639,7 +642,7 @@ public final class ArucoDecoder {
             if (sc > bestScore) { bestScore = sc; best = v; }
         }
         bestScore = sharpness(best, nbins, n, 1, 1);
-        for (double d = step / 2; d >= step / 10; d /= 2) {
+        for (double d = step / 2; d >= step / 8; d /= 2) {
             double c = best;
             for (int sgn = -1; sgn <= 1; sgn += 2) {
                 double v = c + sgn * d;
@@ -800,7 +803,7 @@ public final class ArucoDecoder {
             if (c < 0 || c > s) continue;
             double d = along - c;
             double g = Math.exp(-d * d * inv2s2);
-            resp[line * (s + 1) + c] += lp[k] != 0 ? g : -g;
+            resp[line * (s + 1) + c] += k < lnOn ? g : -g;
         }
         // the outer edges' typical response sets the scale
         double[] outer = new double[s];
