@@ -164,7 +164,7 @@ public final class ArucoDecoder {
         if (to - from < 16) return;
         ensureNative();
         double span = Math.max(1, t1Us - t0Us);
-        double invSpan = 1 / span;
+        float invSpan = (float) (1 / span);
         double tm = 0.5 * (t0Us + t1Us);
         clearImages();
         // the timestamp images, and the packet's events as floats for the candidates: ON from the
@@ -182,7 +182,7 @@ public final class ArucoDecoder {
             int y = ys[j] & 0xFFFF;
             if (x >= w || y >= h) continue;
             int i = y * w + x;
-            float v = (float) (0.05 + 0.95 * Math.min(1.0, Math.max(0.0, (t[j] - t0Us) * invSpan)));
+            float v = 0.05f + 0.95f * Math.min(1f, Math.max(0f, (t[j] - t0Us) * invSpan));
             boolean on = ps[j] != 0;
             float[] ts = on ? tsOn : tsOff;
             if (tsOn[i] == 0 && tsOff[i] == 0) addTouched(i);
