@@ -36,8 +36,6 @@ public final class ArucoFilter extends AbstractEventFilter {
     private ArucoDecoder decoder;
     private final EventPacket buffer = new EventPacket(1 << 14);
     private boolean started;
-    /** Events of {@link #buffer} outside the sensor (not analysed, not counted in packets.csv). */
-    private int bufferedOutside;
     private long packetStart;
     private final List<MarkerDetections.Marker> found = new ArrayList<>();
     private String configKey = "";
@@ -61,7 +59,6 @@ public final class ArucoFilter extends AbstractEventFilter {
     @Override
     public void reset() {
         buffer.clear();
-        bufferedOutside = 0;
         started = false;
         packetStart = 0;
     }
@@ -90,35 +87,24 @@ public final class ArucoFilter extends AbstractEventFilter {
         int w = geometry().width();
         int h = geometry().height();
         int outside = 0;
-        int base = in.offset();
-        int end = base + n;
-        int j = base;
-        if (!started) {
-            started = true;
-            packetStart = Math.floorDiv(t[j], period) * period;
-        }
-        while (j < end) {
-            long limit = packetStart + period;
-            if (t[j] >= limit) {
-                emit(packetStart, limit);
+        for (int j = in.offset(), end = in.offset() + n; j < end; j++) {
+            long tj = t[j];
+            if (!started) {
+                started = true;
+                packetStart = Math.floorDiv(tj, period) * period;
+            }
+            while (tj >= packetStart + period) {
+                long next = packetStart + period;
+                emit(packetStart, next);
                 // across a gap: every empty packet gets its row too
-                packetStart = limit;
-                continue;
+                packetStart = next;
             }
-            // the run of events in the current packet is appended at once; events outside the sensor
-            // go along (the decoder skips them) and are counted
-            int k = j;
-            while (k < end && t[k] < limit) {
-                if ((xs[k] & 0xFFFF) >= w || (ys[k] & 0xFFFF) >= h) outside++;
-                k++;
-            }
-            buffer.addAll(in.slice(j - base, k - base));
-            j = k;
+            int x = xs[j] & 0xFFFF;
+            int y = ys[j] & 0xFFFF;
+            if (x >= w || y >= h) { outside++; continue; }
+            buffer.add(tj, x, y, ps[j] != 0);
         }
-        if (outside > 0) {
-            drops.add("outside_sensor", outside);
-            bufferedOutside += outside;
-        }
+        if (outside > 0) drops.add("outside_sensor", outside);
         return in;
     }
 
@@ -135,12 +121,10 @@ public final class ArucoFilter extends AbstractEventFilter {
     private void emit(long t0, long t1) {
         found.clear();
         int n = buffer.size();
-        int analysed = n - bufferedOutside;
-        bufferedOutside = 0;
         decoder.decode(buffer.timestamps(), buffer.xs(), buffer.ys(), buffer.polarities(), buffer.offset(), buffer.offset() + n,
                 t0, t1, config(), found);
         buffer.clear();
-        common.publish(results, calibration(), t0, t1, analysed, decoder.lastCandidates(), found);
+        common.publish(results, calibration(), t0, t1, n, decoder.lastCandidates(), found, drops);
     }
 
     @Override
@@ -169,11 +153,7 @@ public final class ArucoFilter extends AbstractEventFilter {
         in.shorts(y);
         in.bytes(p);
         buffer.clear();
-        bufferedOutside = 0;
-        for (int i = 0; i < n; i++) {
-            buffer.add(t[i], x[i], y[i], p[i] != 0);
-            if ((x[i] & 0xFFFF) >= geometry().width() || (y[i] & 0xFFFF) >= geometry().height()) bufferedOutside++;
-        }
+        for (int i = 0; i < n; i++) buffer.add(t[i], x[i], y[i], p[i] != 0);
         in.dropCounts(drops);
     }
 

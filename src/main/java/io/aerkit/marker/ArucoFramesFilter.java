@@ -114,7 +114,7 @@ public final class ArucoFramesFilter extends AbstractEventFilter {
             ids.release();
         }
         gray.release();
-        common.publish(results, calibration(), f.exposureStartUs(), f.exposureEndUs(), 0, candidates, found);
+        common.publish(results, calibration(), f.exposureStartUs(), f.exposureEndUs(), 0, candidates, found, drops);
     }
 
     /** The frame as one 8-bit gray Mat (16-bit scaled down, colour converted). */

@@ -1,6 +1,7 @@
 package io.aerkit.marker;
 
 import io.aerkit.camera.CameraCalibration;
+import io.aerkit.event.DropCounts;
 import io.aerkit.pipeline.Parameter.DoubleParam;
 import io.aerkit.pipeline.Parameter.IntParam;
 import io.aerkit.pipeline.Parameter.StringParam;
@@ -47,9 +48,15 @@ final class MarkerParameters {
         return parsed;
     }
 
-    /** Publishes one packet's row, its detections (if any) and, with a calibration and a marker length, their poses. */
+    /** The drop-count reason of a detection whose pose OpenCV could not solve (so it has no markers_pose.csv row). */
+    static final String POSE_NOT_SOLVED = "pose_not_solved";
+
+    /**
+     * Publishes one packet's row, its detections (if any) and, with a calibration and a marker length,
+     * their poses; a pose not solved is counted in {@code drops}.
+     */
     void publish(Results results, Optional<CameraCalibration> calibration, long t0, long t1, int events, int candidates,
-                 List<MarkerDetections.Marker> found) {
+                 List<MarkerDetections.Marker> found, DropCounts drops) {
         results.publish(MarkerPackets.KIND, new MarkerPackets(t0, t1, events, candidates, found.size()));
         if (found.isEmpty()) return;
         results.publish(MarkerDetections.KIND, new MarkerDetections(t1, found));
@@ -59,7 +66,10 @@ final class MarkerParameters {
                 pose = new MarkerPose(calibration.get());
                 poseFor = calibration.get();
             }
-            results.publish(MarkerPoses.KIND, new MarkerPoses(t1, pose.estimate(found, len)));
+            List<MarkerPoses.Pose> poses = pose.estimate(found, len);
+            // a detection without a pose row is counted, not lost silently
+            if (poses.size() < found.size()) drops.add(POSE_NOT_SOLVED, found.size() - poses.size());
+            results.publish(MarkerPoses.KIND, new MarkerPoses(t1, poses));
         }
     }
 

@@ -31,7 +31,10 @@ public final class MarkerPose {
         k.put(0, 0, calibration.cameraMatrix());
     }
 
-    /** The poses of the markers whose side, black border included, is {@code lengthM}. */
+    /**
+     * The poses of the markers whose side, black border included, is {@code lengthM}, in their order;
+     * a marker whose pose solvePnP cannot solve is left out (the caller counts the difference).
+     */
     public List<MarkerPoses.Pose> estimate(List<MarkerDetections.Marker> markers, double lengthM) {
         double hl = 0.5 * lengthM;
         MatOfPoint3f object = new MatOfPoint3f(new Point3(-hl, hl, 0), new Point3(hl, hl, 0), new Point3(hl, -hl, 0), new Point3(-hl, -hl, 0));
@@ -53,7 +56,7 @@ public final class MarkerPose {
                 double[] t = new double[3];
                 rvec.get(0, 0, r);
                 tvec.get(0, 0, t);
-                out.add(new MarkerPoses.Pose(m.id(), r, t));
+                out.add(new MarkerPoses.Pose(m.id(), m.dictionary(), r, t));
             } finally {
                 // native memory: released on every path, a failed solve included
                 rvec.release();

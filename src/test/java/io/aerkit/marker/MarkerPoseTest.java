@@ -88,6 +88,34 @@ class MarkerPoseTest {
         }
     }
 
+    /**
+     * A detection whose pose OpenCV cannot solve (its four corners on one point) has no pose row and
+     * is counted as {@code pose_not_solved}; the good one next to it keeps its row, with its dictionary.
+     */
+    @Test
+    void aPoseNotSolvedIsCountedAndTheRowsNameTheDictionary() {
+        CameraCalibration c = CameraCalibration.of(120, 120, 63.5, 63.5, CameraCalibration.Distortion.NONE, new double[0], 128, 128, "test");
+        ArucoFilter f = MarkerRun.aruco("DICT_4X4_50");
+        f.parameters().set("markerLengthM", "0.1");
+        f.initialize(SensorGeometry.DVS128, c);
+        List<MarkerPoses> poses = new ArrayList<>();
+        f.results().subscribe(MarkerPoses.KIND, poses::add);
+        double[] good = project(c, new double[]{3.0, 0.15, -0.2}, new double[]{0.02, -0.01, 0.4}, 0.1);
+        double[] point = {50, 50, 50, 50, 50, 50, 50, 50};
+        MarkerParameters common = new MarkerParameters(new io.aerkit.pipeline.Parameters("aruco"));
+        common.markerLength.set(0.1);
+        common.publish(f.results(), java.util.Optional.of(c), 0, 10_000, 100, 2,
+                List.of(new MarkerDetections.Marker("DICT_4X4_50", 3, point), new MarkerDetections.Marker("DICT_5X5_50", 4, good)),
+                f.dropped());
+        assertEquals(1, poses.size());
+        assertEquals(1, poses.get(0).poses().size());
+        assertEquals(1, f.dropped().get(MarkerParameters.POSE_NOT_SOLVED), f.dropped().toString());
+        StringBuilder b = new StringBuilder();
+        MarkerPoses.KIND.appendRows(poses.get(0), b);
+        assertTrue(b.toString().startsWith("10000,4,DICT_5X5_50,"), b.toString());
+        assertEquals("t_us,id,dictionary,rx,ry,rz,tx,ty,tz", MarkerPoses.KIND.header());
+    }
+
     @Test
     void rowsAndDrawing() {
         MarkerDetections d = new MarkerDetections(20_000, List.of(new MarkerDetections.Marker("DICT_4X4_50", 7,
