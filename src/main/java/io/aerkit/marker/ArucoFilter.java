@@ -124,7 +124,7 @@ public final class ArucoFilter extends AbstractEventFilter {
         decoder.decode(buffer.timestamps(), buffer.xs(), buffer.ys(), buffer.polarities(), buffer.offset(), buffer.offset() + n,
                 t0, t1, config(), found);
         buffer.clear();
-        common.publish(results, calibration(), t0, t1, n, decoder.lastCandidates(), found);
+        common.publish(results, calibration(), t0, t1, n, decoder.lastCandidates(), found, drops);
     }
 
     @Override
