@@ -436,17 +436,25 @@ public final class ElisedDetector {
      */
     private boolean pruneStale(SupportRegion r, long tUs) {
         long limit = r.tRefUs + (long) (r.a0 / r.m00) - memberAgeUs / 2;
+        // no member can be that old: no walk (on a fast scene the buffer spans far less than
+        // memberAgeUs, so this is every region; the walk was a tenth of the time there)
+        if (r.minMemberUs >= limit) return false;
         LevelLineMap m = map;
+        long least = Long.MAX_VALUE;
         int p = r.head;
         while (p != LevelLineMap.NONE) {
             int nx = m.next(p);
-            if (m.timeUs(p) < limit) {
+            long t = m.timeUs(p);
+            if (t < limit) {
                 boolean last = r.count == 1;
                 pool.detach(p, tUs);
                 if (last) return true;
+            } else if (t < least) {
+                least = t;
             }
             p = nx;
         }
+        r.minMemberUs = least;
         return false;
     }
 

@@ -156,6 +156,7 @@ public final class SupportPool {
         m.accountedUs[p] = t;
         r.accumulate(x, y, t, m.c2(p), m.s2(p), m.weight(p), 1);
         r.lastUs = Math.max(r.lastUs, t);
+        r.minMemberUs = Math.min(r.minMemberUs, t);
         if (r.needsRecompute()) r.recompute(m);
     }
 

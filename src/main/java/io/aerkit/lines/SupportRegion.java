@@ -36,6 +36,14 @@ public final class SupportRegion {
     double sin2Sum;
     /** First pixel of the member list, or {@link LevelLineMap#NONE}. */
     int head = LevelLineMap.NONE;
+    /**
+     * A lower bound on the members' latest event times (LevelLineMap.timeUs): the least time a
+     * member had when it joined, or the exact least after the last walk over the members. A
+     * member's time only grows while it is a member, so the bound holds until then; it lets
+     * ElisedDetector.pruneStale skip the walk when no member can be old enough to leave. Not
+     * part of the saved state (a restored region walks once, with the same outcome).
+     */
+    long minMemberUs = Long.MIN_VALUE;
 
     int ox;
     int oy;
@@ -86,6 +94,7 @@ public final class SupportRegion {
 
     void restoreState(StateReader i) {
         id = i.i64(); birthUs = i.i64(); deathUs = i.i64(); lastUs = i.i64(); cos2Sum = i.f64(); sin2Sum = i.f64();
+        minMemberUs = Long.MIN_VALUE;
         head = i.i32(); ox = i.i32(); oy = i.i32(); tRefUs = i.i64(); count = i.i64();
         m00 = i.i64(); m10 = i.i64(); m01 = i.i64(); m20 = i.i64(); m11 = i.i64(); m02 = i.i64();
         w00 = i.f64(); w10 = i.f64(); w01 = i.f64(); w20 = i.f64(); w11 = i.f64(); w02 = i.f64();
@@ -110,6 +119,7 @@ public final class SupportRegion {
         deathUs = -1;
         lastUs = tUs;
         head = LevelLineMap.NONE;
+        minMemberUs = Long.MAX_VALUE;
         ox = x;
         oy = y;
         tRefUs = tUs;
