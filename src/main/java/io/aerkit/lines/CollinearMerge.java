@@ -95,7 +95,8 @@ final class CollinearMerge {
                 if (candidates[i] < 0) continue;
                 for (int j = i + 1; j < nc; j++) {
                     if (candidates[j] < 0 || !(changed[i] || changed[j])) continue;
-                    if (!collinear(GEOM * i, GEOM * j)) {
+                    if (!collinear(GEOM * i, GEOM * j)
+                            || (sideBySide(GEOM * i, GEOM * j) && apartInTime(pool.get(candidates[i]), pool.get(candidates[j])))) {
                         if (supersedeUs != Long.MAX_VALUE && besideOnItsLine(GEOM * i, GEOM * j)) {
                             long ti = pool.get(candidates[i]).lastUs, tj = pool.get(candidates[j]).lastUs;
                             if (ti < tj - supersedeUs) retired[i] = true;
@@ -173,7 +174,7 @@ final class CollinearMerge {
         g[k + 4] = ax / la; g[k + 5] = ay / la; g[k + 6] = la;
     }
 
-    /** Segments a and b (offsets into geom) on one line: angle, distances, gap, and end to end. */
+    /** Segments a and b (offsets into geom) on one line: angle, distances, gap. */
     private boolean collinear(int a, int b) {
         if (!parallel(a, b)) return false;
         double[] f = geom;
@@ -185,9 +186,26 @@ final class CollinearMerge {
         project(a, b);
         double b1 = proj[0], b2 = proj[1];
         double gap = Math.max(Math.min(b1, b2) - f[a + 6], -Math.max(b1, b2));
-        // side by side rather than end to end: what the width split has just cut apart (a slow
-        // edge's smear, two sides of a thin bar); merging it back made every snapshot split and
-        // merge the same pixels again
-        return gap <= mergeGapPx && !sideBySide(a, b);
+        return gap <= mergeGapPx;
+    }
+
+    /**
+     * How far apart in time two regions side by side on one line may be and still merge: their
+     * mean member times within this many times the larger of their standard deviations of member
+     * time. Two fragments of one edge (the pixels of its two ends joining separate regions) hold
+     * the same stretch of time and merge; the older and the newer part of a slow edge's smear,
+     * which the width split has just cut apart, are about √12 standard deviations of each apart
+     * and do not (merging them back made every snapshot split and merge the same pixels again,
+     * and kept the stretch the edge had left). Relative to the regions' own spread, so it follows
+     * the event rate as the count-based buffer does.
+     */
+    static final double SIDE_BY_SIDE_TIME_SIGMAS = 1.5;
+
+    /** The mean member times of a and b further apart than SIDE_BY_SIDE_TIME_SIGMAS of their spreads in time. */
+    private static boolean apartInTime(SupportRegion a, SupportRegion b) {
+        double ma = a.a0 / a.m00, mb = b.a0 / b.m00;
+        double va = Math.max(0, a.b0 / a.m00 - ma * ma), vb = Math.max(0, b.b0 / b.m00 - mb * mb);
+        double d = (a.tRefUs - b.tRefUs) + ma - mb;
+        return d * d > SIDE_BY_SIDE_TIME_SIGMAS * SIDE_BY_SIDE_TIME_SIGMAS * Math.max(va, vb);
     }
 }

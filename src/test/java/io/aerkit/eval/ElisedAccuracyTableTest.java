@@ -51,8 +51,8 @@ class ElisedAccuracyTableTest {
     @Test
     void rotatingBar180DegPerS() throws IOException {
         check("rotating-bar", "speedDegPerS", "180", 1_000_000,
-                new Row("aerkit", 1960, 0.367, 0.308, 100.00, 1),
-                new Row("plain fit", 1960, 3.172, 2.204, 100.00, 0),
+                new Row("aerkit", 1960, 0.365, 0.307, 100.00, 1),
+                new Row("plain fit", 1960, 2.385, 2.175, 100.00, 80),
                 new Row("paper", 1960, 1.633, 2.177, 100.00, 156));
     }
 
@@ -75,7 +75,7 @@ class ElisedAccuracyTableTest {
     @Test
     void translatingBars400PxPerS() throws IOException {
         check("translating-bars", "speedPxPerS", "400", 1_000_000,
-                new Row("aerkit", 2423, 0.224, 0.014, 99.42, 12),
+                new Row("aerkit", 2423, 0.224, 0.015, 99.42, 9),
                 new Row("plain fit", 2423, 1.233, 0.020, 99.34, 12),
                 new Row("paper", 2423, 1.236, 0.020, 99.34, 13));
     }
@@ -83,7 +83,7 @@ class ElisedAccuracyTableTest {
     @Test
     void translatingBars1300PxPerS() throws IOException {
         check("translating-bars", "speedPxPerS", "1300", 500_000,
-                new Row("aerkit", 1027, 0.246, 0.017, 99.51, 10),
+                new Row("aerkit", 1027, 0.246, 0.017, 99.51, 11),
                 new Row("plain fit", 1027, 1.607, 0.023, 99.32, 11),
                 new Row("paper", 1027, 1.597, 0.023, 99.51, 18));
     }
@@ -132,6 +132,8 @@ class ElisedAccuracyTableTest {
                     sceneName, param, value, want.method(), ev.edges(), ev.meanOffsetPx(), ev.meanAngleErrorDeg(),
                     100 * ev.coverage(), ev.idChanges());
             System.out.println(got);
+            // -Delised.table.print=true: print every row without asserting (to update the table on purpose)
+            if (Boolean.getBoolean("elised.table.print")) continue;
             assertEquals(want.edges(), ev.edges(), got);
             assertEquals(want.offsetPx(), ev.meanOffsetPx(), 5e-4, got);
             assertEquals(want.angleDeg(), ev.meanAngleErrorDeg(), 5e-4, got);

@@ -36,7 +36,7 @@ class ElisedChallengeScenesTest {
         // measured 2026-12-24: precision 0.73 (0.55 with memberAgeUs=0), coverage 0.89 (0.91),
         // offset 0.54 px (0.83); the goal of 0.95 precision and coverage is not reached
         assertTrue(def.eval.meanOffsetPx() <= 0.8, m);
-        assertTrue(def.eval.precision() >= 0.7 && def.eval.precision() > off.eval.precision() + 0.1, m);
+        assertTrue(def.eval.precision() >= 0.85 && def.eval.precision() > off.eval.precision() + 0.1, m);
         assertTrue(def.eval.coverage() >= 0.85, m);
         assertTrue(def.support.support() > off.support.support(), m);
     }

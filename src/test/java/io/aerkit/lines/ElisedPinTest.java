@@ -36,13 +36,13 @@ class ElisedPinTest {
     /** setting → "rows digest". */
     private static final Map<String, String> PINS = new LinkedHashMap<>();
     static {
-        PINS.put("defaults", "2149 1062b819ef5e7123814994c957ddc58ded5b06adbe45ea514a218d25125bf527");
-        PINS.put("sobel=3,clustering=aerkit,fit=compensated", "2149 1062b819ef5e7123814994c957ddc58ded5b06adbe45ea514a218d25125bf527");
-        PINS.put("sobel=3,clustering=aerkit,fit=plain", "5972 d1e381e58cd1efd676bfd6de773d9324b086d4d24bd96718f6a34ce0320dd55f");
+        PINS.put("defaults", "2146 8345395f12c5f37647282eddb62b1f679a710a0efa8410cc8e040eab57425280");
+        PINS.put("sobel=3,clustering=aerkit,fit=compensated", "2146 8345395f12c5f37647282eddb62b1f679a710a0efa8410cc8e040eab57425280");
+        PINS.put("sobel=3,clustering=aerkit,fit=plain", "5025 e0950c3c9918112d191641f7592b17fadb08cf03f47070c1ea3f77359924b9cc");
         PINS.put("sobel=3,clustering=paper,fit=compensated", "4078 7d1d6fafb7a41ae883b83c1440faf6619a213138af55a71d3c532cc322f64609");
         PINS.put("sobel=3,clustering=paper,fit=plain", "8122 f3facd13bc298695b314bd0e8b073269a8e0e3979478554ea4c9e8b5c2a42896");
         PINS.put("sobel=5,clustering=aerkit,fit=compensated", "2201 49224a4ef3db76c7ab7f6853ab86f72ca18772b5a8337d58e3aa7a645b9fb182");
-        PINS.put("sobel=5,clustering=aerkit,fit=plain", "6986 4f40fb9d029aea75437c0b6b68d09283235b381a9affb8879c23500e166d138b");
+        PINS.put("sobel=5,clustering=aerkit,fit=plain", "7954 8c2fa727879a349436e9a5e0fe9f0c42562ef9902e619505c0f146d3a5e89795");
         PINS.put("sobel=5,clustering=paper,fit=compensated", "4108 311f0bf87f6eb6f7ffdf02377c4d48c9e7d900c8a313d205c2a8ca133694b121");
         PINS.put("sobel=5,clustering=paper,fit=plain", "8198 d283a02d4166d82528d5aba60466b93786dab6c1f58264d17527b9e678442465");
     }
