@@ -15,6 +15,7 @@ import java.util.List;
  */
 final class DetectorParameters {
     final IntParam bufferSize;
+    final IntParam pixelsPerBufferedEvent;
     final DoubleParam toleranceDeg;
     final ChoiceParam sobelSize;
     final LongParam maxAgeUs;
@@ -25,11 +26,18 @@ final class DetectorParameters {
     final DoubleParam widthToSplitPx;
     final ChoiceParam clustering;
 
+    /** The buffer size for a width × height sensor (ElisedConfig.bufferSizeFor). */
+    int bufferSizeFor(io.aerkit.event.SensorGeometry g) {
+        return ElisedConfig.bufferSizeFor(bufferSize.get(), pixelsPerBufferedEvent.get(), g.width(), g.height());
+    }
+
     /** @param d the filter's defaults (ElisedConfig: the split width depends on what the filter measures) */
     DetectorParameters(Parameters params, ElisedConfig d) {
         // structural: the buffer is allocated at reset (or initialize), not at the next packet
         bufferSize = params.intParam("bufferSize", d.bufferSize, 16, 4_000_000, "events",
                 "Events kept in the count-based buffer (paper 2500-8000); takes effect at the next reset").takesEffectAtReset();
+        pixelsPerBufferedEvent = params.intParam("pixelsPerBufferedEvent", d.pixelsPerBufferedEvent, 0, 1_000_000, "px",
+                "The buffer holds at least one event per this many sensor pixels (0: bufferSize alone); takes effect at the next reset").takesEffectAtReset();
         toleranceDeg = params.doubleParam("toleranceDeg", d.toleranceDeg, 1, 90, "°",
                 "Angle tolerance rho for joining a neighbour or region (paper 23, jAER 22.5)");
         sobelSize = params.choiceParam("sobelSize", Integer.toString(d.sobelSize), List.of("3", "5"),

@@ -11,6 +11,22 @@ package io.aerkit.lines;
 public final class ElisedConfig {
     /** Events in the count-based buffer (paper 2500–8000, jAER 8000). */
     public int bufferSize = 8000;
+    /**
+     * The buffer holds at least one event per this many pixels of the sensor: the buffer is
+     * max(bufferSize, width·height / pixelsPerBufferedEvent) events (aerkit; 0: bufferSize
+     * alone). The paper's 8000 events were for a 128×128 sensor; on a 1280×720 one they are
+     * 0.3 ms of a street scene, too few for any region to reach minSupport. With 32 the buffer
+     * is 8000 events up to 256,000 pixels (DVS128, DAVIS240/346, 320×240 unchanged), 9600 on
+     * 640×480 and 28,800 on 1280×720.
+     */
+    public int pixelsPerBufferedEvent = 32;
+
+    /** The buffer size these settings give on a width × height sensor. */
+    public static int bufferSizeFor(int bufferSize, int pixelsPerBufferedEvent, int width, int height) {
+        if (pixelsPerBufferedEvent <= 0) return bufferSize;
+        long bySensor = (long) width * height / pixelsPerBufferedEvent;
+        return (int) Math.min(4_000_000, Math.max(bufferSize, bySensor));
+    }
     /** ρ, the angle tolerance for joining a neighbour or a region, degrees (paper 23, jAER 22.5). */
     public double toleranceDeg = 22.5;
     /** Sobel kernel for the level-line angle: 3 (paper) or 5 (jAER). */

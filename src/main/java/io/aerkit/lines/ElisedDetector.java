@@ -103,9 +103,9 @@ public final class ElisedDetector {
         this(width, height, bufferSize, new ElisedConfig());
     }
 
-    /** A detector with the settings of {@code config} (its buffer size included). */
+    /** A detector with the settings of {@code config} (its buffer size, following the sensor's, included). */
     public ElisedDetector(int width, int height, ElisedConfig config) {
-        this(width, height, config.bufferSize, config);
+        this(width, height, ElisedConfig.bufferSizeFor(config.bufferSize, config.pixelsPerBufferedEvent, width, height), config);
     }
 
     private ElisedDetector(int width, int height, int bufferSize, ElisedConfig config) {

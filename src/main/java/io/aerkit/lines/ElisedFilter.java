@@ -51,15 +51,15 @@ public final class ElisedFilter extends AbstractEventFilter {
 
     @Override
     protected void onInitialize(SensorGeometry g) {
-        detector = new ElisedDetector(g.width(), g.height(), common.bufferSize.get());
+        detector = new ElisedDetector(g.width(), g.height(), common.bufferSizeFor(g));
         reset();
     }
 
     @Override
     public void reset() {
         if (detector == null) return;
-        if (detector.bufferSize() != common.bufferSize.get()) {
-            detector = new ElisedDetector(geometry().width(), geometry().height(), common.bufferSize.get());
+        if (detector.bufferSize() != common.bufferSizeFor(geometry())) {
+            detector = new ElisedDetector(geometry().width(), geometry().height(), common.bufferSizeFor(geometry()));
         }
         detector.clear();
         feeder.reset();

@@ -52,8 +52,8 @@ public final class SupportRegionsFilter extends AbstractEventFilter {
     @Override
     public void reset() {
         if (!isInitialized()) return;
-        if (detector == null || detector.bufferSize() != common.bufferSize.get()) {
-            detector = new ElisedDetector(geometry().width(), geometry().height(), common.bufferSize.get());
+        if (detector == null || detector.bufferSize() != common.bufferSizeFor(geometry())) {
+            detector = new ElisedDetector(geometry().width(), geometry().height(), common.bufferSizeFor(geometry()));
         }
         detector.clear();
         feeder.reset();

@@ -33,10 +33,33 @@ class ElisedConfigTest {
     }
 
     @Test
+    void bufferFollowsTheSensorSize() {
+        ElisedConfig c = new ElisedConfig();
+        // up to 256,000 pixels the paper's 8000 events; beyond, one event per 32 pixels
+        assertEquals(8000, new ElisedDetector(128, 128, c).bufferSize());
+        assertEquals(8000, new ElisedDetector(346, 260, c).bufferSize());
+        assertEquals(9600, new ElisedDetector(640, 480, c).bufferSize());
+        assertEquals(1280 * 720 / 32, new ElisedDetector(1280, 720, c).bufferSize());
+        c.pixelsPerBufferedEvent = 0;
+        assertEquals(8000, new ElisedDetector(1280, 720, c).bufferSize());
+        // the filter, with its defaults, and with the rule off
+        ElisedFilter f = new ElisedFilter();
+        f.initialize(io.aerkit.event.SensorGeometry.of(1280, 720));
+        assertEquals(28_800, f.detector().bufferSize());
+        f.parameters().set("pixelsPerBufferedEvent", "0");
+        f.reset();
+        assertEquals(8000, f.detector().bufferSize());
+        f.parameters().set("bufferSize", "40000");
+        f.reset();
+        assertEquals(40_000, f.detector().bufferSize());
+    }
+
+    @Test
     void descriptorsDeclareTheConfigsDefaults() {
         ElisedConfig c = new ElisedConfig();
         Map<String, String> elised = defaults(new ElisedFilter());
         assertEquals(Integer.toString(c.bufferSize), elised.get("bufferSize"));
+        assertEquals(Integer.toString(c.pixelsPerBufferedEvent), elised.get("pixelsPerBufferedEvent"));
         assertEquals(c.toleranceDeg, Double.parseDouble(elised.get("toleranceDeg")));
         assertEquals(Integer.toString(c.sobelSize), elised.get("sobelSize"));
         assertEquals(Long.toString(c.maxAgeUs), elised.get("maxAgeUs"));

@@ -17,7 +17,7 @@ import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /**
- * {@code bufferSize} of elised and support-regions is structural: its descriptor says so, a new
+ * {@code bufferSize} (and {@code pixelsPerBufferedEvent}, which sizes the buffer with it) of elised and support-regions is structural: its descriptor says so, a new
  * value set between packets changes nothing until the next reset (the results go on exactly as
  * without the change), and after the reset the filter does what a fresh one with the new value
  * does. The other parameters of the three lines filters are not structural.
@@ -31,8 +31,9 @@ class LinesFiltersStructuralTest {
         for (Supplier<EventFilter> factory : List.<Supplier<EventFilter>>of(ElisedFilter::new, SupportRegionsFilter::new)) {
             EventFilter plain = factory.get(), changed = factory.get();
             assertTrue(changed.parameters().get("bufferSize").structural(), changed.name() + ": bufferSize is structural");
+            assertTrue(changed.parameters().get("pixelsPerBufferedEvent").structural(), changed.name() + ": pixelsPerBufferedEvent is structural");
             for (Parameter p : changed.parameters().list())
-                if (!p.name().equals("bufferSize")) assertFalse(p.structural(), changed.name() + "." + p.name() + " is not structural");
+                if (!p.name().equals("bufferSize") && !p.name().equals("pixelsPerBufferedEvent")) assertFalse(p.structural(), changed.name() + "." + p.name() + " is not structural");
             plain.initialize(bar.geometry());
             changed.initialize(bar.geometry());
             List<String> a = new ArrayList<>(), b = new ArrayList<>();
