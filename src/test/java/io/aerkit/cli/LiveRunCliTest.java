@@ -175,6 +175,39 @@ class LiveRunCliTest {
         }
     }
 
+    /**
+     * Waits until no byte of the connections to {@code address}'s port is queued in the kernel
+     * (the server's unacknowledged bytes and the client's unread ones, from /proc/net/tcp and tcp6),
+     * three polls in a row; where /proc/net is not readable, 3 s (a guess, as the test used to make).
+     */
+    private static void awaitSocketsDrained(String address, long timeoutMs) throws Exception {
+        int port = Integer.parseInt(address.substring(address.lastIndexOf(':') + 1));
+        String hex = String.format(":%04X", port);
+        long deadline = System.nanoTime() + timeoutMs * 1_000_000L;
+        int quiet = 0;
+        while (quiet < 3 && System.nanoTime() < deadline) {
+            long queued = 0;
+            boolean seen = false;
+            for (String f : new String[] {"/proc/net/tcp", "/proc/net/tcp6"}) {
+                Path pf = Path.of(f);
+                if (!Files.isReadable(pf)) continue;
+                for (String line : Files.readAllLines(pf)) {
+                    String[] c = line.trim().split("\\s+");
+                    if (c.length < 5 || !(c[1].endsWith(hex) || c[2].endsWith(hex)) || c[3].equals("0A")) continue;   // 0A: listening
+                    seen = true;
+                    String[] q = c[4].split(":");
+                    queued += Long.parseLong(q[0], 16) + Long.parseLong(q[1], 16);
+                }
+            }
+            if (!seen) {
+                Thread.sleep(3000);
+                return;
+            }
+            quiet = queued == 0 ? quiet + 1 : 0;
+            Thread.sleep(50);
+        }
+    }
+
     @Test
     void sigtermEndsTheStreamAndWritesEveryResult() throws Exception {
         Path file = simulate();
@@ -195,7 +228,8 @@ class LiveRunCliTest {
             // every packet is in the client's socket; the server stays up (a live camera)
             long deadline = System.nanoTime() + 20_000_000_000L;
             while (!((Long) s.clientReport().get(0).get("packets_sent")).equals(s.packets()) && System.nanoTime() < deadline) Thread.sleep(10);
-            Thread.sleep(1500); // let aerkit read and process it
+            // let aerkit read it: SIGTERM ends the stream, and what is still in its socket then is not read
+            awaitSocketsDrained(s.address().toString(), 60_000);
             p.destroy(); // SIGTERM: the JVM's shutdown path, as Ctrl-C's SIGINT
             assertTrue(p.waitFor(60, TimeUnit.SECONDS), "aerkit did not exit");
             Map<String, Object> sum = SummaryFiles.readFlat(out.resolve("summary.json"));
