@@ -121,13 +121,11 @@ final class Replay {
         Map<String, Object> histograms = Map.of();
         Map<String, Object> support = Map.of();
         RecordingFormatException stop = null;
-        Map<String, Object> calibInfo = null;
         try (RecordingReader reader = opener.open(options)) {
             SensorGeometry g = reader.geometry();
             io.aerkit.camera.CameraCalibration calib = calibration != null ? calibration : reader.calibration().orElse(null);
             chain.initialize(g, calib);
             if (live != null) live.opened(reader);
-            if (calib != null) calibInfo = CalibrationOption.describe(calib.withSizeOf(g));
             Renders r = extras.renderAtSeconds().isEmpty() ? null : new Renders(chain, g, extras, outDir, live);
             ResultPlots plots = extras.plots() ? new ResultPlots(chain) : null;
             SupportMeasures measures = new SupportMeasures(chain, g);
@@ -157,67 +155,20 @@ final class Replay {
                 plotFiles = plots.write(outDir, input != null ? input.getFileName().toString() : name);
                 histograms = plots.data();
             }
-            readerInfo.put("format", reader.format());
-            readerInfo.put("camera", g.camera());
-            readerInfo.put("width", g.width());
-            readerInfo.put("height", g.height());
-            readerInfo.put("dropped", reader.dropped().asMap());
-            if (!reader.adjusted().asMap().isEmpty()) readerInfo.put("adjusted", reader.adjusted().asMap());
-            if (calibInfo != null) readerInfo.put("calibration", calibInfo);
+            readerInfo.putAll(ReplayParts.readerInfo(reader, g, calib));
             if (live != null) readerInfo.put("live", live.summary(reader));
         }
         double wall = (System.nanoTime() - t0) / 1e9;
-
-        Map<String, Object> s = new LinkedHashMap<>();
-        s.put("input", name);
-        s.put("status", stop != null && stop.kind() == RecordingFormatException.Kind.TRUNCATED ? "truncated" : "ok");
-        if (stop != null && stop.kind() == RecordingFormatException.Kind.TRUNCATED) {
-            Map<String, Object> t = new LinkedHashMap<>();
-            if (input == null) t.put("stream", stop.source());
-            else if (!stop.file().equals(input)) t.put("file", stop.file().toString());
-            t.put("offset", stop.offset());
-            if (stop.line() >= 0) t.put("line", stop.line());
-            t.put("reason", stop.problem());
-            t.put("events_read", counts[0]);
-            s.put("truncation", t);
-        } else if (stop != null) {
-            s.put("note", "the file's index is missing or unreadable (byte " + stop.offset() + ": " + stop.problem() + "); no events were lost, every packet was read");
-        }
-        s.putAll(fingerprint);
-        s.putAll(readerInfo);
-        s.put("events", counts[0]);
-        s.put("frames", counts[2]);
-        s.put("imu", counts[3]);
-        s.put("triggers", counts[4]);
-        s.put("t_first_us", counts[0] > 0 ? tFirstLast[0] : null);
-        s.put("t_last_us", counts[0] > 0 ? tFirstLast[1] : null);
-        s.put("events_out", counts[1]);
-        s.put("wall_seconds", wall);
-        s.put("events_per_second", wall > 0 ? counts[0] / wall : 0.0);
-        double recordingS = counts[0] > 1 ? (tFirstLast[1] - tFirstLast[0]) / 1e6 : 0;
-        // recording time over processing time: above 1, the chain keeps up with the sensor
-        s.put("real_time_factor", wall > 0 ? recordingS / wall : 0.0);
-        List<Object> stages = new ArrayList<>();
-        for (FilterChain.Stage st : chain.stages()) {
-            Map<String, Object> f = new LinkedHashMap<>();
-            f.put("name", st.filter().name());
-            f.put("label", st.label());
-            f.put("enabled", st.enabled());
-            f.put("events_in", st.eventsIn());
-            f.put("events_out", st.eventsOut());
-            f.put("seconds", st.nanos() / 1e9);
-            f.put("events_per_second", st.nanos() > 0 ? st.eventsIn() / (st.nanos() / 1e9) : 0.0);
-            f.put("real_time_factor", st.nanos() > 0 ? recordingS / (st.nanos() / 1e9) : 0.0);
-            f.put("dropped", st.filter().dropped().asMap());
-            f.put("parameters", st.filter().parameters().values());
-            stages.add(f);
-        }
-        s.put("filters", stages);
-        s.put("outputs", ResultFiles.describe(outDir, files));
-        if (!renders.isEmpty()) s.put("renders", renders);
-        if (!plotFiles.isEmpty()) s.put("plots", plotFiles);
-        if (!histograms.isEmpty()) s.put("segment_length_histograms", histograms);
-        if (!support.isEmpty()) s.put("segment_support", support);
+        ReplayParts.Counts c = new ReplayParts.Counts();
+        c.events = counts[0];
+        c.eventsOut = counts[1];
+        c.frames = counts[2];
+        c.imu = counts[3];
+        c.triggers = counts[4];
+        c.tFirst = tFirstLast[0];
+        c.tLast = tFirstLast[1];
+        Map<String, Object> s = ReplayParts.summary(name, ReplayParts.statusMembers(stop, input, counts[0]), fingerprint, readerInfo, c, wall, chain,
+                ResultFiles.describe(outDir, files), new ReplayParts.Extras(renders, plotFiles, histograms, support));
         Files.writeString(outDir.resolve("summary.json"), Json.write(s) + "\n");
         return s;
     }

@@ -11,7 +11,6 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -27,21 +26,16 @@ final class ResultFiles implements AutoCloseable {
     private final List<Path> files = new ArrayList<>();
 
     ResultFiles(FilterChain chain, Path dir) throws IOException {
-        Map<String, Integer> kindCount = new HashMap<>();
-        for (FilterChain.Stage s : chain.stages()) {
-            for (ResultKind<?> k : s.filter().results().kinds()) kindCount.merge(k.fileName(), 1, Integer::sum);
-        }
         Files.createDirectories(dir);
-        for (FilterChain.Stage s : chain.stages()) {
-            for (ResultKind<?> k : s.filter().results().kinds()) {
-                Path file = kindCount.get(k.fileName()) > 1 ? dir.resolve(s.label()).resolve(k.fileName()) : dir.resolve(k.fileName());
-                Files.createDirectories(file.getParent());
-                BufferedWriter w = Files.newBufferedWriter(file, StandardCharsets.UTF_8);
-                if (!k.header().isEmpty()) w.write(k.header() + "\n");
-                writers.add(w);
-                files.add(file);
-                subscribe(s, k, w);
-            }
+        for (ReplayParts.ResultFile rf : ReplayParts.resultFiles(chain)) {
+            Path file = dir.resolve(rf.relativePath());
+            Files.createDirectories(file.getParent());
+            BufferedWriter w = Files.newBufferedWriter(file, StandardCharsets.UTF_8);
+            ResultKind<?> k = rf.kind();
+            if (!k.header().isEmpty()) w.write(k.header() + "\n");
+            writers.add(w);
+            files.add(file);
+            subscribe(rf.stage(), k, w);
         }
     }
 

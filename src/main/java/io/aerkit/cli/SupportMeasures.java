@@ -16,10 +16,10 @@ import java.util.Map;
  * {@code elised} passes every event it saw, so these are the events it analysed: a filter before
  * it, such as {@code hotpixel}, has already removed what it removes).
  */
-final class SupportMeasures {
+public final class SupportMeasures {
     private final Map<String, SegmentSupport> byStage = new LinkedHashMap<>();
 
-    SupportMeasures(FilterChain chain, SensorGeometry g) {
+    public SupportMeasures(FilterChain chain, SensorGeometry g) {
         for (FilterChain.Stage s : chain.stages()) {
             for (ResultKind<?> k : s.filter().results().kinds()) {
                 if (k != SegmentSnapshot.KIND) continue;
@@ -30,15 +30,15 @@ final class SupportMeasures {
         }
     }
 
-    boolean isEmpty() { return byStage.isEmpty(); }
+    public boolean isEmpty() { return byStage.isEmpty(); }
 
     /** The chain's output events of one packet (after the stages published their snapshots for it). */
-    void events(EventPacket p) {
+    public void events(EventPacket p) {
         for (SegmentSupport m : byStage.values()) m.addEvents(p);
     }
 
     /** stage label → the measure's report, after scoring what is pending. */
-    Map<String, Object> finish() {
+    public Map<String, Object> finish() {
         Map<String, Object> r = new LinkedHashMap<>();
         for (Map.Entry<String, SegmentSupport> e : byStage.entrySet()) {
             e.getValue().finish();
