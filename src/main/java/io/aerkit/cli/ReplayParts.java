@@ -72,16 +72,25 @@ public final class ReplayParts {
 
     /** The summary members describing the reader: format, camera, size, drops, adjustments, calibration. */
     public static Map<String, Object> readerInfo(RecordingReader reader, SensorGeometry g, CameraCalibration calib) {
+        return readerInfo(reader.format(), g, reader.dropped().asMap(), reader.adjusted().asMap(), calib);
+    }
+
+    /** The same from the reader's format name, drop and adjustment counts. */
+    public static Map<String, Object> readerInfo(String format, SensorGeometry g, Map<String, Long> dropped, Map<String, Long> adjusted,
+                                                 CameraCalibration calib) {
         Map<String, Object> m = new LinkedHashMap<>();
-        m.put("format", reader.format());
+        m.put("format", format);
         m.put("camera", g.camera());
         m.put("width", g.width());
         m.put("height", g.height());
-        m.put("dropped", reader.dropped().asMap());
-        if (!reader.adjusted().asMap().isEmpty()) m.put("adjusted", reader.adjusted().asMap());
+        m.put("dropped", dropped);
+        if (!adjusted.isEmpty()) m.put("adjusted", adjusted);
         if (calib != null) m.put("calibration", CalibrationOption.describe(calib.withSizeOf(g)));
         return m;
     }
+
+    /** One readable line for an exception, as {@code aerkit run} reports it. */
+    public static String message(Throwable t) { return Main.message(t); }
 
     /**
      * The "status" member and, for a recording that ended early ({@code stop}, or null), its

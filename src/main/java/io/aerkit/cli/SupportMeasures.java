@@ -37,6 +37,27 @@ public final class SupportMeasures {
         for (SegmentSupport m : byStage.values()) m.addEvents(p);
     }
 
+    /** Writes every stage's measure (see {@link SegmentSupport#saveState}). */
+    public void saveState(io.aerkit.pipeline.StateWriter w) {
+        w.i32(byStage.size());
+        byStage.forEach((label, m) -> {
+            w.string(label);
+            m.saveState(w);
+        });
+    }
+
+    /** Restores what {@link #saveState} wrote, into the measures of the same chain. */
+    public void restoreState(io.aerkit.pipeline.StateReader r) {
+        int n = r.i32();
+        if (n != byStage.size()) throw new IllegalStateException("support measures state of " + n + " stages, this chain has " + byStage.size());
+        for (int i = 0; i < n; i++) {
+            String label = r.string();
+            SegmentSupport m = byStage.get(label);
+            if (m == null) throw new IllegalStateException("support measures state of stage " + label + ", which this chain lacks");
+            m.restoreState(r);
+        }
+    }
+
     /** stage label → the measure's report, after scoring what is pending. */
     public Map<String, Object> finish() {
         Map<String, Object> r = new LinkedHashMap<>();

@@ -132,6 +132,57 @@ public final class SegmentSupport {
         return false;
     }
 
+    /**
+     * Writes the measure's state (pixel times, the event ring, the pending snapshots, the sums) so a
+     * checkpointed replay (the Flink job) resumes it exactly.
+     */
+    public void saveState(io.aerkit.pipeline.StateWriter w) {
+        w.tag("segment-support/1").i32(width).i32(height).longs(last).longs(ring);
+        w.i64(seen).i64(outside).i64(lastSlot).i64(snapshots).i64(segments).f64(length).f64(supported).f64(chanceSupported);
+        w.i32(pending.size());
+        for (SegmentSnapshot s : pending) {
+            int n = s.size();
+            long[] ids = new long[n];
+            long[] birth = new long[n];
+            int[] sup = new int[n];
+            double[] c = new double[4 * n];
+            for (int i = 0; i < n; i++) {
+                ids[i] = s.id(i);
+                birth[i] = s.birthUs(i);
+                sup[i] = s.support(i);
+                c[4 * i] = s.x1(i);
+                c[4 * i + 1] = s.y1(i);
+                c[4 * i + 2] = s.x2(i);
+                c[4 * i + 3] = s.y2(i);
+            }
+            w.i64(s.timeUs()).longs(ids).doubles(c).ints(sup).longs(birth);
+        }
+    }
+
+    /** Restores what {@link #saveState} wrote, into a measure of the same sensor size. */
+    public void restoreState(io.aerkit.pipeline.StateReader r) {
+        r.expectTag("segment-support/1");
+        int w = r.i32(), h = r.i32();
+        if (w != width || h != height) throw new IllegalStateException("segment support state of a " + w + "x" + h + " sensor, this one is " + width + "x" + height);
+        r.longs(last);
+        r.longs(ring);
+        seen = r.i64();
+        outside = r.i64();
+        lastSlot = r.i64();
+        snapshots = r.i64();
+        segments = r.i64();
+        length = r.f64();
+        supported = r.f64();
+        chanceSupported = r.f64();
+        int n = r.i32();
+        pending.clear();
+        for (int k = 0; k < n; k++) {
+            long t = r.i64();
+            long[] ids = r.longArray();
+            pending.add(new SegmentSnapshot(t, ids.length, ids, r.doubleArray(), r.intArray(), r.longArray()));
+        }
+    }
+
     public long snapshots() { return snapshots; }
     public long outside() { return outside; }
     /** Supported fraction of all segment length (NaN without any segment). */

@@ -1,0 +1,57 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<project xmlns="http://maven.apache.org/POM/4.0.0"
+         xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+         xsi:schemaLocation="http://maven.apache.org/POM/4.0.0 http://maven.apache.org/xsd/maven-4.0.0.xsd">
+  <modelVersion>4.0.0</modelVersion>
+  <!-- The Flink runner of aerkit chains: a module of its own so the core (../pom.xml) keeps no Flink
+       dependency. The core's build installs its jar and then runs this module's build (see the
+       "flink" profile there), so `mvn test` at the top tests both. -->
+  <groupId>io.aerkit</groupId>
+  <artifactId>aerkit-flink</artifactId>
+  <version>0.1.0</version>
+  <packaging>jar</packaging>
+  <name>aerkit-flink</name>
+  <description>aerkit filter chains as an Apache Flink DataStream job.</description>
+
+  <properties>
+    <maven.compiler.release>17</maven.compiler.release>
+    <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
+    <aerkit.buildDir>${project.basedir}/target</aerkit.buildDir>
+    <aerkit.headless>true</aerkit.headless>
+    <flink.version>2.3.0</flink.version>
+    <junit.version>5.14.2</junit.version>
+  </properties>
+
+  <dependencies>
+    <dependency><groupId>io.aerkit</groupId><artifactId>aerkit</artifactId><version>0.1.0</version></dependency>
+    <dependency><groupId>org.apache.flink</groupId><artifactId>flink-streaming-java</artifactId><version>${flink.version}</version></dependency>
+    <dependency><groupId>org.apache.flink</groupId><artifactId>flink-clients</artifactId><version>${flink.version}</version></dependency>
+    <dependency><groupId>org.apache.flink</groupId><artifactId>flink-connector-base</artifactId><version>${flink.version}</version></dependency>
+
+    <dependency><groupId>org.junit.jupiter</groupId><artifactId>junit-jupiter</artifactId><version>${junit.version}</version><scope>test</scope></dependency>
+  </dependencies>
+
+  <build>
+    <directory>${aerkit.buildDir}</directory>
+    <plugins>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-compiler-plugin</artifactId>
+        <version>3.13.0</version>
+        <configuration>
+          <release>17</release>
+          <compilerArgs><arg>-Xlint:all,-processing,-serial,-options</arg></compilerArgs>
+        </configuration>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-surefire-plugin</artifactId>
+        <version>3.5.2</version>
+        <configuration>
+          <argLine>-Xmx2g -Djava.awt.headless=${aerkit.headless}</argLine>
+          <trimStackTrace>false</trimStackTrace>
+        </configuration>
+      </plugin>
+    </plugins>
+  </build>
+</project>

@@ -1,0 +1,41 @@
+package io.aerkit.flink;
+
+import io.aerkit.camera.CameraCalibration;
+import io.aerkit.cli.ReplayParts;
+import org.apache.flink.api.common.eventtime.WatermarkStrategy;
+import org.apache.flink.api.common.typeinfo.TypeInformation;
+import org.apache.flink.streaming.api.datastream.DataStream;
+import org.apache.flink.streaming.api.environment.StreamExecutionEnvironment;
+
+import java.nio.file.Path;
+import java.util.List;
+import java.util.function.UnaryOperator;
+
+/**
+ * The aerkit job: recordings source → keyed by recording → chain operator → result-file sink.
+ * Parallel across recordings (the source's readers and the operator's subtasks take different
+ * recordings), each recording in time order on one subtask.
+ */
+public final class FlinkJob {
+    private FlinkJob() { }
+
+    /** What a job runs: recordings, the chain (in ChainFile form), where results go. */
+    public record Spec(List<ReplayParts.Input> inputs, String chainText, Path out, int packetEvents, CameraCalibration calibration) { }
+
+    /** Adds the job to {@code env}. */
+    public static void build(StreamExecutionEnvironment env, Spec spec) {
+        build(env, spec, UnaryOperator.identity());
+    }
+
+    /** The same, with {@code tap} between the source and the chain (tests inject failures there). */
+    public static void build(StreamExecutionEnvironment env, Spec spec, UnaryOperator<DataStream<Chunk>> tap) {
+        if (spec.inputs().isEmpty()) throw new IllegalArgumentException("no recordings to run");
+        DataStream<Chunk> chunks = env.fromSource(new RecordingSource(spec.inputs(), spec.packetEvents(), spec.calibration()),
+                WatermarkStrategy.<Chunk>forMonotonousTimestamps().withTimestampAssigner((c, t) -> c.timeUs), "aerkit recordings");
+        tap.apply(chunks)
+                .keyBy(c -> c.recording)
+                .transform("aerkit chain", TypeInformation.of(Rows.class), new ChainOperator(spec.chainText()))
+                .uid("aerkit-chain")
+                .sinkTo(new ResultSink(spec.out())).name("aerkit result files").uid("aerkit-result-files");
+    }
+}
