@@ -48,6 +48,8 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
 
     /** How many times an instance in this JVM started from a checkpoint (tests read it). */
     public static final AtomicInteger RESTORES = new AtomicInteger();
+    /** How many recordings in progress were rebuilt from their keyed state in this JVM (tests read it). */
+    public static final AtomicInteger RESUMED = new AtomicInteger();
 
     private final String chainText;
     private transient ValueState<byte[]> state;
@@ -94,6 +96,7 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
             byte[] saved = state.value();
             if (saved != null) {
                 l = new Live(c.recording, saved);
+                RESUMED.incrementAndGet();
                 live.put(c.recording, l);
             }
         }

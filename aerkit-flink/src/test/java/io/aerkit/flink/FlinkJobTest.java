@@ -3,7 +3,8 @@ package io.aerkit.flink;
 import io.aerkit.cli.ReplayParts;
 import io.aerkit.pipeline.ChainFile;
 import io.aerkit.pipeline.FilterRegistry;
-import io.aerkit.io.ReadOptions;
+import org.apache.flink.api.common.functions.RichMapFunction;
+import org.apache.flink.api.common.state.CheckpointListener;
 import org.apache.flink.configuration.Configuration;
 import org.apache.flink.streaming.api.environment.StreamExecutionEnvironment;
 import org.junit.jupiter.api.BeforeAll;
@@ -13,12 +14,16 @@ import org.junit.jupiter.api.io.TempDir;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicInteger;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /** The job on a local MiniCluster writes what {@code aerkit run} writes, file for file. */
 class FlinkJobTest {
     static final String CHAIN = "ba,elised";
+    /** Small packets, so that a recording is many chunks and a checkpoint falls inside one. */
+    static final int PACKET = 8192;
 
     @TempDir
     static Path tmp;
@@ -27,14 +32,14 @@ class FlinkJobTest {
 
     @BeforeAll
     static void recordingsAndRun() throws Exception {
-        recordings = Recordings.generate(tmp.resolve("rec"), 0.6);
+        recordings = Recordings.generate(tmp.resolve("rec"), 0.4);
         runOut = tmp.resolve("run");
-        Recordings.aerkit("run", recordings.toString(), "--chain", CHAIN, "--out", runOut.toString(), "--jobs", "1", "--no-plots");
+        Recordings.aerkit("run", recordings.toString(), "--chain", CHAIN, "--out", runOut.toString(), "--jobs", "1", "--no-plots", "--packet-events", Integer.toString(PACKET));
     }
 
     static FlinkJob.Spec spec(Path out) throws Exception {
         String chainText = ChainFile.format(FilterRegistry.discover().chain(CHAIN, List.of()));
-        return new FlinkJob.Spec(ReplayParts.expand(List.of(recordings.toString())), chainText, out, ReadOptions.DEFAULT.maxEvents(), null);
+        return new FlinkJob.Spec(ReplayParts.expand(List.of(recordings.toString())), chainText, out, PACKET, null);
     }
 
     @Test
@@ -46,5 +51,61 @@ class FlinkJobTest {
         for (String r : List.of("bar-slow.aedat4", "bar-fast.aedat4", "more/bars.aedat4")) assertTrue(Files.isRegularFile(out.resolve(r).resolve("summary.json")), r);
         assertTrue(Files.size(out.resolve("bar-fast.aedat4/segments.csv")) > 1000, "segments were written");
         Recordings.assertSameOutputs(runOut, out);
+    }
+
+    /**
+     * A task fails once mid-job, after a checkpoint completed and while recordings are in
+     * progress; the job restarts from that checkpoint (the chain operator restores recordings from
+     * their keyed state) and the outputs are still those of aerkit run: nothing lost, nothing twice.
+     */
+    @Test
+    void recoversFromACheckpointAfterAFailureWithTheSameOutputs() throws Exception {
+        Path out = tmp.resolve("flink-failure");
+        Configuration conf = new Configuration();
+        conf.setString("restart-strategy.type", "fixed-delay");
+        conf.setString("restart-strategy.fixed-delay.attempts", "2");
+        conf.setString("restart-strategy.fixed-delay.delay", "200 ms");
+        StreamExecutionEnvironment env = StreamExecutionEnvironment.createLocalEnvironment(2, conf);
+        env.enableCheckpointing(150);
+        FailOnce.reset();
+        int restoresBefore = ChainOperator.RESTORES.get();
+        int resumedBefore = ChainOperator.RESUMED.get();
+        FlinkJob.build(env, spec(out), s -> s.map(new FailOnce()).name("fail once"));
+        env.execute("aerkit failure test");
+        assertTrue(FailOnce.FAILED.get(), "the injected failure happened");
+        assertTrue(ChainOperator.RESTORES.get() > restoresBefore, "the chain operator started again from a checkpoint");
+        assertTrue(ChainOperator.RESUMED.get() > resumedBefore, "a recording in progress was resumed from its keyed state");
+        Recordings.assertSameOutputs(runOut, out);
+    }
+
+    /**
+     * Passes chunks on, slowly until a checkpoint has completed, then fails once in the middle of
+     * a recording (a batch after its first). The counters are static: the MiniCluster runs in this JVM.
+     */
+    static final class FailOnce extends RichMapFunction<Chunk, Chunk> implements CheckpointListener {
+        static final AtomicBoolean FAILED = new AtomicBoolean();
+        static final AtomicInteger COMPLETED = new AtomicInteger();
+
+        static void reset() {
+            FAILED.set(false);
+            COMPLETED.set(0);
+        }
+
+        @Override
+        public Chunk map(Chunk c) throws Exception {
+            if (!FAILED.get()) {
+                if (COMPLETED.get() > 0 && c.kind == Chunk.BATCH && c.seq >= 3) {
+                    FAILED.set(true);
+                    throw new IllegalStateException("injected failure at " + c.recording + " chunk " + c.seq);
+                }
+                Thread.sleep(20);
+            }
+            return c;
+        }
+
+        @Override
+        public void notifyCheckpointComplete(long checkpointId) {
+            COMPLETED.incrementAndGet();
+        }
     }
 }
