@@ -21,6 +21,9 @@
     <!-- Tests run headless unless a display is offered: -Daerkit.headless=false (CI, under Xvfb). -->
     <aerkit.headless>true</aerkit.headless>
     <junit.version>5.14.2</junit.version>
+    <skipTests>false</skipTests>
+    <!-- the Flink module's build (profile "flink" below) is skipped with the tests, or alone with -DskipFlink -->
+    <skipFlink>${skipTests}</skipFlink>
   </properties>
 
   <dependencies>
@@ -109,4 +112,54 @@
       </plugin>
     </plugins>
   </build>
+  <!-- The Flink runner (aerkit-flink/, its own Maven module so this library keeps no Flink
+       dependency) is built and tested by the same `mvn test`: after this module's tests, its
+       classes are installed as io.aerkit:aerkit into the local repository and the module's own
+       build runs (its reports in ${aerkit.buildDir}/aerkit-flink). Off with -Dtest=... (a targeted
+       run of this module's tests) and -DskipFlink (and with -DskipTests). -->
+  <profiles>
+    <profile>
+      <id>flink</id>
+      <activation>
+        <file><exists>${basedir}/aerkit-flink/pom.xml</exists></file>
+        <property><name>!test</name></property>
+      </activation>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-antrun-plugin</artifactId>
+            <version>3.1.0</version>
+            <executions>
+              <execution>
+                <id>aerkit-flink</id>
+                <phase>test</phase>
+                <goals><goal>run</goal></goals>
+                <configuration>
+                  <skip>${skipFlink}</skip>
+                  <target>
+                    <property name="core.jar" value="${aerkit.buildDir}/aerkit-flink-core/aerkit-${project.version}.jar"/>
+                    <condition property="nested.offline" value="-o" else="-B">
+                      <equals arg1="${settings.offline}" arg2="true"/>
+                    </condition>
+                    <jar destfile="${core.jar}" basedir="${project.build.outputDirectory}"/>
+                    <exec executable="${maven.home}/bin/mvn" dir="${basedir}/aerkit-flink" failonerror="true">
+                      <arg value="-B"/>
+                      <arg value="${nested.offline}"/>
+                      <arg value="install:install-file"/>
+                      <arg value="-Dfile=${core.jar}"/>
+                      <arg value="-DpomFile=${basedir}/pom.xml"/>
+                      <arg value="test"/>
+                      <arg value="-Daerkit.buildDir=${aerkit.buildDir}/aerkit-flink"/>
+                      <arg value="-Daerkit.headless=${aerkit.headless}"/>
+                    </exec>
+                  </target>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>
