@@ -1,0 +1,203 @@
+package io.aerkit.flink;
+
+import org.apache.flink.configuration.Configuration;
+import org.apache.flink.streaming.api.environment.StreamExecutionEnvironment;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import java.io.File;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.net.ServerSocket;
+import java.net.URI;
+import java.net.http.HttpClient;
+import java.net.http.HttpRequest;
+import java.net.http.HttpResponse;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.jar.JarEntry;
+import java.util.jar.JarOutputStream;
+import java.util.stream.Stream;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.fail;
+
+/**
+ * A real standalone Flink session cluster on this machine: a JobManager and two TaskManagers,
+ * each its own JVM started from Flink's entry points (StandaloneSessionClusterEntrypoint,
+ * TaskManagerRunner) with the jars Maven resolved for this module's tests, every port bound to
+ * 127.0.0.1. The job is submitted to its REST port with a jar of this module's classes (the aerkit
+ * core and its libraries are on the cluster's class path, as in a Flink lib/ folder), and writes
+ * what {@code aerkit run} writes. The processes are stopped after the test, also when it fails.
+ */
+class StandaloneClusterTest {
+    @TempDir
+    static Path tmp;
+    static final List<Process> processes = new ArrayList<>();
+    static int restPort;
+
+    @BeforeAll
+    static void startCluster() throws Exception {
+        Path conf = Files.createDirectories(tmp.resolve("conf"));
+        int rpc = freePort();
+        restPort = freePort();
+        Files.writeString(conf.resolve("config.yaml"), String.join("\n",
+                "jobmanager.rpc.address: 127.0.0.1",
+                "jobmanager.rpc.port: " + rpc,
+                "jobmanager.bind-host: 127.0.0.1",
+                "rest.address: 127.0.0.1",
+                "rest.bind-address: 127.0.0.1",
+                "rest.port: " + restPort,
+                "blob.server.port: " + freePort(),
+                "taskmanager.host: 127.0.0.1",
+                "taskmanager.bind-host: 127.0.0.1",
+                "taskmanager.rpc.port: 0",
+                "taskmanager.data.port: 0",
+                "taskmanager.numberOfTaskSlots: 1",
+                "taskmanager.cpu.cores: 1",
+                "taskmanager.memory.framework.heap.size: 64m",
+                "taskmanager.memory.task.heap.size: 320m",
+                "taskmanager.memory.managed.size: 16m",
+                "taskmanager.memory.framework.off-heap.size: 64m",
+                "taskmanager.memory.task.off-heap.size: 0m",
+                "taskmanager.memory.network.min: 32m",
+                "taskmanager.memory.network.max: 32m",
+                "taskmanager.memory.jvm-metaspace.size: 192m",
+                "taskmanager.memory.jvm-overhead.min: 64m",
+                "taskmanager.memory.jvm-overhead.max: 64m",
+                "jobmanager.memory.process.size: 768m",
+                // OpenCV's native library and its loader from the cluster's class path: loaded once per TaskManager JVM
+                "classloader.parent-first-patterns.additional: org.opencv.;nu.pattern.;io.aerkit.marker.OpenCvNative",
+                "parallelism.default: 2", ""));
+        String cp = clusterClassPath();
+        processes.add(start("jobmanager", cp, conf, "-Xmx384m", "org.apache.flink.runtime.entrypoint.StandaloneSessionClusterEntrypoint"));
+        for (int i = 1; i <= 2; i++) {
+            processes.add(start("taskmanager-" + i, cp, conf, "-Xmx400m", "org.apache.flink.runtime.taskexecutor.TaskManagerRunner",
+                    "-XX:MaxDirectMemorySize=160m"));
+        }
+        awaitTaskManagers(2, Duration.ofSeconds(90));
+    }
+
+    @AfterAll
+    static void stopCluster() throws InterruptedException {
+        for (Process p : processes) p.destroy();
+        for (Process p : processes) {
+            if (!p.waitFor(15, java.util.concurrent.TimeUnit.SECONDS)) p.destroyForcibly().waitFor();
+        }
+    }
+
+    @Test
+    void aJobSubmittedToTheClusterWritesWhatAerkitRunWrites() throws Exception {
+        Path rec = Recordings.generate(tmp.resolve("rec"), 0.3);
+        Path runOut = tmp.resolve("run");
+        Recordings.aerkit("run", rec.toString(), "--chain", FlinkJobTest.CHAIN, "--out", runOut.toString(), "--jobs", "1", "--no-plots");
+        Path out = tmp.resolve("flink");
+        Path jar = jobJar(tmp.resolve("aerkit-flink-test-job.jar"));
+        StreamExecutionEnvironment env = StreamExecutionEnvironment.createRemoteEnvironment("127.0.0.1", restPort, new Configuration(), jar.toString());
+        env.setParallelism(2);
+        env.enableCheckpointing(500);
+        String chainText = io.aerkit.pipeline.ChainFile.format(io.aerkit.pipeline.FilterRegistry.discover().chain(FlinkJobTest.CHAIN, List.of()));
+        FlinkJob.build(env, new FlinkJob.Spec(io.aerkit.cli.ReplayParts.expand(List.of(rec.toString())), chainText, out, 65536, null));
+        env.execute("aerkit standalone-cluster test");
+        Recordings.assertSameOutputs(runOut, out);
+        String tms = get("/taskmanagers");
+        assertEquals(2, count(tms, "\"id\""), "two task managers: " + tms);
+        assertTrue(tms.contains("127.0.0.1"), "task managers on loopback: " + tms);
+    }
+
+    /** The class path of the cluster's JVMs: what Maven resolved for this test, without this module's own classes (they come in the job jar). */
+    static String clusterClassPath() {
+        List<String> keep = new ArrayList<>();
+        for (String e : System.getProperty("java.class.path").split(File.pathSeparator)) {
+            Path p = Path.of(e);
+            if (p.endsWith("classes") || p.endsWith("test-classes")) continue;
+            if (p.getFileName().toString().startsWith("surefire")) continue;
+            keep.add(e);
+        }
+        return String.join(File.pathSeparator, keep);
+    }
+
+    /** A jar of this module's classes (the job's code). */
+    static Path jobJar(Path jar) throws IOException {
+        Path classes = Path.of(FlinkJob.class.getProtectionDomain().getCodeSource().getLocation().getPath());
+        try (OutputStream os = Files.newOutputStream(jar); JarOutputStream j = new JarOutputStream(os); Stream<Path> s = Files.walk(classes)) {
+            for (Path p : (Iterable<Path>) s.filter(Files::isRegularFile)::iterator) {
+                j.putNextEntry(new JarEntry(classes.relativize(p).toString().replace(File.separatorChar, '/')));
+                Files.copy(p, j);
+                j.closeEntry();
+            }
+        }
+        return jar;
+    }
+
+    static Process start(String name, String cp, Path conf, String heap, String mainClass, String... jvm) throws IOException {
+        List<String> cmd = new ArrayList<>();
+        cmd.add(Path.of(System.getProperty("java.home"), "bin", "java").toString());
+        cmd.add(heap);
+        cmd.addAll(List.of(jvm));
+        Path tmpDir = Files.createDirectories(tmp.resolve(name + "-tmp"));
+        cmd.add("-Djava.io.tmpdir=" + tmpDir);
+        cmd.add("-Djava.awt.headless=true");
+        cmd.addAll(List.of("-cp", cp, mainClass, "--configDir", conf.toString()));
+        Path log = tmp.resolve(name + ".log");
+        return new ProcessBuilder(cmd).redirectErrorStream(true).redirectOutput(log.toFile()).start();
+    }
+
+    static void awaitTaskManagers(int n, Duration timeout) throws Exception {
+        long end = System.nanoTime() + timeout.toNanos();
+        String last = "";
+        while (System.nanoTime() < end) {
+            for (Process p : processes) {
+                if (!p.isAlive()) fail("a cluster process exited with " + p.exitValue() + "; logs in " + tmp + ": " + tail());
+            }
+            try {
+                last = get("/taskmanagers");
+                if (count(last, "\"id\"") >= n) return;
+            } catch (IOException e) {
+                last = e.toString();
+            }
+            Thread.sleep(500);
+        }
+        fail("the cluster did not offer " + n + " task managers within " + timeout + ": " + last + "; " + tail());
+    }
+
+    static String tail() {
+        StringBuilder sb = new StringBuilder();
+        try (Stream<Path> s = Files.list(tmp)) {
+            for (Path p : (Iterable<Path>) s.filter(f -> f.toString().endsWith(".log"))::iterator) {
+                List<String> lines = Files.readAllLines(p);
+                sb.append("\n--- ").append(p.getFileName()).append('\n');
+                for (String l : lines.subList(Math.max(0, lines.size() - 15), lines.size())) sb.append(l).append('\n');
+            }
+        } catch (IOException e) {
+            sb.append(e);
+        }
+        return sb.toString();
+    }
+
+    static String get(String path) throws IOException, InterruptedException {
+        HttpResponse<String> r = HttpClient.newHttpClient().send(
+                HttpRequest.newBuilder(URI.create("http://127.0.0.1:" + restPort + path)).timeout(Duration.ofSeconds(5)).build(),
+                HttpResponse.BodyHandlers.ofString());
+        if (r.statusCode() != 200) throw new IOException(path + ": HTTP " + r.statusCode() + " " + r.body());
+        return r.body();
+    }
+
+    static int count(String s, String what) {
+        int n = 0;
+        for (int i = s.indexOf(what); i >= 0; i = s.indexOf(what, i + 1)) n++;
+        return n;
+    }
+
+    static int freePort() throws IOException {
+        try (ServerSocket s = new ServerSocket(0, 1, java.net.InetAddress.getLoopbackAddress())) {
+            return s.getLocalPort();
+        }
+    }
+}
