@@ -5,6 +5,7 @@ import io.aerkit.lines.SegmentSnapshot;
 import org.junit.jupiter.api.Test;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /** The support measure on hand-made events and segments, where every sample's fate is known. */
@@ -72,5 +73,41 @@ class SegmentSupportTest {
         assertEquals(2, m.snapshots());
         assertEquals(0.5, m.support(), 1e-12);
         assertTrue(Double.isNaN(new SegmentSupport(8, 8).support()));
+    }
+
+    /**
+     * Saved in the middle of a stream (snapshots still pending, the event ring part full) and
+     * restored into a new measure, it ends with the report of the measure that ran through.
+     */
+    @Test
+    void savedAndRestoredMidStreamItReportsWhatTheUninterruptedMeasureReports() {
+        SegmentSupport whole = new SegmentSupport(128, 128);
+        SegmentSupport first = new SegmentSupport(128, 128);
+        for (SegmentSupport m : java.util.List.of(whole, first)) {
+            EventPacket p = new EventPacket();
+            row(p, 5_000, 40, 20, 60);
+            m.addSnapshot(segments(20_000, 20, 40.5, 60, 40.5, 10, 80.5, 30, 80.5));
+            row(p, 21_000, 80, 10, 30);
+            m.addEvents(p);
+            m.addSnapshot(segments(45_000, 20, 40.5, 60, 40.5));   // pending at the save
+        }
+        io.aerkit.pipeline.StateWriter w = new io.aerkit.pipeline.StateWriter();
+        first.saveState(w);
+        SegmentSupport resumed = new SegmentSupport(128, 128);
+        io.aerkit.pipeline.StateReader r = new io.aerkit.pipeline.StateReader(w.toByteArray(), "segment support");
+        resumed.restoreState(r);
+        r.end();
+        for (SegmentSupport m : java.util.List.of(whole, resumed)) {
+            EventPacket p = new EventPacket();
+            row(p, 44_000, 40, 30, 50);
+            row(p, 50_000, 100, 0, 10);
+            m.addEvents(p);
+            m.finish();
+        }
+        assertEquals(2, whole.snapshots());
+        assertEquals(whole.report(), resumed.report());
+        assertTrue(whole.support() > 0 && whole.support() < 1, "a support strictly between 0 and 1: " + whole.support());
+        SegmentSupport other = new SegmentSupport(64, 64);
+        assertThrows(IllegalStateException.class, () -> other.restoreState(new io.aerkit.pipeline.StateReader(w.toByteArray(), "segment support")));
     }
 }

@@ -52,9 +52,17 @@ final class BatchCodec {
         short[] x = r.shortArray();
         short[] y = r.shortArray();
         byte[] p = r.byteArray();
+        if (x.length != t.length || y.length != t.length || p.length != t.length) {
+            throw new IllegalStateException(what + ": event columns of " + t.length + ", " + x.length + ", " + y.length + ", " + p.length + " values");
+        }
         EventPacket e = into.events();
         e.ensureCapacity(t.length);
-        for (int i = 0; i < t.length; i++) e.add(t[i], x[i], y[i], p[i] != 0);
+        // the columns straight into the packet's arrays (cleared above, so they start at 0)
+        System.arraycopy(t, 0, e.timestamps(), 0, t.length);
+        System.arraycopy(x, 0, e.xs(), 0, t.length);
+        System.arraycopy(y, 0, e.ys(), 0, t.length);
+        System.arraycopy(p, 0, e.polarities(), 0, t.length);
+        e.setSize(t.length);
         int frames = r.i32();
         for (int i = 0; i < frames; i++) {
             long ts = r.i64(), es = r.i64(), ee = r.i64();

@@ -116,8 +116,10 @@ public final class FlinkMain implements Callable<Integer> {
         if (checkpointMs > 0) env.enableCheckpointing(checkpointMs);
         FlinkJob.build(env, job);
         long t0 = System.nanoTime();
-        env.execute("aerkit " + fc.stages().stream().map(s -> s.label()).toList() + " over " + in.size() + " recordings");
+        org.apache.flink.api.common.JobExecutionResult r = env.execute("aerkit " + fc.stages().stream().map(s -> s.label()).toList()
+                + " over " + in.size() + " recordings");
         double secs = (System.nanoTime() - t0) / 1e9;
+        double jobSecs = r.getNetRuntime() / 1e3;
         long events = 0;
         int failed = 0;
         int truncated = 0;
@@ -136,8 +138,8 @@ public final class FlinkMain implements Callable<Integer> {
             o.printf(Locale.ROOT, "%-48s %-10s %,14d%s%n", i.relativeName(), st, m.get("events") instanceof Number n ? n.longValue() : 0,
                     m.get("error") != null ? "  " + m.get("error") : "");
         }
-        o.printf(Locale.ROOT, "%d recordings, %d failed, %d truncated, %,d events in %.2f s (%.2f M events/s) with parallelism %d; results in %s%n",
-                in.size(), failed, truncated, events, secs, events / secs / 1e6, parallelism, job.out());
+        o.printf(Locale.ROOT, "%d recordings, %d failed, %d truncated, %,d events in %.2f s (the job itself %.2f s: %.2f M events/s) with parallelism %d; results in %s%n",
+                in.size(), failed, truncated, events, secs, jobSecs, events / jobSecs / 1e6, parallelism, job.out());
         return failed > 0 ? 1 : 0;
     }
 
