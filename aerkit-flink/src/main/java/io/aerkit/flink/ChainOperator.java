@@ -254,13 +254,8 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
             @SuppressWarnings("unchecked")
             Map<String, Object> e = (Map<String, Object>) Json.parse(new String(c.data, StandardCharsets.UTF_8), "end of " + key);
             if (e.containsKey("error")) {
-                Map<String, Object> s = new LinkedHashMap<>();
-                s.put("input", name != null ? name : e.get("input"));
-                s.put("status", "failed");
-                s.put("error", e.get("error"));
-                s.putAll(fingerprint.isEmpty() && e.get("fingerprint") instanceof Map<?, ?> f ? castMap(f) : fingerprint);
-                if (e.containsKey("events_before_error")) s.put("events_before_error", e.get("events_before_error"));
-                out.add(new Rows(key, Rows.SUMMARY, "summary.json", Json.write(s) + "\n"));
+                out.add(failed(name != null ? name : e.get("input"), e.get("error"),
+                        fingerprint.isEmpty() && e.get("fingerprint") instanceof Map<?, ?> f ? castMap(f) : fingerprint, e.get("events_before_error")));
                 return;
             }
             long t0 = System.nanoTime();
@@ -292,13 +287,18 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
         private void fail(RuntimeException e, List<Rows> out) {
             flush(out);
             failed = true;
+            out.add(failed(name, ReplayParts.message(e), fingerprint, counts.events));
+        }
+
+        /** summary.json of a recording that failed, as aerkit run writes it ({@code eventsBefore} null: it could not be opened). */
+        private Rows failed(Object input, Object error, Map<String, Object> fp, Object eventsBefore) {
             Map<String, Object> s = new LinkedHashMap<>();
-            s.put("input", name);
+            s.put("input", input);
             s.put("status", "failed");
-            s.put("error", ReplayParts.message(e));
-            s.putAll(fingerprint);
-            s.put("events_before_error", counts.events);
-            out.add(new Rows(key, Rows.SUMMARY, "summary.json", Json.write(s) + "\n"));
+            s.put("error", error);
+            s.putAll(fp);
+            if (eventsBefore != null) s.put("events_before_error", eventsBefore);
+            return new Rows(key, Rows.SUMMARY, "summary.json", Json.write(s) + "\n");
         }
 
         private void flush(List<Rows> out) {

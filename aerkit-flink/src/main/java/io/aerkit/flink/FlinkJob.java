@@ -19,8 +19,17 @@ import java.util.function.UnaryOperator;
 public final class FlinkJob {
     private FlinkJob() { }
 
-    /** What a job runs: recordings, the chain (in ChainFile form), where results go. */
-    public record Spec(List<ReplayParts.Input> inputs, String chainText, Path out, int packetEvents, CameraCalibration calibration) { }
+    /**
+     * What a job runs: recordings and live DV streams (addresses; {@code reconnectSeconds} for
+     * them), the chain (in ChainFile form), where results go.
+     */
+    public record Spec(List<ReplayParts.Input> inputs, List<String> streams, double reconnectSeconds, String chainText, Path out,
+                       int packetEvents, CameraCalibration calibration) {
+        /** Recordings only. */
+        public Spec(List<ReplayParts.Input> inputs, String chainText, Path out, int packetEvents, CameraCalibration calibration) {
+            this(inputs, List.of(), 0, chainText, out, packetEvents, calibration);
+        }
+    }
 
     /** Adds the job to {@code env}. */
     public static void build(StreamExecutionEnvironment env, Spec spec) {
@@ -29,8 +38,9 @@ public final class FlinkJob {
 
     /** The same, with {@code tap} between the source and the chain (tests inject failures there). */
     public static void build(StreamExecutionEnvironment env, Spec spec, UnaryOperator<DataStream<Chunk>> tap) {
-        if (spec.inputs().isEmpty()) throw new IllegalArgumentException("no recordings to run");
-        DataStream<Chunk> chunks = env.fromSource(new RecordingSource(spec.inputs(), spec.packetEvents(), spec.calibration()),
+        if (spec.inputs().isEmpty() && spec.streams().isEmpty()) throw new IllegalArgumentException("no recordings to run");
+        RecordingSource source = new RecordingSource(spec.inputs(), spec.streams(), spec.reconnectSeconds(), spec.packetEvents(), spec.calibration());
+        DataStream<Chunk> chunks = env.fromSource(source,
                 WatermarkStrategy.<Chunk>forMonotonousTimestamps().withTimestampAssigner((c, t) -> c.timeUs), "aerkit recordings");
         tap.apply(chunks)
                 .keyBy(c -> c.recording)

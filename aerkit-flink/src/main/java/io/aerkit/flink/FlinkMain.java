@@ -28,8 +28,13 @@ import java.util.concurrent.Callable;
         description = {"Replay recordings through a filter chain as an Apache Flink job: one recording per task at a time, in parallel across recordings.",
                 "Writes per recording the folder `aerkit run` writes (result files and summary.json; no plots or renders)."})
 public final class FlinkMain implements Callable<Integer> {
-    @Option(names = {"-i", "--input"}, required = true, description = "Recording, directory (searched recursively) or glob; repeatable. Every task manager must see the same paths.")
+    @Option(names = {"-i", "--input"}, required = true, description = {"Recording, directory (searched recursively) or glob; repeatable. Every task manager must see the same paths.",
+            "Or a live DV network stream, one camera: tcp://HOST:PORT or unix:/path (several servers of it: tcp://h:7777,tcp://h:7778)."})
     List<String> inputs = new ArrayList<>();
+
+    @Option(names = "--reconnect-s", description = "A live stream's server gone: seconds to try reconnecting before its recording ends (default: ${DEFAULT-VALUE}).",
+            defaultValue = "5")
+    double reconnectSeconds;
 
     @Option(names = {"-c", "--chain"}, description = "Comma-separated filter names (default: ${DEFAULT-VALUE}).", defaultValue = "elised")
     String chain;
@@ -99,8 +104,15 @@ public final class FlinkMain implements Callable<Integer> {
                 throw new CommandLine.ParameterException(spec.commandLine(), e.getMessage());
             }
         }
-        List<ReplayParts.Input> in = ReplayParts.expand(inputs);
-        FlinkJob.Spec job = new FlinkJob.Spec(in, ChainFile.format(fc), out.toAbsolutePath(), new ReadOptions(packetEvents, 0).maxEvents(), null);
+        List<String> files = new ArrayList<>();
+        List<String> streams = new ArrayList<>();
+        for (String i : inputs) (RecordingSource.isStream(i) ? streams : files).add(i);
+        List<ReplayParts.Input> in = files.isEmpty() ? List.of() : ReplayParts.expand(files);
+        FlinkJob.Spec job = new FlinkJob.Spec(in, streams, reconnectSeconds, ChainFile.format(fc), out.toAbsolutePath(),
+                new ReadOptions(packetEvents, 0).maxEvents(), null);
+        List<String> folders = new ArrayList<>();
+        for (ReplayParts.Input i : in) folders.add(i.relativeName());
+        for (String a : streams) folders.add(RecordingSource.folderName(a));
         Configuration conf = new Configuration();
         StreamExecutionEnvironment env;
         if (cluster == null) {
@@ -117,29 +129,29 @@ public final class FlinkMain implements Callable<Integer> {
         FlinkJob.build(env, job);
         long t0 = System.nanoTime();
         org.apache.flink.api.common.JobExecutionResult r = env.execute("aerkit " + fc.stages().stream().map(s -> s.label()).toList()
-                + " over " + in.size() + " recordings");
+                + " over " + folders.size() + " recordings");
         double secs = (System.nanoTime() - t0) / 1e9;
         double jobSecs = r.getNetRuntime() / 1e3;
         long events = 0;
         int failed = 0;
         int truncated = 0;
-        for (ReplayParts.Input i : in) {
-            Path s = job.out().resolve(i.relativeName()).resolve("summary.json");
+        for (String folder : folders) {
+            Path s = job.out().resolve(folder).resolve("summary.json");
             Object parsed = Files.isRegularFile(s) ? io.aerkit.io.Json.parse(Files.readString(s), s.toString()) : null;
             if (!(parsed instanceof java.util.Map<?, ?> m)) {
                 failed++;
-                o.printf(Locale.ROOT, "%-48s no summary.json%n", i.relativeName());
+                o.printf(Locale.ROOT, "%-48s no summary.json%n", folder);
                 continue;
             }
             Object st = m.get("status");
             if ("failed".equals(st)) failed++;
             if ("truncated".equals(st)) truncated++;
             if (m.get("events") instanceof Number n) events += n.longValue();
-            o.printf(Locale.ROOT, "%-48s %-10s %,14d%s%n", i.relativeName(), st, m.get("events") instanceof Number n ? n.longValue() : 0,
+            o.printf(Locale.ROOT, "%-48s %-10s %,14d%s%n", folder, st, m.get("events") instanceof Number n ? n.longValue() : 0,
                     m.get("error") != null ? "  " + m.get("error") : "");
         }
         o.printf(Locale.ROOT, "%d recordings, %d failed, %d truncated, %,d events in %.2f s (the job itself %.2f s: %.2f M events/s) with parallelism %d; results in %s%n",
-                in.size(), failed, truncated, events, secs, jobSecs, events / jobSecs / 1e6, parallelism, job.out());
+                folders.size(), failed, truncated, events, secs, jobSecs, events / jobSecs / 1e6, parallelism, job.out());
         return failed > 0 ? 1 : 0;
     }
 

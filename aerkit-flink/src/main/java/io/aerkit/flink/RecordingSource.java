@@ -8,6 +8,8 @@ import io.aerkit.io.Json;
 import io.aerkit.io.ReadOptions;
 import io.aerkit.io.RecordingFormatException;
 import io.aerkit.io.RecordingReader;
+import io.aerkit.io.dvnet.DvStreamReader;
+import io.aerkit.io.dvnet.LiveOptions;
 import io.aerkit.pipeline.StateWriter;
 import org.apache.flink.api.connector.source.Boundedness;
 import org.apache.flink.api.connector.source.ReaderOutput;
@@ -31,7 +33,7 @@ import java.util.Map;
 import java.util.concurrent.CompletableFuture;
 
 /**
- * A bounded Flink source over recordings: one split per recording, read with aerkit's readers
+ * A Flink source over recordings (and live DV network streams): one split per recording, read with aerkit's readers
  * (any format {@link Formats} detects) batch by batch, each batch a {@link Chunk} whose event
  * time is its last event's timestamp (watermarks are generated per split, i.e. per recording,
  * whose clocks are unrelated). A reader works on one recording at a time and asks the enumerator
@@ -45,6 +47,7 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
     private static final long serialVersionUID = 1L;
 
     private final List<RecordingSplit> splits;
+    private final double reconnectSeconds;
     private final int maxEvents;
     /** The --calib calibration, as {@link BatchCodec} bytes (a calibration is not Serializable). */
     private final byte[] calibrationBytes;
@@ -54,22 +57,55 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
      * @param calibration the calibration of --calib for every recording (before each one's own), or null
      */
     public RecordingSource(List<ReplayParts.Input> inputs, int maxEvents, CameraCalibration calibration) {
+        this(inputs, List.of(), 0, maxEvents, calibration);
+    }
+
+    /**
+     * Recordings and live DV network streams ({@code tcp://HOST:PORT}, {@code unix:/path}, or several
+     * servers of one camera joined by commas, as {@code aerkit run --input} takes them): one split
+     * per camera, read until its stream ends, its output folder named after the address
+     * ({@link #folderName}).
+     *
+     * @param reconnectSeconds how long a stream's reader tries to reconnect to a server that went
+     *                         away before it ends the stream (aerkit run's --reconnect-s)
+     */
+    public RecordingSource(List<ReplayParts.Input> inputs, List<String> streams, double reconnectSeconds, int maxEvents,
+                           CameraCalibration calibration) {
         List<RecordingSplit> s = new ArrayList<>();
         for (ReplayParts.Input in : inputs) s.add(new RecordingSplit(in.path().toString(), in.relativeName(), 0));
+        for (String a : streams) {
+            if (!isStream(a)) throw new IllegalArgumentException(a + ": not a DV network stream (tcp://HOST:PORT or unix:/path)");
+            s.add(new RecordingSplit(a, folderName(a), 0));
+        }
         this.splits = s;
+        this.reconnectSeconds = reconnectSeconds;
         this.maxEvents = maxEvents;
         StateWriter w = new StateWriter();
         BatchCodec.writeCalibration(w, calibration);
         this.calibrationBytes = w.toByteArray();
     }
 
+    /** True for a live DV network stream's address (one server or several joined by commas). */
+    public static boolean isStream(String input) {
+        return input.startsWith("tcp://") || input.startsWith("unix:");
+    }
+
+    /** The output folder of a stream: its address with every character but letters, digits, '.', '-' as '_'. */
+    public static String folderName(String address) {
+        return address.replaceAll("[^A-Za-z0-9.-]", "_");
+    }
+
+    /** Bounded over recordings; with a live stream, unbounded (it ends when every stream ended). */
     @Override
-    public Boundedness getBoundedness() { return Boundedness.BOUNDED; }
+    public Boundedness getBoundedness() {
+        for (RecordingSplit s : splits) if (isStream(s.path)) return Boundedness.CONTINUOUS_UNBOUNDED;
+        return Boundedness.BOUNDED;
+    }
 
     @Override
     public SourceReader<Chunk, RecordingSplit> createReader(SourceReaderContext ctx) {
         CameraCalibration c = BatchCodec.readCalibration(new io.aerkit.pipeline.StateReader(calibrationBytes, "--calib"));
-        return new Reader(ctx, new ReadOptions(maxEvents, 0), c);
+        return new Reader(ctx, new ReadOptions(maxEvents, 0), c, LiveOptions.DEFAULT.withReconnectSeconds(reconnectSeconds));
     }
 
     @Override
@@ -129,13 +165,15 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
         private final SourceReaderContext ctx;
         private final ReadOptions options;
         private final CameraCalibration calibration;
+        private final LiveOptions live;
         private final Deque<RecordingSplit> pending = new ArrayDeque<>();
         private boolean noMoreSplits;
         private CompletableFuture<Void> available = new CompletableFuture<>();
         private Open current;
 
-        Reader(SourceReaderContext ctx, ReadOptions options, CameraCalibration calibration) {
+        Reader(SourceReaderContext ctx, ReadOptions options, CameraCalibration calibration, LiveOptions live) {
             this.ctx = ctx;
+            this.live = live;
             this.options = options;
             this.calibration = calibration;
         }
@@ -143,6 +181,10 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
         /** The recording being read: its reader, where it is, what it counted. */
         private final class Open {
             final RecordingSplit split;
+            /** a live stream: opened again after a restore, it goes on from what arrives then (a socket cannot be replayed) */
+            final boolean stream;
+            /** the file (null for a stream) */
+            final Path file;
             final SourceOutput<Chunk> out;
             final Batch batch = new Batch();
             RecordingReader reader;
@@ -154,6 +196,8 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
 
             Open(RecordingSplit split, ReaderOutput<Chunk> output) {
                 this.split = split;
+                this.stream = isStream(split.path);
+                this.file = stream ? null : Path.of(split.path);
                 this.out = output.createOutputForSplit(split.splitId());
                 this.emitted = 0;
             }
@@ -161,7 +205,12 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
             /** Opens the recording and skips the chunks a restored split had emitted. */
             void open() {
                 try {
-                    reader = Formats.open(Path.of(split.path), options);
+                    if (stream) {
+                        reader = new DvStreamReader(split.path, options, live);
+                        emitted = split.emitted; // restored: the header was sent, the batches go on from now
+                        return;
+                    }
+                    reader = Formats.open(file, options);
                     for (long i = 1; i < split.emitted && !ended; i++) {
                         if (!readBatch()) ended = true;
                         emitted++;
@@ -179,9 +228,9 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
                         events += batch.events().size();
                         return true;
                     }
-                    end.put("status", ReplayParts.statusMembers(null, Path.of(split.path), events));
+                    end.put("status", ReplayParts.statusMembers(null, file, events));
                 } catch (RecordingFormatException e) {
-                    if (ReplayParts.endsTheResult(e, events)) end.put("status", ReplayParts.statusMembers(e, Path.of(split.path), events));
+                    if (ReplayParts.endsTheResult(e, events)) end.put("status", ReplayParts.statusMembers(e, file, events));
                     else fail(e, true);
                 } catch (IOException | RuntimeException e) {
                     fail(e, true);
@@ -193,7 +242,7 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
                 end.clear();
                 end.put("input", split.path);
                 end.put("error", ReplayParts.message(e));
-                end.put("fingerprint", ReplayParts.fingerprint(Path.of(split.path)));
+                end.put("fingerprint", stream ? Map.of() : ReplayParts.fingerprint(file));
                 if (reading) end.put("events_before_error", events);
                 ended = true;
             }
@@ -229,7 +278,7 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
                 w.tag("header/1").string(split.path);
                 BatchCodec.writeGeometry(w, reader.geometry());
                 BatchCodec.writeCalibration(w, calibration != null ? calibration : reader.calibration().orElse(null));
-                w.string(Json.write(ReplayParts.fingerprint(Path.of(split.path))));
+                w.string(Json.write(stream ? Map.of() : ReplayParts.fingerprint(file)));
                 return w.toByteArray();
             }
 

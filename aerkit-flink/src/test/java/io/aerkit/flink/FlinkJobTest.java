@@ -108,4 +108,31 @@ class FlinkJobTest {
             COMPLETED.incrementAndGet();
         }
     }
+
+    /**
+     * A recording cut in the middle of a packet and a file no reader can open, beside a whole one:
+     * the cut one's summary says "truncated" with the byte offset and the events read, the other
+     * "failed" with the reader's error, as aerkit run writes them; the whole one is unaffected.
+     */
+    @Test
+    void truncatedAndUnreadableRecordingsGetTheSummariesAerkitRunWrites() throws Exception {
+        Path dir = Files.createDirectories(tmp.resolve("damaged"));
+        byte[] whole = Files.readAllBytes(recordings.resolve("bar-fast.aedat4"));
+        Files.write(dir.resolve("whole.aedat4"), whole);
+        Files.write(dir.resolve("cut.aedat4"), java.util.Arrays.copyOf(whole, whole.length / 2 + 17));
+        Files.writeString(dir.resolve("junk.aedat4"), "not a recording at all\n");
+        Path run = tmp.resolve("damaged-run");
+        Recordings.aerkitExits(1, "run", dir.toString(), "--chain", CHAIN, "--out", run.toString(), "--jobs", "1", "--no-plots",
+                "--packet-events", Integer.toString(PACKET));
+        Path out = tmp.resolve("damaged-flink");
+        String chainText = ChainFile.format(FilterRegistry.discover().chain(CHAIN, List.of()));
+        StreamExecutionEnvironment env = StreamExecutionEnvironment.createLocalEnvironment(1, new Configuration());
+        FlinkJob.build(env, new FlinkJob.Spec(ReplayParts.expand(List.of(dir.toString())), chainText, out, PACKET, null));
+        env.execute("aerkit damaged recordings");
+        Recordings.assertSameOutputs(run, out);
+        String cut = Files.readString(out.resolve("cut.aedat4/summary.json"));
+        String junk = Files.readString(out.resolve("junk.aedat4/summary.json"));
+        assertTrue(cut.contains("\"truncated\"") && cut.contains("\"offset\""), cut);
+        assertTrue(junk.contains("\"failed\"") && junk.contains("junk.aedat4"), junk);
+    }
 }

@@ -22,11 +22,14 @@ final class Recordings {
     private Recordings() { }
 
     /** Runs the CLI in this JVM; fails with its output unless it exits 0. */
-    static String aerkit(String... args) {
+    static String aerkit(String... args) { return aerkitExits(0, args); }
+
+    /** Runs the CLI in this JVM; fails with its output unless it exits {@code expected}. */
+    static String aerkitExits(int expected, String... args) {
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();
         int code = Main.execute(args, new PrintWriter(out, true), new PrintWriter(err, true));
-        assertEquals(0, code, () -> "aerkit " + String.join(" ", args) + " exited " + code + ":\n" + out + err);
+        assertEquals(expected, code, () -> "aerkit " + String.join(" ", args) + " exited " + code + ":\n" + out + err);
         return out.toString();
     }
 
