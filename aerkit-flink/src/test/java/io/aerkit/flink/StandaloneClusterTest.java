@@ -1,7 +1,5 @@
 package io.aerkit.flink;
 
-import org.apache.flink.configuration.Configuration;
-import org.apache.flink.streaming.api.environment.StreamExecutionEnvironment;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -32,9 +30,9 @@ import static org.junit.jupiter.api.Assertions.fail;
  * A real standalone Flink session cluster on this machine: a JobManager and two TaskManagers,
  * each its own JVM started from Flink's entry points (StandaloneSessionClusterEntrypoint,
  * TaskManagerRunner) with the jars Maven resolved for this module's tests, every port bound to
- * 127.0.0.1. The job is submitted to its REST port with a jar of this module's classes (the aerkit
- * core and its libraries are on the cluster's class path, as in a Flink lib/ folder), and writes
- * what {@code aerkit run} writes. The processes are stopped after the test, also when it fails.
+ * 127.0.0.1. The job is submitted to its REST port by {@code aerkit flink --cluster} with a jar of
+ * this module's classes (the aerkit core and its libraries are on the cluster's class path, as in
+ * a Flink lib/ folder), and writes what {@code aerkit run} writes. The processes are stopped after the test, also when it fails.
  */
 class StandaloneClusterTest {
     @TempDir
@@ -99,12 +97,13 @@ class StandaloneClusterTest {
         Recordings.aerkit("run", rec.toString(), "--chain", FlinkJobTest.CHAIN, "--out", runOut.toString(), "--jobs", "1", "--no-plots");
         Path out = tmp.resolve("flink");
         Path jar = jobJar(tmp.resolve("aerkit-flink-test-job.jar"));
-        StreamExecutionEnvironment env = StreamExecutionEnvironment.createRemoteEnvironment("127.0.0.1", restPort, new Configuration(), jar.toString());
-        env.setParallelism(2);
-        env.enableCheckpointing(500);
-        String chainText = io.aerkit.pipeline.ChainFile.format(io.aerkit.pipeline.FilterRegistry.discover().chain(FlinkJobTest.CHAIN, List.of()));
-        FlinkJob.build(env, new FlinkJob.Spec(io.aerkit.cli.ReplayParts.expand(List.of(rec.toString())), chainText, out, 65536, null));
-        env.execute("aerkit standalone-cluster test");
+        // submitted as `aerkit flink --cluster HOST:PORT` does it
+        java.io.StringWriter text = new java.io.StringWriter();
+        int code = FlinkMain.execute(new String[]{"--cluster", "127.0.0.1:" + restPort, "--jar", jar.toString(), "--input", rec.toString(),
+                "--chain", FlinkJobTest.CHAIN, "--out", out.toString(), "--parallelism", "2", "--checkpoint-ms", "500"},
+                new java.io.PrintWriter(text, true), new java.io.PrintWriter(text, true));
+        assertEquals(0, code, text::toString);
+        assertTrue(text.toString().contains("3 recordings, 0 failed"), text::toString);
         Recordings.assertSameOutputs(runOut, out);
         String tms = get("/taskmanagers");
         assertEquals(2, count(tms, "\"id\""), "two task managers: " + tms);
