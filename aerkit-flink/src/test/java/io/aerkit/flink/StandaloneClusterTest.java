@@ -73,11 +73,14 @@ class StandaloneClusterTest {
                 // OpenCV's native library and its loader from the cluster's class path: loaded once per TaskManager JVM
                 "classloader.parent-first-patterns.additional: org.opencv.;nu.pattern.;io.aerkit.marker.OpenCvNative",
                 "parallelism.default: 2", ""));
+        // OpenCV's loader (nu.pattern) says at FINEST each time it loads the native library: counted in the TaskManagers' logs
+        Files.writeString(conf.resolve("jul.properties"), String.join("\n", "handlers=java.util.logging.ConsoleHandler",
+                "java.util.logging.ConsoleHandler.level=FINEST", ".level=WARNING", "nu.pattern.level=FINEST", ""));
         String cp = clusterClassPath();
         processes.add(start("jobmanager", cp, conf, "-Xmx384m", "org.apache.flink.runtime.entrypoint.StandaloneSessionClusterEntrypoint"));
         for (int i = 1; i <= 2; i++) {
             processes.add(start("taskmanager-" + i, cp, conf, "-Xmx400m", "org.apache.flink.runtime.taskexecutor.TaskManagerRunner",
-                    "-XX:MaxDirectMemorySize=160m"));
+                    "-XX:MaxDirectMemorySize=160m", "-Djava.util.logging.config.file=" + conf.resolve("jul.properties")));
         }
         awaitTaskManagers(2, Duration.ofSeconds(90));
     }
@@ -108,6 +111,38 @@ class StandaloneClusterTest {
         String tms = get("/taskmanagers");
         assertEquals(2, count(tms, "\"id\""), "two task managers: " + tms);
         assertTrue(tms.contains("127.0.0.1"), "task managers on loopback: " + tms);
+    }
+
+    /**
+     * Two jobs of the OpenCV-using tracker (icp, on two recordings of the rotating star with frames)
+     * on the same cluster: both write what aerkit run writes, and each TaskManager loaded OpenCV's
+     * native library at most once, however many of the jobs' tasks it ran.
+     */
+    @Test
+    void openCvLoadsOncePerTaskManagerOverTwoJobs() throws Exception {
+        Path rec = Files.createDirectories(tmp.resolve("stars"));
+        Recordings.aerkit("simulate", "rotating-star", "--out", rec.resolve("a.aedat4").toString(), "--truth", tmp.resolve("star.json").toString(),
+                "--duration", "0.4");
+        Files.copy(rec.resolve("a.aedat4"), rec.resolve("b.aedat4"));
+        Path runOut = tmp.resolve("stars-run");
+        Recordings.aerkit("run", rec.toString(), "--chain", "icp", "--out", runOut.toString(), "--jobs", "1", "--no-plots");
+        Path jar = jobJar(tmp.resolve("aerkit-flink-test-job-2.jar"));
+        for (int job = 1; job <= 2; job++) {
+            Path out = tmp.resolve("stars-flink-" + job);
+            java.io.StringWriter text = new java.io.StringWriter();
+            int code = FlinkMain.execute(new String[]{"--cluster", "127.0.0.1:" + restPort, "--jar", jar.toString(), "--input", rec.toString(),
+                    "--chain", "icp", "--out", out.toString(), "--parallelism", "2"}, new java.io.PrintWriter(text, true), new java.io.PrintWriter(text, true));
+            assertEquals(0, code, text::toString);
+            Recordings.assertSameOutputs(runOut, out);
+            assertTrue(Files.size(out.resolve("a.aedat4/tracks.txt")) > 100, "tracks were written");
+        }
+        int total = 0;
+        for (int i = 1; i <= 2; i++) {
+            int loads = count(Files.readString(tmp.resolve("taskmanager-" + i + ".log")), "loaded from extracted copy");
+            assertTrue(loads <= 1, "taskmanager-" + i + " loaded OpenCV " + loads + " times");
+            total += loads;
+        }
+        assertTrue(total >= 1, "OpenCV was loaded by a TaskManager (its loader's log line was seen): " + tail());
     }
 
     /** The class path of the cluster's JVMs: what Maven resolved for this test, without this module's own classes (they come in the job jar). */
