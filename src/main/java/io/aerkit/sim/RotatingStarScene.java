@@ -1,6 +1,7 @@
 package io.aerkit.sim;
 
 import io.aerkit.event.SensorGeometry;
+import io.aerkit.pipeline.Parameter.BoolParam;
 import io.aerkit.pipeline.Parameter.DoubleParam;
 import io.aerkit.pipeline.Parameter.IntParam;
 
@@ -16,6 +17,12 @@ import java.util.List;
  * <p>Truth: {@link MotionTruth} (angle θ(t) = ½αt² until the top speed, then linear; centre fixed),
  * {@link VertexTruth} with 2·points vertices alternating tip (even index) and inner corner (odd),
  * tip 0 at the start angle, and {@link EdgeTruth} with edge k joining vertex k to vertex k+1.
+ *
+ * <p>With {@code cameraRoll} the same images are read as a still star centred on the principal
+ * point (the sensor centre) seen by a camera rolling about its optical axis: the star turning by
+ * φ(t) in the image is the camera turning by θ = −φ about +z, so the IMU reads ω_z = −dφ/dt (°/s)
+ * and gravity's reaction (−sin θ, −cos θ, 0) g, as {@link CameraRotationScene} does. Without it
+ * the camera is still and level (the default IMU reading).
  */
 public final class RotatingStarScene extends AbstractScene implements MotionTruth, VertexTruth, EdgeTruth {
     private final IntParam points = params.intParam("points", 10, 3, 100, "", "number of star points");
@@ -26,6 +33,8 @@ public final class RotatingStarScene extends AbstractScene implements MotionTrut
     private final DoubleParam startAngle = params.doubleParam("startAngleDeg", -90, -360, 360, "°", "direction of tip 0 at t = 0");
     private final DoubleParam white = params.doubleParam("white", 1.0, 0, 10, "", "background intensity");
     private final DoubleParam black = params.doubleParam("black", 0.1, 0, 10, "", "star intensity");
+    private final BoolParam cameraRoll = params.boolParam("cameraRoll", false,
+            "read the images as a camera rolling about its optical axis in front of a still star: the IMU gets that roll's gyro");
 
     private int n;
     private double[] mx;
@@ -110,6 +119,22 @@ public final class RotatingStarScene extends AbstractScene implements MotionTrut
     @Override
     public double maxSpeedPxPerS(double tUs) {
         return Math.abs(motionAt(tUs).omegaRadPerS()) * rOuter;
+    }
+
+    @Override
+    public void imu(double tUs, double[] out) {
+        if (!cameraRoll.get()) {
+            super.imu(tUs, out);
+            return;
+        }
+        RigidMotion m = motionAt(tUs);
+        double roll = -m.angleRad();
+        out[0] = -Math.sin(roll);
+        out[1] = -Math.cos(roll);
+        out[2] = 0;
+        out[3] = 0;
+        out[4] = 0;
+        out[5] = Math.toDegrees(-m.omegaRadPerS());
     }
 
     @Override

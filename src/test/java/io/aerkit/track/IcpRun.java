@@ -4,6 +4,7 @@ import io.aerkit.eval.FeatureTrack;
 import io.aerkit.eval.TracksEvaluator;
 import io.aerkit.eval.TracksFiles;
 import io.aerkit.event.Batch;
+import io.aerkit.pipeline.EventFilter;
 import io.aerkit.pipeline.FilterChain;
 import io.aerkit.sim.MotionTruth;
 import io.aerkit.sim.Scene;
@@ -15,23 +16,30 @@ import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 
-/** Runs a generator scene (events and frames) through the icp filter in memory and scores the tracks against the scene's motion. */
+/** Runs a generator scene (events, frames, IMU) through a tracker (icp, emicp) in memory and scores the tracks against the scene's motion. */
 final class IcpRun {
     final TracksEvaluator eval = new TracksEvaluator();
     final Map<Integer, FeatureTrack> tracks = new TreeMap<>();
     final List<FeatureTrack> truths = new ArrayList<>();
     long events;
     int firstFrameFeatures;
-    IcpFilter filter;
+    EventFilter filter;
 
+    /** The icp filter, without IMU samples. */
     static IcpRun run(String sceneName, Map<String, String> sceneParams, Map<String, String> simParams,
+                      Map<String, String> filterParams, long durationUs) {
+        Map<String, String> sp = new java.util.HashMap<>(simParams);
+        sp.putIfAbsent("imuRateHz", "0");
+        return run(new IcpFilter(), sceneName, sceneParams, sp, filterParams, durationUs);
+    }
+
+    /** The filter f (the simulator's IMU at its default rate unless simParams say otherwise). */
+    static IcpRun run(EventFilter f, String sceneName, Map<String, String> sceneParams, Map<String, String> simParams,
                       Map<String, String> filterParams, long durationUs) {
         Scene scene = Scenes.create(sceneName);
         sceneParams.forEach(scene.parameters()::set);
         Simulator sim = new Simulator(scene);
-        sim.parameters().set("imuRateHz", "0");
         simParams.forEach(sim.parameters()::set);
-        IcpFilter f = new IcpFilter();
         filterParams.forEach(f.parameters()::set);
         IcpRun r = new IcpRun();
         r.filter = f;
@@ -62,12 +70,15 @@ final class IcpRun {
 
     public static void main(String[] a) {
         long t0 = System.nanoTime();
-        IcpRun r = run(a[0], parse(a.length > 1 ? a[1] : ""), parse(a.length > 2 ? a[2] : ""), parse(a.length > 3 ? a[3] : ""),
-                a.length > 4 ? Long.parseLong(a[4]) : 1_000_000);
+        String name = System.getProperty("tracker", "icp");
+        Map<String, String> simP = parse(a.length > 2 ? a[2] : "");
+        if (name.equals("icp")) simP.putIfAbsent("imuRateHz", "0");
+        IcpRun r = run(name.equals("emicp") ? new EmIcpFilter() : new IcpFilter(), a[0], parse(a.length > 1 ? a[1] : ""), simP,
+                parse(a.length > 3 ? a[3] : ""), a.length > 4 ? Long.parseLong(a[4]) : 1_000_000);
         Map<String, Object> rep = r.eval.report();
         Object per = rep.remove("per_track");
         System.out.println(a[0] + " events=" + r.events + " firstFrameFeatures=" + r.firstFrameFeatures + " " + rep
-                + " lost=" + r.filter.lostCounts() + String.format(" %.1fs", (System.nanoTime() - t0) / 1e9));
+                + " lost=" + lostCounts(r.filter) + String.format(" %.1fs", (System.nanoTime() - t0) / 1e9));
         if (a.length > 5 && a[5].equals("x")) System.out.println(per);
         if (a.length > 5 && !a[5].equals("x")) {
             int id = Integer.parseInt(a[5]);
@@ -80,6 +91,10 @@ final class IcpRun {
                         Math.toDegrees(p[2] - tr.theta()[k]));
             }
         }
+    }
+
+    static io.aerkit.event.DropCounts lostCounts(EventFilter f) {
+        return f instanceof EmIcpFilter e ? e.lostCounts() : ((IcpFilter) f).lostCounts();
     }
 
     private static Map<String, String> parse(String s) { return io.aerkit.lines.SimRun.parse(s); }
