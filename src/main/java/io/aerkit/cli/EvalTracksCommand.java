@@ -38,8 +38,9 @@ import java.util.concurrent.Callable;
         description = {"Score feature tracks: tracking error (cut at 10 px), feature age relative to the time in view,",
                 "and the CVPR 2023 benchmark's feature age over thresholds 1..31 px and expected feature age."})
 final class EvalTracksCommand implements Callable<Integer> {
-    @Option(names = "--tracks", description = "tracks.txt (id t x y; aerkit run --chain icp). Its tracks_pose.csv beside it adds orientation errors.")
-    Path tracksFile;
+    @Option(names = "--tracks", description = {"tracks.txt (id t x y; aerkit run --chain icp). Its tracks_pose.csv beside it adds orientation errors.",
+            "Repeatable: several files (e.g. D/icp/tracks.txt and D/emicp/tracks.txt of --chain icp,emicp) are scored against the same reference, one row each."})
+    List<Path> tracksFiles = new ArrayList<>();
 
     @Option(names = "--poses", description = "tracks_pose.csv to take orientations from (default: the one beside --tracks, if any).")
     Path posesFile;
@@ -75,19 +76,111 @@ final class EvalTracksCommand implements Callable<Integer> {
     public Integer call() throws Exception {
         CommandLine cl = spec.commandLine();
         if ((truthFile == null) == !klt) throw new CommandLine.ParameterException(cl, "give either --truth or --klt");
-        if ((tracksFile == null) == (seedsFile == null)) throw new CommandLine.ParameterException(cl, "give either --tracks or --seeds");
+        if (tracksFiles.isEmpty() == (seedsFile == null)) throw new CommandLine.ParameterException(cl, "give either --tracks or --seeds");
         if ((klt || seedsFile != null) && events == null) throw new CommandLine.ParameterException(cl, "--klt and --seeds need --events");
+        if (tracksFiles.size() > 1) {
+            if (posesFile != null) throw new CommandLine.ParameterException(cl, "--poses goes with one --tracks (with several, each file's tracks_pose.csv beside it is read)");
+            return compare(cl);
+        }
         Map<Integer, FeatureTrack> est;
         String source;
         if (seedsFile != null) {
             est = runSeeded();
             source = "icp from " + seedsFile + " on " + events;
         } else {
-            est = TracksFiles.readTracks(tracksFile);
-            Path poses = posesFile != null ? posesFile : tracksFile.resolveSibling(TrackUpdates.POSE_KIND.fileName());
-            if (posesFile != null || Files.isRegularFile(poses)) est = withTheta(est, TracksFiles.readPoses(poses), poses);
-            source = tracksFile.toString();
+            est = readTracks(tracksFiles.get(0), posesFile);
+            source = tracksFiles.get(0).toString();
         }
+        Scored sc = score(est, source);
+        TracksEvaluator ev = sc.ev;
+        Map<String, Object> r = sc.report;
+        KltReference ref = sc.klt;
+        if (json || perTrack) r.put("per_track", sc.perTrack);
+        PrintWriter o = cl.getOut();
+        if (json) {
+            o.println(Json.write(r));
+            return 0;
+        }
+        o.printf(Locale.ROOT, "%s vs %s: %d tracks (%d without a reference)%n", source, klt ? "KLT on the frames of " + events : truthFile,
+                ev.tracks(), (Integer) r.get("tracks_without_reference"));
+        o.printf(Locale.ROOT, "  tracking error %.3f px (max %.3f, tracks cut at their first error above %.0f px), orientation error %s%n",
+                ev.meanErrorPx(), ev.maxErrorPx(), TracksEvaluator.CUT_PX, orientation(ev));
+        o.printf(Locale.ROOT, "  feature age relative to the time in view: mean %.4f, min %.4f; %d of %d tracks followed >= 99 %%%n",
+                ev.meanRelativeAge(), ev.minRelativeAge(), ev.keptAtLeast99(), ev.tracks());
+        o.printf(Locale.ROOT, "  CVPR 2023: feature age (thresholds 1..31 px) %.4f, expected feature age %.4f%n", ev.featureAge(),
+                ev.expectedFeatureAge());
+        if (ref != null) o.println("  " + kltLine(ref));
+        if (perTrack) {
+            for (Object t : (List<?>) sc.perTrack) o.println("  " + t);
+        }
+        return 0;
+    }
+
+    private static String orientation(TracksEvaluator ev) {
+        return Double.isNaN(ev.meanOrientationErrorDeg()) ? "n/a" : String.format(Locale.ROOT, "%.3f°", ev.meanOrientationErrorDeg());
+    }
+
+    private static String kltLine(KltReference ref) {
+        return String.format(Locale.ROOT, "KLT on %d frames: median motion blur %.2f px (max %.2f)%s", ref.frames(), ref.medianBlurPx(),
+                ref.maxBlurPx(), ref.reliable() ? "" : String.format(Locale.ROOT,
+                        "; UNRELIABLE: the frames' blur exceeds %.1f px, KLT on them is no reference", KltReference.BLUR_LIMIT_PX));
+    }
+
+    /** A tracks file with the θ of its pose file (the given one, else the one beside it when present). */
+    private static Map<Integer, FeatureTrack> readTracks(Path tracks, Path posesGiven) throws java.io.IOException {
+        Map<Integer, FeatureTrack> est = TracksFiles.readTracks(tracks);
+        Path poses = posesGiven != null ? posesGiven : tracks.resolveSibling(TrackUpdates.POSE_KIND.fileName());
+        if (posesGiven != null || Files.isRegularFile(poses)) est = withTheta(est, TracksFiles.readPoses(poses), poses);
+        return est;
+    }
+
+    /** Several tracks files against the same reference: one row each (one JSON object per file in "runs"). */
+    private int compare(CommandLine cl) throws Exception {
+        List<Map<String, Object>> runs = new ArrayList<>();
+        List<Scored> scored = new ArrayList<>();
+        for (Path p : tracksFiles) {
+            Scored sc = score(readTracks(p, null), p.toString());
+            if (json || perTrack) sc.report.put("per_track", sc.perTrack);
+            runs.add(sc.report);
+            scored.add(sc);
+        }
+        PrintWriter o = cl.getOut();
+        if (json) {
+            Map<String, Object> r = new LinkedHashMap<>();
+            r.put("reference", klt ? "klt" : "truth");
+            r.put(klt ? "events" : "truth", (klt ? events : truthFile).toString());
+            r.put("runs", runs);
+            o.println(Json.write(r));
+            return 0;
+        }
+        o.printf(Locale.ROOT, "%d tracks files vs %s (errors cut at %.0f px; age relative to the time in view)%n", tracksFiles.size(),
+                klt ? "KLT on the frames of " + events : truthFile, TracksEvaluator.CUT_PX);
+        int wName = "tracks file".length();
+        for (Path p : tracksFiles) wName = Math.max(wName, p.toString().length());
+        String fmt = "  %-" + wName + "s  %6s  %10s  %9s  %11s  %8s  %8s  %9s  %8s  %8s%n";
+        o.printf(Locale.ROOT, fmt, "tracks file", "tracks", "error px", "max px", "orientation", "age mean", "age min", ">= 99 %",
+                "CVPR age", "expected");
+        for (int i = 0; i < scored.size(); i++) {
+            TracksEvaluator ev = scored.get(i).ev;
+            o.printf(Locale.ROOT, fmt, tracksFiles.get(i), ev.tracks(), String.format(Locale.ROOT, "%.3f", ev.meanErrorPx()),
+                    String.format(Locale.ROOT, "%.3f", ev.maxErrorPx()), orientation(ev), String.format(Locale.ROOT, "%.4f", ev.meanRelativeAge()),
+                    String.format(Locale.ROOT, "%.4f", ev.minRelativeAge()), ev.keptAtLeast99() + "/" + ev.tracks(),
+                    String.format(Locale.ROOT, "%.4f", ev.featureAge()), String.format(Locale.ROOT, "%.4f", ev.expectedFeatureAge()));
+        }
+        for (Scored sc : scored) if (sc.klt != null) o.println("  " + sc.report.get("tracks_file") + ": " + kltLine(sc.klt));
+        if (perTrack) {
+            for (Scored sc : scored) {
+                o.println("  " + sc.report.get("tracks_file") + ":");
+                for (Object t : (List<?>) sc.perTrack) o.println("    " + t);
+            }
+        }
+        return 0;
+    }
+
+    private record Scored(TracksEvaluator ev, Map<String, Object> report, Object perTrack, KltReference klt) { }
+
+    /** Scores one set of tracks against the reference (--truth or --klt). */
+    private Scored score(Map<Integer, FeatureTrack> est, String source) throws Exception {
         if (est.isEmpty()) throw new IllegalArgumentException(source + ": no tracks");
         TracksEvaluator ev = new TracksEvaluator();
         Map<String, Object> r = new LinkedHashMap<>();
@@ -123,30 +216,7 @@ final class EvalTracksCommand implements Callable<Integer> {
         Map<String, Object> rep = ev.report();
         Object per = rep.remove("per_track");
         r.putAll(rep);
-        if (json || perTrack) r.put("per_track", per);
-        PrintWriter o = cl.getOut();
-        if (json) {
-            o.println(Json.write(r));
-            return 0;
-        }
-        o.printf(Locale.ROOT, "%s vs %s: %d tracks (%d without a reference)%n", source, klt ? "KLT on the frames of " + events : truthFile,
-                ev.tracks(), (Integer) r.get("tracks_without_reference"));
-        o.printf(Locale.ROOT, "  tracking error %.3f px (max %.3f, tracks cut at their first error above %.0f px), orientation error %s%n",
-                ev.meanErrorPx(), ev.maxErrorPx(), TracksEvaluator.CUT_PX,
-                Double.isNaN(ev.meanOrientationErrorDeg()) ? "n/a" : String.format(Locale.ROOT, "%.3f°", ev.meanOrientationErrorDeg()));
-        o.printf(Locale.ROOT, "  feature age relative to the time in view: mean %.4f, min %.4f; %d of %d tracks followed >= 99 %%%n",
-                ev.meanRelativeAge(), ev.minRelativeAge(), ev.keptAtLeast99(), ev.tracks());
-        o.printf(Locale.ROOT, "  CVPR 2023: feature age (thresholds 1..31 px) %.4f, expected feature age %.4f%n", ev.featureAge(),
-                ev.expectedFeatureAge());
-        if (ref != null) {
-            o.printf(Locale.ROOT, "  KLT on %d frames: median motion blur %.2f px (max %.2f)%s%n", ref.frames(), ref.medianBlurPx(),
-                    ref.maxBlurPx(), ref.reliable() ? "" : String.format(Locale.ROOT,
-                            "; UNRELIABLE: the frames' blur exceeds %.1f px, KLT on them is no reference", KltReference.BLUR_LIMIT_PX));
-        }
-        if (perTrack) {
-            for (Object t : (List<?>) per) o.println("  " + t);
-        }
-        return 0;
+        return new Scored(ev, r, per, ref);
     }
 
     /** The tracks with θ from the pose file (rows at the same times). */

@@ -32,11 +32,11 @@ public final class EmIcpFilter extends AbstractEventFilter implements EmIcpTrack
     private final DetectionParameters detection = new DetectionParameters(params);
     private final DoubleParam sigma = params.doubleParam("sigmaPx", 1, 0.1, 20, "px",
             "σ of the Gaussian kernel of the E-step (template points beyond 2.5σ get no weight)");
-    private final DoubleParam windowPx = params.doubleParam("windowPx", 3, 0.2, 50, "px",
+    private final DoubleParam windowPx = params.doubleParam("windowPx", 2, 0.2, 50, "px",
             "A window closes when the feature has moved this far at its current flow (the events' lifetime)");
     private final IntParam minWindowEvents = params.intParam("minWindowEvents", 30, 3, 1_000_000, "",
             "Fewest events in a window (the first window of a feature has as many as its template points)");
-    private final IntParam maxWindowEvents = params.intParam("maxWindowEvents", 2000, 10, 1_000_000, "",
+    private final IntParam maxWindowEvents = params.intParam("maxWindowEvents", 600, 10, 1_000_000, "",
             "A window closes at this many events whatever the motion").takesEffectAtReset();
     private final IntParam maxIterations = params.intParam("maxIterations", 10, 1, 1000, "", "EM iterations per window at most");
     private final DoubleParam tolerance = params.doubleParam("tolerancePx", 0.01, 1e-6, 10, "px",
@@ -203,6 +203,7 @@ public final class EmIcpFilter extends AbstractEventFilter implements EmIcpTrack
 
     @Override
     public void finish() {
+        if (tracker != null) tracker.flush(this, sink);
         if (tracker != null && updates.size() > 0) updates.publish(results, tracker.features(), tracker.patchSize());
     }
 

@@ -61,9 +61,9 @@ public final class EmIcpTracker {
     /** Settings read on every event; change them between packets. */
     public static final class Settings {
         public double sigmaPx = 1;
-        public double windowPx = 3;
+        public double windowPx = 2;
         public int minWindowEvents = 30;
-        public int maxWindowEvents = 2000;
+        public int maxWindowEvents = 600;
         public int maxIterations = 10;
         public double tolerancePx = 0.01;
         public double minInlierFraction = 0.3;
@@ -384,12 +384,12 @@ public final class EmIcpTracker {
         else f.q0[0] = Double.NaN;
         f.count = 0;
         box(f);
+        f.trail.add(t1, f.x, f.y, settings.trailSpacingUs);
+        sink.update(f, t1); // also the update that takes it out of view: its track reaches the border
         if (f.x < -0.5 || f.y < -0.5 || f.x > width - 0.5 || f.y > height - 0.5) {
             lose(f, t1, sink, "left_view");
             return true;
         }
-        f.trail.add(t1, f.x, f.y, settings.trailSpacingUs);
-        sink.update(f, t1);
         return false;
     }
 
@@ -428,6 +428,19 @@ public final class EmIcpTracker {
     private void removeLost() {
         features.removeIf(f -> f.count < 0);
         rebuildGrid();
+    }
+
+    /**
+     * End of the stream: closes every open window that holds at least {@code minWindowEvents}
+     * events at its last event, so that each track ends at its feature's last events rather than
+     * at the last full window.
+     */
+    public void flush(RotationSource rot, Sink sink) {
+        boolean lost = false;
+        for (Feature f : features) {
+            if (f.count >= Math.max(3, settings.minWindowEvents)) lost |= close(f, f.et[f.count - 1], rot, sink);
+        }
+        if (lost) removeLost();
     }
 
     /** Drops the features no event entered for {@code starveUs} before {@code tUs}. */

@@ -37,8 +37,7 @@ public final class IcpFilter extends AbstractEventFilter {
 
     private final IntParam patchSize = params.intParam("patchSizePx", 25, 5, 101, "px",
             "Side of the square patch around each corner; its Canny edge pixels are the model").takesEffectAtReset();
-    private final IntParam maxFeatures = params.intParam("maxFeatures", 20, 1, 1000, "", "Features tracked at most");
-    private final BoolParam replace = params.boolParam("replace", true, "Detect new features on later frames to replace lost ones");
+    private final DetectionParameters detection = new DetectionParameters(params);
     private final DoubleParam gate = params.doubleParam("gatePx", 2, 0.1, 50, "px", "Event-to-model matches farther apart are outliers");
     private final DoubleParam registerFraction = params.doubleParam("registerFraction", 1, 0.01, 10, "",
             "Re-register a feature after this fraction of its model size of new events (the paper: 0.5)");
@@ -50,21 +49,19 @@ public final class IcpFilter extends AbstractEventFilter {
             "A feature with fewer of its data points within the gate after a registration is lost (diverged)");
     private final LongParam starveUs = params.longParam("starveUs", 1_000_000, 1, 3_600_000_000L, "µs",
             "A feature without an event in its patch for this long is lost (starved)");
-    private final DoubleParam harrisQuality = params.doubleParam("harrisQuality", 0.01, 1e-4, 1, "",
-            "Harris corners weaker than this fraction of the strongest are ignored");
-    private final DoubleParam minDistance = params.doubleParam("minDistancePx", 10, 1, 1000, "px", "Least distance between two features");
-    private final DoubleParam cannyLow = params.doubleParam("cannyLow", 50, 0, 1000, "", "Canny lower hysteresis threshold (8-bit frame)");
-    private final DoubleParam cannyHigh = params.doubleParam("cannyHigh", 150, 0, 1000, "", "Canny upper hysteresis threshold (8-bit frame)");
-    private final IntParam minModelPoints = params.intParam("minModelPoints", 8, 3, 10_000, "",
-            "A corner whose patch has fewer edge pixels is not used");
-    private final BoolParam subPixel = params.boolParam("subPixelModel", true,
-            "Move each model edge pixel to the centroid of the log-intensity gradient across its edge (false: Canny's pixel centres, as the paper)");
     private final LongParam publishUs = params.longParam("publishUs", 1000, 1, 60_000_000, "µs",
             "Event time between two published results (each holds the updates of its period)");
 
     private IcpTracker tracker;
     private final IcpTracker.Settings settings = new IcpTracker.Settings();
-    private final Updates updates = new Updates();
+    private final TrackBuffer updates = new TrackBuffer();
+    private final IcpTracker.Sink sink = new IcpTracker.Sink() {
+        @Override
+        public void update(IcpTracker.Feature f, long tUs) { updates.add(f, tUs); }
+
+        @Override
+        public void lost(IcpTracker.Feature f, long tUs, String reason) { lost.add("lost_" + reason, 1); }
+    };
     private final io.aerkit.event.DropCounts lost = new io.aerkit.event.DropCounts();
     private int nextId;
     private long nextPublishUs = Long.MIN_VALUE;
@@ -130,10 +127,7 @@ public final class IcpFilter extends AbstractEventFilter {
         settings.starveUs = starveUs.get();
     }
 
-    private FeatureDetector.Settings detection() {
-        return new FeatureDetector.Settings(tracker.patchSize(), harrisQuality.get(), minDistance.get(), cannyLow.get(), cannyHigh.get(),
-                minModelPoints.get(), subPixel.get());
-    }
+    private FeatureDetector.Settings detection() { return detection.settings(tracker.patchSize()); }
 
     @Override
     public EventPacket filterPacket(EventPacket in) {
@@ -154,7 +148,7 @@ public final class IcpFilter extends AbstractEventFilter {
                 outside++;
                 continue;
             }
-            if (!tr.features().isEmpty()) tr.event(t, x, y, updates);
+            if (!tr.features().isEmpty()) tr.event(t, x, y, sink);
         }
         if (outside > 0) drops.add("outside_sensor", outside);
         return in;
@@ -164,23 +158,10 @@ public final class IcpFilter extends AbstractEventFilter {
     private void tick(long t) {
         long period = publishUs.get();
         if (nextPublishUs != Long.MIN_VALUE) {
-            publish();
-            tracker.dropStarved(t, updates);
+            updates.publish(results, tracker.features(), tracker.patchSize());
+            tracker.dropStarved(t, sink);
         }
         nextPublishUs = Math.floorDiv(t, period) * period + period;
-    }
-
-    /** Publishes the pending updates, stamped with the latest of them. */
-    private void publish() {
-        long tUs = updates.n > 0 ? updates.t[updates.n - 1] : 0;
-        boolean a = results.hasListeners(TrackUpdates.KIND);
-        boolean b = results.hasListeners(TrackUpdates.POSE_KIND);
-        if ((a || b) && updates.n > 0) {
-            TrackUpdates u = updates.build(tUs, tracker);
-            if (a) results.publish(TrackUpdates.KIND, u);
-            if (b) results.publish(TrackUpdates.POSE_KIND, u.poses());
-        }
-        updates.n = 0;
     }
 
     @Override
@@ -195,7 +176,8 @@ public final class IcpFilter extends AbstractEventFilter {
             return;
         }
         int active = tracker.features().size();
-        if (active >= maxFeatures.get() || (!replace.get() && framesSeen > 1)) return;
+        int max = detection.maxFeatures.get();
+        if (active >= max || (!detection.replace.get() && framesSeen > 1)) return;
         double[] ax = new double[active];
         double[] ay = new double[active];
         for (int k = 0; k < active; k++) {
@@ -203,8 +185,8 @@ public final class IcpFilter extends AbstractEventFilter {
             ay[k] = tracker.features().get(k).y();
         }
         FeatureDetector.Settings s = detection();
-        for (FeatureDetector.Candidate c : FeatureDetector.detect(frame, s, maxFeatures.get() - active, ax, ay, active)) {
-            tracker.add(nextId++, model(c), t, updates);
+        for (FeatureDetector.Candidate c : FeatureDetector.detect(frame, s, max - active, ax, ay, active)) {
+            tracker.add(nextId++, model(c), t, sink);
         }
     }
 
@@ -224,13 +206,13 @@ public final class IcpFilter extends AbstractEventFilter {
                 lost.add("seed_without_edges", 1);
                 continue;
             }
-            tracker.add(sd.id(), model(c), t, updates);
+            tracker.add(sd.id(), model(c), t, sink);
         }
     }
 
     @Override
     public void finish() {
-        if (tracker != null && updates.n > 0) publish();
+        if (tracker != null && updates.size() > 0) updates.publish(results, tracker.features(), tracker.patchSize());
     }
 
     @Override
@@ -266,72 +248,5 @@ public final class IcpFilter extends AbstractEventFilter {
         in.dropCounts(lost);
         in.dropCounts(drops);
         in.end();
-    }
-
-    /** The updates of the current period, in reused arrays; also the sink of the tracker. */
-    private final class Updates implements IcpTracker.Sink {
-        int n;
-        int[] ids = new int[256];
-        long[] t = new long[256];
-        double[] xyTheta = new double[768];
-
-        void clear() { n = 0; }
-
-        @Override
-        public void update(IcpTracker.Feature f, long tUs) {
-            if (n == ids.length) {
-                ids = java.util.Arrays.copyOf(ids, 2 * n);
-                t = java.util.Arrays.copyOf(t, 2 * n);
-                xyTheta = java.util.Arrays.copyOf(xyTheta, 6 * n);
-            }
-            ids[n] = f.id();
-            t[n] = tUs;
-            xyTheta[3 * n] = f.x();
-            xyTheta[3 * n + 1] = f.y();
-            xyTheta[3 * n + 2] = f.theta();
-            n++;
-        }
-
-        @Override
-        public void lost(IcpTracker.Feature f, long tUs, String reason) {
-            lost.add("lost_" + reason, 1);
-        }
-
-        TrackUpdates build(long tUs, IcpTracker tr) {
-            List<IcpTracker.Feature> fs = tr.features();
-            int m = fs.size();
-            int[] fid = new int[m];
-            double[] fxy = new double[3 * m];
-            int[] start = new int[m + 1];
-            float[] trails = new float[2 * IcpTracker.TRAIL * m];
-            float[] one = new float[2 * IcpTracker.TRAIL];
-            for (int k = 0; k < m; k++) {
-                IcpTracker.Feature f = fs.get(k);
-                fid[k] = f.id();
-                fxy[3 * k] = f.x();
-                fxy[3 * k + 1] = f.y();
-                fxy[3 * k + 2] = f.theta();
-                int c = f.trail(one);
-                System.arraycopy(one, 0, trails, 2 * start[k], 2 * c);
-                start[k + 1] = start[k] + c;
-            }
-            return new TrackUpdates(tUs, n, ids, t, xyTheta, m, fid, fxy, tr.patchSize(), start, trails);
-        }
-
-        void save(StateWriter out) {
-            out.ints(ids, 0, n).longs(t, 0, n).doubles(xyTheta, 0, 3 * n);
-        }
-
-        void restore(StateReader in) {
-            ids = in.intArray();
-            t = in.longArray();
-            xyTheta = in.doubleArray();
-            n = ids.length;
-            if (ids.length == 0) {
-                ids = new int[256];
-                t = new long[256];
-                xyTheta = new double[768];
-            }
-        }
     }
 }

@@ -42,11 +42,8 @@ public final class IcpTracker {
         public int trailSpacingUs = 2000;
     }
 
-    /** Positions kept per feature for drawing its trail. */
-    public static final int TRAIL = 48;
-
     /** One tracked feature. */
-    public static final class Feature {
+    public static final class Feature implements TrackedFeature {
         final int id;
         final PointModel model;
         final int half;
@@ -67,12 +64,7 @@ public final class IcpTracker {
         double meanErrorPx;
         // bounding box of the patch at the current pose (for a cheap first test)
         double minX, minY, maxX, maxY;
-        final float[] trailX = new float[TRAIL];
-        final float[] trailY = new float[TRAIL];
-        final long[] trailT = new long[TRAIL];
-        int trailCount;
-        int trailHead;
-        int cellX0, cellX1, cellY0, cellY1;
+        final Trail trail = new Trail();
 
         Feature(int id, PointModel model, int patchSize, long tUs) {
             this.id = id;
@@ -98,39 +90,17 @@ public final class IcpTracker {
             minX = px - r; maxX = px + r; minY = py - r; maxY = py + r;
         }
 
-        void trail(long tUs, int spacingUs) {
-            if (trailCount > 0 && tUs - trailT[(trailHead + TRAIL - 1) % TRAIL] < spacingUs) {
-                int last = (trailHead + TRAIL - 1) % TRAIL;
-                trailX[last] = (float) x;
-                trailY[last] = (float) y;
-                return;
-            }
-            trailX[trailHead] = (float) x;
-            trailY[trailHead] = (float) y;
-            trailT[trailHead] = tUs;
-            trailHead = (trailHead + 1) % TRAIL;
-            if (trailCount < TRAIL) trailCount++;
-        }
-
-        public int id() { return id; }
+        @Override public int id() { return id; }
         public PointModel model() { return model; }
         /** Reference point (the corner) now, px (pixel centres at integers). */
-        public double x() { return x; }
-        public double y() { return y; }
+        @Override public double x() { return x; }
+        @Override public double y() { return y; }
         /** Rotation since the frame the model came from, rad (positive from +x towards +y). */
-        public double theta() { return theta; }
+        @Override public double theta() { return theta; }
         public long bornUs() { return bornUs; }
         public int inliers() { return inliers; }
         public double meanErrorPx() { return meanErrorPx; }
-        /** The last {@code n ≤ TRAIL} trail positions, oldest first, into xy (x0, y0, x1, ...); returns n. */
-        public int trail(float[] xy) {
-            for (int k = 0; k < trailCount; k++) {
-                int i = (trailHead - trailCount + k + 2 * TRAIL) % TRAIL;
-                xy[2 * k] = trailX[i];
-                xy[2 * k + 1] = trailY[i];
-            }
-            return trailCount;
-        }
+        @Override public int trail(float[] xy) { return trail.copy(xy); }
     }
 
     private final int width;
@@ -139,58 +109,24 @@ public final class IcpTracker {
     private final Settings settings;
     private final List<Feature> features = new ArrayList<>();
     private final RigidIcp icp = new RigidIcp();
-    /**
-     * Which features' patches may hold a pixel: per 8×8 cell of the sensor a bit set over the
-     * indices of {@link #features} ({@code words} longs per cell), so that an event looks only at
-     * the features whose patch's bounding box covers its cell rather than at every feature.
-     */
-    private static final int CELL_SHIFT = 3;
-    private final int gridW;
-    private final int gridH;
-    private long[] grid = new long[0];
-    private int words;
+    /** Which features' patches may hold a pixel (their bounding boxes' cells). */
+    private final PatchGrid grid;
 
     public IcpTracker(int width, int height, int patchSize, Settings settings) {
         this.width = width;
         this.height = height;
         this.patchSize = patchSize;
         this.settings = settings;
-        this.gridW = (width >> CELL_SHIFT) + 1;
-        this.gridH = (height >> CELL_SHIFT) + 1;
+        this.grid = new PatchGrid(width, height);
     }
 
     /** Rebuilds the cell grid for the current features (after a feature was added or removed). */
     private void rebuildGrid() {
-        int need = Math.max(1, (features.size() + 63) >> 6);
-        if (need != words || grid.length == 0) {
-            words = need;
-            grid = new long[gridW * gridH * words];
-        } else {
-            java.util.Arrays.fill(grid, 0);
-        }
-        for (int k = 0; k < features.size(); k++) mark(features.get(k), k, true);
+        grid.reset(features.size());
+        for (int k = 0; k < features.size(); k++) mark(features.get(k), k);
     }
 
-    /** Sets (or clears) feature k's bit in the cells its bounding box covers, and keeps the box's cells. */
-    private void mark(Feature f, int k, boolean set) {
-        int cx0 = set ? clampCell((int) Math.floor(f.minX) >> CELL_SHIFT, gridW) : f.cellX0;
-        int cx1 = set ? clampCell((int) Math.floor(f.maxX) >> CELL_SHIFT, gridW) : f.cellX1;
-        int cy0 = set ? clampCell((int) Math.floor(f.minY) >> CELL_SHIFT, gridH) : f.cellY0;
-        int cy1 = set ? clampCell((int) Math.floor(f.maxY) >> CELL_SHIFT, gridH) : f.cellY1;
-        int w = k >> 6;
-        long bit = 1L << (k & 63);
-        for (int cy = cy0; cy <= cy1; cy++) {
-            for (int cx = cx0; cx <= cx1; cx++) {
-                int i = (cy * gridW + cx) * words + w;
-                grid[i] = set ? grid[i] | bit : grid[i] & ~bit;
-            }
-        }
-        if (set) {
-            f.cellX0 = cx0; f.cellX1 = cx1; f.cellY0 = cy0; f.cellY1 = cy1;
-        }
-    }
-
-    private static int clampCell(int c, int n) { return Math.max(0, Math.min(n - 1, c)); }
+    private void mark(Feature f, int k) { grid.set(k, f.minX, f.minY, f.maxX, f.maxY); }
 
     public int patchSize() { return patchSize; }
     public List<Feature> features() { return features; }
@@ -200,7 +136,7 @@ public final class IcpTracker {
         Feature f = new Feature(id, model, patchSize, tUs);
         features.add(f);
         rebuildGrid();
-        f.trail(tUs, settings.trailSpacingUs);
+        f.trail.add(tUs, f.x, f.y, settings.trailSpacingUs);
         sink.update(f, tUs);
         return f;
     }
@@ -213,9 +149,11 @@ public final class IcpTracker {
     /** One event (inside the sensor) at time {@code tUs}. */
     public void event(long tUs, int ex, int ey, Sink sink) {
         boolean lost = false;
-        int base = (((ey >> CELL_SHIFT) * gridW) + (ex >> CELL_SHIFT)) * words;
+        long[] cells = grid.bits();
+        int base = grid.base(ex, ey);
+        int words = grid.words();
         for (int w = 0; w < words; w++) {
-            long bits = grid[base + w];
+            long bits = cells[base + w];
             while (bits != 0) {
                 int k = (w << 6) + Long.numberOfTrailingZeros(bits);
                 bits &= bits - 1;
@@ -244,9 +182,9 @@ public final class IcpTracker {
         int every = Math.max(1, (int) Math.round(settings.registerFraction * cap));
         if (++f.sinceRegistration < every) return false;
         f.sinceRegistration = 0;
-        mark(f, k, false);
+        grid.clear(k);
         boolean lost = register(f, tUs, sink);
-        if (!lost) mark(f, k, true);
+        if (!lost) mark(f, k);
         return lost;
     }
 
@@ -267,7 +205,7 @@ public final class IcpTracker {
             lose(f, tUs, sink, "left_view");
             return true;
         }
-        f.trail(tUs, settings.trailSpacingUs);
+        f.trail.add(tUs, f.x, f.y, settings.trailSpacingUs);
         sink.update(f, tUs);
         return false;
     }
@@ -304,7 +242,7 @@ public final class IcpTracker {
             out.floats(f.dx).floats(f.dy).i32(f.count).i32(f.head).i32(f.sinceRegistration);
             out.f64(f.theta).f64(f.x).f64(f.y).i64(f.bornUs).i64(f.lastEventUs).i64(f.lastUpdateUs);
             out.i32(f.inliers).f64(f.meanErrorPx);
-            out.floats(f.trailX).floats(f.trailY).longs(f.trailT).i32(f.trailCount).i32(f.trailHead);
+            f.trail.save(out);
         }
     }
 
@@ -337,11 +275,7 @@ public final class IcpTracker {
             f.lastUpdateUs = in.i64();
             f.inliers = in.i32();
             f.meanErrorPx = in.f64();
-            in.floats(f.trailX);
-            in.floats(f.trailY);
-            in.longs(f.trailT);
-            f.trailCount = in.i32();
-            f.trailHead = in.i32();
+            f.trail.restore(in);
             features.add(f);
         }
         rebuildGrid();

@@ -85,7 +85,7 @@ final class IcpRun {
             FeatureTrack est = r.tracks.get(id);
             FeatureTrack tr = r.truths.stream().filter(t -> t.id() == id).findFirst().orElseThrow();
             double[] p = new double[3];
-            for (int k = 0; k < tr.size(); k += 25) {
+            for (int k = 0; k < tr.size(); k += Integer.getInteger("step", 25)) {
                 est.at(tr.tUs()[k], p);
                 System.out.printf("t=%d dx=%.3f dy=%.3f dth=%.3f deg%n", tr.tUs()[k], p[0] - tr.x()[k], p[1] - tr.y()[k],
                         Math.toDegrees(p[2] - tr.theta()[k]));
