@@ -108,11 +108,13 @@ final class BenchCommand implements Runnable {
             FilterChain chain = new FilterChain(List.of(filter));
             for (String s : settings) UsageException.check(() -> FilterRegistry.applySetting(chain, s));
             boolean frames = filter.wantsFrames();
+            boolean imuWanted = filter.wantsImu();
             // a filter that needs frames and names a scene is benchmarked on that scene when no input is given
             boolean simulate = input == null && filter.needsFrames() && !filter.exampleScene().isEmpty();
             Path in = input != null ? input : simulate ? Path.of("sim:" + filter.exampleScene()) : RunCommand.defaultRecording();
             EventPacket all = new EventPacket(1 << 16);
             List<io.aerkit.event.Frame> frameList = new ArrayList<>();
+            io.aerkit.event.ImuPacket imu = new io.aerkit.event.ImuPacket();
             SensorGeometry g;
             try (RecordingReader r = simulate ? simulated(filter.exampleScene())
                     : Formats.open(in, formatOptions.apply(ReadOptions.byCount(1 << 16)))) {
@@ -122,13 +124,14 @@ final class BenchCommand implements Runnable {
                 while (r.read(b)) {
                     all.addAll(b.events());
                     if (frames) frameList.addAll(b.frames());
+                    if (imuWanted) imu.addAll(b.imu());
                 }
             }
             if (all.isEmpty()) throw new IllegalArgumentException(in + ": no events to benchmark on");
             Replay.requireFrames(in.toString(), chain, frameList.size());
             List<EventPacket> packets = new ArrayList<>();
             for (int i = 0; i < all.size(); i += packetEvents) packets.add(all.slice(i, Math.min(all.size(), i + packetEvents)));
-            List<Batch> batches = frames ? batches(packets, frameList) : null;
+            List<Batch> batches = frames || imuWanted ? batches(packets, frameList, imu) : null;
             int loops = (int) Math.max(1, (minEvents + all.size() - 1) / all.size());
             chain.initialize(g, calib);
             long[] sink = {0};
@@ -177,6 +180,7 @@ final class BenchCommand implements Runnable {
             r.put("runs", runs);
             r.put("passed_fraction", (double) sink[0] / ((double) events * (runs + warmup)));
             if (frames) r.put("frames", (long) frameList.size() * loops);
+            if (imuWanted) r.put("imu_samples", (long) imu.size() * loops);
             for (Map.Entry<String, long[]> e : resultCounts.entrySet()) {
                 if (e.getValue()[0] == 0) continue;
                 r.put(e.getKey() + "_per_run", e.getValue()[0]);
@@ -194,15 +198,17 @@ final class BenchCommand implements Runnable {
             return new io.aerkit.sim.SimulatedRecording(sim, null, 1_000_000);
         }
 
-        /** The packets as batches, each with the frames after the previous packet's last event up to its own last. */
-        private static List<Batch> batches(List<EventPacket> packets, List<io.aerkit.event.Frame> frames) {
+        /** The packets as batches, each with the frames and IMU samples after the previous packet's last event up to its own last. */
+        private static List<Batch> batches(List<EventPacket> packets, List<io.aerkit.event.Frame> frames, io.aerkit.event.ImuPacket imu) {
             List<Batch> out = new ArrayList<>();
             int fi = 0;
+            int ii = 0;
             for (int k = 0; k < packets.size(); k++) {
                 EventPacket p = packets.get(k);
                 Batch b = new Batch(p);
                 boolean last = k == packets.size() - 1;
                 while (fi < frames.size() && (last || frames.get(fi).timestampUs() <= p.lastTimestamp())) b.frames().add(frames.get(fi++));
+                while (ii < imu.size() && (last || imu.t(ii) <= p.lastTimestamp())) b.imu().addFrom(imu, ii++);
                 out.add(b);
             }
             return out;

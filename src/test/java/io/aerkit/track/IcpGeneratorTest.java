@@ -20,7 +20,7 @@ class IcpGeneratorTest {
     static final Map<String, String> NOISY = Map.of("thresholdSigma", "0.05", "noiseRateHz", "2", "refractoryUs", "500");
     static final Map<String, String> FAST_STAR = Map.of("accelerationDegPerS2", "4000", "maxSpeedDegPerS", "1800");
 
-    private static void assertTargets(IcpRun r, int firstFrameFeatures, String what) {
+    static void assertTargets(IcpRun r, int firstFrameFeatures, String what) {
         String rep = what + ": " + r.eval.report();
         assertEquals(firstFrameFeatures, r.firstFrameFeatures, rep);
         assertTrue(r.eval.meanErrorPx() <= 0.5, "mean error " + r.eval.meanErrorPx() + " px > 0.5; " + rep);
