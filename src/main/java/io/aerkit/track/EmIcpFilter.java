@@ -39,7 +39,7 @@ public final class EmIcpFilter extends AbstractEventFilter implements EmIcpTrack
     private final IntParam maxWindowEvents = params.intParam("maxWindowEvents", 600, 10, 1_000_000, "",
             "A window closes at this many events whatever the motion").takesEffectAtReset();
     private final IntParam maxIterations = params.intParam("maxIterations", 10, 1, 1000, "", "EM iterations per window at most");
-    private final DoubleParam tolerance = params.doubleParam("tolerancePx", 0.01, 1e-6, 10, "px",
+    private final DoubleParam tolerance = params.doubleParam("tolerancePx", 0.05, 1e-6, 10, "px",
             "EM stops when an iteration changes the window's displacement by less than this");
     private final DoubleParam minInliers = params.doubleParam("minInlierFraction", 0.3, 0, 1, "",
             "A feature with fewer of a window's events within the kernel's reach of its template is lost (diverged)");

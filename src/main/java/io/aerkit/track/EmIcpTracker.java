@@ -65,7 +65,7 @@ public final class EmIcpTracker {
         public int minWindowEvents = 30;
         public int maxWindowEvents = 600;
         public int maxIterations = 10;
-        public double tolerancePx = 0.01;
+        public double tolerancePx = 0.05;
         public double minInlierFraction = 0.3;
         public long starveUs = 1_000_000;
         public int trailSpacingUs = 2000;

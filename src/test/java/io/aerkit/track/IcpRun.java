@@ -78,7 +78,8 @@ final class IcpRun {
         Map<String, Object> rep = r.eval.report();
         Object per = rep.remove("per_track");
         System.out.println(a[0] + " events=" + r.events + " firstFrameFeatures=" + r.firstFrameFeatures + " " + rep
-                + " lost=" + lostCounts(r.filter) + String.format(" %.1fs", (System.nanoTime() - t0) / 1e9));
+                + " lost=" + lostCounts(r.filter) + (r.filter instanceof EmIcpFilter e ? " windows=" + e.tracker().windows() + " iterations="
+                + e.tracker().iterations() : "") + String.format(" %.1fs", (System.nanoTime() - t0) / 1e9));
         if (a.length > 5 && a[5].equals("x")) System.out.println(per);
         if (a.length > 5 && !a[5].equals("x")) {
             int id = Integer.parseInt(a[5]);
