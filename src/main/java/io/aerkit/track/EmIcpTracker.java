@@ -3,6 +3,7 @@ package io.aerkit.track;
 import io.aerkit.camera.GyroIntegrator;
 import io.aerkit.pipeline.StateReader;
 import io.aerkit.pipeline.StateWriter;
+import io.aerkit.surface.NearestPointMap;
 import io.aerkit.surface.RadiusNeighbourTable;
 
 import java.util.ArrayList;
@@ -17,8 +18,10 @@ import java.util.List;
  * <ul>
  * <li>E-step: event k, warped back to the window's start ({@code x_k − v·t̄_k}, t̄_k its time since
  *     the start), is softly assigned to the template points p_j within 2.5 σ by the Gaussian kernel
- *     {@code exp(−d²/2σ²)}, normalised over j; an event with no template point in reach is an
- *     outlier;</li>
+ *     {@code exp(−d²/2σ²)}, normalised over j; an event with no template point in reach takes its
+ *     nearest template point with all the weight (the limit of the normalised kernel far from the
+ *     template, which widens EM's basin beyond the kernel's reach), within {@code gatePx}; farther
+ *     events are outliers;</li>
  * <li>M-step, closed form: {@code v = Σ_kj r_kj t̄_k (x_k − p_j) / Σ_kj r_kj t̄_k²};</li>
  * <li>until v changes the window's displacement by less than {@code tolerancePx}, at most
  *     {@code maxIterations} times.</li>
@@ -61,6 +64,7 @@ public final class EmIcpTracker {
     /** Settings read on every event; change them between packets. */
     public static final class Settings {
         public double sigmaPx = 1;
+        public double gatePx = 5;
         public double windowPx = 2;
         public int minWindowEvents = 30;
         public int maxWindowEvents = 600;
@@ -84,6 +88,7 @@ public final class EmIcpTracker {
         final double[] rx;
         final double[] ry;
         RadiusNeighbourTable table;
+        NearestPointMap nearest;
         double tableSigma;
         double x;
         double y;
@@ -221,6 +226,8 @@ public final class EmIcpTracker {
             f.tableSigma = settings.sigmaPx;
         }
         f.table.build(f.rx, f.ry, f.rx.length);
+        int m = (int) Math.ceil(side / 2);
+        f.nearest = new NearestPointMap(-m, -m, 2 * m + 1, 2 * m + 1, TABLE_SCALE, f.rx, f.ry, f.rx.length);
     }
 
     private void buildLut() {
@@ -304,6 +311,8 @@ public final class EmIcpTracker {
         }
         double sigma = settings.sigmaPx;
         double reach2 = REACH_SIGMAS * REACH_SIGMAS * sigma * sigma;
+        double gate2 = settings.gatePx * settings.gatePx;
+        NearestPointMap near = f.nearest;
         double lutScale = LUT / reach2;
         double vx = f.vx;
         double vy = f.vy;
@@ -331,9 +340,8 @@ public final class EmIcpTracker {
                     qy = ay;
                 }
                 int cell = tab.cell(qx, qy);
-                if (cell < 0) continue;
                 double sw = 0, sx = 0, sy = 0;
-                for (int m = tab.first(cell), end = tab.first(cell + 1); m < end; m++) {
+                for (int m = cell < 0 ? 0 : tab.first(cell), end = cell < 0 ? 0 : tab.first(cell + 1); m < end; m++) {
                     int j = idx[m];
                     double dx = rx[j] - qx;
                     double dy = ry[j] - qy;
@@ -344,7 +352,16 @@ public final class EmIcpTracker {
                     sx += wgt * rx[j];
                     sy += wgt * ry[j];
                 }
-                if (sw == 0) continue;
+                if (sw == 0) { // beyond the kernel's reach: the nearest template point, within the gate
+                    int j = near.nearest(qx, qy);
+                    if (j < 0) continue;
+                    double dx = rx[j] - qx;
+                    double dy = ry[j] - qy;
+                    if (dx * dx + dy * dy > gate2) continue;
+                    sw = 1;
+                    sx = rx[j];
+                    sy = ry[j];
+                }
                 inl++;
                 double px = sx / sw; // the soft template point, in the template's frame
                 double py = sy / sw;
