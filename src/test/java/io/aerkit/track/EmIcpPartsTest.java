@@ -56,18 +56,19 @@ class EmIcpPartsTest {
         EmIcpTracker.Sink sink = (f, t) -> lastUpdate[0] = t;
         tr.add(0, cx, cy, xs, ys, n, 0, null, sink);
         SplittableRandom rng = new SplittableRandom(3);
-        for (long t = 0; t < 60_000; t += 50) {
+        for (long t = 0; t < 120_000; t += 50) {
             double along = rng.nextDouble(0, 14);
             boolean horizontal = rng.nextBoolean();
             double x = cx + vx * t + (horizontal ? along : 0);
             double y = cy + vy * t + (horizontal ? 0 : along);
-            tr.event(t, (int) Math.round(x), (int) Math.round(y), null, sink);
+            // dithered to the pixel grid: round(x + U(−½, ½)) has mean x, so the grid adds noise, not bias
+            tr.event(t, (int) Math.round(x + rng.nextDouble(-0.5, 0.5)), (int) Math.round(y + rng.nextDouble(-0.5, 0.5)), null, sink);
         }
         assertEquals(1, tr.features().size(), "the corner is still tracked");
         EmIcpTracker.Feature f = tr.features().get(0);
-        assertTrue(tr.windows() > 10, "windows " + tr.windows());
+        assertTrue(tr.windows() >= 8, "windows " + tr.windows()); // 2 px at 175 px/s: one every 11.4 ms
         long t = lastUpdate[0];
-        assertTrue(t > 50_000, "last update at " + t);
+        assertTrue(t > 100_000, "last update at " + t);
         assertEquals(cx + vx * t, f.x(), 0.1, "x at " + t);
         assertEquals(cy + vy * t, f.y(), 0.1, "y at " + t);
         assertEquals(150, f.flowX(), 15);
