@@ -32,7 +32,7 @@ public final class EmIcpFilter extends AbstractEventFilter implements EmIcpTrack
     private final DetectionParameters detection = new DetectionParameters(params);
     private final DoubleParam sigma = params.doubleParam("sigmaPx", 1, 0.1, 20, "px",
             "σ of the Gaussian kernel of the E-step (template points beyond 2.5σ get no weight)");
-    private final DoubleParam gate = params.doubleParam("gatePx", 5, 0.1, 50, "px",
+    private final DoubleParam gate = params.doubleParam("gatePx", 4, 0.1, 50, "px",
             "An event beyond the kernel's reach takes its nearest template point within this distance; farther, it is an outlier");
     private final DoubleParam windowPx = params.doubleParam("windowPx", 2, 0.2, 50, "px",
             "A window closes when the feature has moved this far at its current flow (the events' lifetime)");

@@ -64,7 +64,7 @@ public final class EmIcpTracker {
     /** Settings read on every event; change them between packets. */
     public static final class Settings {
         public double sigmaPx = 1;
-        public double gatePx = 5;
+        public double gatePx = 4;
         public double windowPx = 2;
         public int minWindowEvents = 30;
         public int maxWindowEvents = 600;
