@@ -29,6 +29,24 @@ final class DetectionParameters {
                 "Move each model edge pixel to the centroid of the log-intensity gradient across its edge (false: Canny's pixel centres, as the paper)");
     }
 
+    /**
+     * The new features of a frame: up to {@code maxFeatures} less the live ones (none after the
+     * first frame without {@code replace}), away from the live ones.
+     */
+    java.util.List<FeatureDetector.Candidate> detect(io.aerkit.event.Frame frame, int patchSize, java.util.List<? extends TrackedFeature> live,
+                                                    long framesSeen) {
+        int active = live.size();
+        int max = maxFeatures.get();
+        if (active >= max || (!replace.get() && framesSeen > 1)) return java.util.List.of();
+        double[] ax = new double[active];
+        double[] ay = new double[active];
+        for (int k = 0; k < active; k++) {
+            ax[k] = live.get(k).x();
+            ay[k] = live.get(k).y();
+        }
+        return FeatureDetector.detect(frame, settings(patchSize), max - active, ax, ay, active);
+    }
+
     FeatureDetector.Settings settings(int patchSize) {
         return new FeatureDetector.Settings(patchSize, harrisQuality.get(), minDistance.get(), cannyLow.get(), cannyHigh.get(),
                 minModelPoints.get(), subPixel.get());

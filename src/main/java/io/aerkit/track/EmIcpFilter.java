@@ -190,16 +190,7 @@ public final class EmIcpFilter extends AbstractEventFilter implements EmIcpTrack
         long t = frame.timestampUs();
         if (t >= nextPublishUs) tick(t);
         applyParameters();
-        int active = tracker.features().size();
-        int max = detection.maxFeatures.get();
-        if (active >= max || (!detection.replace.get() && framesSeen > 1)) return;
-        double[] ax = new double[active];
-        double[] ay = new double[active];
-        for (int k = 0; k < active; k++) {
-            ax[k] = tracker.features().get(k).x();
-            ay[k] = tracker.features().get(k).y();
-        }
-        for (FeatureDetector.Candidate c : FeatureDetector.detect(frame, detection.settings(tracker.patchSize()), max - active, ax, ay, active)) {
+        for (FeatureDetector.Candidate c : detection.detect(frame, tracker.patchSize(), tracker.features(), framesSeen)) {
             tracker.add(nextId++, c.x(), c.y(), c.xs(), c.ys(), c.size(), t, this, sink);
         }
     }

@@ -4,7 +4,6 @@ import io.aerkit.event.EventPacket;
 import io.aerkit.event.Frame;
 import io.aerkit.event.SensorGeometry;
 import io.aerkit.pipeline.AbstractEventFilter;
-import io.aerkit.pipeline.Parameter.BoolParam;
 import io.aerkit.pipeline.Parameter.DoubleParam;
 import io.aerkit.pipeline.Parameter.IntParam;
 import io.aerkit.pipeline.Parameter.LongParam;
@@ -175,17 +174,7 @@ public final class IcpFilter extends AbstractEventFilter {
             startSeeds(frame);
             return;
         }
-        int active = tracker.features().size();
-        int max = detection.maxFeatures.get();
-        if (active >= max || (!detection.replace.get() && framesSeen > 1)) return;
-        double[] ax = new double[active];
-        double[] ay = new double[active];
-        for (int k = 0; k < active; k++) {
-            ax[k] = tracker.features().get(k).x();
-            ay[k] = tracker.features().get(k).y();
-        }
-        FeatureDetector.Settings s = detection();
-        for (FeatureDetector.Candidate c : FeatureDetector.detect(frame, s, max - active, ax, ay, active)) {
+        for (FeatureDetector.Candidate c : detection.detect(frame, tracker.patchSize(), tracker.features(), framesSeen)) {
             tracker.add(nextId++, model(c), t, sink);
         }
     }
