@@ -186,10 +186,8 @@ public final class Aedat2Writer implements RecordingWriter {
         record(addr, t);
     }
 
-    /** v at jAER's scale as int16; a value beyond the range (gyro ±500 °/s, accelerometer ±4 g) is clipped and counted. */
-    private int q(float v, float scale) {
+    private static int q(float v, float scale) {
         long r = Math.round((double) v * scale);
-        if (r < Short.MIN_VALUE || r > Short.MAX_VALUE) skipped.increment("imu_values_clipped");
         return (int) Math.max(Short.MIN_VALUE, Math.min(Short.MAX_VALUE, r));
     }
 
