@@ -226,8 +226,15 @@ public final class EmIcpTracker {
             f.tableSigma = settings.sigmaPx;
         }
         f.table.build(f.rx, f.ry, f.rx.length);
-        int m = (int) Math.ceil(side / 2);
-        f.nearest = new NearestPointMap(-m, -m, 2 * m + 1, 2 * m + 1, TABLE_SCALE, f.rx, f.ry, f.rx.length);
+        f.nearest = null; // built when a window first needs it: most windows under a turning template never do
+    }
+
+    private NearestPointMap nearest(Feature f) {
+        if (f.nearest == null) {
+            int m = (int) Math.ceil((patchSize + 2 * REACH_SIGMAS * settings.sigmaPx + 4) / 2);
+            f.nearest = new NearestPointMap(-m, -m, 2 * m + 1, 2 * m + 1, TABLE_SCALE, f.rx, f.ry, f.rx.length);
+        }
+        return f.nearest;
     }
 
     private void buildLut() {
@@ -312,7 +319,7 @@ public final class EmIcpTracker {
         double sigma = settings.sigmaPx;
         double reach2 = REACH_SIGMAS * REACH_SIGMAS * sigma * sigma;
         double gate2 = settings.gatePx * settings.gatePx;
-        NearestPointMap near = f.nearest;
+        NearestPointMap near = null;
         double lutScale = LUT / reach2;
         double vx = f.vx;
         double vy = f.vy;
@@ -353,6 +360,7 @@ public final class EmIcpTracker {
                     sy += wgt * ry[j];
                 }
                 if (sw == 0) { // beyond the kernel's reach: the nearest template point, within the gate
+                    if (near == null) near = nearest(f);
                     int j = near.nearest(qx, qy);
                     if (j < 0) continue;
                     double dx = rx[j] - qx;
