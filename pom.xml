@@ -41,6 +41,8 @@
     <dependency><groupId>io.jhdf</groupId><artifactId>jhdf</artifactId><version>0.13.0</version></dependency>
     <!-- libdeflate (native, bundled for Linux, macOS, Windows) inflates HDF5 gzip chunks about 1.7x faster than the JDK's zlib -->
     <dependency><groupId>com.fulcrumgenomics</groupId><artifactId>jlibdeflate</artifactId><version>0.1.0</version></dependency>
+    <!-- Delaunay triangulation of the active pixels for motion segmentation (io.aerkit.segment). -->
+    <dependency><groupId>org.locationtech.jts</groupId><artifactId>jts-core</artifactId><version>1.20.0</version></dependency>
     <!-- jhdf logs through slf4j: without a provider it warns on every run -->
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-nop</artifactId><version>2.0.18</version><scope>runtime</scope></dependency>
 
