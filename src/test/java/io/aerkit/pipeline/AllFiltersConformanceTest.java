@@ -28,7 +28,7 @@ class AllFiltersConformanceTest {
 
     /** Every filter aerkit ships, and the test plug-in: a new built-in must be added here. */
     private static final Set<String> BUILT_IN = Set.of("refractory", "ba", "roi", "polarity", "elised", "orientation",
-            "support-regions", "undistort", "antiflicker", "hotpixel", "icp", "aruco", "aruco-frames", "every-other");
+            "support-regions", "undistort", "antiflicker", "hotpixel", "icp", "aruco", "aruco-frames", "segment", "every-other");
 
     @Test
     void discoversBuiltInAndTestPlugins() {

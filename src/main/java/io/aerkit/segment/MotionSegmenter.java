@@ -1,0 +1,348 @@
+package io.aerkit.segment;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+
+/**
+ * Motion segmentation of one window of events by spatio-temporal graph cuts, after EMSGC (Zhou et
+ * al. 2021). The energy over event labels L (a motion cluster, or noise):
+ * <pre>
+ *   E(L) = Σ_e D(e, L_e) + λ Σ_(e,f) w_ef [L_e ≠ L_f] + h · |clusters used|
+ * </pre>
+ * where D(e, l) = −Ĩ_l(W_l(e)) is the negated normalised image of warped events of cluster l (its
+ * members warped by its model, blurred, divided by its largest value) at e's warped position, the
+ * noise label costs −{@code noiseLevel}, the pairs are the edges of the {@link SpatioTemporalGraph}
+ * and h is the label cost. It is minimised by α-expansion ({@link MaxFlow} per expansion), with the
+ * label cost applied after each sweep (a cluster whose members gain less than h over their next
+ * best labels is dropped), alternating with refits of every model by contrast maximisation
+ * ({@link ContrastMaximizer}) on its members.
+ *
+ * <p>The model pool: the previous window's models (warm start), a fit to all events, and fits to
+ * the events of each cell of a {@code gridX × gridY} subdivision of the sensor, each started from
+ * the best of a coarse search; models whose displacements over the window differ by less than
+ * {@code mergePx} are merged. Not thread-safe.
+ */
+public final class MotionSegmenter {
+    /** Settings; see the filter's parameters. */
+    public static final class Config {
+        public boolean similarity = false;
+        public boolean delaunay = false;
+        public double lambda = 0.3;
+        public double temporalWeight = 0.5;
+        public double maxEdgePx = 4;
+        public double labelCost = 60;
+        public double noiseLevel = 0.06;
+        public int gridX = 4;
+        public int gridY = 3;
+        public int iterations = 2;
+        public double mergePx = 1.0;
+        public double minClusterFraction = 0.01;
+    }
+
+    /** One window's outcome: per-event label (index into models, −1 noise), the models and their provenance. */
+    public static final class Output {
+        public int[] labels;
+        public final List<double[]> models = new ArrayList<>();
+        /** For each model, the index of the warm-start model it continues, or −1 for a new one. */
+        public final List<Integer> origin = new ArrayList<>();
+    }
+
+    private final int width;
+    private final int height;
+    private final ContrastMaximizer cm;
+    private final SpatioTemporalGraph graph = new SpatioTemporalGraph();
+    private final MaxFlow flow = new MaxFlow();
+    private float[] ex = new float[0];
+    private float[] ey = new float[0];
+    private float[] dt = new float[0];
+    private int[] idx = new int[0];
+
+    public MotionSegmenter(int width, int height) {
+        this.width = width;
+        this.height = height;
+        cm = new ContrastMaximizer(width, height);
+    }
+
+    /**
+     * Segments events {@code 0..n)} (time order; x, y on the sensor), starting from {@code warm}
+     * (the previous window's models, possibly empty).
+     */
+    public Output segment(short[] xs, short[] ys, long[] ts, int n, List<double[]> warm, Config c) {
+        Output out = new Output();
+        out.labels = new int[n];
+        if (n == 0) return out;
+        if (ex.length < n) {
+            int cap = Math.max(n, ex.length * 3 / 2);
+            ex = new float[cap];
+            ey = new float[cap];
+            dt = new float[cap];
+            idx = new int[cap];
+        }
+        long tMid = ts[0] + (ts[n - 1] - ts[0]) / 2;
+        double halfS = Math.max(1e-6, (ts[n - 1] - ts[0]) * 0.5e-6);
+        for (int e = 0; e < n; e++) {
+            ex[e] = xs[e];
+            ey[e] = ys[e];
+            dt[e] = (float) ((ts[e] - tMid) * 1e-6);
+        }
+        boolean[] free = {true, true, c.similarity, c.similarity};
+
+        long T0 = System.nanoTime();
+        // --- the model pool
+        List<double[]> pool = new ArrayList<>();
+        List<Integer> origin = new ArrayList<>();
+        for (int k = 0; k < warm.size(); k++) {
+            double[] m = warm.get(k).clone();
+            if (!c.similarity) { m[2] = 0; m[3] = 0; }
+            pool.add(m);
+            origin.add(k);
+        }
+        double[] global = start(pool, null, n, halfS, warm.isEmpty() ? 2 : 0);
+        cm.fit(global, free, ex, ey, dt, null, n, halfS, 25);
+        pool.add(global);
+        origin.add(-1);
+        int minCell = Math.max(30, n / (4 * c.gridX * c.gridY));
+        for (int gy = 0; gy < c.gridY; gy++) {
+            for (int gx = 0; gx < c.gridX; gx++) {
+                int cnt = 0;
+                int xa = gx * width / c.gridX;
+                int xb = (gx + 1) * width / c.gridX;
+                int ya = gy * height / c.gridY;
+                int yb = (gy + 1) * height / c.gridY;
+                for (int e = 0; e < n; e++) {
+                    if (xs[e] >= xa && xs[e] < xb && ys[e] >= ya && ys[e] < yb) idx[cnt++] = e;
+                }
+                if (cnt < minCell) continue;
+                int[] cell = Arrays.copyOf(idx, cnt);
+                double[] m = start(pool, cell, cnt, halfS, 1);
+                cm.fit(m, free, ex, ey, dt, cell, cnt, halfS, 15);
+                pool.add(m);
+                origin.add(-1);
+            }
+        }
+        mergePool(pool, origin, null, halfS, c.mergePx);
+
+        PROF[0] += System.nanoTime() - T0; T0 = System.nanoTime();
+        // --- initial data: each model's IWE from all events
+        int k = pool.size();
+        int[] lab = out.labels;
+        float[][] data = new float[k][n];
+        for (int l = 0; l < k; l++) cm.normalisedValues(pool.get(l), ex, ey, dt, n, null, n, data[l]);
+        assignBest(data, k, n, c.noiseLevel, lab);
+        PROF[1] += System.nanoTime() - T0; T0 = System.nanoTime();
+        graph.build(xs, ys, n, width, height, c.maxEdgePx, c.lambda, c.lambda * c.temporalWeight, c.delaunay);
+        PROF[2] += System.nanoTime() - T0; T0 = System.nanoTime();
+
+        for (int it = 0; it < c.iterations; it++) {
+            expandAll(data, k, n, c, lab);
+            // label cost and tiny clusters
+            int minMembers = (int) Math.ceil(c.minClusterFraction * n);
+            boolean[] keep = labelCost(data, k, n, c, lab, minMembers);
+            int kept = 0;
+            int[] remap = new int[k];
+            for (int l = 0; l < k; l++) remap[l] = keep[l] ? kept++ : -1;
+            if (kept < k) {
+                List<double[]> p2 = new ArrayList<>();
+                List<Integer> o2 = new ArrayList<>();
+                float[][] d2 = new float[kept][];
+                for (int l = 0; l < k; l++) {
+                    if (!keep[l]) continue;
+                    p2.add(pool.get(l));
+                    o2.add(origin.get(l));
+                    d2[remap[l]] = data[l];
+                }
+                for (int e = 0; e < n; e++) lab[e] = lab[e] < 0 ? -1 : remap[lab[e]];
+                pool = p2;
+                origin = o2;
+                data = d2;
+                k = kept;
+            }
+            // refits on the members, then the members' own IWEs
+            for (int l = 0; l < k; l++) {
+                int cnt = members(lab, n, l);
+                if (cnt >= 3) cm.fit(pool.get(l), free, ex, ey, dt, idx, cnt, halfS, 10);
+            }
+            int before = pool.size();
+            mergePool(pool, origin, lab, halfS, c.mergePx);
+            if (pool.size() != before) {
+                k = pool.size();
+                data = new float[k][n];
+            }
+            for (int l = 0; l < k; l++) {
+                int cnt = members(lab, n, l);
+                cm.normalisedValues(pool.get(l), ex, ey, dt, n, idx, cnt, data[l]);
+            }
+        }
+        expandAll(data, k, n, c, lab);
+        // drop clusters left empty
+        int[] count = new int[k];
+        for (int e = 0; e < n; e++) if (lab[e] >= 0) count[lab[e]]++;
+        int[] remap = new int[k];
+        for (int l = 0; l < k; l++) {
+            if (count[l] == 0) { remap[l] = -1; continue; }
+            remap[l] = out.models.size();
+            out.models.add(pool.get(l));
+            out.origin.add(origin.get(l));
+        }
+        for (int e = 0; e < n; e++) if (lab[e] >= 0) lab[e] = remap[lab[e]];
+        return out;
+    }
+
+    /** The members of label l into {@link #idx}; returns their count. */
+    private int members(int[] lab, int n, int l) {
+        int cnt = 0;
+        for (int e = 0; e < n; e++) if (lab[e] == l) idx[cnt++] = e;
+        return cnt;
+    }
+
+    /**
+     * The best starting model for a fit to {@code sel} (null: all events): the best of the pool's
+     * models and a coarse grid of translations around the best, by contrast.
+     */
+    private double[] start(List<double[]> pool, int[] sel, int count, double halfS, int reach) {
+        double[] best = new double[4];
+        double bestF = cm.image(best, ex, ey, dt, sel, count);
+        for (double[] m : pool) {
+            double f = cm.image(m, ex, ey, dt, sel, count);
+            if (f > bestF) { bestF = f; best = m.clone(); }
+        }
+        // coarse search: displacements of 3 px steps over the half window (out to 3 · reach) around the best
+        double[] centre = best.clone();
+        double[] trial = new double[4];
+        for (int iy = -reach; iy <= reach; iy++) {
+            for (int ix = -reach; ix <= reach; ix++) {
+                if (ix == 0 && iy == 0) continue;
+                System.arraycopy(centre, 0, trial, 0, 4);
+                trial[0] += ix * 3 / halfS;
+                trial[1] += iy * 3 / halfS;
+                double f = cm.image(trial, ex, ey, dt, sel, count);
+                if (f > bestF) { bestF = f; best = trial.clone(); }
+            }
+        }
+        return best;
+    }
+
+    /**
+     * Merges models whose flows differ by less than {@code mergePx} over the window at the sensor's
+     * corners and centre; the earlier model (warm starts come first) absorbs the later one's members.
+     */
+    private void mergePool(List<double[]> pool, List<Integer> origin, int[] lab, double halfS, double mergePx) {
+        double[] fa = new double[2];
+        double[] fb = new double[2];
+        double[][] probes = {{width / 2.0, height / 2.0}, {0, 0}, {width - 1, 0}, {0, height - 1}, {width - 1, height - 1}};
+        for (int i = 0; i < pool.size(); i++) {
+            for (int j = pool.size() - 1; j > i; j--) {
+                double worst = 0;
+                for (double[] p : probes) {
+                    cm.flow(pool.get(i), p[0], p[1], fa);
+                    cm.flow(pool.get(j), p[0], p[1], fb);
+                    worst = Math.max(worst, Math.hypot(fa[0] - fb[0], fa[1] - fb[1]) * 2 * halfS);
+                }
+                if (worst < mergePx) {
+                    pool.remove(j);
+                    origin.remove(j);
+                    if (lab != null) {
+                        for (int e = 0; e < lab.length; e++) {
+                            if (lab[e] == j) lab[e] = i;
+                            else if (lab[e] > j) lab[e]--;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    private static void assignBest(float[][] data, int k, int n, double noise, int[] lab) {
+        for (int e = 0; e < n; e++) {
+            int best = -1;
+            double bv = noise;
+            for (int l = 0; l < k; l++) if (data[l][e] > bv) { bv = data[l][e]; best = l; }
+            lab[e] = best;
+        }
+    }
+
+    /** Cost of label l (−1: noise) for event e. */
+    private static double cost(float[][] data, double noise, int l, int e) {
+        return l < 0 ? -noise : -data[l][e];
+    }
+
+    /** One α-expansion sweep over the noise label and every model. */
+    private void expandAll(float[][] data, int k, int n, Config c, int[] lab) {
+        for (int alpha = -1; alpha < k; alpha++) expand(data, n, c, lab, alpha);
+    }
+
+    public static final long[] PROF = new long[8];
+    private void expand(float[][] data, int n, Config c, int[] lab, int alpha) {
+        long T0 = System.nanoTime();
+        MaxFlow g = flow;
+        g.reset(n);
+        double noise = c.noiseLevel;
+        for (int e = 0; e < n; e++) {
+            // cost 0: keep the label; cost 1: take α; both shifted by +1 to be ≥ 0
+            double keep = 1 + cost(data, noise, lab[e], e);
+            double take = 1 + cost(data, noise, alpha, e);
+            g.addTerminal(e, take, keep);
+        }
+        SpatioTemporalGraph gr = graph;
+        for (int k = 0; k < gr.edges; k++) {
+            int p = gr.a[k];
+            int q = gr.b[k];
+            double wgt = gr.weight[k];
+            int lp = lab[p];
+            int lq = lab[q];
+            double a00 = lp != lq ? wgt : 0;
+            double a01 = lp != alpha ? wgt : 0;
+            double a10 = alpha != lq ? wgt : 0;
+            // E = A + (C - A) x_p + (D - C) x_q + (B + C - A - D)(1 - x_p) x_q, with D = 0
+            double cp = a10 - a00;
+            if (cp > 0) g.addTerminal(p, cp, 0);
+            else g.addTerminal(p, 0, -cp);
+            g.addTerminal(q, 0, a10);
+            double pq = a01 + a10 - a00;
+            if (pq > 0) g.addEdge(p, q, pq, 0);
+        }
+        g.solve();
+        for (int e = 0; e < n; e++) if (g.inSinkSet(e)) lab[e] = alpha;
+        PROF[3] += System.nanoTime() - T0;
+    }
+
+    /**
+     * The label cost: a cluster is kept when it has at least {@code minMembers} members and they
+     * gain at least h over their best other label (among those kept so far, and noise); dropped
+     * clusters' members go to that label. Clusters are tested from the smallest.
+     */
+    private static boolean[] labelCost(float[][] data, int k, int n, Config c, int[] lab, int minMembers) {
+        boolean[] keep = new boolean[k];
+        Arrays.fill(keep, true);
+        int[] count = new int[k];
+        for (int e = 0; e < n; e++) if (lab[e] >= 0) count[lab[e]]++;
+        Integer[] order = new Integer[k];
+        for (int l = 0; l < k; l++) order[l] = l;
+        Arrays.sort(order, (p, q) -> Integer.compare(count[p], count[q]));
+        for (int l : order) {
+            double gain = 0;
+            for (int e = 0; e < n; e++) {
+                if (lab[e] != l) continue;
+                gain += data[l][e] - bestOther(data, k, keep, l, e, c.noiseLevel);
+            }
+            if (count[l] < minMembers || gain < c.labelCost) {
+                keep[l] = false;
+                for (int e = 0; e < n; e++) {
+                    if (lab[e] != l) continue;
+                    int best = -1;
+                    double bv = c.noiseLevel;
+                    for (int m = 0; m < k; m++) if (keep[m] && data[m][e] > bv) { bv = data[m][e]; best = m; }
+                    lab[e] = best;
+                }
+            }
+        }
+        return keep;
+    }
+
+    private static double bestOther(float[][] data, int k, boolean[] keep, int l, int e, double noise) {
+        double bv = noise;
+        for (int m = 0; m < k; m++) if (m != l && keep[m] && data[m][e] > bv) bv = data[m][e];
+        return bv;
+    }
+}

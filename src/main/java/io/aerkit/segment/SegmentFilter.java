@@ -1,0 +1,209 @@
+package io.aerkit.segment;
+
+import io.aerkit.event.EventPacket;
+import io.aerkit.event.SensorGeometry;
+import io.aerkit.pipeline.AbstractEventFilter;
+import io.aerkit.pipeline.Parameter.ChoiceParam;
+import io.aerkit.pipeline.Parameter.DoubleParam;
+import io.aerkit.pipeline.Parameter.IntParam;
+import io.aerkit.pipeline.Parameter.LongParam;
+import io.aerkit.pipeline.StateReader;
+import io.aerkit.pipeline.StateWriter;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+
+/**
+ * {@code segment}: motion segmentation of independently moving objects by spatio-temporal graph
+ * cuts (EMSGC, Zhou et al. 2021; {@link MotionSegmenter}); docs/segmentation.md. An analyser: every
+ * event on the sensor passes unchanged; the events are cut into windows of {@code windowEvents}
+ * events (or of {@code windowUs} of stream time when that is set), and each window publishes the
+ * label of every event ({@link SegmentLabels}, labels.csv), the window ({@link SegmentWindow},
+ * windows.csv) and each cluster's motion ({@link SegmentModels}, models.csv). Clusters keep their
+ * ids from one window to the next: the previous window's models start the next one's.
+ *
+ * <p>The last, partial window is segmented at {@link #finish}. Parameters take effect at the next
+ * window.
+ */
+public final class SegmentFilter extends AbstractEventFilter {
+    private static final MotionSegmenter.Config DEFAULTS = new MotionSegmenter.Config();
+    private static final int MAX_WINDOW = 1 << 20;
+
+    private final IntParam windowEvents = params.intParam("windowEvents", 15_000, 100, MAX_WINDOW, "",
+            "Events per window (when windowUs is 0)");
+    private final LongParam windowUs = params.longParam("windowUs", 0, 0, 10_000_000, "µs",
+            "Window length in stream time; 0: windows of windowEvents events");
+    private final ChoiceParam model = params.choiceParam("model", "translation", List.of("translation", "similarity"),
+            "Motion model per cluster: 2-D translation flow, or translation with rotation and scale about the centre");
+    private final DoubleParam lambda = params.doubleParam("lambda", DEFAULTS.lambda, 0, 100, "",
+            "Potts smoothness weight per graph edge (data costs lie in [-1, 0])");
+    private final DoubleParam labelCost = params.doubleParam("labelCost", DEFAULTS.labelCost, 0, 1e6, "",
+            "Cost of each cluster used: a cluster whose events gain less than this over their next best labels is dropped");
+    private final DoubleParam noiseLevel = params.doubleParam("noiseLevel", DEFAULTS.noiseLevel, 0, 1, "",
+            "Normalised IWE value below which an event is cheaper as noise (label -1)");
+    private final IntParam iterations = params.intParam("iterations", DEFAULTS.iterations, 0, 20, "",
+            "Rounds of model refits and graph cuts after the first assignment");
+    private final ChoiceParam graph = params.choiceParam("graph", "neighbours", List.of("neighbours", "delaunay"),
+            "Spatial edges: nearest active pixels in four directions (fast), or JTS's Delaunay triangulation");
+
+    private MotionSegmenter segmenter;
+    private long[] bt = new long[0];
+    private short[] bx = new short[0];
+    private short[] by = new short[0];
+    private int count;
+    private long window;
+    private long nextId;
+    private final List<double[]> warm = new ArrayList<>();
+    private long[] warmIds = new long[0];
+
+    public SegmentFilter() {
+        super("segment", "Motion segmentation of independently moving objects (EMSGC-style graph cuts over windows of events)");
+        results.declare(SegmentLabels.KIND);
+        results.declare(SegmentWindow.KIND);
+        results.declare(SegmentModels.KIND);
+    }
+
+    /** A textured background and an object moving another way: two clusters in every window. */
+    @Override
+    public String exampleScene() { return "independent-object"; }
+
+    @Override
+    protected void onInitialize(SensorGeometry g) {
+        segmenter = new MotionSegmenter(g.width(), g.height());
+        reset();
+    }
+
+    @Override
+    public void reset() {
+        count = 0;
+        window = 0;
+        nextId = 1;
+        warm.clear();
+        warmIds = new long[0];
+    }
+
+    @Override
+    public EventPacket filterPacket(EventPacket in) {
+        int n = in.size();
+        byte[] keep = keepMask(n);
+        long[] t = in.timestamps();
+        short[] xs = in.xs();
+        short[] ys = in.ys();
+        int w = geometry().width();
+        int h = geometry().height();
+        long span = windowUs.get();
+        int per = windowEvents.get();
+        int outside = 0;
+        for (int k = 0, j = in.offset(); k < n; k++, j++) {
+            int x = xs[j];
+            int y = ys[j];
+            if (x < 0 || y < 0 || x >= w || y >= h) {
+                keep[k] = 0;
+                outside++;
+                continue;
+            }
+            keep[k] = 1;
+            if (span > 0 && count > 0 && t[j] - bt[0] >= span) segmentWindow();
+            if (count == bt.length) grow();
+            bt[count] = t[j];
+            bx[count] = (short) x;
+            by[count] = (short) y;
+            count++;
+            if ((span <= 0 && count >= per) || count >= MAX_WINDOW) segmentWindow();
+        }
+        drops.add("outside_sensor", outside);
+        return outside == 0 ? in : select(in, keep);
+    }
+
+    @Override
+    public void finish() {
+        if (count > 0) segmentWindow();
+    }
+
+    private void grow() {
+        int c = Math.max(1024, Math.min(MAX_WINDOW, bt.length * 2));
+        bt = Arrays.copyOf(bt, c);
+        bx = Arrays.copyOf(bx, c);
+        by = Arrays.copyOf(by, c);
+    }
+
+    private MotionSegmenter.Config config() {
+        MotionSegmenter.Config c = new MotionSegmenter.Config();
+        c.similarity = model.get().equals("similarity");
+        c.delaunay = graph.get().equals("delaunay");
+        c.lambda = lambda.get();
+        c.labelCost = labelCost.get();
+        c.noiseLevel = noiseLevel.get();
+        c.iterations = iterations.get();
+        return c;
+    }
+
+    private void segmentWindow() {
+        int n = count;
+        MotionSegmenter.Output o = segmenter.segment(bx, by, bt, n, warm, config());
+        int k = o.models.size();
+        long[] ids = new long[k];
+        for (int l = 0; l < k; l++) {
+            int from = o.origin.get(l);
+            ids[l] = from >= 0 ? warmIds[from] : nextId++;
+        }
+        long tEnd = bt[n - 1];
+        if (results.hasListeners(SegmentLabels.KIND)) {
+            int[] labels = new int[n];
+            for (int e = 0; e < n; e++) labels[e] = o.labels[e] < 0 ? -1 : (int) ids[o.labels[e]];
+            results.publish(SegmentLabels.KIND, new SegmentLabels(window, tEnd, Arrays.copyOf(bt, n),
+                    Arrays.copyOf(bx, n), Arrays.copyOf(by, n), labels));
+        }
+        results.publish(SegmentWindow.KIND, new SegmentWindow(window, bt[0], tEnd, n, k));
+        if (results.hasListeners(SegmentModels.KIND)) {
+            int[] members = new int[k];
+            double[] centroids = new double[2 * k];
+            for (int e = 0; e < n; e++) {
+                int l = o.labels[e];
+                if (l < 0) continue;
+                members[l]++;
+                centroids[2 * l] += bx[e];
+                centroids[2 * l + 1] += by[e];
+            }
+            double[][] models = new double[k][];
+            for (int l = 0; l < k; l++) {
+                models[l] = o.models.get(l).clone();
+                centroids[2 * l] /= Math.max(1, members[l]);
+                centroids[2 * l + 1] /= Math.max(1, members[l]);
+            }
+            results.publish(SegmentModels.KIND, new SegmentModels(window, tEnd, ids, models, members, centroids));
+        }
+        warm.clear();
+        for (double[] m : o.models) warm.add(m.clone());
+        warmIds = ids;
+        window++;
+        count = 0;
+    }
+
+    @Override
+    public void saveState(StateWriter out) {
+        writeStateHeader(out, 1);
+        out.i32(count).longs(bt, 0, count).shorts(bx, 0, count).shorts(by, 0, count);
+        out.i64(window).i64(nextId).i32(warm.size());
+        for (double[] m : warm) out.doubles(m);
+        out.longs(warmIds);
+    }
+
+    @Override
+    public void restoreState(StateReader in) {
+        readStateHeader(in, 1);
+        int n = in.i32();
+        while (bt.length < n) grow();
+        in.longs(bt, 0, n);
+        in.shorts(bx, 0, n);
+        in.shorts(by, 0, n);
+        count = n;
+        window = in.i64();
+        nextId = in.i64();
+        int k = in.i32();
+        warm.clear();
+        for (int l = 0; l < k; l++) warm.add(in.doubleArray());
+        warmIds = in.longArray();
+    }
+}
