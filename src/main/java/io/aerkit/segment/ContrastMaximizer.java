@@ -15,7 +15,23 @@ import java.util.Arrays;
  * region the warped events touch is blurred and summed. Not thread-safe (reused work arrays).
  */
 final class ContrastMaximizer {
-    private static final double[] K = {0.05449, 0.24420, 0.40262, 0.24420, 0.05449};
+    private double[] K = gaussian(1.0);
+
+    /** The 5-tap Gaussian of standard deviation {@code sigma} px, normalised (σ 0: no blur). */
+    static double[] gaussian(double sigma) {
+        if (sigma <= 0) return new double[]{0, 0, 1, 0, 0};
+        double[] k = new double[5];
+        double s = 0;
+        for (int i = 0; i < 5; i++) {
+            k[i] = Math.exp(-0.5 * (i - 2) * (i - 2) / (sigma * sigma));
+            s += k[i];
+        }
+        for (int i = 0; i < 5; i++) k[i] /= s;
+        return k;
+    }
+
+    /** Sets the blur's standard deviation (px). */
+    void setSigma(double sigma) { K = gaussian(sigma); }
 
     private final int w;
     private final int h;

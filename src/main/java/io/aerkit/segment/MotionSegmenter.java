@@ -28,10 +28,11 @@ public final class MotionSegmenter {
     public static final class Config {
         public boolean similarity = false;
         public boolean delaunay = false;
+        public double sigmaPx = 0.5;
         public double lambda = 0.3;
         public double temporalWeight = 0.5;
         public double maxEdgePx = 4;
-        public double labelCost = 60;
+        public double labelCost = 200;
         public double noiseLevel = 0.06;
         public int gridX = 4;
         public int gridY = 3;
@@ -87,8 +88,8 @@ public final class MotionSegmenter {
             dt[e] = (float) ((ts[e] - tMid) * 1e-6);
         }
         boolean[] free = {true, true, c.similarity, c.similarity};
+        cm.setSigma(c.sigmaPx);
 
-        long T0 = System.nanoTime();
         // --- the model pool
         List<double[]> pool = new ArrayList<>();
         List<Integer> origin = new ArrayList<>();
@@ -98,10 +99,17 @@ public final class MotionSegmenter {
             pool.add(m);
             origin.add(k);
         }
-        double[] global = start(pool, null, n, halfS, warm.isEmpty() ? 2 : 0);
-        cm.fit(global, free, ex, ey, dt, null, n, halfS, 25);
-        pool.add(global);
-        origin.add(-1);
+        if (warm.isEmpty()) {
+            // no warm start: a fit to (a subsample of) all events, from a coarse search
+            int stride = Math.max(1, n / 5000);
+            int cnt = 0;
+            for (int e = 0; e < n; e += stride) idx[cnt++] = e;
+            int[] sub = Arrays.copyOf(idx, cnt);
+            double[] global = start(pool, sub, cnt, halfS, 2, 3);
+            cm.fit(global, free, ex, ey, dt, sub, cnt, halfS, 25);
+            pool.add(global);
+            origin.add(-1);
+        }
         int minCell = Math.max(30, n / (4 * c.gridX * c.gridY));
         for (int gy = 0; gy < c.gridY; gy++) {
             for (int gx = 0; gx < c.gridX; gx++) {
@@ -115,24 +123,21 @@ public final class MotionSegmenter {
                 }
                 if (cnt < minCell) continue;
                 int[] cell = Arrays.copyOf(idx, cnt);
-                double[] m = start(pool, cell, cnt, halfS, 1);
-                cm.fit(m, free, ex, ey, dt, cell, cnt, halfS, 15);
+                double[] m = start(pool, cell, cnt, halfS, 1, 2);
+                cm.fit(m, free, ex, ey, dt, cell, cnt, halfS, 20);
                 pool.add(m);
                 origin.add(-1);
             }
         }
         mergePool(pool, origin, null, halfS, c.mergePx);
 
-        PROF[0] += System.nanoTime() - T0; T0 = System.nanoTime();
         // --- initial data: each model's IWE from all events
         int k = pool.size();
         int[] lab = out.labels;
         float[][] data = new float[k][n];
         for (int l = 0; l < k; l++) cm.normalisedValues(pool.get(l), ex, ey, dt, n, null, n, data[l]);
         assignBest(data, k, n, c.noiseLevel, lab);
-        PROF[1] += System.nanoTime() - T0; T0 = System.nanoTime();
         graph.build(xs, ys, n, width, height, c.maxEdgePx, c.lambda, c.lambda * c.temporalWeight, c.delaunay);
-        PROF[2] += System.nanoTime() - T0; T0 = System.nanoTime();
 
         for (int it = 0; it < c.iterations; it++) {
             expandAll(data, k, n, c, lab);
@@ -161,7 +166,7 @@ public final class MotionSegmenter {
             // refits on the members, then the members' own IWEs
             for (int l = 0; l < k; l++) {
                 int cnt = members(lab, n, l);
-                if (cnt >= 3) cm.fit(pool.get(l), free, ex, ey, dt, idx, cnt, halfS, 10);
+                if (cnt >= 3) cm.fit(pool.get(l), free, ex, ey, dt, idx, cnt, halfS, 25);
             }
             int before = pool.size();
             mergePool(pool, origin, lab, halfS, c.mergePx);
@@ -200,22 +205,22 @@ public final class MotionSegmenter {
      * The best starting model for a fit to {@code sel} (null: all events): the best of the pool's
      * models and a coarse grid of translations around the best, by contrast.
      */
-    private double[] start(List<double[]> pool, int[] sel, int count, double halfS, int reach) {
+    private double[] start(List<double[]> pool, int[] sel, int count, double halfS, int reach, double stepPx) {
         double[] best = new double[4];
         double bestF = cm.image(best, ex, ey, dt, sel, count);
         for (double[] m : pool) {
             double f = cm.image(m, ex, ey, dt, sel, count);
             if (f > bestF) { bestF = f; best = m.clone(); }
         }
-        // coarse search: displacements of 3 px steps over the half window (out to 3 · reach) around the best
+        // coarse search: displacements in steps of stepPx over the half window (out to stepPx · reach) around the best
         double[] centre = best.clone();
         double[] trial = new double[4];
         for (int iy = -reach; iy <= reach; iy++) {
             for (int ix = -reach; ix <= reach; ix++) {
                 if (ix == 0 && iy == 0) continue;
                 System.arraycopy(centre, 0, trial, 0, 4);
-                trial[0] += ix * 3 / halfS;
-                trial[1] += iy * 3 / halfS;
+                trial[0] += ix * stepPx / halfS;
+                trial[1] += iy * stepPx / halfS;
                 double f = cm.image(trial, ex, ey, dt, sel, count);
                 if (f > bestF) { bestF = f; best = trial.clone(); }
             }
@@ -267,14 +272,26 @@ public final class MotionSegmenter {
         return l < 0 ? -noise : -data[l][e];
     }
 
-    /** One α-expansion sweep over the noise label and every model. */
+    /**
+     * One α-expansion sweep over the noise label and every model. A label that no event prefers by
+     * its data cost alone is not expanded (it could only win through the smoothness term): this
+     * skips the expansions of labels that explain nothing better, such as noise on a clean stream.
+     */
     private void expandAll(float[][] data, int k, int n, Config c, int[] lab) {
-        for (int alpha = -1; alpha < k; alpha++) expand(data, n, c, lab, alpha);
+        for (int alpha = -1; alpha < k; alpha++) {
+            if (preferredBySome(data, n, c.noiseLevel, lab, alpha)) expand(data, n, c, lab, alpha);
+        }
     }
 
-    public static final long[] PROF = new long[8];
-    private void expand(float[][] data, int n, Config c, int[] lab, int alpha) {
-        long T0 = System.nanoTime();
+    private static boolean preferredBySome(float[][] data, int n, double noise, int[] lab, int alpha) {
+        for (int e = 0; e < n; e++) {
+            if (lab[e] != alpha && cost(data, noise, alpha, e) < cost(data, noise, lab[e], e)) return true;
+        }
+        return false;
+    }
+
+    /** One expansion of α; true when a label changed. */
+    private boolean expand(float[][] data, int n, Config c, int[] lab, int alpha) {
         MaxFlow g = flow;
         g.reset(n);
         double noise = c.noiseLevel;
@@ -303,8 +320,14 @@ public final class MotionSegmenter {
             if (pq > 0) g.addEdge(p, q, pq, 0);
         }
         g.solve();
-        for (int e = 0; e < n; e++) if (g.inSinkSet(e)) lab[e] = alpha;
-        PROF[3] += System.nanoTime() - T0;
+        boolean changed = false;
+        for (int e = 0; e < n; e++) {
+            if (g.inSinkSet(e) && lab[e] != alpha) {
+                lab[e] = alpha;
+                changed = true;
+            }
+        }
+        return changed;
     }
 
     /**

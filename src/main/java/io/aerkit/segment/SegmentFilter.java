@@ -42,8 +42,6 @@ public final class SegmentFilter extends AbstractEventFilter {
             "Cost of each cluster used: a cluster whose events gain less than this over their next best labels is dropped");
     private final DoubleParam noiseLevel = params.doubleParam("noiseLevel", DEFAULTS.noiseLevel, 0, 1, "",
             "Normalised IWE value below which an event is cheaper as noise (label -1)");
-    private final IntParam iterations = params.intParam("iterations", DEFAULTS.iterations, 0, 20, "",
-            "Rounds of model refits and graph cuts after the first assignment");
     private final ChoiceParam graph = params.choiceParam("graph", "neighbours", List.of("neighbours", "delaunay"),
             "Spatial edges: nearest active pixels in four directions (fast), or JTS's Delaunay triangulation");
 
@@ -135,7 +133,6 @@ public final class SegmentFilter extends AbstractEventFilter {
         c.lambda = lambda.get();
         c.labelCost = labelCost.get();
         c.noiseLevel = noiseLevel.get();
-        c.iterations = iterations.get();
         return c;
     }
 

@@ -16,6 +16,7 @@ public final class Scenes {
         BY_NAME.put("rotating-star", RotatingStarScene::new);
         BY_NAME.put("marker", MarkerScene::new);
         BY_NAME.put("independent-object", IndependentObjectScene::new);
+        BY_NAME.put("scattered-blobs", ScatteredBlobsScene::new);
         BY_NAME.put("camera-rotation", CameraRotationScene::new);
         BY_NAME.put("stop-and-go-square", StopAndGoSquareScene::new);
         BY_NAME.put("flicker-bars", FlickerBarsScene::new);

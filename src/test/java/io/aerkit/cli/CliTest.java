@@ -162,7 +162,7 @@ class CliTest {
     void unknownFiltersParametersAndScenesAreBadUsage(@org.junit.jupiter.api.io.TempDir java.nio.file.Path tmp) {
         String out = tmp.resolve("out").toString();
         String rec = tmp.resolve("x.aedat4").toString();
-        String scenes = "(known: rotating-bar, translating-bars, rotating-star, marker, independent-object, camera-rotation, stop-and-go-square, flicker-bars)";
+        String scenes = "(known: rotating-bar, translating-bars, rotating-star, marker, independent-object, scattered-blobs, camera-rotation, stop-and-go-square, flicker-bars)";
         String[][] calls = {
             {"run", "--chain", "nosuch", "--out", out},
             {"aerkit run: no filter named 'nosuch' (known: "},
