@@ -29,6 +29,7 @@ public final class MotionSegmenter {
         public boolean similarity = false;
         public boolean delaunay = false;
         public double sigmaPx = 0.5;
+        public double seedLevel = 0.1;
         public double lambda = 0.3;
         public double temporalWeight = 0.5;
         public double maxEdgePx = 4;
@@ -163,6 +164,26 @@ public final class MotionSegmenter {
                 data = d2;
                 k = kept;
             }
+            // a new hypothesis from the worst-aligned events (after Stoffregen et al. 2019): those
+            // whose cluster explains them poorly are given a model of their own, which the next
+            // cut keeps only where it explains them better
+            if (c.seedLevel > 0) {
+                int cnt = 0;
+                for (int e = 0; e < n; e++) if (lab[e] >= 0 && data[lab[e]][e] < c.seedLevel) idx[cnt++] = e;
+                if (cnt >= 2 * minCell) {
+                    int[] sel = Arrays.copyOf(idx, cnt);
+                    double[] m = start(pool, sel, cnt, halfS, 2, 2);
+                    cm.fit(m, free, ex, ey, dt, sel, cnt, halfS, 20);
+                    if (!duplicate(pool, m, halfS, c.mergePx)) {
+                        for (int e : sel) lab[e] = k;
+                        pool.add(m);
+                        origin.add(-1);
+                        data = Arrays.copyOf(data, k + 1);
+                        data[k] = new float[n];
+                        k++;
+                    }
+                }
+            }
             // refits on the members, then the members' own IWEs
             for (int l = 0; l < k; l++) {
                 int cnt = members(lab, n, l);
@@ -206,8 +227,11 @@ public final class MotionSegmenter {
      * models and a coarse grid of translations around the best, by contrast.
      */
     private double[] start(List<double[]> pool, int[] sel, int count, double halfS, int reach, double stepPx) {
+        // the zero model only when there is nothing else: a cluster of zero motion explains any
+        // events at pixels that fire repeatedly (its members-only IWE is their own histogram);
+        // seen in models.csv holding on to noise and to parts of objects
         double[] best = new double[4];
-        double bestF = cm.image(best, ex, ey, dt, sel, count);
+        double bestF = pool.isEmpty() ? cm.image(best, ex, ey, dt, sel, count) : Double.NEGATIVE_INFINITY;
         for (double[] m : pool) {
             double f = cm.image(m, ex, ey, dt, sel, count);
             if (f > bestF) { bestF = f; best = m.clone(); }
@@ -233,17 +257,9 @@ public final class MotionSegmenter {
      * corners and centre; the earlier model (warm starts come first) absorbs the later one's members.
      */
     private void mergePool(List<double[]> pool, List<Integer> origin, int[] lab, double halfS, double mergePx) {
-        double[] fa = new double[2];
-        double[] fb = new double[2];
-        double[][] probes = {{width / 2.0, height / 2.0}, {0, 0}, {width - 1, 0}, {0, height - 1}, {width - 1, height - 1}};
         for (int i = 0; i < pool.size(); i++) {
             for (int j = pool.size() - 1; j > i; j--) {
-                double worst = 0;
-                for (double[] p : probes) {
-                    cm.flow(pool.get(i), p[0], p[1], fa);
-                    cm.flow(pool.get(j), p[0], p[1], fb);
-                    worst = Math.max(worst, Math.hypot(fa[0] - fb[0], fa[1] - fb[1]) * 2 * halfS);
-                }
+                double worst = flowDistance(pool.get(i), pool.get(j), halfS);
                 if (worst < mergePx) {
                     pool.remove(j);
                     origin.remove(j);
@@ -256,6 +272,27 @@ public final class MotionSegmenter {
                 }
             }
         }
+    }
+
+    /** True when m's flow is within mergePx over the window of a pool model's, at the centre and corners. */
+    private boolean duplicate(List<double[]> pool, double[] m, double halfS, double mergePx) {
+        for (double[] q : pool) if (flowDistance(q, m, halfS) < mergePx) return true;
+        return false;
+    }
+
+    private static final double[][] PROBE = {{0.5, 0.5}, {0, 0}, {1, 0}, {0, 1}, {1, 1}};
+
+    /** The largest difference (px over the window) of two models' flows at the sensor's centre and corners. */
+    private double flowDistance(double[] a, double[] b, double halfS) {
+        double[] fa = new double[2];
+        double[] fb = new double[2];
+        double worst = 0;
+        for (double[] p : PROBE) {
+            cm.flow(a, p[0] * (width - 1), p[1] * (height - 1), fa);
+            cm.flow(b, p[0] * (width - 1), p[1] * (height - 1), fb);
+            worst = Math.max(worst, Math.hypot(fa[0] - fb[0], fa[1] - fb[1]) * 2 * halfS);
+        }
+        return worst;
     }
 
     private static void assignBest(float[][] data, int k, int n, double noise, int[] lab) {

@@ -62,9 +62,9 @@ public final class SegmentFilter extends AbstractEventFilter {
         results.declare(SegmentModels.KIND);
     }
 
-    /** A textured background and an object moving another way: two clusters in every window. */
+    /** Blobs moving different ways over a sparse background: several clusters per window, two windows in the suite's 150 ms. */
     @Override
-    public String exampleScene() { return "independent-object"; }
+    public String exampleScene() { return "scattered-blobs"; }
 
     @Override
     protected void onInitialize(SensorGeometry g) {

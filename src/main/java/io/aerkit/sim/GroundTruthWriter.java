@@ -55,8 +55,8 @@ public final class GroundTruthWriter {
             if (labels != null) {
                 j.writeObjectFieldStart("labels");
                 j.writeObjectFieldStart("meaning");
-                j.writeStringField("0", "background");
-                j.writeStringField("1", "object");
+                java.util.List<String> meanings = sim.scene().labelMeanings();
+                for (int i = 0; i < meanings.size(); i++) j.writeStringField(Integer.toString(i), meanings.get(i));
                 j.writeEndObject();
                 j.writeNumberField("events", labels.size());
                 j.writeFieldName("runs");

@@ -150,6 +150,14 @@ public final class ScatteredBlobsScene extends AbstractScene {
     @Override public boolean hasLabels() { return true; }
 
     @Override
+    public java.util.List<String> labelMeanings() {
+        java.util.List<String> m = new java.util.ArrayList<>();
+        m.add("background");
+        for (int i = 1; i <= blobs.get(); i++) m.add("blob " + i);
+        return m;
+    }
+
+    @Override
     public void labelInterval(double t0Us, double t1Us) {
         Arrays.fill(labelMap, (byte) 0);
         for (int i = 0; i < k; i++) {

@@ -58,6 +58,9 @@ public interface Scene {
         out[3] = 0; out[4] = 0; out[5] = 0;
     }
 
+    /** What the labels mean, label 0 first (written to the truth JSON); the default: background, object. */
+    default java.util.List<String> labelMeanings() { return java.util.List.of("background", "object"); }
+
     /** True when the scene labels events (e.g. object versus background). */
     default boolean hasLabels() { return false; }
 

@@ -35,19 +35,19 @@ class SegmentFilterTest {
 
     @Test
     void separatesScatteredBlobs() {
-        SegmentOnGenerator r = new SegmentOnGenerator("scattered-blobs", 300_000, 5, List.of(), List.of());
+        SegmentOnGenerator r = new SegmentOnGenerator("scattered-blobs", 600_000, 5, List.of(), List.of());
         System.out.println("segment, scattered-blobs: " + r.score);
         assertTrue(r.score.detectionRate() >= MIN_DETECTION_BLOBS, r.score.toString());
         assertTrue(r.score.meanIou() >= MIN_IOU_BLOBS, r.score.toString());
     }
 
     /**
-     * What these short runs reach now (dense: 0.646 and 4 of 5 windows; blobs: 0.551 and 8 of 12),
+     * What these short runs reach now (dense, 0.16 s: IoU 0.646, 4 of 5 windows; blobs, 0.6 s: IoU 0.776, 15 of 18 objects),
      * a little below for platform differences: regression bounds, well under the issue's targets
      * (docs/segmentation.md has the longer runs and what is not met).
      */
     static final double MIN_IOU_DENSE = 0.6;
     static final double MIN_DETECTION_DENSE = 0.8;
-    static final double MIN_IOU_BLOBS = 0.5;
-    static final double MIN_DETECTION_BLOBS = 0.6;
+    static final double MIN_IOU_BLOBS = 0.72;
+    static final double MIN_DETECTION_BLOBS = 0.8;
 }
