@@ -219,6 +219,23 @@ final class ContrastMaximizer {
         }
         float inv = 1f / mx;
         for (int e = 0; e < n; e++) out[e] = Math.min(1f, sample(wx[e], wy[e]) * inv);
+        if (members == null) return;
+        // leave one out: a member's own splat is taken off its value, so that belonging to a
+        // cluster is no advantage in itself (without this a cluster of zero motion explains
+        // every pixel that fires repeatedly: its IWE is its members' own histogram)
+        float k1 = (float) K[1];
+        float k2 = (float) K[2];
+        for (int j = 0; j < count; j++) {
+            int e = members[j];
+            float px = wx[e];
+            float py = wy[e];
+            if (!(px >= 0 && py >= 0 && px < w - 1 && py < h - 1)) continue;
+            float fx = px - (int) px;
+            float fy = py - (int) py;
+            float sx = ((1 - fx) * (1 - fx) + fx * fx) * k2 + 2 * fx * (1 - fx) * k1;
+            float sy = ((1 - fy) * (1 - fy) + fy * fy) * k2 + 2 * fy * (1 - fy) * k1;
+            out[e] = Math.max(0f, Math.min(1f, (sample(px, py) - sx * sy) * inv));
+        }
     }
 
     /**
@@ -247,6 +264,26 @@ final class ContrastMaximizer {
                 step *= 1.5;
             } else {
                 step *= 0.5;
+            }
+            if (step <= 0.02 && it + 1 < maxIter) {
+                // the contrast of a bilinear splat has kinks where events cross pixel borders, and
+                // there the gradient can point the wrong way: probe each free axis by ±0.25 px
+                // before giving up
+                boolean moved = false;
+                for (int k = 0; k < 4 && !moved; k++) {
+                    if (!free[k]) continue;
+                    for (int sgn = -1; sgn <= 1 && !moved; sgn += 2) {
+                        System.arraycopy(m, 0, trial, 0, 4);
+                        trial[k] += sgn * 0.25 / sens[k];
+                        double fp = image(trial, ex, ey, dt, idx, count);
+                        if (fp > f) {
+                            System.arraycopy(trial, 0, m, 0, 4);
+                            f = gradient(m, ex, ey, dt, idx, count, g);
+                            moved = true;
+                        }
+                    }
+                }
+                if (moved) step = 0.25;
             }
         }
         return f;

@@ -31,7 +31,7 @@ class GroundTruthInterpolationTest {
     @Test
     void everyRegisteredSceneInterpolatesWithin1e3PxAtItsDefaults() throws Exception {
         List<String> names = Scenes.names();
-        assertEquals(8, names.size(), "a new scene is checked here too: " + names);
+        assertEquals(9, names.size(), "a new scene is checked here too: " + names);
         for (String name : names) {
             Scene s = Scenes.create(name);
             Simulator sim = new Simulator(s);
