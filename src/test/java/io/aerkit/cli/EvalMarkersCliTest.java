@@ -14,7 +14,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /** End to end: a generator marker pass → aerkit run --chain aruco → aerkit eval markers (scores, errors on bad files). */
 class EvalMarkersCliTest {
-    private static double field(String json, String name) {
+    static double field(String json, String name) {
         return Double.parseDouble(json.replaceAll("(?s).*\"" + name + "\": ([0-9.eE-]+).*", "$1"));
     }
 

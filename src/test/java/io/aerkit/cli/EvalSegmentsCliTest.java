@@ -14,9 +14,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /** End to end: a generator stream → aerkit run --chain segment (labels, windows, models) → aerkit eval segments. */
 class EvalSegmentsCliTest {
-    private static double field(String json, String name) {
-        return Double.parseDouble(json.replaceAll("(?s).*\"" + name + "\": ([0-9.eE-]+).*", "$1"));
-    }
+    private static double field(String json, String name) { return EvalMarkersCliTest.field(json, name); }
 
     @Test
     void runThenEvalSegments(@TempDir Path dir) throws Exception {
