@@ -129,21 +129,9 @@ final class BatchRunner {
 
     private String settings;
 
-    /**
-     * SHA-256 over what decides an input's outputs besides the input: the chain with every
-     * parameter and flag, the read options, the --calib calibration and the rendering extras.
-     */
+    /** {@link ReplayParts#settingsDigest} of this run (the chain, read options and --calib). */
     private synchronized String settingsDigest() {
-        if (settings == null) {
-            String text = io.aerkit.pipeline.ChainFile.format(chains.get()) + "\nread " + options + "\nextras " + extras
-                    + "\ncalib " + (calibration == null ? "none" : calibration + " #" + calibration.hashCode());
-            try {
-                byte[] h = java.security.MessageDigest.getInstance("SHA-256").digest(text.getBytes(java.nio.charset.StandardCharsets.UTF_8));
-                settings = java.util.HexFormat.of().formatHex(h);
-            } catch (java.security.NoSuchAlgorithmException e) {
-                throw new IllegalStateException(e);
-            }
-        }
+        if (settings == null) settings = ReplayParts.settingsDigest(io.aerkit.pipeline.ChainFile.format(chains.get()), options, calibration);
         return settings;
     }
 

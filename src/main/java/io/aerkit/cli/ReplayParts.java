@@ -62,6 +62,24 @@ public final class ReplayParts {
     public static Map<String, Object> fingerprint(Path input) { return BatchRunner.fingerprint(input); }
 
     /**
+     * summary.json's {@code settings_sha256}, which --resume compares too: SHA-256 over what decides
+     * a recording's result files besides the recording, the chain in ChainFile form (every filter,
+     * flag and parameter value), the read options (format options in name order) and the
+     * calibration given for every input (null: none). Rendering options are not in it.
+     */
+    public static String settingsDigest(String chainFileText, io.aerkit.io.ReadOptions options, io.aerkit.camera.CameraCalibration calibration) {
+        String text = chainFileText + "\nmaxEvents " + options.maxEvents() + "\nsliceUs " + options.sliceUs()
+                + "\nformat options " + new java.util.TreeMap<>(options.formatOptions())
+                + "\ncalib " + (calibration == null ? "none" : calibration + " #" + calibration.hashCode());
+        try {
+            byte[] h = java.security.MessageDigest.getInstance("SHA-256").digest(text.getBytes(java.nio.charset.StandardCharsets.UTF_8));
+            return java.util.HexFormat.of().formatHex(h);
+        } catch (java.security.NoSuchAlgorithmException e) {
+            throw new IllegalStateException(e);
+        }
+    }
+
+    /**
      * True when a reader's error ends the recording without spoiling what was read (a file cut
      * short after at least one complete event, or only the index missing).
      */

@@ -55,7 +55,7 @@ final class RunCommand implements Callable<Integer> {
     @Option(names = {"-j", "--jobs"}, description = "Files processed in parallel (default: the number of cores).")
     Integer jobs;
 
-    @Option(names = "--resume", description = "Skip inputs whose output folder already holds a summary for the same, unchanged input run with the same chain, parameters, read options and --calib.")
+    @Option(names = "--resume", description = "Skip inputs whose output folder already holds a summary for the same, unchanged input run with the same chain, parameters, read options and --calib (not the rendering options).")
     boolean resume;
 
     @Option(names = "--render-at", split = ",", paramLabel = "SECONDS", description = "Write PNG overlays of each filter's results at these times (seconds after the first event).")

@@ -105,6 +105,7 @@ public final class EmIcpFilter extends AbstractEventFilter implements EmIcpTrack
         CameraCalibration c = calibration().orElse(null);
         gyro = new GyroIntegrator(c == null ? null : c.imuToCamera().orElse(null), c == null ? 0 : c.timeshiftCamImuUs());
         imuSamples = 0;
+        applyParameters();
         tracker.clear();
         updates.clear();
         lost.clear();
@@ -222,6 +223,7 @@ public final class EmIcpFilter extends AbstractEventFilter implements EmIcpTrack
             throw new IllegalStateException("state of emicp: saved with patchSizePx " + p + " and maxWindowEvents " + cap
                     + ", this instance has " + tracker.patchSize() + " and " + tracker.capacity());
         }
+        applyParameters();   // the kernel tables are rebuilt for this instance's sigmaPx
         tracker.restore(in);
         updates.restore(in);
         gyro.restore(in.doubleArray());

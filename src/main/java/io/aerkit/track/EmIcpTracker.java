@@ -297,6 +297,7 @@ public final class EmIcpTracker {
     boolean close(Feature f, long t1, RotationSource rot, Sink sink) {
         windows++;
         buildLut();
+        if (f.tableSigma != settings.sigmaPx) buildTable(f);   // sigmaPx changed since the table was built
         int n = f.count;
         double span = t1 - f.t0;
         // the template's linearised turn over the window, relative to the feature: rel(t1) ≈ J·rel(t0)

@@ -81,10 +81,15 @@ class EmIcpCliTest {
         CliTest.Out json = CliTest.cli("eval", "tracks", "--tracks", icp, "--tracks", emicp, "--truth", truth.toString(), "--json");
         assertEquals(0, json.code(), json.err());
         assertTrue(json.out().contains("\"runs\""), json.out());
-        double icpError = number(json.out(), "mean_error_px", 0);
-        double emicpError = number(json.out(), "mean_error_px", 1);
-        assertTrue(icpError <= 0.5 && emicpError <= 0.5, json.out());
-        assertTrue(number(json.out(), "mean_relative_age", 1) >= 0.99, json.out());
+        // each run's own members (its per_track maps carry a mean_error_px of their own)
+        java.util.List<?> runs = (java.util.List<?>) ((java.util.Map<?, ?>) io.aerkit.io.Json.parse(json.out())).get("runs");
+        assertEquals(2, runs.size(), json.out());
+        java.util.Map<?, ?> icpRun = (java.util.Map<?, ?>) runs.get(0);
+        java.util.Map<?, ?> emicpRun = (java.util.Map<?, ?>) runs.get(1);
+        double icpError = ((Number) icpRun.get("mean_error_px")).doubleValue();
+        double emicpError = ((Number) emicpRun.get("mean_error_px")).doubleValue();
+        assertTrue(icpError <= 0.5 && emicpError <= 0.5, "icp " + icpError + " px, emicp " + emicpError + " px: " + json.out());
+        assertTrue(((Number) emicpRun.get("mean_relative_age")).doubleValue() >= 0.99, json.out());
 
         CliTest.Out poses = CliTest.cli("eval", "tracks", "--tracks", icp, "--tracks", emicp, "--poses", icp, "--truth", truth.toString());
         assertEquals(2, poses.code(), poses.out());

@@ -59,7 +59,26 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
 
     /** @param chainText the chain in {@link ChainFile}'s form (filters, enabled flags, parameter values) */
     public ChainOperator(String chainText) {
+        this(chainText, null);
+    }
+
+    /**
+     * @param settingsDigest {@link ReplayParts#settingsDigest} of the job (chain, read options,
+     *                       calibration), added to every recording's summary as aerkit run adds it; null: none
+     */
+    public ChainOperator(String chainText, String settingsDigest) {
         this.chainText = chainText;
+        this.settingsDigest = settingsDigest;
+    }
+
+    private final String settingsDigest;
+
+    /** A file's fingerprint with the job's settings digest, as aerkit run writes them (a live stream has neither). */
+    private Map<String, Object> withSettings(Map<String, Object> fp) {
+        if (fp.isEmpty() || settingsDigest == null) return fp;
+        Map<String, Object> m = new LinkedHashMap<>(fp);
+        m.put("settings_sha256", settingsDigest);
+        return m;
     }
 
     @Override
@@ -279,7 +298,7 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
             Map<String, Long> adjusted = (Map<String, Long>) e.get("adjusted");
             Map<String, Object> info = ReplayParts.readerInfo((String) e.get("format"), g, dropped, adjusted, calib);
             Map<String, Object> outputs = new LinkedHashMap<>(bytes);
-            Map<String, Object> s = ReplayParts.summary(name, status, fingerprint, info, counts, nanos / 1e9, chain, outputs,
+            Map<String, Object> s = ReplayParts.summary(name, status, withSettings(fingerprint), info, counts, nanos / 1e9, chain, outputs,
                     new ReplayParts.Extras(List.of(), List.of(), Map.of(), support));
             out.add(new Rows(key, Rows.SUMMARY, "summary.json", Json.write(s) + "\n"));
         }
@@ -296,7 +315,7 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
             s.put("input", input);
             s.put("status", "failed");
             s.put("error", error);
-            s.putAll(fp);
+            s.putAll(withSettings(fp));
             if (eventsBefore != null) s.put("events_before_error", eventsBefore);
             return new Rows(key, Rows.SUMMARY, "summary.json", Json.write(s) + "\n");
         }

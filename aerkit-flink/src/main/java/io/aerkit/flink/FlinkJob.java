@@ -44,7 +44,8 @@ public final class FlinkJob {
                 WatermarkStrategy.<Chunk>forMonotonousTimestamps().withTimestampAssigner((c, t) -> c.timeUs), "aerkit recordings");
         tap.apply(chunks)
                 .keyBy(c -> c.recording)
-                .transform("aerkit chain", TypeInformation.of(Rows.class), new ChainOperator(spec.chainText()))
+                .transform("aerkit chain", TypeInformation.of(Rows.class), new ChainOperator(spec.chainText(),
+                        ReplayParts.settingsDigest(spec.chainText(), new io.aerkit.io.ReadOptions(spec.packetEvents(), 0), spec.calibration())))
                 .uid("aerkit-chain")
                 .sinkTo(new ResultSink(spec.out())).name("aerkit result files").uid("aerkit-result-files");
     }

@@ -114,6 +114,11 @@ public final class FlinkMain implements Callable<Integer> {
         for (ReplayParts.Input i : in) folders.add(i.relativeName());
         for (String a : streams) folders.add(RecordingSource.folderName(a));
         Configuration conf = new Configuration();
+        // a failure that repeats (a result file gone, a full disk) must end the command, not restart
+        // it forever as Flink's default (exponential delay, unbounded attempts) would
+        conf.set(org.apache.flink.configuration.RestartStrategyOptions.RESTART_STRATEGY, "fixed-delay");
+        conf.set(org.apache.flink.configuration.RestartStrategyOptions.RESTART_STRATEGY_FIXED_DELAY_ATTEMPTS, 3);
+        conf.set(org.apache.flink.configuration.RestartStrategyOptions.RESTART_STRATEGY_FIXED_DELAY_DELAY, java.time.Duration.ofSeconds(1));
         StreamExecutionEnvironment env;
         if (cluster == null) {
             env = StreamExecutionEnvironment.createLocalEnvironment(parallelism, conf);

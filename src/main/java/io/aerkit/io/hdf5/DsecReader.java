@@ -119,7 +119,7 @@ public final class DsecReader extends AbstractRecordingReader {
             int k = (int) Math.min(buf.length, n - i);
             try {
                 c.readShorts(i, k, buf, 0);
-            } catch (HdfException | IllegalStateException e) {
+            } catch (HdfException | IllegalStateException | IndexOutOfBoundsException e) {
                 k = (int) (c.readableUpTo(i, i + k) - i);
                 if (k > 0) c.readShorts(i, k, buf, 0);
                 for (int j = 0; j < k; j++) m = Math.max(m, buf[j]);
@@ -245,6 +245,7 @@ public final class DsecReader extends AbstractRecordingReader {
             // a chunk that cannot be read: return the events before it, then the error
             long upTo = next + k;
             for (Column c : new Column[] {x, y, t, p}) upTo = Math.min(upTo, c.readableUpTo(next, upTo));
+            if (upTo == next + k) upTo = next;   // no chunk fails on its own: nothing of the run can be trusted
             String problem = "events from index " + upTo + " of " + n + " cannot be read: " + e.getMessage();
             RecordingFormatException err = cut != null ? truncated("events from index " + upTo + " of " + n + " are lost (" + e.getMessage() + ")", e)
                     : new RecordingFormatException(path, -1, problem, e);
