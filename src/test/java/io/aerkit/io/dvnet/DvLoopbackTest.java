@@ -212,7 +212,9 @@ class DvLoopbackTest {
             long k = 0;
             for (Batch b : s.batches()) {
                 for (int i = 0; i < b.events().size(); i += 1000) {
-                    while (k - mostSent(sv) > 100) Thread.sleep(1);
+                    // (paced to the reading client itself: early on the stuck one's socket buffers take
+                    // hundreds of packets, and pacing to the most-sent client let the reader's queue overflow)
+                    while (k - sentToOthers(sv, stuck.getLocalPort()) > 100) Thread.sleep(1);
                     sv.send(null, b.events().slice(i, Math.min(b.events().size(), i + 1000)));
                     k++;
                 }
@@ -237,10 +239,12 @@ class DvLoopbackTest {
         }
     }
 
-    /** The most packets any client of {@code sv} was sent. */
-    private static long mostSent(DvStreamServer sv) {
+    /** Packets sent to the clients other than the one at local port {@code port} (the most of them). */
+    private static long sentToOthers(DvStreamServer sv, int port) {
         long m = 0;
-        for (java.util.Map<String, Object> c : sv.clientReport()) m = Math.max(m, (Long) c.get("packets_sent"));
+        for (java.util.Map<String, Object> c : sv.clientReport()) {
+            if (!String.valueOf(c.get("peer")).endsWith(":" + port)) m = Math.max(m, (Long) c.get("packets_sent"));
+        }
         return m;
     }
 
