@@ -2,11 +2,9 @@ package io.aerkit.track;
 
 import io.aerkit.camera.CameraCalibration;
 import io.aerkit.camera.GyroIntegrator;
-import io.aerkit.event.EventPacket;
 import io.aerkit.event.Frame;
 import io.aerkit.event.ImuPacket;
 import io.aerkit.event.SensorGeometry;
-import io.aerkit.pipeline.AbstractEventFilter;
 import io.aerkit.pipeline.Parameter.BoolParam;
 import io.aerkit.pipeline.Parameter.DoubleParam;
 import io.aerkit.pipeline.Parameter.IntParam;
@@ -26,7 +24,7 @@ import io.aerkit.pipeline.StateWriter;
  * {@code icp}, every {@code publishUs} of event time. Events outside the sensor are counted as
  * "outside_sensor"; lost features by reason in {@link #lostCounts()}.
  */
-public final class EmIcpFilter extends AbstractEventFilter implements EmIcpTracker.RotationSource {
+public final class EmIcpFilter extends FrameTrackerFilter implements EmIcpTracker.RotationSource {
     private final IntParam patchSize = params.intParam("patchSizePx", 29, 5, 101, "px",
             "Side of the square patch around each corner; its Canny edge points are the template").takesEffectAtReset();
     private final DetectionParameters detection = new DetectionParameters(params);
@@ -54,8 +52,6 @@ public final class EmIcpFilter extends AbstractEventFilter implements EmIcpTrack
 
     private EmIcpTracker tracker;
     private final EmIcpTracker.Settings settings = new EmIcpTracker.Settings();
-    private final TrackBuffer updates = new TrackBuffer();
-    private final io.aerkit.event.DropCounts lost = new io.aerkit.event.DropCounts();
     private final EmIcpTracker.Sink sink = new EmIcpTracker.Sink() {
         @Override
         public void update(EmIcpTracker.Feature f, long tUs) { updates.add(f, tUs); }
@@ -65,25 +61,10 @@ public final class EmIcpFilter extends AbstractEventFilter implements EmIcpTrack
     };
     private GyroIntegrator gyro;
     private long imuSamples;
-    private int nextId;
-    private long nextPublishUs = Long.MIN_VALUE;
-    private long framesSeen;
 
     public EmIcpFilter() {
         super("emicp", "Line-template EM-ICP feature tracker with IMU correction (Li 2019): features from DAVIS frames; passes events");
-        results.declare(TrackUpdates.KIND);
-        results.declare(TrackUpdates.POSE_KIND);
     }
-
-    /** The spinning star: corners on the first frame, fast motion. */
-    @Override
-    public String exampleScene() { return "rotating-star"; }
-
-    @Override
-    public boolean wantsFrames() { return true; }
-
-    @Override
-    public boolean needsFrames() { return true; }
 
     @Override
     public boolean wantsImu() { return true; }
@@ -107,16 +88,8 @@ public final class EmIcpFilter extends AbstractEventFilter implements EmIcpTrack
         imuSamples = 0;
         applyParameters();
         tracker.clear();
-        updates.clear();
-        lost.clear();
-        drops.clear();
-        nextId = 0;
-        nextPublishUs = Long.MIN_VALUE;
-        framesSeen = 0;
+        clearTrackState();
     }
-
-    /** Lost features by reason. */
-    public io.aerkit.event.DropCounts lostCounts() { return lost; }
 
     /** The tracker (features and their state), for tests and tools. */
     public EmIcpTracker tracker() { return tracker; }
@@ -124,7 +97,8 @@ public final class EmIcpFilter extends AbstractEventFilter implements EmIcpTrack
     /** IMU samples received since the last reset. */
     public long imuSamples() { return imuSamples; }
 
-    private void applyParameters() {
+    @Override
+    protected void applyParameters() {
         settings.sigmaPx = sigma.get();
         settings.gatePx = gate.get();
         settings.windowPx = windowPx.get();
@@ -143,39 +117,11 @@ public final class EmIcpFilter extends AbstractEventFilter implements EmIcpTrack
         return true;
     }
 
-    @Override
-    public EventPacket filterPacket(EventPacket in) {
-        if (tracker == null) throw new IllegalStateException("emicp was not initialised with a sensor geometry");
-        int n = in.size();
-        if (n == 0) return in;
-        applyParameters();
-        int w = geometry().width();
-        int h = geometry().height();
-        int outside = 0;
-        EmIcpTracker tr = tracker;
-        for (int i = 0; i < n; i++) {
-            long t = in.t(i);
-            if (t >= nextPublishUs) tick(t);
-            int x = in.x(i) & 0xFFFF;
-            int y = in.y(i) & 0xFFFF;
-            if (x >= w || y >= h) {
-                outside++;
-                continue;
-            }
-            if (!tr.features().isEmpty()) tr.event(t, x, y, this, sink);
-        }
-        if (outside > 0) drops.add("outside_sensor", outside);
-        return in;
-    }
-
-    private void tick(long t) {
-        long period = publishUs.get();
-        if (nextPublishUs != Long.MIN_VALUE) {
-            updates.publish(results, tracker.features(), tracker.patchSize());
-            tracker.dropStarved(t, sink);
-        }
-        nextPublishUs = Math.floorDiv(t, period) * period + period;
-    }
+    @Override protected long publishPeriodUs() { return publishUs.get(); }
+    @Override protected boolean tracking() { return !tracker.features().isEmpty(); }
+    @Override protected void event(long t, int x, int y) { tracker.event(t, x, y, this, sink); }
+    @Override protected void publishUpdates() { updates.publish(results, tracker.features(), tracker.patchSize()); }
+    @Override protected void dropStarved(long t) { tracker.dropStarved(t, sink); }
 
     @Override
     public void acceptImu(ImuPacket imu, int index) {
@@ -199,7 +145,7 @@ public final class EmIcpFilter extends AbstractEventFilter implements EmIcpTrack
     @Override
     public void finish() {
         if (tracker != null) tracker.flush(this, sink);
-        if (tracker != null && updates.size() > 0) updates.publish(results, tracker.features(), tracker.patchSize());
+        super.finish();
     }
 
     @Override

@@ -1,9 +1,7 @@
 package io.aerkit.track;
 
-import io.aerkit.event.EventPacket;
 import io.aerkit.event.Frame;
 import io.aerkit.event.SensorGeometry;
-import io.aerkit.pipeline.AbstractEventFilter;
 import io.aerkit.pipeline.Parameter.DoubleParam;
 import io.aerkit.pipeline.Parameter.IntParam;
 import io.aerkit.pipeline.Parameter.LongParam;
@@ -27,7 +25,7 @@ import java.util.List;
  * starts on the first frame at or after its time less {@link #SEED_TOLERANCE_US}, with that frame's
  * edges around the seed's position as its model and the seed's id.
  */
-public final class IcpFilter extends AbstractEventFilter {
+public final class IcpFilter extends FrameTrackerFilter {
     /** A seed may start on a frame up to this much before its time. */
     public static final long SEED_TOLERANCE_US = 1000;
 
@@ -53,7 +51,6 @@ public final class IcpFilter extends AbstractEventFilter {
 
     private IcpTracker tracker;
     private final IcpTracker.Settings settings = new IcpTracker.Settings();
-    private final TrackBuffer updates = new TrackBuffer();
     private final IcpTracker.Sink sink = new IcpTracker.Sink() {
         @Override
         public void update(IcpTracker.Feature f, long tUs) { updates.add(f, tUs); }
@@ -61,28 +58,12 @@ public final class IcpFilter extends AbstractEventFilter {
         @Override
         public void lost(IcpTracker.Feature f, long tUs, String reason) { lost.add("lost_" + reason, 1); }
     };
-    private final io.aerkit.event.DropCounts lost = new io.aerkit.event.DropCounts();
-    private int nextId;
-    private long nextPublishUs = Long.MIN_VALUE;
-    private long framesSeen;
     private List<Seed> seeds = List.of();
     private boolean[] seedUsed = new boolean[0];
 
     public IcpFilter() {
         super("icp", "Frame-seeded ICP feature tracker (Tedaldi 2016): features from DAVIS frames, moved by events; passes events");
-        results.declare(TrackUpdates.KIND);
-        results.declare(TrackUpdates.POSE_KIND);
     }
-
-    /** The spinning star: corners on the first frame, events beyond 1000 °/s. */
-    @Override
-    public String exampleScene() { return "rotating-star"; }
-
-    @Override
-    public boolean wantsFrames() { return true; }
-
-    @Override
-    public boolean needsFrames() { return true; }
 
     @Override
     protected void onInitialize(SensorGeometry g) {
@@ -96,12 +77,7 @@ public final class IcpFilter extends AbstractEventFilter {
         SensorGeometry g = geometry();
         if (tracker == null || tracker.patchSize() != patchSize.get()) tracker = new IcpTracker(g.width(), g.height(), patchSize.get(), settings);
         tracker.clear();
-        updates.clear();
-        lost.clear();
-        drops.clear();
-        nextId = 0;
-        nextPublishUs = Long.MIN_VALUE;
-        framesSeen = 0;
+        clearTrackState();
         seedUsed = new boolean[seeds.size()];
     }
 
@@ -112,12 +88,12 @@ public final class IcpFilter extends AbstractEventFilter {
     }
 
     /** Lost features by reason. */
-    public io.aerkit.event.DropCounts lostCounts() { return lost; }
 
     /** The tracker (features and their state), for tests and tools. */
     public IcpTracker tracker() { return tracker; }
 
-    private void applyParameters() {
+    @Override
+    protected void applyParameters() {
         settings.gatePx = gate.get();
         settings.tangentialWeight = tangentialWeight.get();
         settings.registerFraction = registerFraction.get();
@@ -128,40 +104,11 @@ public final class IcpFilter extends AbstractEventFilter {
 
     private FeatureDetector.Settings detection() { return detection.settings(tracker.patchSize()); }
 
-    @Override
-    public EventPacket filterPacket(EventPacket in) {
-        if (tracker == null) throw new IllegalStateException("icp was not initialised with a sensor geometry");
-        int n = in.size();
-        if (n == 0) return in;
-        applyParameters();
-        int w = geometry().width();
-        int h = geometry().height();
-        int outside = 0;
-        IcpTracker tr = tracker;
-        for (int i = 0; i < n; i++) {
-            long t = in.t(i);
-            if (t >= nextPublishUs) tick(t);
-            int x = in.x(i) & 0xFFFF;
-            int y = in.y(i) & 0xFFFF;
-            if (x >= w || y >= h) {
-                outside++;
-                continue;
-            }
-            if (!tr.features().isEmpty()) tr.event(t, x, y, sink);
-        }
-        if (outside > 0) drops.add("outside_sensor", outside);
-        return in;
-    }
-
-    /** Event time reached {@code t}: publish the periods before it, drop starved features. */
-    private void tick(long t) {
-        long period = publishUs.get();
-        if (nextPublishUs != Long.MIN_VALUE) {
-            updates.publish(results, tracker.features(), tracker.patchSize());
-            tracker.dropStarved(t, sink);
-        }
-        nextPublishUs = Math.floorDiv(t, period) * period + period;
-    }
+    @Override protected long publishPeriodUs() { return publishUs.get(); }
+    @Override protected boolean tracking() { return !tracker.features().isEmpty(); }
+    @Override protected void event(long t, int x, int y) { tracker.event(t, x, y, sink); }
+    @Override protected void publishUpdates() { updates.publish(results, tracker.features(), tracker.patchSize()); }
+    @Override protected void dropStarved(long t) { tracker.dropStarved(t, sink); }
 
     @Override
     public void acceptFrame(Frame frame) {
@@ -197,11 +144,6 @@ public final class IcpFilter extends AbstractEventFilter {
             }
             tracker.add(sd.id(), model(c), t, sink);
         }
-    }
-
-    @Override
-    public void finish() {
-        if (tracker != null && updates.size() > 0) updates.publish(results, tracker.features(), tracker.patchSize());
     }
 
     @Override
