@@ -91,7 +91,8 @@ final class ConvertCommand implements Callable<Integer> {
                     + (r.adjusted().asMap().isEmpty() ? "" : "; the reader adjusted " + r.adjusted());
         }
         // what the output format cannot hold (e.g. triggers in an ECD folder) is reported, not lost quietly
-        String skipped = writer.skipped().asMap().isEmpty() ? "" : "; " + target.name() + " cannot hold " + writer.skipped();
+        String skipped = (writer.skipped().asMap().isEmpty() ? "" : "; " + target.name() + " cannot hold " + writer.skipped())
+                + (writer.adjusted().asMap().isEmpty() ? "" : "; " + target.name() + " changed to fit " + writer.adjusted());
         PrintWriter o = spec.commandLine().getOut();
         o.printf(Locale.ROOT, "%s (%s) -> %s (%s%s): %,d events, %,d frames, %,d IMU samples, %,d triggers%s%s%n",
                 in, source, out, target.name(), target.name().equals("AEDAT4.0") ? ", " + c : "",

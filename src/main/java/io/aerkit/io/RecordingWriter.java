@@ -15,6 +15,13 @@ public interface RecordingWriter extends AutoCloseable {
      */
     default DropCounts skipped() { return new DropCounts(); }
 
+    /**
+     * What was written, but changed to fit the format, by kind (e.g. "imu_clamped": IMU samples
+     * with a value beyond AEDAT 2.0's int16 range, written at the range's end); empty for formats
+     * that hold every value as given.
+     */
+    default DropCounts adjusted() { return new DropCounts(); }
+
     @Override
     void close() throws IOException;
 }

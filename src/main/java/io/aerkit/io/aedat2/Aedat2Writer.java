@@ -50,6 +50,7 @@ public final class Aedat2Writer implements RecordingWriter {
     private final boolean flipX, flipY, swap;
     private final int onValue;
     private final DropCounts skipped = new DropCounts();
+    private final DropCounts adjusted = new DropCounts();
     private boolean headerDone;
     private long t0;
     /** t − t0 of the last record written. */
@@ -77,6 +78,10 @@ public final class Aedat2Writer implements RecordingWriter {
 
     /** Data the chosen layout cannot hold (frames or IMU in DVS128, colour or ROI frames), by kind. */
     public DropCounts skipped() { return skipped; }
+
+    /** IMU samples with a value beyond the int16 range (±4 g, ±500 °/s), written clamped: "imu_clamped". */
+    @Override
+    public DropCounts adjusted() { return adjusted; }
 
     private void header(long firstT) throws IOException {
         t0 = firstT;
@@ -186,17 +191,26 @@ public final class Aedat2Writer implements RecordingWriter {
         record(addr, t);
     }
 
-    private static int q(float v, float scale) {
+    /** The raw int16 value of {@code v}; out of range it is clamped, and {@link #clampedValue} is set. */
+    private int q(float v, float scale) {
         long r = Math.round((double) v * scale);
-        return (int) Math.max(Short.MIN_VALUE, Math.min(Short.MAX_VALUE, r));
+        if (r < Short.MIN_VALUE || r > Short.MAX_VALUE) {
+            clampedValue = true;
+            return r < 0 ? Short.MIN_VALUE : Short.MAX_VALUE;
+        }
+        return (int) r;
     }
+
+    private boolean clampedValue;
 
     private void imu(ImuPacket im, int i) throws IOException {
         long t = im.t(i);
+        clampedValue = false;
         int[] raw = {
             q(im.ax(i), -ImuAssembler.ACCEL_LSB_PER_G), q(im.ay(i), ImuAssembler.ACCEL_LSB_PER_G), q(im.az(i), ImuAssembler.ACCEL_LSB_PER_G),
             q(im.temperature(i) - ImuAssembler.TEMP_OFFSET_C, ImuAssembler.TEMP_LSB_PER_C),
             q(im.gx(i), -ImuAssembler.GYRO_LSB_PER_DPS), q(im.gy(i), ImuAssembler.GYRO_LSB_PER_DPS), q(im.gz(i), -ImuAssembler.GYRO_LSB_PER_DPS)};
+        if (clampedValue) adjusted.increment("imu_clamped");
         for (int c = 0; c < 7; c++) record(0x80000C00 | (c << 28) | ((raw[c] & 0xFFFF) << 12), t);
         if (!Float.isNaN(im.mx(i))) skipped.increment("imu_magnetometer");
     }

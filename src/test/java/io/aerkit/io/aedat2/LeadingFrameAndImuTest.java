@@ -86,6 +86,7 @@ class LeadingFrameAndImuTest {
                 w.write(b);
             }
             assertEquals(0, w.skipped().total(), w.skipped().toString());
+            assertEquals(beyondInt16(orig.imu()), w.adjusted().get("imu_clamped"), "IMU samples written clamped: " + w.adjusted());
         }
         Batch back2;
         try (Aedat2Reader r = new Aedat2Reader(a2, ReadOptions.byCount(5_000))) {
@@ -110,6 +111,20 @@ class LeadingFrameAndImuTest {
             assertFramesKept(orig, b);
             assertTrue(back2.imu().contentEquals(b.imu()), "IMU after AEDAT 2.0 and back");
         }
+    }
+
+    /** Samples with some value whose raw int16 reading (the jAER scale factors) lies outside −32768..32767. */
+    static long beyondInt16(io.aerkit.event.ImuPacket im) {
+        long n = 0;
+        for (int i = 0; i < im.size(); i++) {
+            // the signs as jAER's axes: x and z of both sensors are negated
+            double[] v = {im.ax(i) * -8192.0, im.ay(i) * 8192.0, im.az(i) * 8192.0, (double) (im.temperature(i) - 35f) * 340.0,
+                    im.gx(i) * -65.5, im.gy(i) * 65.5, im.gz(i) * -65.5};
+            boolean out = false;
+            for (double x : v) out |= Math.round(x) > Short.MAX_VALUE || Math.round(x) < Short.MIN_VALUE;
+            if (out) n++;
+        }
+        return n;
     }
 
     @Test
