@@ -188,10 +188,17 @@ public final class Player implements AutoCloseable {
     }
 
     private io.aerkit.camera.CameraCalibration effectiveCalibration(io.aerkit.camera.CameraCalibration fromChain) {
-        if (calibrationOverride != null) return calibrationOverride;
-        if (fromChain != null) return fromChain;
-        return reader.calibration().orElse(null);
+        io.aerkit.camera.CameraCalibration c = calibrationOverride != null ? calibrationOverride
+                : fromChain != null ? fromChain : reader.calibration().orElse(null);
+        chainRunsWith = c;
+        return c;
     }
+
+    /** The calibration the chain was last initialised with (null: none), for Export Chain. */
+    private volatile io.aerkit.camera.CameraCalibration chainRunsWith;
+
+    /** The camera calibration the chain runs with now: {@code --calib}, the chain file's, or the recording's; null when none. */
+    public io.aerkit.camera.CameraCalibration calibration() { return chainRunsWith; }
 
     /**
      * Serves the chain's passed events (and frames, IMU, triggers by spec) as DV network streams

@@ -262,10 +262,27 @@ final class ViewerFrame extends JFrame {
         fc.setSelectedFile(new File("chain.txt"));
         if (fc.showSaveDialog(this) != JFileChooser.APPROVE_OPTION) return;
         try {
-            ChainFile.write(player.chain(), fc.getSelectedFile().toPath());
+            String warning = exportChain(player.chain(), player.calibration(), fc.getSelectedFile().toPath());
+            if (warning != null) JOptionPane.showMessageDialog(this, warning, "Chain exported without its calibration", JOptionPane.WARNING_MESSAGE);
         } catch (IOException e) {
             JOptionPane.showMessageDialog(this, e.getMessage(), "Cannot export chain", JOptionPane.ERROR_MESSAGE);
         }
+    }
+
+    /**
+     * Writes {@code chain} to {@code file} with a {@code calib} line holding {@code cal} (null: none)
+     * inline, so that the file replays the chain as it runs here; returns a warning when the
+     * calibration exists but only a file can hold it (an equidistant lens, a camera-IMU
+     * calibration), else null.
+     */
+    static String exportChain(io.aerkit.pipeline.FilterChain chain, io.aerkit.camera.CameraCalibration cal, java.nio.file.Path file) throws IOException {
+        java.util.Optional<String> inline = cal == null ? java.util.Optional.empty() : io.aerkit.io.calib.CalibrationSpec.inlineOf(cal);
+        String text = ChainFile.format(chain, inline.isPresent() ? java.util.Map.of("calib", inline.get()) : java.util.Map.of());
+        java.nio.file.Files.writeString(file, text, java.nio.charset.StandardCharsets.UTF_8);
+        if (cal == null || inline.isPresent()) return null;
+        return "The chain runs with the calibration from " + cal.source() + ", which the chain file's inline calib line cannot hold ("
+                + cal.distortion() + (cal.imuToCamera().isPresent() ? ", with an IMU part" : "") + "); add 'calib = FILE' to "
+                + file + " by hand, or give --calib FILE.";
     }
 
     private void chooseScreenshot() {

@@ -38,6 +38,22 @@ public final class CalibrationSpec {
         return parse(relativeFile ? base.resolve(spec.strip()).toString() : spec);
     }
 
+    /**
+     * {@code c} in the inline form, when that form holds all of it: no distortion or radtan, and
+     * no IMU part (rotation, time shift). The image size is left out: inline values take the
+     * sensor's, and a calibration in use matches its sensor. Empty for an equidistant lens or a
+     * Kalibr camera-IMU calibration, which only a file holds.
+     */
+    public static java.util.Optional<String> inlineOf(CameraCalibration c) {
+        if (c.distortion() == Distortion.EQUIDISTANT || c.imuToCamera().isPresent() || c.timeshiftCamImuUs() != 0) {
+            return java.util.Optional.empty();
+        }
+        StringBuilder sb = new StringBuilder();
+        sb.append(c.fx()).append(',').append(c.fy()).append(',').append(c.cx()).append(',').append(c.cy());
+        if (c.distortion() == Distortion.RADTAN) for (double k : c.coefficients()) sb.append(',').append(k);
+        return java.util.Optional.of(sb.toString());
+    }
+
     /** {@code fx,fy,cx,cy[,k1,k2,p1,p2[,k3]]}. */
     public static CameraCalibration inline(String spec) {
         String[] parts = spec.strip().split("\\s*,\\s*");
