@@ -94,6 +94,7 @@ final class EvalTracksCommand implements Callable<Integer> {
         Scored sc = score(est, source);
         TracksEvaluator ev = sc.ev;
         Map<String, Object> r = sc.report;
+        if (seedReport != null) r.putAll(seedReport);
         KltReference ref = sc.klt;
         if (json || perTrack) r.put("per_track", sc.perTrack);
         PrintWriter o = cl.getOut();
@@ -110,6 +111,12 @@ final class EvalTracksCommand implements Callable<Integer> {
         o.printf(Locale.ROOT, "  CVPR 2023: feature age (thresholds 1..31 px) %.4f, expected feature age %.4f%n", ev.featureAge(),
                 ev.expectedFeatureAge());
         if (ref != null) o.println("  " + kltLine(ref));
+        if (seedReport != null) {
+            o.printf(Locale.ROOT, "  seeds: %d given, %d started, %d without edges at their frame, %d after the last frame%s%n",
+                    (Integer) seedReport.get("seeds"), (Integer) seedReport.get("seeds_started"), (Long) seedReport.get("seeds_without_edges"),
+                    ((List<?>) seedReport.get("seeds_not_reached")).size(),
+                    ((List<?>) seedReport.get("seeds_not_reached")).isEmpty() ? "" : " (ids " + seedReport.get("seeds_not_reached") + ")");
+        }
         if (perTrack) {
             for (Object t : (List<?>) sc.perTrack) o.println("  " + t);
         }
@@ -233,6 +240,9 @@ final class EvalTracksCommand implements Callable<Integer> {
         return out;
     }
 
+    /** With --seeds: how many were given, started, without edges, not reached by a frame (their ids). */
+    private Map<String, Object> seedReport;
+
     /** Runs icp on --events from the seeds; writes the result files into --out when given. */
     private Map<Integer, FeatureTrack> runSeeded() throws Exception {
         List<IcpFilter.Seed> seeds = new ArrayList<>();
@@ -266,6 +276,14 @@ final class EvalTracksCommand implements Callable<Integer> {
             }
             Replay.requireFrames(events.toString(), chain, frames);
         }
+        // what became of each seed is reported: none goes missing without a word
+        List<Integer> notReached = icp.seedsNotReached();
+        long withoutEdges = icp.lostCounts().get("seed_without_edges");
+        seedReport = new LinkedHashMap<>();
+        seedReport.put("seeds", seeds.size());
+        seedReport.put("seeds_started", (int) (seeds.size() - notReached.size() - withoutEdges));
+        seedReport.put("seeds_without_edges", withoutEdges);
+        seedReport.put("seeds_not_reached", notReached);
         Map<Integer, FeatureTrack> out = new LinkedHashMap<>();
         for (Map.Entry<Integer, List<double[]>> e : collector.rows().entrySet()) out.put(e.getKey(), TracksFiles.track(e.getKey(), e.getValue(), true));
         return out;

@@ -87,6 +87,17 @@ public final class IcpFilter extends FrameTrackerFilter {
         seedUsed = new boolean[seeds.size()];
     }
 
+    /**
+     * The ids of the seeds no frame has reached yet (each starts on the first frame at or after its
+     * time less {@link #SEED_TOLERANCE_US}); after the recording, those whose time lies after its
+     * last frame. Seeds reached whose patch held no edges are counted as lost, {@code seed_without_edges}.
+     */
+    public List<Integer> seedsNotReached() {
+        List<Integer> ids = new java.util.ArrayList<>();
+        for (int k = 0; k < seeds.size(); k++) if (!seedUsed[k]) ids.add(seeds.get(k).id());
+        return ids;
+    }
+
     /** Lost features by reason. */
 
     /** The tracker (features and their state), for tests and tools. */

@@ -68,6 +68,15 @@ class EvalTracksCliTest {
         assertEquals(0, seeded.code(), seeded.err());
         assertEquals(20, (int) number(seeded.out(), "tracks"), seeded.out());
         assertTrue(number(seeded.out(), "mean_error_px") <= 0.5, seeded.out());
+        assertEquals(20, (int) number(seeded.out(), "seeds"), seeded.out());
+        assertEquals(20, (int) number(seeded.out(), "seeds_started"), seeded.out());
+
+        // a seed after the last frame never starts: it is named, not lost without a word
+        Path more = dir.resolve("more_seeds.txt");
+        Files.writeString(more, Files.readString(out.resolve("tracks.txt")) + "999 100.000000 60.0 60.0\n");
+        CliTest.Out late = CliTest.cli("eval", "tracks", "--seeds", more.toString(), "--events", rec.toString(), "--truth", truth.toString());
+        assertEquals(0, late.code(), late.err());
+        assertTrue(late.out().contains("seeds: 21 given, 20 started, 0 without edges at their frame, 1 after the last frame (ids [999])"), late.out());
 
         // KLT on the frames (20 Hz: a star beyond 1000 °/s blurs them, which the output must say)
         CliTest.Out klt = CliTest.cli("eval", "tracks", "--tracks", out.resolve("tracks.txt").toString(), "--events", rec.toString(), "--klt");
