@@ -115,15 +115,15 @@ public final class DsecReader extends AbstractRecordingReader {
     private int max(Column c) {
         int m = 0;
         short[] buf = new short[1 << 16];
-        for (long i = 0; i < n; i += buf.length) {
+        boolean damaged = false;
+        for (long i = 0; i < n && !damaged; i += buf.length) {
             int k = (int) Math.min(buf.length, n - i);
             try {
                 c.readShorts(i, k, buf, 0);
             } catch (HdfException | IllegalStateException | IndexOutOfBoundsException e) {
+                damaged = true; // the readable part of this chunk still counts; nothing after it
                 k = (int) (c.readableUpTo(i, i + k) - i);
                 if (k > 0) c.readShorts(i, k, buf, 0);
-                for (int j = 0; j < k; j++) m = Math.max(m, buf[j]);
-                break;
             }
             for (int j = 0; j < k; j++) m = Math.max(m, buf[j]);
         }
