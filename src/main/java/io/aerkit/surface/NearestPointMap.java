@@ -18,9 +18,15 @@ public final class NearestPointMap {
     private final int w;
     private final int h;
     private final int scale;
-    private final double[] px;
-    private final double[] py;
+    private double[] px;
+    private double[] py;
     private final int[] nearest;
+    // scratch of the transform, kept for rebuild
+    private final int[] seed;
+    private final int[] colSeed;
+    private final int[] colDist;
+    private final int[] v;
+    private final double[] z;
 
     /**
      * The map over cells {@code [x0, x0+w) × [y0, y0+h)} of the first {@code n} points (xs, ys),
@@ -45,9 +51,24 @@ public final class NearestPointMap {
         h *= scale;
         this.w = w;
         this.h = h;
-        this.px = java.util.Arrays.copyOf(xs, n);
-        this.py = java.util.Arrays.copyOf(ys, n);
-        int[] seed = new int[w * h];
+        px = new double[n];
+        py = new double[n];
+        seed = new int[w * h];
+        nearest = new int[w * h];
+        colSeed = new int[w * h];
+        colDist = new int[w * h];
+        v = new int[w];
+        z = new double[w + 1];
+        rebuild(xs, ys, n);
+    }
+
+    /**
+     * The same map (rectangle and scale) over a new point set, in place: no allocation unless the
+     * set is larger than any before. The result equals a new map of those points
+     * ({@code NearestPointMapTest}). Needs at least one point inside; on that error the map is
+     * left as before.
+     */
+    public void rebuild(double[] xs, double[] ys, int n) {
         java.util.Arrays.fill(seed, NONE);
         int inside = 0;
         for (int i = 0; i < n; i++) {
@@ -58,11 +79,14 @@ public final class NearestPointMap {
             seed[cy * w + cx] = i;
         }
         if (inside == 0) throw new IllegalArgumentException("no point inside the map");
-        nearest = new int[w * h];
+        if (px.length < n) {
+            px = new double[n];
+            py = new double[n];
+        }
+        System.arraycopy(xs, 0, px, 0, n);
+        System.arraycopy(ys, 0, py, 0, n);
         // pass 1: along each column, the nearest seed row (distance in rows, 'big' when none)
         int big = w + h + 1;
-        int[] colSeed = new int[w * h];
-        int[] colDist = new int[w * h];
         for (int x = 0; x < w; x++) {
             int last = NONE;
             int lastY = -big;
@@ -84,8 +108,6 @@ public final class NearestPointMap {
             }
         }
         // pass 2: along each row, the lower envelope of the parabolas (x - q)^2 + colDist(q)^2
-        int[] v = new int[w];
-        double[] z = new double[w + 1];
         for (int y = 0; y < h; y++) {
             int row = y * w;
             int k = 0;

@@ -89,6 +89,9 @@ public final class EmIcpTracker {
         final double[] ry;
         RadiusNeighbourTable table;
         NearestPointMap nearest;
+        /** The template turned since {@link #nearest} was built; the half side it was built with. */
+        boolean nearestStale = true;
+        int nearestHalf;
         double tableSigma;
         double x;
         double y;
@@ -226,14 +229,18 @@ public final class EmIcpTracker {
             f.tableSigma = settings.sigmaPx;
         }
         f.table.build(f.rx, f.ry, f.rx.length);
-        f.nearest = null; // built when a window first needs it: most windows under a turning template never do
+        f.nearestStale = true; // rebuilt when a window first needs it: most windows under a turning template never do
     }
 
     private NearestPointMap nearest(Feature f) {
-        if (f.nearest == null) {
-            int m = (int) Math.ceil((patchSize + 2 * REACH_SIGMAS * settings.sigmaPx + 4) / 2);
+        int m = (int) Math.ceil((patchSize + 2 * REACH_SIGMAS * settings.sigmaPx + 4) / 2);
+        if (f.nearest == null || f.nearestHalf != m) {
             f.nearest = new NearestPointMap(-m, -m, 2 * m + 1, 2 * m + 1, TABLE_SCALE, f.rx, f.ry, f.rx.length);
+            f.nearestHalf = m;
+        } else if (f.nearestStale) {
+            f.nearest.rebuild(f.rx, f.ry, f.rx.length); // in place: the map's arrays are kept
         }
+        f.nearestStale = false;
         return f.nearest;
     }
 
