@@ -98,8 +98,6 @@ public final class IcpFilter extends FrameTrackerFilter {
         return ids;
     }
 
-    /** Lost features by reason. */
-
     /** The tracker (features and their state), for tests and tools. */
     public IcpTracker tracker() { return tracker; }
 
