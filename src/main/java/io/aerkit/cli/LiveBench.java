@@ -184,17 +184,16 @@ final class LiveBench implements Callable<Integer> {
         }
         // pre-encoded: ring slot j holds packet j (then j + ring, j + 2 ring, ...) as the framed packets the server sends
         final int ring = preEncoded ? (int) Math.min(packets, (long) pool * ((RING_PACKETS + pool - 1) / pool)) : 0;
-        final List<List<byte[]>> encoded = new ArrayList<>();
+        final List<List<java.nio.ByteBuffer>> encoded = new ArrayList<>();
         final int[][] pieceEvents = new int[ring][];
         if (preEncoded) {
             try (Aedat4Stream.Encoder enc = new Aedat4Stream.Encoder(Compression.NONE)) {
                 for (int j = 0; j < ring; j++) {
                     EventPacket q = ps.get(j % pool).copy();
-                    long[] tq = q.timestamps();
-                    long shift = (long) (j / pool) * cycle;
-                    for (int i = 0; i < q.size(); i++) tq[q.offset() + i] += shift;
-                    List<byte[]> pieces = new ArrayList<>();
-                    enc.events(q, pieces::add);
+                    shift(List.of(q), (long) (j / pool) * cycle);
+                    // in direct buffers, as a server process would write them: no copy into a temporary native buffer
+                    List<java.nio.ByteBuffer> pieces = new ArrayList<>();
+                    enc.events(q, a -> pieces.add(java.nio.ByteBuffer.allocateDirect(a.length).put(a).flip()));
                     encoded.add(pieces);
                     pieceEvents[j] = new int[pieces.size()];
                     for (int i = 0; i < pieces.size(); i++) pieceEvents[j][i] = Math.min(Aedat4Stream.EVENTS_PER_PACKET, q.size() - i * Aedat4Stream.EVENTS_PER_PACKET);
@@ -209,8 +208,10 @@ final class LiveBench implements Callable<Integer> {
         long first = 0;
         long last = 0;
         Map<String, Long> drops;
+        ThreadCpuMeter cpu = null;
         try (DvStreamReader r = new DvStreamReader(address, new ReadOptions(1 << 16, 0), lo)) {
             fc.initialize(r.geometry(), null);
+            cpu = new ThreadCpuMeter();
             if (own != null) {
                 DvStreamServer s = own;
                 while (s.clientCount() < 1) Thread.sleep(1);
@@ -225,12 +226,9 @@ final class LiveBench implements Callable<Integer> {
                             // a queue of q packets means every piece older than the last q + 1 was written out
                             int slot = k % ring;
                             while (s.longestQueue() >= delivered - lastPiece[slot] - 1) java.util.concurrent.locks.LockSupport.parkNanos(500_000);
-                            for (byte[] piece : encoded.get(slot)) Aedat4Stream.Encoder.shiftEventTimestamps(piece, ringShift);
+                            for (java.nio.ByteBuffer piece : encoded.get(slot)) Aedat4Stream.Encoder.shiftEventTimestamps(piece, ringShift);
                         } else if (!preEncoded && k > 0 && k % pool == 0) {
-                            for (EventPacket q : ps) {
-                                long[] tq = q.timestamps();
-                                for (int i = 0; i < q.size(); i++) tq[q.offset() + i] += cycle;
-                            }
+                            shift(ps, cycle);
                         }
                         if (!max) {
                             long due = start + Math.round(k * (double) perPacket / perSecond * 1e9);
@@ -245,7 +243,7 @@ final class LiveBench implements Callable<Integer> {
                         if (max) while (s.longestQueue() > 64) java.util.concurrent.locks.LockSupport.parkNanos(1_000_000);
                         if (preEncoded) {
                             int slot = k % ring;
-                            List<byte[]> pieces = encoded.get(slot);
+                            List<java.nio.ByteBuffer> pieces = encoded.get(slot);
                             for (int i = 0; i < pieces.size(); i++) s.sendEncoded(pieces.get(i), pieceEvents[slot][i]);
                             delivered += pieces.size();
                             lastPiece[slot] = delivered - 1;
@@ -258,16 +256,12 @@ final class LiveBench implements Callable<Integer> {
                 }, "aerkit-bench-sender");
                 sender.start();
             }
-            Batch b = new Batch();
-            long[] out = new long[1];
-            while (r.read(b)) {
-                if (first == 0) first = r.lastArrivalNanos();
-                events += b.events().size();
-                fc.process(b, p -> out[0] += p.size());
-                last = System.nanoTime();
-                latency.add(last - r.lastArrivalNanos());
-            }
-            passed = out[0];
+            long[] got = drive(r, fc, latency);
+            cpu.stop();
+            events = got[0];
+            passed = got[1];
+            first = got[2];
+            last = got[3];
             drops = new LinkedHashMap<>(r.dropped().asMap());
         } finally {
             if (sender != null) sender.join(60_000);
@@ -283,18 +277,10 @@ final class LiveBench implements Callable<Integer> {
         alone.initialize(G, null);
         long[] sink = new long[1];
         long shift0 = ps.get(0).firstTimestamp() - t0;
-        for (EventPacket q : ps) {
-            long[] tq = q.timestamps();
-            for (int i = 0; i < q.size(); i++) tq[q.offset() + i] -= shift0; // back to the first timestamps
-        }
+        shift(ps, -shift0); // back to the first timestamps
         long a0 = System.nanoTime();
         for (int k = 0; k < packets; k++) {
-            if (k > 0 && k % pool == 0) {
-                for (EventPacket q : ps) {
-                    long[] tq = q.timestamps();
-                    for (int i = 0; i < q.size(); i++) tq[q.offset() + i] += cycle;
-                }
-            }
+            if (k > 0 && k % pool == 0) shift(ps, cycle);
             sink[0] += alone.process(ps.get(k % pool)).size();
         }
         double aloneSecs = (System.nanoTime() - a0) / 1e9;
@@ -314,17 +300,59 @@ final class LiveBench implements Callable<Integer> {
         res.put("chain_alone_mev_per_s", (double) packets * perPacket / aloneSecs / 1e6);
         res.put("chain_alone_events_out", sink[0]);
         res.put("dropped", drops);
+        // CPU time of the live part (connected until the last output), less load-sensitive than wall time
+        Map<String, Object> c = new LinkedHashMap<>();
+        double mev = Math.max(events, 1) / 1e6;
+        double clientChain = cpu.seconds("main", "aerkit-live");
+        c.put("wall_s", Math.round(cpu.wallSeconds() * 1e4) / 1e4);
+        c.put("process_s", Math.round(cpu.processSeconds() * 1e4) / 1e4);
+        c.put("client_and_chain_s", Math.round(clientChain * 1e4) / 1e4);
+        c.put("process_ms_per_mev", Math.round(cpu.processSeconds() / mev * 1e6) / 1e3);
+        c.put("client_and_chain_ms_per_mev", Math.round(clientChain / mev * 1e6) / 1e3);
+        c.put("threads_s", cpu.byRole());
+        c.put("jit_compile_s", cpu.jitSeconds());
+        c.put("gc_s", cpu.gcSeconds());
+        res.put("cpu", c);
         if (json) {
             spec.commandLine().getOut().println(io.aerkit.io.Json.writeLine(res));
         } else {
             Map<String, Object> l = latency.summary();
-            spec.commandLine().getOut().printf(Locale.ROOT, "live %s → %s, %s: %,d events in %.3f s = %.2f M events/s (the chain alone on the same packets: %.2f); latency arrival→output median %s ms, p99 %s ms, max %s ms%s%n",
+            spec.commandLine().getOut().printf(Locale.ROOT, "live %s → %s, %s: %,d events in %.3f s = %.2f M events/s (the chain alone on the same packets: %.2f); latency arrival→output median %s ms, p99 %s ms, max %s ms; CPU per M events: %.2f ms client+chain, %.2f ms whole process%s%n",
                     server, chain, max ? "as fast as possible" : String.format(Locale.ROOT, "%,d events/s", perSecond), events, secs,
-                    events / Math.max(secs, 1e-9) / 1e6, (double) packets * perPacket / aloneSecs / 1e6, l.get("median_ms"), l.get("p99_ms"), l.get("max_ms"), drops.isEmpty() ? "" : "; dropped " + drops);
+                    events / Math.max(secs, 1e-9) / 1e6, (double) packets * perPacket / aloneSecs / 1e6, l.get("median_ms"), l.get("p99_ms"), l.get("max_ms"),
+                    clientChain / mev * 1e3, cpu.processSeconds() / mev * 1e3, drops.isEmpty() ? "" : "; dropped " + drops);
         }
         // every event sent arrived (block mode loses nothing), and the chain passed what it passes in memory
         boolean ok = events == (long) packets * perPacket && passed == sink[0];
         if (!ok) spec.commandLine().getErr().printf(Locale.ROOT, "bench live: %d events of %d arrived; the chain passed %d, alone %d%n", events, (long) packets * perPacket, passed, sink[0]);
         return ok ? 0 : 1;
+    }
+
+    /**
+     * The timed loop: reads the stream into the chain until it ends; {events, events out, first
+     * arrival, last output (System.nanoTime)}. A method of its own, so the JIT compiles this loop
+     * and not {@link #call} (over 3 KB of bytecode: compiling it with OSR took the 2 vCPUs for
+     * a good part of the timed run).
+     */
+    private static long[] drive(DvStreamReader r, FilterChain fc, LatencyStats latency) throws IOException {
+        Batch b = new Batch();
+        long[] out = new long[4];
+        java.util.function.Consumer<EventPacket> sink = p -> out[1] += p.size();
+        while (r.read(b)) {
+            if (out[2] == 0) out[2] = r.lastArrivalNanos();
+            out[0] += b.events().size();
+            fc.process(b, sink);
+            out[3] = System.nanoTime();
+            latency.add(out[3] - r.lastArrivalNanos());
+        }
+        return out;
+    }
+
+    /** Adds {@code d} to every timestamp of {@code ps}. */
+    private static void shift(List<EventPacket> ps, long d) {
+        for (EventPacket q : ps) {
+            long[] tq = q.timestamps();
+            for (int i = q.offset(), end = i + q.size(); i < end; i++) tq[i] += d;
+        }
     }
 }

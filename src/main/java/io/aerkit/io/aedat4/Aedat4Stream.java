@@ -151,6 +151,15 @@ public final class Aedat4Stream {
          * (POSE, BBOX, ...) is skipped and counted as {@code stream_<TYPE>_packets}; false then.
          */
         public boolean decode(int streamId, int size, Batch into) throws FormatProblem {
+            return decode(streamId, null, size, into);
+        }
+
+        /**
+         * As {@link #decode(int, int, Batch)} for a body already in {@code body[0, size)}
+         * (little-endian, heap or direct: a socket's read buffer, decoded where it is when the
+         * stream is uncompressed). The limit of {@code body} is set to {@code size}.
+         */
+        public boolean decode(int streamId, ByteBuffer body, int size, Batch into) throws FormatProblem {
             StreamInfo s = header.h.streams().get(streamId);
             if (s == null) throw new FormatProblem(0, "a packet of stream " + streamId + ", which the header does not declare", null);
             int kind = -1;
@@ -160,7 +169,8 @@ public final class Aedat4Stream {
                 return false;
             }
             try {
-                decoder.packet(kind, codec, raw, size, unpacked, into);
+                if (body == null) decoder.packet(kind, codec, raw, size, unpacked, into);
+                else decoder.packet(kind, codec, body, size, raw, unpacked, into);
             } catch (Codec.DecodeException e) {
                 throw new FormatProblem(e.at, "undecodable " + header.compression() + " packet of " + size + " bytes: " + e.getMessage(), null);
             } catch (FbException e) {
@@ -207,9 +217,18 @@ public final class Aedat4Stream {
          * that resends one encoded packet with later timestamps instead of encoding it again.
          */
         public static int shiftEventTimestamps(byte[] packet, long deltaUs) {
-            ByteBuffer b = ByteBuffer.wrap(packet).order(ByteOrder.LITTLE_ENDIAN);
+            return shiftEventTimestamps(ByteBuffer.wrap(packet), deltaUs);
+        }
+
+        /**
+         * As {@link #shiftEventTimestamps(byte[], long)} for the packet at {@code [position, limit)}
+         * of {@code packet} (heap or direct); its position, limit and byte order are not changed.
+         */
+        public static int shiftEventTimestamps(ByteBuffer packet, long deltaUs) {
+            ByteBuffer b = packet.slice().order(ByteOrder.LITTLE_ENDIAN);
+            int len = b.limit();
             int fb = 12; // after the stream id, the size and the FlatBuffer's own size prefix
-            if (packet.length < fb + 8 || packet[fb + 4] != 'E' || packet[fb + 5] != 'V' || packet[fb + 6] != 'T' || packet[fb + 7] != 'S') {
+            if (len < fb + 8 || b.get(fb + 4) != 'E' || b.get(fb + 5) != 'V' || b.get(fb + 6) != 'T' || b.get(fb + 7) != 'S') {
                 throw new IllegalArgumentException("not an uncompressed EVTS packet");
             }
             int root = fb + b.getInt(fb);
@@ -220,7 +239,7 @@ public final class Aedat4Stream {
             int ref = root + field;
             int vec = ref + b.getInt(ref);
             int n = b.getInt(vec);
-            if (n < 0 || vec + 4 + (long) n * Aedat4Schema.EVENT_BYTES > packet.length) throw new IllegalArgumentException("EVTS vector outside the packet");
+            if (n < 0 || vec + 4 + (long) n * Aedat4Schema.EVENT_BYTES > len) throw new IllegalArgumentException("EVTS vector outside the packet");
             for (int i = 0, o = vec + 4; i < n; i++, o += Aedat4Schema.EVENT_BYTES) b.putLong(o, b.getLong(o) + deltaUs);
             return n;
         }

@@ -30,6 +30,8 @@ import static io.aerkit.io.aedat4.Aedat4Schema.*;
 final class PacketDecoder {
     private static final VarHandle LONG_LE = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
     private static final VarHandle INT_LE = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.LITTLE_ENDIAN);
+    private static final VarHandle BB_LONG_LE = MethodHandles.byteBufferViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
+    private static final VarHandle BB_INT_LE = MethodHandles.byteBufferViewVarHandle(int[].class, ByteOrder.LITTLE_ENDIAN);
     private final FbTable table = new FbTable();
     private final FbTable frameTable = new FbTable();
     private final int width;
@@ -86,15 +88,32 @@ final class PacketDecoder {
      * IndexOutOfBounds/IllegalArgument exceptions for an offset outside the packet.
      */
     void packet(int kind, Codec codec, GrowableBytes raw, int size, GrowableBytes unpacked, Batch into) throws Codec.DecodeException, FbException {
-        ByteBuffer bb;
-        int len;
         if (codec.compression == Compression.NONE) {
-            bb = raw.buffer();
-            len = size;
+            elements(kind, raw.buffer(), size, into);
         } else {
-            len = codec.decompress(raw.array(), 0, size, unpacked);
-            bb = unpacked.buffer();
+            int len = codec.decompress(raw.array(), 0, size, unpacked);
+            elements(kind, unpacked.buffer(), len, into);
         }
+    }
+
+    /**
+     * As {@link #packet(int, Codec, GrowableBytes, int, GrowableBytes, Batch)} for a body that is
+     * already in a buffer, {@code body[0, size)} (little-endian; heap or direct, as a socket reads
+     * it): an uncompressed body is decoded where it is, a compressed one is copied into
+     * {@code raw} first for the codec. The limit of {@code body} is set to {@code size}.
+     */
+    void packet(int kind, Codec codec, ByteBuffer body, int size, GrowableBytes raw, GrowableBytes unpacked, Batch into) throws Codec.DecodeException, FbException {
+        if (codec.compression == Compression.NONE) {
+            elements(kind, body, size, into);
+        } else {
+            raw.ensure(size);
+            body.get(0, raw.array(), 0, size);
+            packet(kind, codec, raw, size, unpacked, into);
+        }
+    }
+
+    /** Decodes the decompressed packet {@code bb[0, len)} of {@code kind}. */
+    private void elements(int kind, ByteBuffer bb, int len, Batch into) throws FbException {
         // reads past the packet fail: the view ends where the packet does
         bb.limit(len);
         switch (kind) {
@@ -125,8 +144,9 @@ final class PacketDecoder {
         short[] ys = out.ys();
         byte[] ps = out.polarities();
         long last = Math.max(lastEventT, skipBeforeUs);
-        if (!bb.hasArray()) throw new IllegalStateException("packets are decoded from heap buffers");
-        if (!decodeValid(bb.array(), bb.arrayOffset() + p, n, ts, xs, ys, ps, k, last)) {
+        boolean valid = bb.hasArray() ? decodeValid(bb.array(), bb.arrayOffset() + p, n, ts, xs, ys, ps, k, last)
+                : decodeValid(bb, p, n, ts, xs, ys, ps, k, last);
+        if (!valid) {
             k = decodeFiltered(bb, p, n, ts, xs, ys, ps, k, last);
         } else {
             // sorted and none before the skip time: the first is the packet's smallest
@@ -187,6 +207,39 @@ final class PacketDecoder {
             int pol = b[q + 12];
             ps[k + i] = (byte) ((pol | -pol) >>> 31);
             bad |= x | (wm - x) | y | (hm - y); // negative when any coordinate is outside the sensor
+        }
+        return bad >= 0 && sorted;
+    }
+
+    /**
+     * {@link #decodeValid(byte[], int, int, long[], short[], short[], byte[], int, long)} over a
+     * direct buffer (a packet decoded where the socket read it, with no copy into a heap array):
+     * the same loops and the same aggregate check, the loads through a ByteBuffer view (the JIT
+     * makes them plain loads). DirectDecodeTest ties the two on valid and invalid packets.
+     */
+    private boolean decodeValid(ByteBuffer b, int p, int n, long[] ts, short[] xs, short[] ys, byte[] ps, int k, long last) {
+        if (p < 0 || p + (long) n * EVENT_BYTES > b.limit()) throw new IndexOutOfBoundsException("event vector outside the packet");
+        boolean sorted = true;
+        long prev = last;
+        for (int i = 0; i < n; i++) {
+            long t = (long) BB_LONG_LE.get(b, p + i * EVENT_BYTES);
+            ts[k + i] = t;
+            sorted &= t >= prev;
+            prev = t;
+        }
+        int wm = width - 1;
+        int hm = height - 1;
+        int bad = 0;
+        for (int i = 0; i < n; i++) {
+            int q = p + i * EVENT_BYTES;
+            int xy = (int) BB_INT_LE.get(b, q + 8);
+            int x = (short) xy;
+            int y = xy >> 16;
+            xs[k + i] = (short) x;
+            ys[k + i] = (short) y;
+            int pol = b.get(q + 12);
+            ps[k + i] = (byte) ((pol | -pol) >>> 31);
+            bad |= x | (wm - x) | y | (hm - y);
         }
         return bad >= 0 && sorted;
     }

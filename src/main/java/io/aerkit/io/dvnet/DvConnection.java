@@ -33,6 +33,8 @@ final class DvConnection implements Runnable {
 
     private static final long FIRST_BACKOFF_MS = 50;
     private static final long MAX_BACKOFF_MS = 1000;
+    /** The read buffer's first size: 8 packets of 32,768 events (DV's own packets are far smaller). */
+    static final int READ_BUFFER_BYTES = 4 << 20;
 
     final DvAddress address;
     final String name;
@@ -43,13 +45,23 @@ final class DvConnection implements Runnable {
     final BlockingQueue<Batch> free;
     private final DropCounts drops = new DropCounts();
     private final List<String> log = new ArrayList<>();
-    private final ByteBuffer head = ByteBuffer.allocate(8).order(ByteOrder.LITTLE_ENDIAN);
+    /**
+     * The connection's bytes as they were read, in read mode: [position, limit) received and not
+     * parsed yet. Direct, so the socket reads into it with no copy through a temporary native
+     * buffer, and an uncompressed packet is decoded where it lies; one read takes whatever the
+     * socket holds (several packets when the chain was busy). It grows (doubling, up to one whole
+     * packet of {@link Aedat4Stream#MAX_PACKET_BYTES}) only when it is full of received bytes, so
+     * a size claimed but not sent costs nothing.
+     */
+    private ByteBuffer in = emptyBuffer(READ_BUFFER_BYTES);
+    /** System.nanoTime() of the last read that brought bytes: the arrival of a packet it completed. */
+    private long lastReadNanos;
     private Aedat4Stream.Header header;
     private Aedat4Stream.Decoder decoder;
     private SocketChannel channel;
     private volatile Selector selector;
-    /** Bytes received on the current connection (the offset errors name). */
-    private long offset;
+    /** Bytes received on the current connection (the offset errors name, with the buffered ones: the parse position). */
+    private long received;
     private long packets;
     private long bytes;
     private int reconnects;
@@ -173,12 +185,13 @@ final class DvConnection implements Runnable {
      */
     private IOException readPackets() throws InterruptedException {
         try {
-            while (!stopping) {
-                head.clear();
-                long at = offset;
-                if (!readFully(head, true)) return new EOFException(name + ": the server closed the connection");
-                int streamId = head.getInt(0);
-                int size = head.getInt(4);
+            // after stop, the packets already read whole are still decoded (nothing read is lost)
+            while (!stopping || (!closed && wholePacketBuffered())) {
+                long at = received - in.remaining();
+                if (!need(8, true)) return new EOFException(name + ": the server closed the connection");
+                int p = in.position();
+                int streamId = in.getInt(p);
+                int size = in.getInt(p + 4);
                 if (!decoder.declares(streamId)) {
                     throw RecordingFormatException.ofStream(name, at, Kind.DAMAGED, "packet header names stream " + streamId
                             + ", which the stream's header does not declare (not a DV stream, or out of step)", null);
@@ -188,29 +201,20 @@ final class DvConnection implements Runnable {
                             + " bytes, over the limit of " + Aedat4Stream.MAX_PACKET_BYTES, null);
                 }
                 try {
-                    // the buffer grows as the bytes arrive: a size claimed but not sent costs nothing
-                    int filled = 0;
-                    int cap = Math.min(size, 1 << 16);
-                    while (true) {
-                        ByteBuffer body = decoder.body(cap);
-                        body.position(filled);
-                        readFully(body, false);
-                        filled = cap;
-                        if (filled == size) break;
-                        cap = (int) Math.min(size, cap * 2L);
-                    }
+                    need(8 + size, false);
                 } catch (EOFException e) {
-                    throw RecordingFormatException.ofStream(name, at, Kind.TRUNCATED, "the connection ended " + (offset - at - 8)
+                    throw RecordingFormatException.ofStream(name, at, Kind.TRUNCATED, "the connection ended " + (received - at - 8)
                             + " bytes into a packet of " + size + " bytes (packet lost)", null);
                 }
-                long arrival = System.nanoTime();
+                p = in.position(); // need() may have moved the bytes
+                long arrival = lastReadNanos;
                 Batch b = free.poll();
                 if (b == null) b = new Batch();
                 b.clear();
                 boolean kept;
                 synchronized (this) {
                     try {
-                        kept = decoder.decode(streamId, size, b);
+                        kept = decoder.decode(streamId, in.slice(p + 8, size).order(ByteOrder.LITTLE_ENDIAN), size, b);
                     } catch (Aedat4Stream.FormatProblem e) {
                         throw RecordingFormatException.ofStream(name, at, Kind.DAMAGED, "packet of stream " + streamId + ", " + size + " bytes: "
                                 + e.getMessage(), e.getCause());
@@ -218,6 +222,7 @@ final class DvConnection implements Runnable {
                     packets++;
                     bytes += 8 + size;
                 }
+                in.position(p + 8 + size);
                 if (!kept || b.isEmpty()) continue;
                 offer(new Chunk(b, arrival, null, false));
             }
@@ -225,7 +230,7 @@ final class DvConnection implements Runnable {
         } catch (RecordingFormatException e) {
             return e;
         } catch (IOException e) {
-            return stopping ? new EOFException(name + ": stopped") : new IOException(name + ": connection lost at byte " + offset + ": " + message(e), e);
+            return stopping ? new EOFException(name + ": stopped") : new IOException(name + ": connection lost at byte " + received + ": " + message(e), e);
         } catch (java.nio.channels.ClosedSelectorException e) {
             if (stopping) return new EOFException(name + ": stopped");
             throw e;
@@ -261,6 +266,12 @@ final class DvConnection implements Runnable {
             }
         }
         signal.run();
+    }
+
+    private boolean wholePacketBuffered() {
+        if (in.remaining() < 8) return false;
+        int size = in.getInt(in.position() + 4);
+        return size >= 0 && in.remaining() - 8 >= size;
     }
 
     /** Wakes a connection blocked on a full queue (the reader took something). */
@@ -302,30 +313,32 @@ final class DvConnection implements Runnable {
 
     private void connect() throws IOException {
         closeChannel();
-        offset = 0;
+        received = 0;
+        in.clear().flip();
         channel = address.openClient();
         // blocking connect (local or LAN servers answer at once or refuse)
         channel.connect(address.socketAddress());
         channel.configureBlocking(false);
         selector = Selector.open();
         channel.register(selector, SelectionKey.OP_READ);
-        ByteBuffer len = ByteBuffer.allocate(4).order(ByteOrder.LITTLE_ENDIAN);
-        if (!readFully(len, true)) throw new EOFException(name + ": the server closed the connection before sending its header");
-        int n = len.getInt(0);
+        if (!need(4, true)) throw new EOFException(name + ": the server closed the connection before sending its header");
+        int n = in.getInt(in.position());
         if (n < 8 || n > Aedat4Stream.MAX_HEADER_BYTES) {
             throw RecordingFormatException.ofStream(name, 0, Kind.DAMAGED, "not a DV network stream: the header length is "
                     + Integer.toUnsignedString(n) + " (a DV stream starts with the IOHeader's length, 8.." + Aedat4Stream.MAX_HEADER_BYTES
-                    + "; first bytes " + hex(len) + ")", null);
+                    + "; first bytes " + hex(in, 4) + ")", null);
         }
-        ByteBuffer h = ByteBuffer.allocate(n);
         try {
-            readFully(h, false);
+            need(4 + n, false);
         } catch (EOFException e) {
             throw RecordingFormatException.ofStream(name, 4, Kind.DAMAGED, "the connection ended inside the " + n + "-byte IOHeader", null);
         }
+        byte[] h = new byte[n];
+        in.get(in.position() + 4, h);
+        in.position(in.position() + 4 + n);
         Aedat4Stream.Header parsed;
         try {
-            parsed = Aedat4Stream.Header.parse(h.array(), n);
+            parsed = Aedat4Stream.Header.parse(h, n);
         } catch (Aedat4Stream.FormatProblem e) {
             throw RecordingFormatException.ofStream(name, 4 + e.at, Kind.DAMAGED, "not a DV network stream: " + e.getMessage(), e.getCause());
         }
@@ -337,35 +350,67 @@ final class DvConnection implements Runnable {
     }
 
     /**
-     * Fills {@code b}; false when the peer closed before its first byte and {@code eofOk}; an
-     * EOFException when it closed later; a stall after {@link LiveOptions#stallSeconds} with no byte.
+     * Makes {@code n} bytes available in {@link #in} from its position, reading as much as the
+     * socket holds each time. False when the peer closed before any byte was buffered and
+     * {@code boundary} (a clean end between packets); an EOFException when it closed with fewer
+     * bytes; a stall after {@link LiveOptions#stallSeconds} with no byte.
      */
-    private boolean readFully(ByteBuffer b, boolean eofOk) throws IOException {
-        boolean first = true;
+    private boolean need(int n, boolean boundary) throws IOException {
+        if (in.remaining() >= n) return true;
         long stallNanos = (long) (options.stallSeconds() * 1e9);
         long lastByte = System.nanoTime();
-        while (b.hasRemaining()) {
-            int n = channel.read(b);
-            if (n < 0) {
-                if (first && eofOk) return false;
+        while (in.remaining() < n) {
+            makeRoom(n);
+            int pos = in.position();
+            in.position(in.limit()).limit(in.capacity());
+            int r;
+            try {
+                r = channel.read(in);
+            } finally {
+                in.limit(in.position()).position(pos);
+            }
+            if (r < 0) {
+                if (boundary && !in.hasRemaining()) return false;
                 throw new EOFException(name + ": the connection ended");
             }
-            if (n > 0) {
-                first = false;
-                offset += n;
-                lastByte = System.nanoTime();
+            if (r > 0) {
+                received += r;
+                lastByte = lastReadNanos = System.nanoTime();
                 continue;
             }
             long left = stallNanos - (System.nanoTime() - lastByte);
             if (left <= 0) {
-                throw RecordingFormatException.ofStream(name, offset, Kind.TRUNCATED, String.format(Locale.ROOT,
-                        "the server stalled: no data for %.1f s%s", options.stallSeconds(), first ? "" : " inside a packet"), null);
+                throw RecordingFormatException.ofStream(name, received, Kind.TRUNCATED, String.format(Locale.ROOT,
+                        "the server stalled: no data for %.1f s%s", options.stallSeconds(), boundary && !in.hasRemaining() ? "" : " inside a packet"), null);
             }
             selector.select(Math.max(1, left / 1_000_000));
             selector.selectedKeys().clear();
             if (stopping) throw new EOFException(name + ": stopped");
         }
         return true;
+    }
+
+    /**
+     * Room after the buffered bytes to read towards {@code n} of them: the buffered bytes move to
+     * the front when the space after them is short of {@code n}; the buffer doubles (at most to
+     * {@code n}) only when the bytes already received fill it.
+     */
+    private void makeRoom(int n) {
+        if (in.position() + (long) n <= in.capacity() && in.limit() < in.capacity()) return;
+        if (in.remaining() == in.capacity()) {
+            ByteBuffer bigger = emptyBuffer((int) Math.min(n, 2L * in.capacity()));
+            bigger.limit(in.remaining());
+            bigger.put(0, in, in.position(), in.remaining());
+            in = bigger;
+        } else {
+            in.compact().flip();
+        }
+    }
+
+    private static ByteBuffer emptyBuffer(int capacity) {
+        ByteBuffer b = ByteBuffer.allocateDirect(capacity).order(ByteOrder.LITTLE_ENDIAN);
+        b.limit(0);
+        return b;
     }
 
     private void closeChannel() {
@@ -401,9 +446,9 @@ final class DvConnection implements Runnable {
         }
     }
 
-    private static String hex(ByteBuffer b) {
+    private static String hex(ByteBuffer b, int n) {
         StringBuilder sb = new StringBuilder();
-        for (int i = 0; i < b.limit(); i++) sb.append(String.format(Locale.ROOT, "%02x", b.get(i)));
+        for (int i = 0; i < n; i++) sb.append(String.format(Locale.ROOT, "%02x", b.get(b.position() + i)));
         return sb.toString();
     }
 

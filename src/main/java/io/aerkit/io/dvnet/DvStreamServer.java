@@ -34,6 +34,8 @@ import java.util.concurrent.atomic.AtomicLong;
 public final class DvStreamServer implements AutoCloseable {
     /** Packets queued per client before the chain's newer packets are dropped for it. */
     static final int CLIENT_QUEUE_PACKETS = 256;
+    /** Packets a client's thread writes with one (gathering) system call at most. */
+    private static final int WRITE_GATHER_PACKETS = 16;
 
     /** The kinds of stream a server serves, as typeIdentifier and the option's word. */
     public enum Kind {
@@ -72,7 +74,9 @@ public final class DvStreamServer implements AutoCloseable {
     private final class Client implements Runnable {
         final SocketChannel ch;
         final String peer;
-        final BlockingQueue<byte[]> queue = new ArrayBlockingQueue<>(CLIENT_QUEUE_PACKETS);
+        final BlockingQueue<ByteBuffer> queue = new ArrayBlockingQueue<>(CLIENT_QUEUE_PACKETS);
+        /** Packets queued for this client so far; with {@link #sent}, what it still holds (queued or being written). */
+        final AtomicLong offered = new AtomicLong();
         final AtomicLong sent = new AtomicLong();
         final AtomicLong droppedPackets = new AtomicLong();
         final AtomicLong droppedEvents = new AtomicLong();
@@ -90,9 +94,12 @@ public final class DvStreamServer implements AutoCloseable {
             peer = p;
         }
 
-        void offer(byte[] packet, int events) {
+        /** Queues {@code packet} (its own view of the shared bytes) or counts it dropped. */
+        void offer(ByteBuffer packet, int events) {
             if (gone) return;
-            if (!queue.offer(packet)) {
+            if (queue.offer(packet.duplicate())) {
+                offered.incrementAndGet();
+            } else {
                 droppedPackets.incrementAndGet();
                 droppedEvents.addAndGet(events);
             }
@@ -101,12 +108,22 @@ public final class DvStreamServer implements AutoCloseable {
         @Override
         public void run() {
             try {
-                write(ByteBuffer.wrap(header));
+                ByteBuffer[] out = new ByteBuffer[WRITE_GATHER_PACKETS];
+                out[0] = ByteBuffer.wrap(header);
+                write(out, 1);
+                java.util.List<ByteBuffer> more = new ArrayList<>(WRITE_GATHER_PACKETS);
                 while (!closed || !queue.isEmpty()) {
-                    byte[] p = queue.poll(50, TimeUnit.MILLISECONDS);
+                    ByteBuffer p = queue.poll(50, TimeUnit.MILLISECONDS);
                     if (p == null) continue;
-                    write(ByteBuffer.wrap(p));
-                    sent.incrementAndGet();
+                    // what else is queued goes in the same system call (fewer calls and wake-ups per byte)
+                    out[0] = p;
+                    more.clear();
+                    queue.drainTo(more, WRITE_GATHER_PACKETS - 1);
+                    int n = 1;
+                    for (ByteBuffer m : more) out[n++] = m;
+                    write(out, n);
+                    java.util.Arrays.fill(out, 0, n, null);
+                    sent.addAndGet(n);
                 }
                 end = "server closed";
                 closeGracefully();
@@ -158,8 +175,9 @@ public final class DvStreamServer implements AutoCloseable {
             return false;
         }
 
-        private void write(ByteBuffer b) throws IOException {
-            while (b.hasRemaining()) ch.write(b);
+        /** Writes {@code bs[0, n)} whole (direct buffers go to the socket with no copy through a temporary one). */
+        private void write(ByteBuffer[] bs, int n) throws IOException {
+            while (bs[n - 1].hasRemaining()) ch.write(bs, 0, n);
         }
 
         Map<String, Object> report() {
@@ -203,11 +221,14 @@ public final class DvStreamServer implements AutoCloseable {
 
     public Kind kind() { return kind; }
 
-    /** The longest queue of packets waiting for a client now (a harness that must not outrun its clients waits on it). */
+    /**
+     * The most packets a client holds now, queued or being written (a harness that must not
+     * outrun its clients, or that reuses the bytes of a packet it sent, waits on it).
+     */
     public int longestQueue() {
-        int m = 0;
-        for (Client c : clients) m = Math.max(m, c.queue.size());
-        return m;
+        long m = 0;
+        for (Client c : clients) m = Math.max(m, c.offered.get() - c.sent.get());
+        return (int) m;
     }
 
     /** Clients connected now. */
@@ -244,10 +265,10 @@ public final class DvStreamServer implements AutoCloseable {
             for (int i = 0; i < passed.size(); i += Aedat4Stream.EVENTS_PER_PACKET) {
                 int to = Math.min(passed.size(), i + Aedat4Stream.EVENTS_PER_PACKET);
                 int n = to - i;
-                encoder.events(passed.slice(i, to), p -> deliver(p, n));
+                encoder.events(passed.slice(i, to), p -> deliver(ByteBuffer.wrap(p), n));
             }
         } else {
-            encoder.packets(b, kind.type, p -> deliver(p, 0));
+            encoder.packets(b, kind.type, p -> deliver(ByteBuffer.wrap(p), 0));
         }
     }
 
@@ -259,11 +280,20 @@ public final class DvStreamServer implements AutoCloseable {
      * Never blocks. Call from one thread.
      */
     public void sendEncoded(byte[] packet, int events) {
+        sendEncoded(ByteBuffer.wrap(packet), events);
+    }
+
+    /**
+     * As {@link #sendEncoded(byte[], int)} for the packet at {@code [position, limit)} of
+     * {@code packet}: a direct buffer is written to each client's socket as it is (no copy into
+     * a temporary native buffer). The buffer's position and limit are not changed.
+     */
+    public void sendEncoded(ByteBuffer packet, int events) {
         if (clients.isEmpty()) return;
         deliver(packet, events);
     }
 
-    private void deliver(byte[] packet, int events) {
+    private void deliver(ByteBuffer packet, int events) {
         packetsSent.incrementAndGet();
         for (Client c : clients) c.offer(packet, events);
     }
