@@ -192,11 +192,15 @@ class DvBadPeerTest {
         com.sun.management.ThreadMXBean mx = (com.sun.management.ThreadMXBean) java.lang.management.ManagementFactory.getThreadMXBean();
         try (Peer p = new Peer(concat(header(), ps.get(0), claim), 5000)) {
             long before = totalAllocated(mx);
+            long directBefore = directBytes();
             RecordingFormatException x = readToError(p.address(), e.slice(0, 1000), options().withStallSeconds(0.3));
             long allocated = totalAllocated(mx) - before;
+            // the connection reads into a direct buffer: that must not grow to the claim either
+            long direct = directBytes() - directBefore;
             assertEquals(RecordingFormatException.Kind.TRUNCATED, x.kind());
             assertTrue(x.getMessage().contains("the server stalled: no data for 0.3 s inside a packet"), x.getMessage());
             assertTrue(allocated < 16 << 20, "the reader's threads allocated " + allocated + " bytes for a packet that only claimed 60 MiB");
+            assertTrue(direct < 16 << 20, "the reader took " + direct + " bytes of direct memory for a packet that only claimed 60 MiB");
         }
     }
 
@@ -212,6 +216,14 @@ class DvBadPeerTest {
                     x.getMessage());
             assertTrue(s < 5, "the stall is reported after the timeout, not when the server gives up: " + s + " s");
         }
+    }
+
+    /** Direct buffer memory in use now (not yet collected buffers included). */
+    private static long directBytes() {
+        for (java.lang.management.BufferPoolMXBean b : java.lang.management.ManagementFactory.getPlatformMXBeans(java.lang.management.BufferPoolMXBean.class)) {
+            if (b.getName().equals("direct")) return b.getMemoryUsed();
+        }
+        throw new AssertionError("no direct buffer pool");
     }
 
     /** Bytes allocated so far by every live thread (the reader's connection threads among them). */
