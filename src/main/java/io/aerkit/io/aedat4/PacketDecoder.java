@@ -30,8 +30,9 @@ import static io.aerkit.io.aedat4.Aedat4Schema.*;
 final class PacketDecoder {
     private static final VarHandle LONG_LE = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
     private static final VarHandle INT_LE = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.LITTLE_ENDIAN);
-    private static final VarHandle BB_LONG_LE = MethodHandles.byteBufferViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
-    private static final VarHandle BB_INT_LE = MethodHandles.byteBufferViewVarHandle(int[].class, ByteOrder.LITTLE_ENDIAN);
+    /** Events copied at a time out of a direct buffer to be decoded (16 KiB). */
+    private static final int DIRECT_CHUNK_EVENTS = 1024;
+    private final byte[] chunk = new byte[DIRECT_CHUNK_EVENTS * EVENT_BYTES];
     private final FbTable table = new FbTable();
     private final FbTable frameTable = new FbTable();
     private final int width;
@@ -212,36 +213,24 @@ final class PacketDecoder {
     }
 
     /**
-     * {@link #decodeValid(byte[], int, int, long[], short[], short[], byte[], int, long)} over a
-     * direct buffer (a packet decoded where the socket read it, with no copy into a heap array):
-     * the same loops and the same aggregate check, the loads through a ByteBuffer view (the JIT
-     * makes them plain loads). DirectDecodeTest ties the two on valid and invalid packets.
+     * {@link #decodeValid(byte[], int, int, long[], short[], short[], byte[], int, long)} for a
+     * direct buffer (a packet decoded where the socket read it): the events are copied
+     * {@value #DIRECT_CHUNK_EVENTS} at a time into a small heap array that stays in the L1 cache,
+     * and decoded from it by the same loops. Measured on VM-B, one JVM per variant: 5.6–5.7 ms per
+     * M events from a heap array, 6.7–7.3 with the loads through a ByteBuffer VarHandle on the
+     * direct buffer (each checks the buffer's bounds and scope). DirectDecodeTest ties the paths.
      */
     private boolean decodeValid(ByteBuffer b, int p, int n, long[] ts, short[] xs, short[] ys, byte[] ps, int k, long last) {
-        if (p < 0 || p + (long) n * EVENT_BYTES > b.limit()) throw new IndexOutOfBoundsException("event vector outside the packet");
-        boolean sorted = true;
+        byte[] c = chunk;
+        boolean valid = true;
         long prev = last;
-        for (int i = 0; i < n; i++) {
-            long t = (long) BB_LONG_LE.get(b, p + i * EVENT_BYTES);
-            ts[k + i] = t;
-            sorted &= t >= prev;
-            prev = t;
+        for (int i = 0; i < n; i += DIRECT_CHUNK_EVENTS) {
+            int m = Math.min(DIRECT_CHUNK_EVENTS, n - i);
+            b.get(p + i * EVENT_BYTES, c, 0, m * EVENT_BYTES);
+            valid &= decodeValid(c, 0, m, ts, xs, ys, ps, k + i, prev);
+            prev = ts[k + i + m - 1];
         }
-        int wm = width - 1;
-        int hm = height - 1;
-        int bad = 0;
-        for (int i = 0; i < n; i++) {
-            int q = p + i * EVENT_BYTES;
-            int xy = (int) BB_INT_LE.get(b, q + 8);
-            int x = (short) xy;
-            int y = xy >> 16;
-            xs[k + i] = (short) x;
-            ys[k + i] = (short) y;
-            int pol = b.get(q + 12);
-            ps[k + i] = (byte) ((pol | -pol) >>> 31);
-            bad |= x | (wm - x) | y | (hm - y);
-        }
-        return bad >= 0 && sorted;
+        return valid;
     }
 
     /** The general case: drops events outside the sensor or older than the last kept one. */

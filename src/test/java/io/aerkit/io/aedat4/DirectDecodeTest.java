@@ -119,6 +119,27 @@ class DirectDecodeTest {
     }
 
     @Test
+    void anEventOlderThanTheOneBeforeItAtAChunkBoundaryIsCaught() throws Exception {
+        // the direct path decodes 1,024 events at a time: the order check must span the chunks
+        for (int at : new int[]{1023, 1024, 2048}) {
+            EventPacket ev = new EventPacket(3000);
+            EventPacket expected = new EventPacket(3000);
+            for (int i = 0; i < 3000; i++) {
+                long t = 1_000 + 10L * i - (i == at ? 15 : 0);
+                ev.add(t, i % 346, i % 260, true);
+                if (i != at) expected.add(t, i % 346, i % 260, true);
+            }
+            List<byte[]> ps = encode(ev, Compression.NONE);
+            Decoded heap = decode(ps, Compression.NONE, false);
+            Decoded direct = decode(ps, Compression.NONE, true);
+            assertTrue(expected.contentEquals(heap.events()), "heap path, event " + at);
+            assertTrue(expected.contentEquals(direct.events()), "direct path, event " + at);
+            assertEquals(1, direct.drops().get("out_of_order"), "event " + at);
+            assertEquals(heap.drops().asMap(), direct.drops().asMap());
+        }
+    }
+
+    @Test
     void aVectorReachingPastTheBodyIsAFormatProblemOnBothPaths() throws Exception {
         byte[] p = encode(valid(1000, 0), Compression.NONE).get(0);
         int size = ByteBuffer.wrap(p).order(ByteOrder.LITTLE_ENDIAN).getInt(4);
