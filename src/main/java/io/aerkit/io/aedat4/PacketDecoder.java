@@ -30,6 +30,9 @@ import static io.aerkit.io.aedat4.Aedat4Schema.*;
 final class PacketDecoder {
     private static final VarHandle LONG_LE = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
     private static final VarHandle INT_LE = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.LITTLE_ENDIAN);
+    /** Events copied at a time out of a direct buffer to be decoded (16 KiB). */
+    private static final int DIRECT_CHUNK_EVENTS = 1024;
+    private final byte[] chunk = new byte[DIRECT_CHUNK_EVENTS * EVENT_BYTES];
     private final FbTable table = new FbTable();
     private final FbTable frameTable = new FbTable();
     private final int width;
@@ -86,15 +89,32 @@ final class PacketDecoder {
      * IndexOutOfBounds/IllegalArgument exceptions for an offset outside the packet.
      */
     void packet(int kind, Codec codec, GrowableBytes raw, int size, GrowableBytes unpacked, Batch into) throws Codec.DecodeException, FbException {
-        ByteBuffer bb;
-        int len;
         if (codec.compression == Compression.NONE) {
-            bb = raw.buffer();
-            len = size;
+            elements(kind, raw.buffer(), size, into);
         } else {
-            len = codec.decompress(raw.array(), 0, size, unpacked);
-            bb = unpacked.buffer();
+            int len = codec.decompress(raw.array(), 0, size, unpacked);
+            elements(kind, unpacked.buffer(), len, into);
         }
+    }
+
+    /**
+     * As {@link #packet(int, Codec, GrowableBytes, int, GrowableBytes, Batch)} for a body that is
+     * already in a buffer, {@code body[0, size)} (little-endian; heap or direct, as a socket reads
+     * it): an uncompressed body is decoded where it is, a compressed one is copied into
+     * {@code raw} first for the codec. The limit of {@code body} is set to {@code size}.
+     */
+    void packet(int kind, Codec codec, ByteBuffer body, int size, GrowableBytes raw, GrowableBytes unpacked, Batch into) throws Codec.DecodeException, FbException {
+        if (codec.compression == Compression.NONE) {
+            elements(kind, body, size, into);
+        } else {
+            raw.ensure(size);
+            body.get(0, raw.array(), 0, size);
+            packet(kind, codec, raw, size, unpacked, into);
+        }
+    }
+
+    /** Decodes the decompressed packet {@code bb[0, len)} of {@code kind}. */
+    private void elements(int kind, ByteBuffer bb, int len, Batch into) throws FbException {
         // reads past the packet fail: the view ends where the packet does
         bb.limit(len);
         switch (kind) {
@@ -125,8 +145,9 @@ final class PacketDecoder {
         short[] ys = out.ys();
         byte[] ps = out.polarities();
         long last = Math.max(lastEventT, skipBeforeUs);
-        if (!bb.hasArray()) throw new IllegalStateException("packets are decoded from heap buffers");
-        if (!decodeValid(bb.array(), bb.arrayOffset() + p, n, ts, xs, ys, ps, k, last)) {
+        boolean valid = bb.hasArray() ? decodeValid(bb.array(), bb.arrayOffset() + p, n, ts, xs, ys, ps, k, last)
+                : decodeValid(bb, p, n, ts, xs, ys, ps, k, last);
+        if (!valid) {
             k = decodeFiltered(bb, p, n, ts, xs, ys, ps, k, last);
         } else {
             // sorted and none before the skip time: the first is the packet's smallest
@@ -189,6 +210,27 @@ final class PacketDecoder {
             bad |= x | (wm - x) | y | (hm - y); // negative when any coordinate is outside the sensor
         }
         return bad >= 0 && sorted;
+    }
+
+    /**
+     * {@link #decodeValid(byte[], int, int, long[], short[], short[], byte[], int, long)} for a
+     * direct buffer (a packet decoded where the socket read it): the events are copied
+     * {@value #DIRECT_CHUNK_EVENTS} at a time into a small heap array that stays in the L1 cache,
+     * and decoded from it by the same loops. Measured on VM-B, one JVM per variant: 5.6–5.7 ms per
+     * M events from a heap array, 6.7–7.3 with the loads through a ByteBuffer VarHandle on the
+     * direct buffer (each checks the buffer's bounds and scope). DirectDecodeTest ties the paths.
+     */
+    private boolean decodeValid(ByteBuffer b, int p, int n, long[] ts, short[] xs, short[] ys, byte[] ps, int k, long last) {
+        byte[] c = chunk;
+        boolean valid = true;
+        long prev = last;
+        for (int i = 0; i < n; i += DIRECT_CHUNK_EVENTS) {
+            int m = Math.min(DIRECT_CHUNK_EVENTS, n - i);
+            b.get(p + i * EVENT_BYTES, c, 0, m * EVENT_BYTES);
+            valid &= decodeValid(c, 0, m, ts, xs, ys, ps, k + i, prev);
+            prev = ts[k + i + m - 1];
+        }
+        return valid;
     }
 
     /** The general case: drops events outside the sensor or older than the last kept one. */
