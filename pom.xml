@@ -24,6 +24,8 @@
     <skipTests>false</skipTests>
     <!-- the Flink module's build (profile "flink" below) is skipped with the tests, or alone with -DskipFlink -->
     <skipFlink>${skipTests}</skipFlink>
+    <!-- what the nested build of aerkit-flink runs (profile "flink" below) -->
+    <aerkit.flink.goals>test</aerkit.flink.goals>
   </properties>
 
   <dependencies>
@@ -116,9 +118,13 @@
   </build>
   <!-- The Flink runner (aerkit-flink/, its own Maven module so this library keeps no Flink
        dependency) is built and tested by the same `mvn test`: after this module's tests, its
-       classes are installed as io.aerkit:aerkit into the local repository and the module's own
-       build runs (its reports in ${aerkit.buildDir}/aerkit-flink). Off with -Dtest=... (a targeted
-       run of this module's tests) and -DskipFlink (and with -DskipTests). -->
+       classes are installed as io.aerkit:aerkit into the local repository under a version of this
+       build directory's own (0.1.0-in<the build directory's path, as letters, digits and '_'>), so
+       two checkouts or build directories testing at once each build the module against the core
+       they just compiled, and the module's own build runs against it (its reports in
+       ${aerkit.buildDir}/aerkit-flink). Off with -Dtest=... (a targeted run of this module's
+       tests) and -DskipFlink (and with -DskipTests). -Daerkit.flink.goals="..." runs other goals
+       in the module (the launcher packages the job jar this way). -->
   <profiles>
     <profile>
       <id>flink</id>
@@ -140,18 +146,33 @@
                 <configuration>
                   <skip>${skipFlink}</skip>
                   <target>
-                    <property name="core.jar" value="${aerkit.buildDir}/aerkit-flink-core/aerkit-${project.version}.jar"/>
+                    <!-- the core's version for this build directory (see above), its jar and its pom with that version -->
+                    <loadresource property="core.tag">
+                      <string value="${aerkit.buildDir}"/>
+                      <filterchain><tokenfilter><replaceregex pattern="[^A-Za-z0-9]+" replace="_" flags="g"/></tokenfilter></filterchain>
+                    </loadresource>
+                    <property name="core.version" value="${project.version}-in${core.tag}"/>
+                    <property name="core.dir" value="${aerkit.buildDir}/aerkit-flink-core"/>
+                    <property name="core.jar" value="${core.dir}/aerkit-${core.version}.jar"/>
+                    <property name="core.pom" value="${core.dir}/aerkit-${core.version}.pom"/>
                     <condition property="nested.offline" value="-o" else="-B">
                       <equals arg1="${settings.offline}" arg2="true"/>
                     </condition>
+                    <delete dir="${core.dir}" quiet="true"/>
                     <jar destfile="${core.jar}" basedir="${project.build.outputDirectory}"/>
+                    <copy file="${basedir}/pom.xml" tofile="${core.pom}">
+                      <filterchain><tokenfilter><filetokenizer/>
+                        <replaceregex pattern="(&lt;artifactId&gt;aerkit&lt;/artifactId&gt;\s*&lt;version&gt;)[^&lt;]*" replace="\1${core.version}"/>
+                      </tokenfilter></filterchain>
+                    </copy>
                     <exec executable="${maven.home}/bin/mvn" dir="${basedir}/aerkit-flink" failonerror="true">
                       <arg value="-B"/>
                       <arg value="${nested.offline}"/>
                       <arg value="install:install-file"/>
                       <arg value="-Dfile=${core.jar}"/>
-                      <arg value="-DpomFile=${basedir}/pom.xml"/>
-                      <arg value="test"/>
+                      <arg value="-DpomFile=${core.pom}"/>
+                      <arg line="${aerkit.flink.goals}"/>
+                      <arg value="-Daerkit.core.version=${core.version}"/>
                       <arg value="-Daerkit.buildDir=${aerkit.buildDir}/aerkit-flink"/>
                       <arg value="-Daerkit.headless=${aerkit.headless}"/>
                     </exec>

@@ -4,8 +4,9 @@
          xsi:schemaLocation="http://maven.apache.org/POM/4.0.0 http://maven.apache.org/xsd/maven-4.0.0.xsd">
   <modelVersion>4.0.0</modelVersion>
   <!-- The Flink runner of aerkit chains: a module of its own so the core (../pom.xml) keeps no Flink
-       dependency. The core's build installs its jar and then runs this module's build (see the
-       "flink" profile there), so `mvn test` at the top tests both. -->
+       dependency. The core's build installs its jar (under a version of its build directory's own)
+       and then runs this module's build against it (see the "flink" profile there), so `mvn test`
+       at the top tests both. -->
   <groupId>io.aerkit</groupId>
   <artifactId>aerkit-flink</artifactId>
   <version>0.1.0</version>
@@ -18,12 +19,15 @@
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
     <aerkit.buildDir>${project.basedir}/target</aerkit.buildDir>
     <aerkit.headless>true</aerkit.headless>
+    <!-- the core this module builds against: 0.1.0 as `mvn install` at the top installs it; the
+         core's own `mvn test` passes the version it installed for its build directory (../pom.xml) -->
+    <aerkit.core.version>0.1.0</aerkit.core.version>
     <flink.version>2.3.0</flink.version>
     <junit.version>5.14.2</junit.version>
   </properties>
 
   <dependencies>
-    <dependency><groupId>io.aerkit</groupId><artifactId>aerkit</artifactId><version>0.1.0</version></dependency>
+    <dependency><groupId>io.aerkit</groupId><artifactId>aerkit</artifactId><version>${aerkit.core.version}</version></dependency>
     <!-- Flink is provided: a cluster has it, the job jar (aerkit-flink-job.jar) leaves it out, and
          `aerkit flink` (the launcher) runs with these on its class path for the local MiniCluster. -->
     <dependency><groupId>org.apache.flink</groupId><artifactId>flink-streaming-java</artifactId><version>${flink.version}</version><scope>provided</scope></dependency>
