@@ -73,7 +73,25 @@ public final class ResultSink implements Sink<Rows>, SupportsWriterState<Rows, R
             this.root = root;
         }
 
+        /**
+         * Cuts the files back to their checkpointed lengths and opens them for appending; when one
+         * cannot be (gone, shorter), the files opened before it are closed again before the error
+         * is thrown, so a failed restore (Flink retries it) leaks no file handle.
+         */
         void restore(Collection<FileLength> recovered) throws IOException {
+            try {
+                reopen(recovered);
+            } catch (IOException | RuntimeException e) {
+                try {
+                    close();
+                } catch (IOException c) {
+                    e.addSuppressed(c);
+                }
+                throw e;
+            }
+        }
+
+        private void reopen(Collection<FileLength> recovered) throws IOException {
             for (FileLength f : recovered) {
                 Path dir = root.resolve(f.recording());
                 Files.deleteIfExists(dir.resolve("summary.json"));
