@@ -50,6 +50,14 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
     public static final AtomicInteger RESTORES = new AtomicInteger();
     /** How many recordings in progress were rebuilt from their keyed state in this JVM (tests read it). */
     public static final AtomicInteger RESUMED = new AtomicInteger();
+    /** The recordings rebuilt from their keyed state in this JVM (tests read it). */
+    public static final java.util.Set<String> RESUMED_RECORDINGS = java.util.concurrent.ConcurrentHashMap.newKeySet();
+
+    /**
+     * The keyed state of a recording whose chain failed: its summary.json ("failed") is written,
+     * its chain dropped, and the rest of its chunks (until its END) are ignored, also after a restore.
+     */
+    private static final byte[] FAILED = new StateWriter().tag("aerkit-flink-failed/1").toByteArray();
 
     private final String chainText;
     private transient ValueState<byte[]> state;
@@ -113,9 +121,15 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
         Live l = live.get(c.recording);
         if (l == null && c.kind != Chunk.HEADER) {
             byte[] saved = state.value();
+            if (saved != null && java.util.Arrays.equals(saved, FAILED)) {
+                // its chain failed (and was reported): nothing more to do but forget it at its end
+                if (c.kind == Chunk.END) state.clear();
+                return;
+            }
             if (saved != null) {
                 l = new Live(c.recording, saved);
                 RESUMED.incrementAndGet();
+                RESUMED_RECORDINGS.add(c.recording);
                 live.put(c.recording, l);
             }
         }
@@ -141,6 +155,7 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
             }
             default -> throw new IllegalStateException("unknown chunk kind " + c.kind);
         }
+        if (l.failed && live.remove(c.recording) != null) state.update(FAILED);
         for (Rows r : out) output.collect(new StreamRecord<>(r));
     }
 

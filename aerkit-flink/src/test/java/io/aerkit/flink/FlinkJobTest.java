@@ -17,6 +17,7 @@ import java.util.List;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
 
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /** The job on a local MiniCluster writes what {@code aerkit run} writes, file for file. */
@@ -106,6 +107,102 @@ class FlinkJobTest {
         @Override
         public void notifyCheckpointComplete(long checkpointId) {
             COMPLETED.incrementAndGet();
+        }
+    }
+
+    /**
+     * A recording whose chain fails mid-way (a chunk of it damaged on the way to the chain), then a
+     * checkpoint, then a task failure while its later chunks still arrive: after the restore the
+     * failed recording's chain is not rebuilt from the keyed state (the state holds only that it
+     * failed), its summary says "failed" once, and the other recordings' outputs are still aerkit run's.
+     */
+    @Test
+    void aRecordingWhoseChainFailedKeepsNoChainStateAcrossARestore() throws Exception {
+        Path out = tmp.resolve("flink-chain-failure");
+        Configuration conf = new Configuration();
+        conf.setString("restart-strategy.type", "fixed-delay");
+        conf.setString("restart-strategy.fixed-delay.attempts", "2");
+        conf.setString("restart-strategy.fixed-delay.delay", "200 ms");
+        StreamExecutionEnvironment env = StreamExecutionEnvironment.createLocalEnvironment(2, conf);
+        env.enableCheckpointing(100);
+        DamageThenFail.reset();
+        ChainOperator.RESUMED_RECORDINGS.clear();
+        int restoresBefore = ChainOperator.RESTORES.get();
+        FlinkJob.build(env, spec(out), s -> s.map(new DamageThenFail()).name("damage, then fail"));
+        env.execute("aerkit chain failure test");
+        assertTrue(DamageThenFail.FAILED.get(), "the task failure after the damage and a checkpoint happened");
+        assertTrue(ChainOperator.RESTORES.get() > restoresBefore, "the chain operator started again from a checkpoint");
+        assertFalse(ChainOperator.RESUMED_RECORDINGS.contains(DamageThenFail.DAMAGED),
+                "the failed recording's chain was not rebuilt from keyed state: " + ChainOperator.RESUMED_RECORDINGS);
+        String summary = Files.readString(out.resolve(DamageThenFail.DAMAGED).resolve("summary.json"));
+        assertTrue(summary.contains("\"status\": \"failed\"") && summary.contains("chunk 2"), summary);
+        for (String other : List.of("bar-slow.aedat4", "more/bars.aedat4")) {
+            Path a = tmp.resolve("chain-failure-run").resolve(other);
+            Path b = tmp.resolve("chain-failure-flink").resolve(other);
+            Files.createDirectories(a.getParent());
+            Files.createDirectories(b.getParent());
+            copyTree(runOut.resolve(other), a);
+            copyTree(out.resolve(other), b);
+        }
+        Recordings.assertSameOutputs(tmp.resolve("chain-failure-run"), tmp.resolve("chain-failure-flink"));
+    }
+
+    private static void copyTree(Path from, Path to) throws java.io.IOException {
+        try (java.util.stream.Stream<Path> s = Files.walk(from)) {
+            for (Path p : (Iterable<Path>) s::iterator) {
+                Path t = to.resolve(from.relativize(p).toString());
+                if (Files.isDirectory(p)) Files.createDirectories(t);
+                else Files.copy(p, t);
+            }
+        }
+    }
+
+    /**
+     * Damages chunk 2 of one recording (its chain then fails on it), and once a checkpoint taken
+     * after that has completed, fails the task at that recording's next chunk; its chunks go slowly
+     * until then, so that the failure comes before its end.
+     */
+    static final class DamageThenFail extends RichMapFunction<Chunk, Chunk>
+            implements CheckpointListener, org.apache.flink.streaming.api.checkpoint.CheckpointedFunction {
+        static final String DAMAGED = "bar-fast.aedat4";
+        static final AtomicBoolean DAMAGE_DONE = new AtomicBoolean();
+        static final java.util.concurrent.atomic.AtomicLong CHECKPOINT_AFTER = new java.util.concurrent.atomic.AtomicLong(-1);
+        static final AtomicBoolean READY = new AtomicBoolean();
+        static final AtomicBoolean FAILED = new AtomicBoolean();
+
+        static void reset() {
+            DAMAGE_DONE.set(false);
+            CHECKPOINT_AFTER.set(-1);
+            READY.set(false);
+            FAILED.set(false);
+        }
+
+        @Override
+        public Chunk map(Chunk c) throws Exception {
+            if (!c.recording.equals(DAMAGED) || FAILED.get()) return c;
+            if (READY.get()) {
+                FAILED.set(true);
+                throw new IllegalStateException("injected failure at " + c.recording + " chunk " + c.seq);
+            }
+            if (c.kind == Chunk.BATCH && c.seq == 2 && DAMAGE_DONE.compareAndSet(false, true)) {
+                return new Chunk(c.recording, c.kind, c.seq, c.timeUs, new byte[]{1, 2, 3});
+            }
+            Thread.sleep(20);
+            return c;
+        }
+
+        @Override
+        public void snapshotState(org.apache.flink.runtime.state.FunctionSnapshotContext ctx) {
+            if (DAMAGE_DONE.get()) CHECKPOINT_AFTER.compareAndSet(-1, ctx.getCheckpointId());
+        }
+
+        @Override
+        public void initializeState(org.apache.flink.runtime.state.FunctionInitializationContext ctx) { }
+
+        @Override
+        public void notifyCheckpointComplete(long checkpointId) {
+            long after = CHECKPOINT_AFTER.get();
+            if (after >= 0 && checkpointId >= after) READY.set(true);
         }
     }
 
