@@ -57,11 +57,7 @@ final class LiveOption {
     /** The reading options; a bad value is bad usage. */
     LiveOptions options() {
         return UsageException.check(() -> {
-            LiveOptions.Overflow o = switch (overflow.toLowerCase(Locale.ROOT)) {
-                case "block" -> LiveOptions.Overflow.BLOCK;
-                case "drop" -> LiveOptions.Overflow.DROP;
-                default -> throw new IllegalArgumentException("--live-overflow must be block or drop, not '" + overflow + "'");
-            };
+            LiveOptions.Overflow o = LiveOptions.Overflow.parse(overflow, "--live-overflow");
             return new LiveOptions(o, queuePackets, reconnectSeconds, stallSeconds, LiveOptions.DEFAULT.mergeWaitMs());
         });
     }

@@ -2,6 +2,7 @@ package io.aerkit.flink;
 
 import io.aerkit.camera.CameraCalibration;
 import io.aerkit.cli.ReplayParts;
+import io.aerkit.io.dvnet.LiveOptions;
 import org.apache.flink.api.common.eventtime.WatermarkStrategy;
 import org.apache.flink.api.common.typeinfo.TypeInformation;
 import org.apache.flink.streaming.api.datastream.DataStream;
@@ -23,11 +24,17 @@ public final class FlinkJob {
      * What a job runs: recordings and live DV streams (addresses; {@code reconnectSeconds} for
      * them), the chain (in ChainFile form), where results go.
      */
-    public record Spec(List<ReplayParts.Input> inputs, List<String> streams, double reconnectSeconds, String chainText, Path out,
+    public record Spec(List<ReplayParts.Input> inputs, List<String> streams, LiveOptions live, String chainText, Path out,
                        int packetEvents, CameraCalibration calibration) {
         /** Recordings only. */
         public Spec(List<ReplayParts.Input> inputs, String chainText, Path out, int packetEvents, CameraCalibration calibration) {
-            this(inputs, List.of(), 0, chainText, out, packetEvents, calibration);
+            this(inputs, List.of(), LiveOptions.DEFAULT, chainText, out, packetEvents, calibration);
+        }
+
+        /** Streams read with the default live options but {@code reconnectSeconds}. */
+        public Spec(List<ReplayParts.Input> inputs, List<String> streams, double reconnectSeconds, String chainText, Path out,
+                    int packetEvents, CameraCalibration calibration) {
+            this(inputs, streams, LiveOptions.DEFAULT.withReconnectSeconds(reconnectSeconds), chainText, out, packetEvents, calibration);
         }
     }
 
@@ -39,7 +46,7 @@ public final class FlinkJob {
     /** The same, with {@code tap} between the source and the chain (tests inject failures there). */
     public static void build(StreamExecutionEnvironment env, Spec spec, UnaryOperator<DataStream<Chunk>> tap) {
         if (spec.inputs().isEmpty() && spec.streams().isEmpty()) throw new IllegalArgumentException("no recordings to run");
-        RecordingSource source = new RecordingSource(spec.inputs(), spec.streams(), spec.reconnectSeconds(), spec.packetEvents(), spec.calibration());
+        RecordingSource source = new RecordingSource(spec.inputs(), spec.streams(), spec.live(), spec.packetEvents(), spec.calibration());
         DataStream<Chunk> chunks = env.fromSource(source,
                 WatermarkStrategy.<Chunk>forMonotonousTimestamps().withTimestampAssigner((c, t) -> c.timeUs), "aerkit recordings");
         tap.apply(chunks)

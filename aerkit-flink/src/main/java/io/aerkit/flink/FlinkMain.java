@@ -2,6 +2,7 @@ package io.aerkit.flink;
 
 import io.aerkit.cli.ReplayParts;
 import io.aerkit.io.ReadOptions;
+import io.aerkit.io.dvnet.LiveOptions;
 import io.aerkit.pipeline.ChainFile;
 import io.aerkit.pipeline.FilterChain;
 import io.aerkit.pipeline.FilterRegistry;
@@ -35,6 +36,19 @@ public final class FlinkMain implements Callable<Integer> {
     @Option(names = "--reconnect-s", description = "A live stream's server gone: seconds to try reconnecting before its recording ends (default: ${DEFAULT-VALUE}).",
             defaultValue = "5")
     double reconnectSeconds;
+
+    @Option(names = "--stall-s", paramLabel = "SECONDS", defaultValue = "10",
+            description = "Live input: a server silent this long is stalled, handled as a lost connection (default: ${DEFAULT-VALUE}).")
+    double stallSeconds;
+
+    @Option(names = "--live-overflow", paramLabel = "block|drop", defaultValue = "block",
+            description = {"Live input, when the chain is slower than the stream: block (default: stop reading until it catches up)",
+                    "or drop (drop packets, counted in summary.json's dropped as live_overflow_packets, ..._events)."})
+    String liveOverflow;
+
+    @Option(names = "--live-queue", paramLabel = "PACKETS", defaultValue = "64",
+            description = "Live input: decoded packets queued per connection ahead of the chain (default: ${DEFAULT-VALUE}).")
+    int liveQueue;
 
     @Option(names = {"-c", "--chain"}, description = "Comma-separated filter names (default: ${DEFAULT-VALUE}).", defaultValue = "elised")
     String chain;
@@ -108,7 +122,14 @@ public final class FlinkMain implements Callable<Integer> {
         List<String> streams = new ArrayList<>();
         for (String i : inputs) (RecordingSource.isStream(i) ? streams : files).add(i);
         List<ReplayParts.Input> in = files.isEmpty() ? List.of() : ReplayParts.expand(files);
-        FlinkJob.Spec job = new FlinkJob.Spec(in, streams, reconnectSeconds, ChainFile.format(fc), out.toAbsolutePath(),
+        LiveOptions live;
+        try {
+            LiveOptions.Overflow policy = LiveOptions.Overflow.parse(liveOverflow, "--live-overflow");
+            live = new LiveOptions(policy, liveQueue, reconnectSeconds, stallSeconds, LiveOptions.DEFAULT.mergeWaitMs());
+        } catch (IllegalArgumentException e) {
+            throw new CommandLine.ParameterException(spec.commandLine(), e.getMessage());
+        }
+        FlinkJob.Spec job = new FlinkJob.Spec(in, streams, live, ChainFile.format(fc), out.toAbsolutePath(),
                 new ReadOptions(packetEvents, 0).maxEvents(), null);
         List<String> folders = new ArrayList<>();
         for (ReplayParts.Input i : in) folders.add(i.relativeName());

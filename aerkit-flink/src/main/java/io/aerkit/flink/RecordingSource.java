@@ -47,7 +47,12 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
     private static final long serialVersionUID = 1L;
 
     private final List<RecordingSplit> splits;
+    /** {@link LiveOptions}' members (it is not Serializable) */
+    private final String overflow;
+    private final int queuePackets;
     private final double reconnectSeconds;
+    private final double stallSeconds;
+    private final double mergeWaitMs;
     private final int maxEvents;
     /** The --calib calibration, as {@link BatchCodec} bytes (a calibration is not Serializable). */
     private final byte[] calibrationBytes;
@@ -71,6 +76,15 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
      */
     public RecordingSource(List<ReplayParts.Input> inputs, List<String> streams, double reconnectSeconds, int maxEvents,
                            CameraCalibration calibration) {
+        this(inputs, streams, LiveOptions.DEFAULT.withReconnectSeconds(reconnectSeconds), maxEvents, calibration);
+    }
+
+    /**
+     * The same, with every option of how a stream is read ({@code aerkit run}'s --live-overflow,
+     * --live-queue, --reconnect-s, --stall-s).
+     */
+    public RecordingSource(List<ReplayParts.Input> inputs, List<String> streams, LiveOptions live, int maxEvents,
+                           CameraCalibration calibration) {
         List<RecordingSplit> s = new ArrayList<>();
         for (ReplayParts.Input in : inputs) s.add(new RecordingSplit(in.path().toString(), in.relativeName(), 0));
         for (String a : streams) {
@@ -78,7 +92,11 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
             s.add(new RecordingSplit(a, folderName(a), 0));
         }
         this.splits = s;
-        this.reconnectSeconds = reconnectSeconds;
+        this.overflow = live.overflow().name();
+        this.queuePackets = live.queuePackets();
+        this.reconnectSeconds = live.reconnectSeconds();
+        this.stallSeconds = live.stallSeconds();
+        this.mergeWaitMs = live.mergeWaitMs();
         this.maxEvents = maxEvents;
         StateWriter w = new StateWriter();
         BatchCodec.writeCalibration(w, calibration);
@@ -105,7 +123,8 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
     @Override
     public SourceReader<Chunk, RecordingSplit> createReader(SourceReaderContext ctx) {
         CameraCalibration c = BatchCodec.readCalibration(new io.aerkit.pipeline.StateReader(calibrationBytes, "--calib"));
-        return new Reader(ctx, new ReadOptions(maxEvents, 0), c, LiveOptions.DEFAULT.withReconnectSeconds(reconnectSeconds));
+        return new Reader(ctx, new ReadOptions(maxEvents, 0), c,
+                new LiveOptions(LiveOptions.Overflow.valueOf(overflow), queuePackets, reconnectSeconds, stallSeconds, mergeWaitMs));
     }
 
     @Override
@@ -160,16 +179,36 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
         public void close() { }
     }
 
-    /** Reads its splits one after the other, one chunk per {@link #pollNext}. */
+    /**
+     * Reads its splits one after the other, one chunk per {@link #pollNext}. A recording is read on
+     * the task's thread (a file does not block). A live stream is read by a thread of its own
+     * ({@link LiveFetch}: connecting and waiting for packets block) into a bounded queue of
+     * {@link #LIVE_QUEUE_CHUNKS} chunks; {@link #pollNext} takes from it and says
+     * NOTHING_AVAILABLE when it is empty, {@link #isAvailable} completes when a chunk arrives, so
+     * an idle or unreachable camera holds back neither checkpoint barriers nor cancellation. When
+     * the chain is slower than the camera, the queue fills, the thread stops reading, and the
+     * stream's own queue (LiveOptions.queuePackets) fills: then the connection blocks or drops
+     * and counts, per LiveOptions.overflow, as {@code aerkit run --live-overflow} does.
+     */
     static final class Reader implements SourceReader<Chunk, RecordingSplit> {
+        /** chunks a live stream's thread may hold ready for the task */
+        static final int LIVE_QUEUE_CHUNKS = 4;
         private final SourceReaderContext ctx;
         private final ReadOptions options;
         private final CameraCalibration calibration;
         private final LiveOptions live;
         private final Deque<RecordingSplit> pending = new ArrayDeque<>();
         private boolean noMoreSplits;
-        private CompletableFuture<Void> available = new CompletableFuture<>();
+        /** guards {@link #available} between the task's thread and a live stream's thread */
+        private final Object lock = new Object();
+        private volatile CompletableFuture<Void> available = new CompletableFuture<>();
         private Open current;
+        /** the thread reading {@link #current} when it is a live stream, else null */
+        private LiveFetch fetch;
+        private ReaderOutput<Chunk> currentOutput;
+        /** of a live stream: the last chunk emitted (its seq) and the reader's drops when it was read */
+        private long liveNext;
+        private Map<String, Long> liveDrops = Map.of();
 
         Reader(SourceReaderContext ctx, ReadOptions options, CameraCalibration calibration, LiveOptions live) {
             this.ctx = ctx;
@@ -265,12 +304,19 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
                 end = null;
                 if (reader != null && !e.containsKey("error")) {
                     e.put("format", reader.format());
-                    e.put("dropped", reader.dropped().asMap());
+                    e.put("dropped", drops());
                     e.put("adjusted", reader.adjusted().asMap());
                 }
                 emitted++;
                 return new Chunk(split.relativeName, Chunk.END, seq, Long.MIN_VALUE,
                         Json.write(e).getBytes(java.nio.charset.StandardCharsets.UTF_8));
+            }
+
+            /** What the reader dropped, with what it had dropped before a restore (the split's). */
+            Map<String, Long> drops() {
+                Map<String, Long> d = new java.util.TreeMap<>(split.drops);
+                if (reader != null) reader.dropped().asMap().forEach((k, n) -> d.merge(k, n, Long::sum));
+                return d;
             }
 
             private byte[] header() {
@@ -298,6 +344,7 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
 
         @Override
         public InputStatus pollNext(ReaderOutput<Chunk> output) {
+            currentOutput = output;
             if (current == null) {
                 RecordingSplit s = pending.poll();
                 if (s == null) {
@@ -306,23 +353,142 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
                     return InputStatus.NOTHING_AVAILABLE;
                 }
                 current = new Open(s, output);
-                current.open();
+                if (current.stream) {
+                    liveNext = s.emitted;
+                    liveDrops = s.drops;
+                    fetch = new LiveFetch(current);
+                    fetch.thread.start();
+                } else {
+                    current.open();
+                }
             }
+            if (fetch != null) return pollLive();
             Chunk c = current.next();
             if (c != null) current.out.collect(c, c.timeUs);
-            if (c == null || c.kind == Chunk.END) {
-                current.close();
-                output.releaseOutputForSplit(current.split.splitId());
-                current = null;
-                if (pending.isEmpty() && !noMoreSplits) ctx.sendSplitRequest();
-            }
+            if (c == null || c.kind == Chunk.END) done();
             return InputStatus.MORE_AVAILABLE;
+        }
+
+        /** The next chunk of the live stream, if its thread has one ready. */
+        private InputStatus pollLive() {
+            LiveFetch.Item it = fetch.queue.poll();
+            if (it == null) {
+                synchronized (lock) {
+                    if (fetch.queue.isEmpty() && !fetch.ended) {
+                        available = new CompletableFuture<>();
+                        return InputStatus.NOTHING_AVAILABLE;
+                    }
+                }
+                it = fetch.queue.poll();
+            }
+            if (it == null) { // the thread ended without an END: it was stopped
+                done();
+                return InputStatus.MORE_AVAILABLE;
+            }
+            current.out.collect(it.chunk(), it.chunk().timeUs);
+            liveNext = it.chunk().seq + 1;
+            liveDrops = it.drops();
+            if (it.chunk().kind == Chunk.END) done();
+            return InputStatus.MORE_AVAILABLE;
+        }
+
+        /** The current split is done: its reader closed (its thread ended), the next one asked for. */
+        private void done() {
+            if (fetch != null) fetch.stop();
+            else current.close();
+            fetch = null;
+            currentOutput.releaseOutputForSplit(current.split.splitId());
+            current = null;
+            if (pending.isEmpty() && !noMoreSplits) ctx.sendSplitRequest();
+        }
+
+        /** Completes the availability future (a chunk is ready, a split came, the stream ended). Any thread. */
+        private void wakeUp() {
+            synchronized (lock) {
+                available.complete(null);
+            }
+        }
+
+        /**
+         * Reads a live stream on a thread of its own: connects, then reads batch after batch into
+         * {@link #queue} (waiting while it is full) until the stream ends, is stopped, or fails
+         * (then the END chunk carries the error).
+         */
+        private final class LiveFetch implements Runnable {
+            /** a chunk and the reader's drop counts (with the split's) right after it was read */
+            record Item(Chunk chunk, Map<String, Long> drops) { }
+
+            final Open open;
+            final java.util.concurrent.ArrayBlockingQueue<Item> queue = new java.util.concurrent.ArrayBlockingQueue<>(LIVE_QUEUE_CHUNKS);
+            final Thread thread;
+            volatile boolean stopped;
+            volatile boolean ended;
+
+            LiveFetch(Open open) {
+                this.open = open;
+                this.thread = new Thread(this, "aerkit live " + open.split.path);
+                thread.setDaemon(true);
+            }
+
+            @Override
+            public void run() {
+                try {
+                    open.open();
+                    while (!stopped) {
+                        Chunk c = open.next();
+                        if (c == null) break;
+                        if (!put(new Item(c, c.kind == Chunk.HEADER ? open.split.drops : open.drops()))) break;
+                        if (c.kind == Chunk.END) break;
+                    }
+                } catch (RuntimeException e) {
+                    if (!stopped) {
+                        // next() reports reading errors in its END; anything else ends the stream with it
+                        open.fail(e, true);
+                        Chunk c = open.next();
+                        if (c != null) put(new Item(c, open.split.drops));
+                    }
+                } finally {
+                    open.close();
+                    ended = true;
+                    wakeUp();
+                }
+            }
+
+            /** Queues the item, waiting while the queue is full; false when stopped meanwhile. */
+            private boolean put(Item it) {
+                try {
+                    while (!stopped) {
+                        if (queue.offer(it, 50, java.util.concurrent.TimeUnit.MILLISECONDS)) {
+                            wakeUp();
+                            return true;
+                        }
+                    }
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+                return false;
+            }
+
+            /** Ends the thread (any state: connecting, reading, waiting to queue) and waits briefly for it. */
+            void stop() {
+                stopped = true;
+                RecordingReader r = open.reader;
+                if (r instanceof DvStreamReader d) d.stop();
+                thread.interrupt();
+                try {
+                    thread.join(1000);
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+                // a thread still connecting closes its reader itself when the connect returns (run's finally)
+            }
         }
 
         @Override
         public List<RecordingSplit> snapshotState(long checkpointId) {
             List<RecordingSplit> r = new ArrayList<>();
-            if (current != null) r.add(new RecordingSplit(current.split.path, current.split.relativeName, current.emitted));
+            if (current != null && fetch != null) r.add(new RecordingSplit(current.split.path, current.split.relativeName, liveNext, liveDrops));
+            else if (current != null) r.add(new RecordingSplit(current.split.path, current.split.relativeName, current.emitted));
             r.addAll(pending);
             return r;
         }
@@ -333,18 +499,19 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
         @Override
         public void addSplits(List<RecordingSplit> splits) {
             pending.addAll(splits);
-            available.complete(null);
+            wakeUp();
         }
 
         @Override
         public void notifyNoMoreSplits() {
             noMoreSplits = true;
-            available.complete(null);
+            wakeUp();
         }
 
         @Override
         public void close() {
-            if (current != null) current.close();
+            if (fetch != null) fetch.stop();
+            else if (current != null) current.close();
         }
     }
 }

@@ -10,34 +10,48 @@ import java.io.DataOutputStream;
 import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
 
 /**
  * One recording to read: its path (as {@code aerkit run} names it in summary.json), its output
- * folder name (the split's id and the key of its records) and how many chunks of it were already
- * emitted (0 for a new split; after a restore, the reader skips that many).
+ * folder name (the split's id and the key of its records), how many chunks of it were already
+ * emitted (0 for a new split; after a restore, the reader skips that many) and, for a live stream,
+ * what its reader had dropped up to the last chunk emitted (after a restore the new connection's
+ * drops are added to them, so summary.json's counts are the whole stream's).
  */
 public final class RecordingSplit implements SourceSplit, java.io.Serializable {
     private static final long serialVersionUID = 1L;
     final String path;
     final String relativeName;
     final long emitted;
+    /** reason → count, as {@link io.aerkit.event.DropCounts#asMap()}; empty for a new split */
+    final Map<String, Long> drops;
 
     public RecordingSplit(String path, String relativeName, long emitted) {
+        this(path, relativeName, emitted, Map.of());
+    }
+
+    public RecordingSplit(String path, String relativeName, long emitted, Map<String, Long> drops) {
         this.path = path;
         this.relativeName = relativeName;
         this.emitted = emitted;
+        this.drops = Map.copyOf(drops);
     }
 
     @Override
     public String splitId() { return relativeName; }
 
     @Override
-    public String toString() { return relativeName + " (" + path + ", " + emitted + " chunks emitted)"; }
+    public String toString() { return relativeName + " (" + path + ", " + emitted + " chunks emitted" + (drops.isEmpty() ? "" : ", dropped " + drops) + ")"; }
 
     /** The split and the enumerator's list of them as bytes, for Flink's checkpoints. */
     static final class Serializer implements SimpleVersionedSerializer<RecordingSplit> {
+        /** 2: with the drop counts; 1 (without them) is still read */
+        static final int VERSION = 2;
+
         @Override
-        public int getVersion() { return 1; }
+        public int getVersion() { return VERSION; }
 
         @Override
         public byte[] serialize(RecordingSplit s) throws IOException {
@@ -52,7 +66,7 @@ public final class RecordingSplit implements SourceSplit, java.io.Serializable {
         public RecordingSplit deserialize(int version, byte[] data) throws IOException {
             check(version);
             try (DataInputStream in = new DataInputStream(new ByteArrayInputStream(data))) {
-                return read(in);
+                return read(in, version);
             }
         }
 
@@ -60,20 +74,36 @@ public final class RecordingSplit implements SourceSplit, java.io.Serializable {
             o.writeUTF(s.path);
             o.writeUTF(s.relativeName);
             o.writeLong(s.emitted);
+            Map<String, Long> d = new TreeMap<>(s.drops);
+            o.writeInt(d.size());
+            for (Map.Entry<String, Long> e : d.entrySet()) {
+                o.writeUTF(e.getKey());
+                o.writeLong(e.getValue());
+            }
         }
 
-        static RecordingSplit read(DataInputStream in) throws IOException {
-            return new RecordingSplit(in.readUTF(), in.readUTF(), in.readLong());
+        static RecordingSplit read(DataInputStream in, int version) throws IOException {
+            String path = in.readUTF();
+            String name = in.readUTF();
+            long emitted = in.readLong();
+            if (version < 2) return new RecordingSplit(path, name, emitted);
+            int n = in.readInt();
+            if (n < 0) throw new IOException("recording split state of " + name + ": " + n + " drop counts");
+            Map<String, Long> d = new TreeMap<>();
+            for (int i = 0; i < n; i++) d.put(in.readUTF(), in.readLong());
+            return new RecordingSplit(path, name, emitted, d);
         }
 
         static void check(int version) throws IOException {
-            if (version != 1) throw new IOException("recording split state of version " + version + ", this aerkit-flink reads version 1");
+            if (version < 1 || version > VERSION) {
+                throw new IOException("recording split state of version " + version + ", this aerkit-flink reads versions 1 to " + VERSION);
+            }
         }
     }
 
     static final class ListSerializer implements SimpleVersionedSerializer<List<RecordingSplit>> {
         @Override
-        public int getVersion() { return 1; }
+        public int getVersion() { return Serializer.VERSION; }
 
         @Override
         public byte[] serialize(List<RecordingSplit> splits) throws IOException {
@@ -91,7 +121,7 @@ public final class RecordingSplit implements SourceSplit, java.io.Serializable {
             try (DataInputStream in = new DataInputStream(new ByteArrayInputStream(data))) {
                 int n = in.readInt();
                 List<RecordingSplit> r = new ArrayList<>(n);
-                for (int i = 0; i < n; i++) r.add(Serializer.read(in));
+                for (int i = 0; i < n; i++) r.add(Serializer.read(in, version));
                 return r;
             }
         }

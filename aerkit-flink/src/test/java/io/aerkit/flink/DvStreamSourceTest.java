@@ -83,4 +83,75 @@ class DvStreamSourceTest {
         assertEquals(address, b.get("input"));
         assertTrue(((Number) b.get("events")).longValue() > 10_000, "events came: " + b.get("events"));
     }
+
+    /**
+     * A camera that sends a few packets and then stalls (its connection open, nothing sent): the
+     * job still completes checkpoints (the stream is read off the task's thread, so the barriers
+     * pass) and cancels promptly.
+     */
+    @Test
+    void aStalledCameraHoldsBackNeitherCheckpointsNorCancellation() throws Exception {
+        DvStreamServer server = new DvStreamServer(DvAddress.parse("tcp://127.0.0.1:0"), DvStreamServer.Kind.EVENTS, LiveReaderTest.SENSOR, Compression.NONE);
+        String address = server.address().toString();
+        org.apache.flink.core.execution.JobClient job = null;
+        try {
+            String chainText = ChainFile.format(FilterRegistry.discover().chain(FlinkJobTest.CHAIN, List.of()));
+            StreamExecutionEnvironment env = StreamExecutionEnvironment.createLocalEnvironment(1, new Configuration());
+            env.enableCheckpointing(100);
+            Checkpoints.reset();
+            // a stall is a lost connection only after 60 s: the camera stays silent, the stream open, all through the test
+            io.aerkit.io.dvnet.LiveOptions live = io.aerkit.io.dvnet.LiveOptions.DEFAULT.withReconnectSeconds(0).withStallSeconds(60);
+            FlinkJob.Spec spec = new FlinkJob.Spec(List.of(), List.of(address), live, chainText, tmp.resolve("stalled"), 65536, null);
+            FlinkJob.build(env, spec,
+                    s -> s.map(new Checkpoints()).name("count checkpoints"));
+            job = env.executeAsync("aerkit stalled camera");
+            LiveReaderTest.await(() -> server.clientCount() == 1, "the job's connection");
+            for (int i = 0; i < 3; i++) LiveReaderTest.send(server, i * 1000L, 1000);
+            LiveReaderTest.await(() -> Checkpoints.CHUNKS.get() >= 2, "the header and a batch through the job");
+            int completed = Checkpoints.COMPLETED.get();
+            // the camera is silent now: checkpoints go on
+            LiveReaderTest.await(() -> Checkpoints.COMPLETED.get() >= completed + 3, "3 checkpoints completed while the camera is silent");
+            assertEquals(org.apache.flink.api.common.JobStatus.RUNNING, job.getJobStatus().get(), "the job runs, waiting for the camera");
+            long t0 = System.nanoTime();
+            job.cancel().get(10, java.util.concurrent.TimeUnit.SECONDS);
+            org.apache.flink.core.execution.JobClient j = job;
+            LiveReaderTest.await(() -> {
+                try {
+                    return j.getJobStatus().get().isGloballyTerminalState();
+                } catch (Exception e) {
+                    throw new AssertionError(e);
+                }
+            }, "the job cancelled");
+            double seconds = (System.nanoTime() - t0) / 1e9;
+            assertEquals(org.apache.flink.api.common.JobStatus.CANCELED, job.getJobStatus().get());
+            assertTrue(seconds < 5, "cancelled in " + seconds + " s");
+            job = null;
+        } finally {
+            if (job != null) job.cancel();
+            server.close(0);
+        }
+    }
+
+    /** Passes chunks on; counts them and the checkpoints completed (static: the MiniCluster runs in this JVM). */
+    static final class Checkpoints extends org.apache.flink.api.common.functions.RichMapFunction<io.aerkit.flink.Chunk, io.aerkit.flink.Chunk>
+            implements org.apache.flink.api.common.state.CheckpointListener {
+        static final java.util.concurrent.atomic.AtomicInteger COMPLETED = new java.util.concurrent.atomic.AtomicInteger();
+        static final java.util.concurrent.atomic.AtomicInteger CHUNKS = new java.util.concurrent.atomic.AtomicInteger();
+
+        static void reset() {
+            COMPLETED.set(0);
+            CHUNKS.set(0);
+        }
+
+        @Override
+        public io.aerkit.flink.Chunk map(io.aerkit.flink.Chunk c) {
+            CHUNKS.incrementAndGet();
+            return c;
+        }
+
+        @Override
+        public void notifyCheckpointComplete(long id) {
+            COMPLETED.incrementAndGet();
+        }
+    }
 }

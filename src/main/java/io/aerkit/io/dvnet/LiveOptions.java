@@ -17,7 +17,18 @@ package io.aerkit.io.dvnet;
  *                        others' data for time order
  */
 public record LiveOptions(Overflow overflow, int queuePackets, double reconnectSeconds, double stallSeconds, double mergeWaitMs) {
-    public enum Overflow { BLOCK, DROP }
+    public enum Overflow {
+        BLOCK, DROP;
+
+        /** The option's word ({@code block} or {@code drop}, any case); else an error naming {@code option}. */
+        public static Overflow parse(String word, String option) {
+            return switch (word.toLowerCase(java.util.Locale.ROOT)) {
+                case "block" -> BLOCK;
+                case "drop" -> DROP;
+                default -> throw new IllegalArgumentException(option + " must be block or drop, not '" + word + "'");
+            };
+        }
+    }
 
     public static final LiveOptions DEFAULT = new LiveOptions(Overflow.BLOCK, 64, 5, 10, 20);
 
