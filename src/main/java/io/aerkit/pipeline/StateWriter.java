@@ -12,7 +12,14 @@ import java.util.Arrays;
  * the {@link #tag} each filter writes first.
  */
 public final class StateWriter {
-    private ByteBuffer buf = ByteBuffer.allocate(256).order(ByteOrder.LITTLE_ENDIAN);
+    private ByteBuffer buf;
+
+    public StateWriter() { this(256); }
+
+    /** A writer whose buffer starts at {@code initialBytes} (it still grows): for states whose size is known ahead. */
+    public StateWriter(int initialBytes) {
+        buf = ByteBuffer.allocate(Math.max(16, initialBytes)).order(ByteOrder.LITTLE_ENDIAN);
+    }
 
     private ByteBuffer room(int bytes) {
         if (buf.remaining() < bytes) {

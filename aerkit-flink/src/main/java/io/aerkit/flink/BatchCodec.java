@@ -20,11 +20,14 @@ final class BatchCodec {
     private BatchCodec() { }
 
     static byte[] encode(Batch b) {
-        StateWriter w = new StateWriter();
-        w.tag("batch/1");
         EventPacket e = b.events();
         int n = e.size();
         int o = e.offset();
+        // the buffer sized for what is written (growing it from a small one would copy it again and again)
+        long size = 64 + 29L * n + 4L * (ImuPacket.MZ + 2) * b.imu().size() + 12L * b.triggers().size();
+        for (Frame f : b.frames()) size += 64 + (f.data8() != null ? f.data8().length : 2L * f.data16().length);
+        StateWriter w = new StateWriter((int) Math.min(size, Integer.MAX_VALUE - 64));
+        w.tag("batch/2").i32(n);
         w.longs(e.timestamps(), o, n).shorts(e.xs(), o, n).shorts(e.ys(), o, n).bytes(e.polarities(), o, n);
         w.i32(b.frames().size());
         for (Frame f : b.frames()) {
@@ -47,22 +50,18 @@ final class BatchCodec {
     static void decode(byte[] data, Batch into, String what) {
         into.clear();
         StateReader r = new StateReader(data, what);
-        r.expectTag("batch/1");
-        long[] t = r.longArray();
-        short[] x = r.shortArray();
-        short[] y = r.shortArray();
-        byte[] p = r.byteArray();
-        if (x.length != t.length || y.length != t.length || p.length != t.length) {
-            throw new IllegalStateException(what + ": event columns of " + t.length + ", " + x.length + ", " + y.length + ", " + p.length + " values");
-        }
+        r.expectTag("batch/2");
+        int n = r.i32();
+        if (n < 0 || 13L * n > data.length) throw new IllegalStateException(what + ": " + n + " events in " + data.length + " bytes");
         EventPacket e = into.events();
-        e.ensureCapacity(t.length);
-        // the columns straight into the packet's arrays (cleared above, so they start at 0)
-        System.arraycopy(t, 0, e.timestamps(), 0, t.length);
-        System.arraycopy(x, 0, e.xs(), 0, t.length);
-        System.arraycopy(y, 0, e.ys(), 0, t.length);
-        System.arraycopy(p, 0, e.polarities(), 0, t.length);
-        e.setSize(t.length);
+        e.ensureCapacity(n);
+        // the columns straight into the packet's arrays (cleared above, so they start at 0); each
+        // column's own length is checked against n
+        r.longs(e.timestamps(), 0, n);
+        r.shorts(e.xs(), 0, n);
+        r.shorts(e.ys(), 0, n);
+        r.bytes(e.polarities(), 0, n);
+        e.setSize(n);
         int frames = r.i32();
         for (int i = 0; i < frames; i++) {
             long ts = r.i64(), es = r.i64(), ee = r.i64();

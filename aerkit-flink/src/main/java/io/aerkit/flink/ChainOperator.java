@@ -13,8 +13,9 @@ import io.aerkit.pipeline.Result;
 import io.aerkit.pipeline.ResultKind;
 import io.aerkit.pipeline.StateReader;
 import io.aerkit.pipeline.StateWriter;
-import org.apache.flink.api.common.state.ValueState;
-import org.apache.flink.api.common.state.ValueStateDescriptor;
+import org.apache.flink.api.common.state.MapState;
+import org.apache.flink.api.common.state.MapStateDescriptor;
+import org.apache.flink.api.common.typeinfo.BasicTypeInfo;
 import org.apache.flink.api.common.typeinfo.PrimitiveArrayTypeInfo;
 import org.apache.flink.runtime.state.StateInitializationContext;
 import org.apache.flink.runtime.state.StateSnapshotContext;
@@ -60,7 +61,8 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
     private static final byte[] FAILED = new StateWriter().tag("aerkit-flink-failed/1").toByteArray();
 
     private final String chainText;
-    private transient ValueState<byte[]> state;
+    /** under the key of a reader's subtask (Chunk.route): recording → its saved chain and counts, or {@link #FAILED} */
+    private transient MapState<String, byte[]> state;
     private transient Map<String, Live> live;
     private transient FilterRegistry registry;
     private transient Batch batch;
@@ -92,7 +94,8 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
     @Override
     public void initializeState(StateInitializationContext context) throws Exception {
         super.initializeState(context);
-        state = getKeyedStateStore().getState(new ValueStateDescriptor<>("aerkit-chain", PrimitiveArrayTypeInfo.BYTE_PRIMITIVE_ARRAY_TYPE_INFO));
+        state = getKeyedStateStore().getMapState(new MapStateDescriptor<>("aerkit-recordings", BasicTypeInfo.STRING_TYPE_INFO,
+                PrimitiveArrayTypeInfo.BYTE_PRIMITIVE_ARRAY_TYPE_INFO));
         if (context.isRestored()) RESTORES.incrementAndGet();
     }
 
@@ -109,8 +112,8 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
         super.snapshotState(context);
         Object key = getCurrentKey();
         for (Map.Entry<String, Live> e : live.entrySet()) {
-            setCurrentKey(e.getKey());
-            state.update(e.getValue().save());
+            setCurrentKey(e.getValue().route);
+            state.put(e.getKey(), e.getValue().save());
         }
         if (key != null) setCurrentKey(key);
     }
@@ -120,14 +123,15 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
         Chunk c = record.getValue();
         Live l = live.get(c.recording);
         if (l == null && c.kind != Chunk.HEADER) {
-            byte[] saved = state.value();
+            byte[] saved = state.get(c.recording);
             if (saved != null && java.util.Arrays.equals(saved, FAILED)) {
                 // its chain failed (and was reported): nothing more to do but forget it at its end
-                if (c.kind == Chunk.END) state.clear();
+                if (c.kind == Chunk.END) state.remove(c.recording);
                 return;
             }
             if (saved != null) {
                 l = new Live(c.recording, saved);
+                l.route = c.route;
                 RESUMED.incrementAndGet();
                 RESUMED_RECORDINGS.add(c.recording);
                 live.put(c.recording, l);
@@ -137,6 +141,7 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
         switch (c.kind) {
             case Chunk.HEADER -> {
                 l = new Live(c.recording, c.data, null);
+                l.route = c.route;
                 live.put(c.recording, l);
                 l.open(out);
             }
@@ -151,17 +156,19 @@ public final class ChainOperator extends AbstractStreamOperator<Rows> implements
                 }
                 l.end(c, out);
                 live.remove(c.recording);
-                state.clear();
+                state.remove(c.recording);
             }
             default -> throw new IllegalStateException("unknown chunk kind " + c.kind);
         }
-        if (l.failed && live.remove(c.recording) != null) state.update(FAILED);
+        if (l.failed && live.remove(c.recording) != null) state.put(c.recording, FAILED);
         for (Rows r : out) output.collect(new StreamRecord<>(r));
     }
 
     /** One recording in progress: its chain, what it counted, what it wrote. */
     private final class Live {
         final String key;
+        /** the key its chunks come with (and its state is kept under) */
+        int route;
         final byte[] header;
         String name;
         SensorGeometry g;

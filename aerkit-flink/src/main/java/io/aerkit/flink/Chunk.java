@@ -12,8 +12,10 @@ public final class Chunk {
     public static final int BATCH = 1;
     public static final int END = 2;
 
-    /** The recording's output folder name (its path under the input directory): the key. */
+    /** The recording's output folder name (its path under the input directory). */
     public String recording;
+    /** The key: one of the emitting reader's subtask's key groups (RecordingSource.routeKey). */
+    public int route;
     public int kind;
     /** Position in the recording's sequence: the header is 0, the first batch 1. */
     public long seq;

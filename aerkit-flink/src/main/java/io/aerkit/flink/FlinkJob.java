@@ -49,8 +49,17 @@ public final class FlinkJob {
         RecordingSource source = new RecordingSource(spec.inputs(), spec.streams(), spec.live(), spec.packetEvents(), spec.calibration());
         DataStream<Chunk> chunks = env.fromSource(source,
                 WatermarkStrategy.<Chunk>forMonotonousTimestamps().withTimestampAssigner((c, t) -> c.timeUs), "aerkit recordings");
-        tap.apply(chunks)
-                .keyBy(c -> c.recording)
+        if (env.getParallelism() > RecordingSource.MAX_PARALLELISM) {
+            throw new IllegalArgumentException("parallelism " + env.getParallelism() + ": at most " + RecordingSource.MAX_PARALLELISM);
+        }
+        // No shuffle between the source and the chain: a reader's chunks carry a key of its own
+        // subtask (Chunk.route), so the keyed chain operator runs in the same task as the reader,
+        // chained to it, and records are handed over as objects (object reuse: nothing downstream
+        // keeps a record it was given) instead of being serialised and sent.
+        env.setMaxParallelism(RecordingSource.MAX_PARALLELISM);
+        env.getConfig().enableObjectReuse();
+        org.apache.flink.streaming.api.datastream.DataStreamUtils.reinterpretAsKeyedStream(tap.apply(chunks), c -> c.route,
+                        org.apache.flink.api.common.typeinfo.Types.INT)
                 .transform("aerkit chain", TypeInformation.of(Rows.class), new ChainOperator(spec.chainText(),
                         ReplayParts.settingsDigest(spec.chainText(), new io.aerkit.io.ReadOptions(spec.packetEvents(), 0), spec.calibration())))
                 .uid("aerkit-chain")

@@ -46,6 +46,20 @@ import java.util.concurrent.CompletableFuture;
 public final class RecordingSource implements Source<Chunk, RecordingSplit, List<RecordingSplit>> {
     private static final long serialVersionUID = 1L;
 
+    /**
+     * The job's max parallelism (its number of key groups): a reader stamps its chunks with a key
+     * of its own subtask's key groups ({@link #routeKey}), so the chain operator, chained to the
+     * source without a shuffle, holds the keyed state of the recordings its reader reads.
+     */
+    public static final int MAX_PARALLELISM = 128;
+
+    /** The smallest non-negative key that Flink's key groups place on subtask {@code index} of {@code parallelism}. */
+    static int routeKey(int index, int parallelism) {
+        for (int k = 0; ; k++) {
+            if (org.apache.flink.runtime.state.KeyGroupRangeAssignment.assignKeyToParallelOperator(k, MAX_PARALLELISM, parallelism) == index) return k;
+        }
+    }
+
     private final List<RecordingSplit> splits;
     /** {@link LiveOptions}' members (it is not Serializable) */
     private final String overflow;
@@ -194,6 +208,8 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
         /** chunks a live stream's thread may hold ready for the task */
         static final int LIVE_QUEUE_CHUNKS = 4;
         private final SourceReaderContext ctx;
+        /** the key of this reader's chunks ({@link #routeKey}) */
+        private final int route;
         private final ReadOptions options;
         private final CameraCalibration calibration;
         private final LiveOptions live;
@@ -212,6 +228,7 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
 
         Reader(SourceReaderContext ctx, ReadOptions options, CameraCalibration calibration, LiveOptions live) {
             this.ctx = ctx;
+            this.route = routeKey(ctx.getIndexOfSubtask(), ctx.currentParallelism());
             this.live = live;
             this.options = options;
             this.calibration = calibration;
@@ -364,7 +381,10 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
             }
             if (fetch != null) return pollLive();
             Chunk c = current.next();
-            if (c != null) current.out.collect(c, c.timeUs);
+            if (c != null) {
+                c.route = route;
+                current.out.collect(c, c.timeUs);
+            }
             if (c == null || c.kind == Chunk.END) done();
             return InputStatus.MORE_AVAILABLE;
         }
@@ -385,6 +405,7 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
                 done();
                 return InputStatus.MORE_AVAILABLE;
             }
+            it.chunk().route = route;
             current.out.collect(it.chunk(), it.chunk().timeUs);
             liveNext = it.chunk().seq + 1;
             liveDrops = it.drops();

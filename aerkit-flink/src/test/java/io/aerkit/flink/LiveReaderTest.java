@@ -50,6 +50,7 @@ class LiveReaderTest {
         @Override public Configuration getConfiguration() { return new Configuration(); }
         @Override public String getLocalHostName() { return "localhost"; }
         @Override public int getIndexOfSubtask() { return 0; }
+        @Override public int currentParallelism() { return 1; }
         @Override public void sendSplitRequest() { splitRequests++; }
         @Override public void sendSourceEventToCoordinator(SourceEvent e) { }
         @Override public UserCodeClassLoader getUserCodeClassLoader() { throw new UnsupportedOperationException("no class loader in this test"); }
