@@ -43,6 +43,17 @@ class FlinkJobTest {
         return new FlinkJob.Spec(ReplayParts.expand(List.of(recordings.toString())), chainText, out, PACKET, null);
     }
 
+    /** A MiniCluster of 2 subtasks that restarts a failed job twice at the most, checkpointing every {@code checkpointMs}. */
+    static StreamExecutionEnvironment restartingEnvironment(long checkpointMs) {
+        Configuration conf = new Configuration();
+        conf.setString("restart-strategy.type", "fixed-delay");
+        conf.setString("restart-strategy.fixed-delay.attempts", "2");
+        conf.setString("restart-strategy.fixed-delay.delay", "200 ms");
+        StreamExecutionEnvironment env = StreamExecutionEnvironment.createLocalEnvironment(2, conf);
+        env.enableCheckpointing(checkpointMs);
+        return env;
+    }
+
     @Test
     void outputsEqualAerkitRunWithTwoSubtasks() throws Exception {
         Path out = tmp.resolve("flink2");
@@ -62,12 +73,7 @@ class FlinkJobTest {
     @Test
     void recoversFromACheckpointAfterAFailureWithTheSameOutputs() throws Exception {
         Path out = tmp.resolve("flink-failure");
-        Configuration conf = new Configuration();
-        conf.setString("restart-strategy.type", "fixed-delay");
-        conf.setString("restart-strategy.fixed-delay.attempts", "2");
-        conf.setString("restart-strategy.fixed-delay.delay", "200 ms");
-        StreamExecutionEnvironment env = StreamExecutionEnvironment.createLocalEnvironment(2, conf);
-        env.enableCheckpointing(150);
+        StreamExecutionEnvironment env = restartingEnvironment(150);
         FailOnce.reset();
         int restoresBefore = ChainOperator.RESTORES.get();
         int resumedBefore = ChainOperator.RESUMED.get();
@@ -119,12 +125,7 @@ class FlinkJobTest {
     @Test
     void aRecordingWhoseChainFailedKeepsNoChainStateAcrossARestore() throws Exception {
         Path out = tmp.resolve("flink-chain-failure");
-        Configuration conf = new Configuration();
-        conf.setString("restart-strategy.type", "fixed-delay");
-        conf.setString("restart-strategy.fixed-delay.attempts", "2");
-        conf.setString("restart-strategy.fixed-delay.delay", "200 ms");
-        StreamExecutionEnvironment env = StreamExecutionEnvironment.createLocalEnvironment(2, conf);
-        env.enableCheckpointing(100);
+        StreamExecutionEnvironment env = restartingEnvironment(100);
         DamageThenFail.reset();
         ChainOperator.RESUMED_RECORDINGS.clear();
         int restoresBefore = ChainOperator.RESTORES.get();
