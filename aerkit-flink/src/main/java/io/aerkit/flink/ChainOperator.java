@@ -31,8 +31,9 @@ import java.util.Map;
 import java.util.concurrent.atomic.AtomicInteger;
 
 /**
- * The filter chain as a keyed, stateful Flink operator: one chain per recording (the key), fed
- * that recording's chunks in time order. Its results become result-file rows for the sink, in
+ * The filter chain as a keyed, stateful Flink operator: one chain per recording, fed that
+ * recording's chunks in time order. The key is the reading subtask's ({@link Chunk#route}), so the
+ * operator runs chained to the source without a shuffle; under it, a map holds each recording's state. Its results become result-file rows for the sink, in
  * the files {@code aerkit run} writes (same names, same headers, same rows); at the recording's end
  * it composes the same summary.json.
  *
