@@ -170,8 +170,11 @@ class FlinkJobTest {
         static final java.util.concurrent.atomic.AtomicLong CHECKPOINT_AFTER = new java.util.concurrent.atomic.AtomicLong(-1);
         static final AtomicBoolean READY = new AtomicBoolean();
         static final AtomicBoolean FAILED = new AtomicBoolean();
+        /** the subtask that damaged the chunk: only its own checkpoint holds the chain's failure (another subtask's barrier may pass later) */
+        static final AtomicInteger DAMAGED_BY = new AtomicInteger(-1);
 
         static void reset() {
+            DAMAGED_BY.set(-1);
             DAMAGE_DONE.set(false);
             CHECKPOINT_AFTER.set(-1);
             READY.set(false);
@@ -186,7 +189,12 @@ class FlinkJobTest {
                 throw new IllegalStateException("injected failure at " + c.recording + " chunk " + c.seq);
             }
             if (c.kind == Chunk.BATCH && c.seq == 2 && DAMAGE_DONE.compareAndSet(false, true)) {
-                return new Chunk(c.recording, c.kind, c.seq, c.timeUs, new byte[]{1, 2, 3});
+                DAMAGED_BY.set(getRuntimeContext().getTaskInfo().getIndexOfThisSubtask());
+                Chunk damaged = new Chunk(c.recording, c.kind, c.seq, c.timeUs, new byte[]{1, 2, 3});
+                // its key as the reader gave it: a key of another subtask's key groups would fail
+                // the task on the chain's state access instead of failing the recording's chain
+                damaged.route = c.route;
+                return damaged;
             }
             Thread.sleep(20);
             return c;
@@ -194,7 +202,12 @@ class FlinkJobTest {
 
         @Override
         public void snapshotState(org.apache.flink.runtime.state.FunctionSnapshotContext ctx) {
-            if (DAMAGE_DONE.get()) CHECKPOINT_AFTER.compareAndSet(-1, ctx.getCheckpointId());
+            // the damaging subtask's snapshot, on its task thread after the damaged chunk went to the chain: a
+            // checkpoint that holds the failure (another subtask snapshotting the same checkpoint later
+            // would see DAMAGE_DONE while the damaging subtask's part of it was taken before the damage)
+            if (DAMAGE_DONE.get() && DAMAGED_BY.get() == getRuntimeContext().getTaskInfo().getIndexOfThisSubtask()) {
+                CHECKPOINT_AFTER.compareAndSet(-1, ctx.getCheckpointId());
+            }
         }
 
         @Override

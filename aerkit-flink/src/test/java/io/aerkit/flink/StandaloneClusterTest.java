@@ -126,7 +126,10 @@ class StandaloneClusterTest {
         Files.copy(rec.resolve("a.aedat4"), rec.resolve("b.aedat4"));
         Path runOut = tmp.resolve("stars-run");
         Recordings.aerkit("run", rec.toString(), "--chain", "icp", "--out", runOut.toString(), "--jobs", "1", "--no-plots");
-        Path jar = jobJar(tmp.resolve("aerkit-flink-test-job-2.jar"));
+        // this job jar holds OpenCV (and its loader) too, as aerkit-flink-job.jar does: without the
+        // parent-first patterns each job's class loader would load the classes and the native
+        // library again, so a TaskManager that ran tasks of both jobs would count two loads
+        Path jar = jobJar(tmp.resolve("aerkit-flink-test-job-2.jar"), org.opencv.core.Core.class, io.aerkit.marker.OpenCvNative.class);
         for (int job = 1; job <= 2; job++) {
             Path out = tmp.resolve("stars-flink-" + job);
             java.io.StringWriter text = new java.io.StringWriter();
@@ -157,17 +160,57 @@ class StandaloneClusterTest {
         return String.join(File.pathSeparator, keep);
     }
 
-    /** A jar of this module's classes (the job's code). */
-    static Path jobJar(Path jar) throws IOException {
-        Path classes = Path.of(FlinkJob.class.getProtectionDomain().getCodeSource().getLocation().getPath());
-        try (OutputStream os = Files.newOutputStream(jar); JarOutputStream j = new JarOutputStream(os); Stream<Path> s = Files.walk(classes)) {
-            for (Path p : (Iterable<Path>) s.filter(Files::isRegularFile)::iterator) {
-                j.putNextEntry(new JarEntry(classes.relativize(p).toString().replace(File.separatorChar, '/')));
-                Files.copy(p, j);
-                j.closeEntry();
+    /**
+     * A jar of this module's classes (the job's code), and of every class of the jars or folders
+     * that hold {@code alsoFrom} (their META-INF left out), as a job jar that bundles its libraries.
+     */
+    static Path jobJar(Path jar, Class<?>... alsoFrom) throws IOException {
+        java.util.Set<String> names = new java.util.HashSet<>();
+        try (OutputStream os = Files.newOutputStream(jar); JarOutputStream j = new JarOutputStream(os)) {
+            List<Class<?>> sources = new ArrayList<>(List.of(FlinkJob.class));
+            sources.addAll(List.of(alsoFrom));
+            for (Class<?> c : sources) {
+                Path where = Path.of(c.getProtectionDomain().getCodeSource().getLocation().getPath());
+                if (Files.isDirectory(where)) {
+                    try (Stream<Path> s = Files.walk(where)) {
+                        for (Path p : (Iterable<Path>) s.filter(Files::isRegularFile)::iterator) {
+                            String name = where.relativize(p).toString().replace(File.separatorChar, '/');
+                            if (!names.add(name)) continue;
+                            j.putNextEntry(new JarEntry(name));
+                            Files.copy(p, j);
+                            j.closeEntry();
+                        }
+                    }
+                } else {
+                    try (java.util.jar.JarFile in = new java.util.jar.JarFile(where.toFile())) {
+                        for (JarEntry e : (Iterable<JarEntry>) in.stream()::iterator) {
+                            if (e.isDirectory() || e.getName().startsWith("META-INF/") || otherPlatformsNative(e.getName())
+                                    || !names.add(e.getName())) continue;
+                            j.putNextEntry(new JarEntry(e.getName()));
+                            try (java.io.InputStream is = in.getInputStream(e)) {
+                                is.transferTo(j);
+                            }
+                            j.closeEntry();
+                        }
+                    }
+                }
             }
         }
         return jar;
+    }
+
+    /**
+     * A native library of another platform than this JVM's (OpenCV's jar holds seven, 280 MB):
+     * left out of the test's job jar, which need not be shipped twice at that size. (A resource
+     * the job jar lacks is still found on the cluster's class path.)
+     */
+    static boolean otherPlatformsNative(String name) {
+        if (!(name.endsWith(".so") || name.endsWith(".dylib") || name.endsWith(".dll"))) return false;
+        String os = System.getProperty("os.name").toLowerCase(java.util.Locale.ROOT);
+        String arch = System.getProperty("os.arch");
+        String osKey = os.contains("win") ? "/windows/" : os.contains("mac") ? "/osx/" : "/linux/";
+        String archKey = arch.equals("amd64") || arch.equals("x86_64") ? "x86_64/" : arch.equals("aarch64") ? "ARMv8/" : arch + "/";
+        return !(name.contains(osKey) && name.contains(osKey + archKey));
     }
 
     static Process start(String name, String cp, Path conf, String heap, String mainClass, String... jvm) throws IOException {
