@@ -16,7 +16,6 @@ import java.io.PrintWriter;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
 
 /**
@@ -24,22 +23,8 @@ import java.util.Map;
  * {@code tcp://} or {@code unix:} input is read, and the {@code --stream-out} servers.
  */
 final class LiveOption {
-    @Option(names = "--live-overflow", paramLabel = "block|drop", defaultValue = "block",
-            description = {"Live input, when the chain is slower than the stream: block (default: stop reading until it catches up;",
-                    "the server then drops for this client as it does for any slow client) or drop (drop packets here, counted)."})
-    String overflow;
-
-    @Option(names = "--reconnect-s", paramLabel = "SECONDS", defaultValue = "5",
-            description = "Live input: keep retrying a lost connection this long, with back-off (0: a lost connection ends the stream; default: ${DEFAULT-VALUE}).")
-    double reconnectSeconds;
-
-    @Option(names = "--stall-s", paramLabel = "SECONDS", defaultValue = "10",
-            description = "Live input: a server silent this long is stalled, handled as a lost connection (default: ${DEFAULT-VALUE}).")
-    double stallSeconds;
-
-    @Option(names = "--live-queue", paramLabel = "PACKETS", defaultValue = "64",
-            description = "Live input: decoded packets queued per connection ahead of the chain (default: ${DEFAULT-VALUE}).")
-    int queuePackets;
+    @picocli.CommandLine.Mixin
+    LiveInputOptions input = new LiveInputOptions();
 
     @Option(names = "--stream-out", paramLabel = "[KIND=]ADDRESS",
             description = {"Serve the chain's passed events as a DV network stream (dv-processing's NetworkReader, DV read it):",
@@ -56,10 +41,7 @@ final class LiveOption {
 
     /** The reading options; a bad value is bad usage. */
     LiveOptions options() {
-        return UsageException.check(() -> {
-            LiveOptions.Overflow o = LiveOptions.Overflow.parse(overflow, "--live-overflow");
-            return new LiveOptions(o, queuePackets, reconnectSeconds, stallSeconds, LiveOptions.DEFAULT.mergeWaitMs());
-        });
+        return UsageException.check(input::parse);
     }
 
     /** Checks --stream-out and its compression before any work; bad usage otherwise. */
@@ -120,7 +102,7 @@ final class LiveOption {
         public Map<String, Object> summary(RecordingReader reader) {
             Map<String, Object> m = new LinkedHashMap<>();
             if (reader instanceof DvStreamReader d) {
-                m.put("overflow", overflow.toLowerCase(Locale.ROOT));
+                m.put("overflow", input.overflowWord());
                 m.put("connections", d.connectionReport());
                 m.put("latency_arrival_to_output", latency.summary());
             }

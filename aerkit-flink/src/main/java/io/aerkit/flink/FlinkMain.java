@@ -33,22 +33,8 @@ public final class FlinkMain implements Callable<Integer> {
             "Or a live DV network stream, one camera: tcp://HOST:PORT or unix:/path (several servers of it: tcp://h:7777,tcp://h:7778)."})
     List<String> inputs = new ArrayList<>();
 
-    @Option(names = "--reconnect-s", description = "A live stream's server gone: seconds to try reconnecting before its recording ends (default: ${DEFAULT-VALUE}).",
-            defaultValue = "5")
-    double reconnectSeconds;
-
-    @Option(names = "--stall-s", paramLabel = "SECONDS", defaultValue = "10",
-            description = "Live input: a server silent this long is stalled, handled as a lost connection (default: ${DEFAULT-VALUE}).")
-    double stallSeconds;
-
-    @Option(names = "--live-overflow", paramLabel = "block|drop", defaultValue = "block",
-            description = {"Live input, when the chain is slower than the stream: block (default: stop reading until it catches up)",
-                    "or drop (drop packets, counted in summary.json's dropped as live_overflow_packets, ..._events)."})
-    String liveOverflow;
-
-    @Option(names = "--live-queue", paramLabel = "PACKETS", defaultValue = "64",
-            description = "Live input: decoded packets queued per connection ahead of the chain (default: ${DEFAULT-VALUE}).")
-    int liveQueue;
+    @CommandLine.Mixin
+    io.aerkit.cli.LiveInputOptions liveInput = new io.aerkit.cli.LiveInputOptions();
 
     @Option(names = {"-c", "--chain"}, description = "Comma-separated filter names (default: ${DEFAULT-VALUE}).", defaultValue = "elised")
     String chain;
@@ -124,8 +110,7 @@ public final class FlinkMain implements Callable<Integer> {
         List<ReplayParts.Input> in = files.isEmpty() ? List.of() : ReplayParts.expand(files);
         LiveOptions live;
         try {
-            LiveOptions.Overflow policy = LiveOptions.Overflow.parse(liveOverflow, "--live-overflow");
-            live = new LiveOptions(policy, liveQueue, reconnectSeconds, stallSeconds, LiveOptions.DEFAULT.mergeWaitMs());
+            live = liveInput.parse();
         } catch (IllegalArgumentException e) {
             throw new CommandLine.ParameterException(spec.commandLine(), e.getMessage());
         }
