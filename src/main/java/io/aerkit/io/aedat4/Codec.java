@@ -53,6 +53,36 @@ final class Codec implements AutoCloseable {
         throw new IllegalStateException("decompress with " + compression);
     }
 
+    /**
+     * Decompresses what can be decompressed of a frame the file ends inside, into {@code out} from
+     * 0, and returns its length: for LZ4 the output of its whole blocks (each block is complete or
+     * not there), for ZSTD what the frame's complete blocks gave before its input ran out. 0 when
+     * not even that much is readable (a frame header cut, a block that does not decode).
+     */
+    int decompressCut(byte[] src, int off, int len, GrowableBytes out) {
+        if (compression.isLz4()) {
+            try {
+                return Lz4FrameDecoder.decode(src, off, len, MAX_PACKET_BYTES, out);
+            } catch (Lz4FrameDecoder.Lz4FormatException e) {
+                return e.produced;
+            }
+        }
+        if (!compression.isZstd()) throw new IllegalStateException("decompress with " + compression);
+        int n = 0;
+        try (com.github.luben.zstd.ZstdInputStreamNoFinalizer in = new com.github.luben.zstd.ZstdInputStreamNoFinalizer(
+                new java.io.ByteArrayInputStream(src, off, len))) {
+            while (n < MAX_PACKET_BYTES) {
+                out.ensure(Math.min(MAX_PACKET_BYTES, n + (1 << 16)));
+                int r = in.read(out.array(), n, Math.min(out.array().length, MAX_PACKET_BYTES) - n);
+                if (r < 0) break;
+                n += r;
+            }
+        } catch (java.io.IOException | RuntimeException e) {
+            // the input ended inside a block (or the frame is damaged): what came out before stays
+        }
+        return n;
+    }
+
     private int unzstd(byte[] src, int off, int len, GrowableBytes out) throws DecodeException {
         if (zstdIn == null) zstdIn = new ZstdDecompressCtx();
         long declared;

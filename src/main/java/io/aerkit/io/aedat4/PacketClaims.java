@@ -115,7 +115,7 @@ final class PacketClaims implements AutoCloseable {
                     int size = (int) h;
                     long at = pos;
                     long left = end - pos - 8;
-                    if (CutPacket.hasEvents(size, left, compression, layout.kind(streamId))) {
+                    if (CutPacket.hasEvents(size, left, layout.kind(streamId))) {
                         // its complete events are read (in the next part when this one is full), then the truncation error
                         if (bytes > 0 && bytes + 8 + left > partBytes) break;
                         part.add(pos, streamId, (int) left, false);

@@ -126,7 +126,7 @@ final class PacketWork implements AutoCloseable {
         }
         src.read(at + 8, size, raw);
         if (declared != size) {
-            CutPacket.decode(raw.buffer(), size, declared, decoder, into.events());
+            CutPacket.decode(raw, size, declared, codec, unpacked, decoder, into.events());
             return;
         }
         try {

@@ -75,6 +75,7 @@ class Aedat4BadInputTest {
             Files.write(p, Arrays.copyOf(all, cut));
             Outcome o = readUntilError(p);
             long expected = 0;
+            long cutPacketElements = 0;
             for (int i = 0; i < table.size(); i++) {
                 if (table.stream(i) != 0) continue;
                 long packetEnd = table.byteOffset(i) + table.packetSize(i);
@@ -84,9 +85,17 @@ class Aedat4BadInputTest {
                     // an uncompressed packet cut short: its events whose 16 bytes are all before the
                     // cut (these writers put the event vector at the end of the packet)
                     expected += Math.max(0, table.elements(i) - (packetEnd - cut + 15) / 16);
+                } else if (table.byteOffset(i) < cut) {
+                    cutPacketElements = table.elements(i);
                 }
             }
-            assertEquals(expected, o.events().size(), "complete events before a cut at " + cut);
+            if (plain) {
+                assertEquals(expected, o.events().size(), "complete events before a cut at " + cut);
+            } else {
+                // a compressed packet cut short gives the events of its complete blocks (aCutCompressedPacket... below)
+                assertTrue(o.events().size() >= expected && o.events().size() <= expected + cutPacketElements,
+                        o.events().size() + " events before a cut at " + cut + ": the whole packets' " + expected + " and at most " + cutPacketElements + " of the cut one");
+            }
             assertTrue(o.events().contentEquals(full.events().slice(0, o.events().size())), "events before the cut at " + cut);
             RecordingFormatException e = o.error();
             assertTrue(e != null, "no error for a file cut at " + cut);
@@ -114,6 +123,66 @@ class Aedat4BadInputTest {
             before = o.events().size();
         }
         assertTrue(before > 4096, "the cut packet's own events: " + before);
+    }
+
+    /**
+     * A compressed event packet cut short gives the events of its complete blocks: one packet of
+     * 20,000 events (320,000 bytes of FlatBuffer, in LZ4 blocks of 64 KiB and ZSTD blocks of at most
+     * 128 KiB), cut every 997 bytes. The events are always the recording's first ones, never fewer
+     * for a longer cut, none when the frame's header is cut, a cut inside the last block gives at
+     * least every event of 4 whole LZ4 blocks or 2 whole ZSTD blocks (2^18 bytes less the
+     * FlatBuffer's header of under 1 KiB: 16,320 events) but not all, and one inside an LZ4 frame's
+     * end mark all.
+     */
+    @ParameterizedTest
+    @ValueSource(strings = {"LZ4", "ZSTD"})
+    void aCutCompressedPacketYieldsTheEventsOfItsCompleteBlocks(String compression) throws IOException {
+        Recorded src = Recorded.read(Aedat4ConformanceTest.file("conformance/faery_davis346_20k_none.aedat4"));
+        assertEquals(20_000, src.events().size());
+        Path whole = tmp.resolve("one-packet-" + compression + ".aedat4");
+        try (Aedat4Writer w = new Aedat4Writer(whole, new WriteOptions(src.geometry(), compression))) {
+            w.write(new Batch(src.events()));
+        }
+        byte[] all = Files.readAllBytes(whole);
+        DataTable table;
+        long firstPacket;
+        try (Aedat4Reader r = new Aedat4Reader(whole, ReadOptions.DEFAULT)) {
+            table = headerOf(r).table();
+            firstPacket = headerOf(r).firstPacket();
+        }
+        assertEquals(1, table.size(), "one packet");
+        long start = table.byteOffset(0) + 8;
+        long end = start + table.packetSize(0) - 8;
+        assertTrue(table.byteOffset(0) >= firstPacket);
+        long before = 0;
+        long last = -1;
+        boolean between = false;
+        for (long cut = start + 1; cut < end; cut += 997) {
+            last = events(all, (int) cut, src, before);
+            between |= last > 0 && last < 20_000;
+            before = last;
+        }
+        // 100 bytes before the packet's end is inside its last block (a frame's trailer, end mark and checksums, is at most 8 bytes)
+        long atEnd = events(all, (int) (end - 100), src, 0);
+        assertTrue(atEnd >= 16_320, compression + ": a cut 100 bytes before the packet's end gives " + atEnd + " events");
+        assertTrue(atEnd < 20_000, "the last block is incomplete: " + atEnd);
+        if (compression.equals("LZ4")) {
+            // aerkit's LZ4 frames end with an end mark (4 bytes); its ZSTD frames have no checksum, so their last byte is the last block's
+            assertEquals(20_000, events(all, (int) end - 1, src, 0), "a cut in the frame's end mark leaves every block whole");
+        }
+        assertTrue(between, "some cut gave some of the packet's events");
+        assertEquals(0, events(all, (int) start + 6, src, 0), "a frame cut in its header gives none");
+    }
+
+    /** The events read from {@code all} cut at {@code cut}: the recording's first ones, at least {@code atLeast}, then a truncation error. */
+    private long events(byte[] all, int cut, Recorded full, long atLeast) throws IOException {
+        Path p = tmp.resolve("cut.aedat4");
+        Files.write(p, Arrays.copyOf(all, cut));
+        Outcome o = readUntilError(p);
+        assertTrue(o.error() != null && o.error().getMessage().contains("truncated file?"), "cut at " + cut + ": " + o.error());
+        assertTrue(o.events().contentEquals(full.events().slice(0, o.events().size())), "events before the cut at " + cut);
+        assertTrue(o.events().size() >= atLeast, "a longer cut gives no fewer events: " + o.events().size() + " < " + atLeast + " at " + cut);
+        return o.events().size();
     }
 
     static Aedat4Header headerOf(Aedat4Reader r) {
