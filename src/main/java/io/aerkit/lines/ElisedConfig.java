@@ -41,7 +41,7 @@ public final class ElisedConfig {
      * count-based buffer spans far longer (a slow edge: 8000 events are most of a second at
      * 10 k events/s), and keeps a region whose edge has stopped (no newer event) as it is.
      */
-    public long memberAgeUs = 200_000;
+    public long memberAgeUs = 250_000;
     /**
      * A pixel gets no level-line angle when the time surface around it is flatter than this,
      * µs/px (aerkit; 0: off): its neighbours fired at almost the same time, as a flickering

@@ -63,6 +63,26 @@ public final class ElisedDetector {
      */
     static final int MAINTENANCE_EVENTS = 128;
     private int maintainedStamp = -1;
+    /**
+     * The activity clock: pixels that joined a region so far ({@link ElisedEventPath#join}). An
+     * edge that moves adds pixels to its region all the time; isolated noise almost never joins
+     * one (its neighbours fired too long ago for a gradient). So while a scene pauses and only
+     * noise fires, this clock stands still, where the count of events goes on.
+     */
+    long joins;
+    /**
+     * Set per event before its clustering: its gradient had taps younger than maxAgeUs along one
+     * axis only (aerkit's clustering; see {@link ElisedEventPath#cluster}). Scratch.
+     */
+    boolean oneAxis;
+    /**
+     * The event time at which {@link #joins} passed each multiple of {@link #JOIN_STEP} (the time of
+     * the snapshot that saw it), for the last {@code joinTimes.length} multiples: a ring indexed
+     * by multiple modulo its length; {@link #joinStepsSeen} multiples recorded so far.
+     */
+    final long[] joinTimes;
+    long joinStepsSeen;
+    static final int JOIN_STEP = 16;
 
     // scratch, rewritten before every use (no state carried from one event or snapshot to the next)
     private final SegmentFitter fitter = new SegmentFitter();
@@ -115,6 +135,7 @@ public final class ElisedDetector {
         buffer = new EventRingBuffer(bufferSize);
         map = new LevelLineMap(width, height);
         dirty = new int[Math.max(1024, Math.min(width * height, 1 << 16))];
+        joinTimes = new long[Math.max(retireJoins(bufferSize), quietJoins(bufferSize)) / JOIN_STEP + 2];
         pool = new SupportPool(map);
         for (int k = 0; k < 8; k++) nOffset[k] = ElisedEventPath.NDX[k] + ElisedEventPath.NDY[k] * width;
         widthSplit = new WidthSplit(map);
@@ -198,12 +219,14 @@ public final class ElisedDetector {
      * order, the merge's and split's arrays) is rewritten before every use and is not written.
      */
     public void saveState(StateWriter out) {
-        out.tag("elised-detector 2").i32(width).i32(height).i32(buffer.capacity());
+        out.tag("elised-detector 3").i32(width).i32(height).i32(buffer.capacity());
         surface.saveState(out);
         buffer.saveState(out);
         map.saveState(out);
         pool.saveState(out);
         out.ints(dirty, 0, dirtyCount).i32(splitStamp).i64(eventsSeen).i64(maintainedAt).i32(maintainedStamp);
+        out.i64(joins).i64(joinStepsSeen);
+        for (long t : joinTimes) out.i64(t);
         out.f64(cos2Tolerance).i32(sobelSize).i64(maxAgeUs).i64(memberAgeUs).f64(minSlownessUsPerPx).i32(minNeighbours).i32(minSupport).f64(widthToSplitPx)
                 .bool(compensated).f64(mergeDistancePx).f64(mergeGapPx).bool(guardedMerges);
     }
@@ -213,7 +236,7 @@ public final class ElisedDetector {
      * detector to be cleared) when it was another sensor's or buffer size's, or is damaged.
      */
     public void restoreState(StateReader in) {
-        in.expectTag("elised-detector 2");
+        in.expectTag("elised-detector 3");
         int w = in.i32(), h = in.i32(), cap = in.i32();
         if (w != width || h != height)
             throw new IllegalStateException("ELiSeD state of a " + w + "×" + h + " sensor, this detector's is " + width + "×" + height);
@@ -232,6 +255,9 @@ public final class ElisedDetector {
         eventsSeen = in.i64();
         maintainedAt = in.i64();
         maintainedStamp = in.i32();
+        joins = in.i64();
+        joinStepsSeen = in.i64();
+        for (int k = 0; k < joinTimes.length; k++) joinTimes[k] = in.i64();
         cos2Tolerance = in.f64();
         sobelSize = in.i32();
         maxAgeUs = in.i64();
@@ -256,6 +282,9 @@ public final class ElisedDetector {
         eventsSeen = 0;
         maintainedAt = 0;
         maintainedStamp = -1;
+        joins = 0;
+        joinStepsSeen = 0;
+        java.util.Arrays.fill(joinTimes, 0);
     }
 
     /**
@@ -354,6 +383,8 @@ public final class ElisedDetector {
      */
     public void snapshot(long tUs, SegmentSink sink) {
         flush();
+        // the activity clock's multiples passed since the last snapshot, stamped with its time
+        for (long k = joins / JOIN_STEP; joinStepsSeen < k; ) joinTimes[(int) (++joinStepsSeen % joinTimes.length)] = tUs;
         int stamp = splitStamp;
         boolean mergeOn = guardedMerges && mergeGapPx > 0;
         // the split and merge settings as a stamp too: a change runs them at once
@@ -407,26 +438,64 @@ public final class ElisedDetector {
     }
 
     /**
-     * Dissolves every region with no event for memberAgeUs and none among the last quarter of the
-     * buffer's events: its edge has moved on while the recording went on elsewhere. A region
-     * whose edge has stopped while the whole scene is quiet (a pause, only noise firing) keeps
-     * its segment until that many events came, as the count-based buffer would keep it.
+     * Dissolves the regions whose edge has moved on while the scene went on elsewhere. Time is
+     * counted on the activity clock, pixels that joined a region ({@link #joins}), not in events:
+     * while the whole scene pauses only noise fires, which joins no region, so a region whose edge
+     * has stopped keeps its segment through the pause (counted in events, the 2000 events of noise
+     * of a DVS128's 0.5 s pause retired the segments of a square held still by hand before it
+     * moved again). A region retires
+     * <ul>
+     * <li>with no event for memberAgeUs and none among the last {@link #retireJoins} joins, or
+     * <li>with no event among the last {@link #quietJoins} joins, and none for longer than
+     * {@link #QUIET_SIGMAS} times the spread (standard deviation) of its members' times, at least
+     * {@link #QUIET_FLOOR_US}: its own event rate says its edge has left (a small region left
+     * behind where the edge turned fires for a few tens of ms, then holds still for hundreds
+     * while the edge moves on; the first rule kept it for memberAgeUs, a diagonal off every edge).
+     * </ul>
+     * Where nothing joins for long, the count-based buffer still evicts the region's pixels, as
+     * without this. On a fast scene every live region has events within the last ms: neither acts.
      */
     private void retireStale(long tUs) {
-        EventRingBuffer b = buffer;
-        int k = b.capacity() / 4;
-        if (b.size() < k) return;
-        int slot = b.head() + b.size() - k;
-        if (slot >= b.capacity()) slot -= b.capacity();
-        long before = Math.min(b.times()[slot], tUs - memberAgeUs);
+        long before = joinTimeBefore(retireJoins(buffer.capacity()));
+        if (before == Long.MIN_VALUE) return;
+        before = Math.min(before, tUs - memberAgeUs);
+        long quiet = joinTimeBefore(quietJoins(buffer.capacity()));
         for (int i = 0; i < pool.activeCount(); i++) {
             SupportRegion r = pool.active(i);
-            if (r.lastUs >= before) continue;
+            if (r.lastUs >= before) {
+                if (r.lastUs >= quiet) continue;
+                double mt = r.a0 / r.m00, var = Math.max(0, r.b0 / r.m00 - mt * mt);
+                if (tUs - r.lastUs <= Math.max(QUIET_FLOOR_US, QUIET_SIGMAS * Math.sqrt(var))) continue;
+            }
             // the region dies with its last member, and the last live region takes its place
             pool.dissolve(r, tUs);
             i--;
         }
     }
+
+    /**
+     * The time at or before which the last {@code q} joins began on the activity clock (the time
+     * of the multiple of JOIN_STEP at or below joins − q), Long.MIN_VALUE when not known (fewer joins so far).
+     */
+    private long joinTimeBefore(long q) {
+        long k = (joins - q) / JOIN_STEP;
+        if (joins < q || k < 1 || k > joinStepsSeen || k <= joinStepsSeen - joinTimes.length) return Long.MIN_VALUE;
+        return joinTimes[(int) (k % joinTimes.length)];
+    }
+
+    /** Joins after a region's last event that retire it with memberAgeUs ({@link #retireStale}): a quarter of the buffer. */
+    static int retireJoins(int bufferSize) { return Math.max(JOIN_STEP, bufferSize / 4); }
+
+    /**
+     * Joins after a region's last event after which its own event rate decides ({@link #retireStale}):
+     * a fourteenth of the buffer, 571 on a DVS128. Chosen on the stop-and-go scene (seed 1): from a
+     * sixteenth to a tenth of the buffer its precision is 0.95–0.964 at the same coverage.
+     */
+    static int quietJoins(int bufferSize) { return Math.max(JOIN_STEP, bufferSize / 14); }
+
+    /** See {@link #retireStale}: 2 to 4 give the same figures on the stop-and-go scene. */
+    static final double QUIET_SIGMAS = 3;
+    static final double QUIET_FLOOR_US = 20_000;
 
     /**
      * Detaches r's members older than memberAgeUs / 2 before the mean time of its members (so a

@@ -76,6 +76,7 @@ final class ElisedEventPath {
                 return;
             }
         }
+        d.oneAxis = d.guardedMerges && (d.surface.gradientNormX() == 0) != (d.surface.gradientNormY() == 0);
         tail(d, idx, tUs, lab, state, pol, gx, gy, scale, d.buffer.oldestTimeUs());
     }
 
@@ -100,6 +101,7 @@ final class ElisedEventPath {
         }
         m.cell[c + LevelLineMap.W] = d.compensated ? weightBits(tUs - oldestUs, r2, scale) : ONE_BITS;
         cluster(d, idx, x, y, tUs);
+        d.oneAxis = false;
     }
 
     /**
@@ -190,7 +192,7 @@ final class ElisedEventPath {
                         lastLab = lab;
                         lastOk = accepts(d, r, c2, s2);
                     }
-                    if (!lastOk) continue;
+                    if (!lastOk || (d.oneAxis && r.count >= d.minSupport)) continue;
                     if (best == null || r.id < best.id) best = r;
                 }
                 // k of (dx, dy) in the row-by-row order of NDX, NDY (the centre has none)
@@ -227,6 +229,8 @@ final class ElisedEventPath {
             }
         }
         d.pool.attach(idx, x, y, best);
+        // the detector's activity clock (ElisedDetector.retireStale): pixels that joined a region
+        d.joins++;
     }
 
     /** The 8 neighbours' offsets, dx and dy, in the order {@link #cluster} visits them (row by row). */
@@ -281,7 +285,7 @@ final class ElisedEventPath {
                     lastLab = lab;
                     lastOk = accepts(d, r, c2, s2);
                 }
-                if (!lastOk) continue;
+                if (!lastOk || (d.oneAxis && r.count >= d.minSupport)) continue;
                 if (best == null || r.id < best.id) best = r;
             }
             cand[nc] = q;

@@ -116,6 +116,7 @@ final class ElisedFusedLoop {
             u = rel - s[sc + row]; q = (u | (maxAge - u)) >> 63; sy -= 2 * (u & ~q); off += q & 0x20000;
             long used = 0x80008 - off;
             long nx = used & 0xFFFF, ny = used >>> 16;
+            boolean oneAxis = guarded && (nx == 0) != (ny == 0);
             if (nx <= 0) nx = 1;
             if (ny <= 0) ny = 1;
             // the gradient times an integer scale: the orientation needs no division, the weight one
@@ -144,6 +145,7 @@ final class ElisedFusedLoop {
                 cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY)) | pol;
                 continue;
             }
+            d.oneAxis = oneAxis;
             ElisedEventPath.tail(d, idx, tUs, lab, state, pol, gx, gy, scale, rtime[head]);
         }
         buf.setPosition(head, size);

@@ -257,6 +257,12 @@ public final class TimestampSurface {
 
     public long scaledGy() { return sumY * (normX > 0 ? normX : 1); }
 
+    /** The last gradient's x norm (Σ w·dx over the taps used; 0: no tap along x was used). */
+    public long gradientNormX() { return normX; }
+
+    /** The last gradient's y norm (0: no tap along y was used). */
+    public long gradientNormY() { return normY; }
+
     /** gx() = scaledGx() / gradientScale(), and likewise for y; at least 1. */
     public long gradientScale() { return (normX > 0 ? normX : 1) * (normY > 0 ? normY : 1); }
 }

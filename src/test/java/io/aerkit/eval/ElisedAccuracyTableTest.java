@@ -51,16 +51,16 @@ class ElisedAccuracyTableTest {
     @Test
     void rotatingBar180DegPerS() throws IOException {
         check("rotating-bar", "speedDegPerS", "180", 1_000_000,
-                new Row("aerkit", 1960, 0.365, 0.307, 100.00, 1),
-                new Row("plain fit", 1960, 2.385, 2.175, 100.00, 80),
-                new Row("paper", 1960, 1.633, 2.177, 100.00, 156));
+                new Row("aerkit", 1960, 0.361, 0.306, 100.00, 0),
+                new Row("plain fit", 1960, 2.381, 2.173, 100.00, 76),
+                new Row("paper", 1960, 1.633, 2.177, 100.00, 152));
     }
 
     @Test
     void rotatingBar720DegPerS() throws IOException {
         check("rotating-bar", "speedDegPerS", "720", 600_000,
                 new Row("aerkit", 1160, 0.372, 0.318, 100.00, 0),
-                new Row("plain fit", 1160, 2.443, 2.228, 100.00, 40),
+                new Row("plain fit", 1160, 1.634, 2.187, 100.00, 70),
                 new Row("paper", 1160, 1.635, 2.190, 100.00, 70));
     }
 
@@ -76,7 +76,7 @@ class ElisedAccuracyTableTest {
     void translatingBars400PxPerS() throws IOException {
         check("translating-bars", "speedPxPerS", "400", 1_000_000,
                 new Row("aerkit", 2423, 0.224, 0.015, 99.42, 9),
-                new Row("plain fit", 2423, 1.233, 0.020, 99.34, 12),
+                new Row("plain fit", 2423, 1.236, 0.020, 99.34, 10),
                 new Row("paper", 2423, 1.236, 0.020, 99.34, 13));
     }
 

@@ -33,11 +33,11 @@ class ElisedChallengeScenesTest {
         SimRun off = SimRun.run("stop-and-go-square", Map.of(), SLOW_NOISE, Map.of("memberAgeUs", "0"), 4_000_000, 500_000);
         String m = "defaults: " + def.eval.report() + " " + def.support.report() + "; memberAgeUs=0: " + off.eval.report() + " " + off.support.report();
         System.out.println("stop-and-go-square " + m);
-        // measured 2026-12-24: precision 0.73 (0.55 with memberAgeUs=0), coverage 0.89 (0.91),
-        // offset 0.54 px (0.83); the goal of 0.95 precision and coverage is not reached
+        // measured 2026-12-24 (13:00): precision 0.957 (0.85 with memberAgeUs=0), coverage 0.985
+        // (0.994), offset 0.47 px (0.91): the goals, all at once
         assertTrue(def.eval.meanOffsetPx() <= 0.8, m);
-        assertTrue(def.eval.precision() >= 0.85 && def.eval.precision() > off.eval.precision() + 0.1, m);
-        assertTrue(def.eval.coverage() >= 0.85, m);
+        assertTrue(def.eval.precision() >= 0.95 && def.eval.precision() > off.eval.precision() + 0.05, m);
+        assertTrue(def.eval.coverage() >= 0.95, m);
         assertTrue(def.support.support() > off.support.support(), m);
     }
 }

@@ -36,15 +36,15 @@ class ElisedPinTest {
     /** setting → "rows digest". */
     private static final Map<String, String> PINS = new LinkedHashMap<>();
     static {
-        PINS.put("defaults", "2146 8345395f12c5f37647282eddb62b1f679a710a0efa8410cc8e040eab57425280");
-        PINS.put("sobel=3,clustering=aerkit,fit=compensated", "2146 8345395f12c5f37647282eddb62b1f679a710a0efa8410cc8e040eab57425280");
-        PINS.put("sobel=3,clustering=aerkit,fit=plain", "5025 e0950c3c9918112d191641f7592b17fadb08cf03f47070c1ea3f77359924b9cc");
-        PINS.put("sobel=3,clustering=paper,fit=compensated", "4078 7d1d6fafb7a41ae883b83c1440faf6619a213138af55a71d3c532cc322f64609");
-        PINS.put("sobel=3,clustering=paper,fit=plain", "8122 f3facd13bc298695b314bd0e8b073269a8e0e3979478554ea4c9e8b5c2a42896");
-        PINS.put("sobel=5,clustering=aerkit,fit=compensated", "2201 49224a4ef3db76c7ab7f6853ab86f72ca18772b5a8337d58e3aa7a645b9fb182");
-        PINS.put("sobel=5,clustering=aerkit,fit=plain", "7954 8c2fa727879a349436e9a5e0fe9f0c42562ef9902e619505c0f146d3a5e89795");
+        PINS.put("defaults", "2127 da7bf21767733fa9bbd78a77ed9af597cd2b1ae1a7166a6daa39e42aef6ac0d7");
+        PINS.put("sobel=3,clustering=aerkit,fit=compensated", "2127 da7bf21767733fa9bbd78a77ed9af597cd2b1ae1a7166a6daa39e42aef6ac0d7");
+        PINS.put("sobel=3,clustering=aerkit,fit=plain", "5047 1d043706131a9821cd626496f259ec6e25379e73f7d059c32ce1387faf80bca1");
+        PINS.put("sobel=3,clustering=paper,fit=compensated", "4078 b1126f6496c50afa15439cdaea947bb842b37d28331e124274f4b7859c0c52dd");
+        PINS.put("sobel=3,clustering=paper,fit=plain", "8115 d6ae14e7cd708205693d0e047281d72fd375e01c531f22949be0901f319bde89");
+        PINS.put("sobel=5,clustering=aerkit,fit=compensated", "2158 2e547ab4a8307c6bd532495d8d681a95f36f80354f8a1a2b68a173b0ef9ae521");
+        PINS.put("sobel=5,clustering=aerkit,fit=plain", "7928 18f27cb2f851edd2241d8ea1cd671295a3be833d95c94a022a3a12b713e573e3");
         PINS.put("sobel=5,clustering=paper,fit=compensated", "4108 311f0bf87f6eb6f7ffdf02377c4d48c9e7d900c8a313d205c2a8ca133694b121");
-        PINS.put("sobel=5,clustering=paper,fit=plain", "8198 d283a02d4166d82528d5aba60466b93786dab6c1f58264d17527b9e678442465");
+        PINS.put("sobel=5,clustering=paper,fit=plain", "8193 48a7a68278c12c4db5bd9821f279bc96aa256ec9b2be172ac516884a0df6a321");
     }
 
     @Test
