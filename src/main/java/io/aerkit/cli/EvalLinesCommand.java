@@ -114,9 +114,9 @@ final class EvalLinesCommand implements Callable<Integer> {
                     (Long) r.get("precision_segments"), LinesEvaluator.PRECISION_MIN_LENGTH_PX, maxDistancePx);
         }
         if (events != null) {
-            o.printf(Locale.ROOT, "%s vs the events of %s: support %s (chance %s), %.1f segments per snapshot, %d snapshots every %d ms%n",
+            o.printf(Locale.ROOT, "%s vs the events of %s: support %s (chance %s), %.1f segments per snapshot, %d snapshots every %d ms or %d events%n",
                     segmentsFile, events, fmt(r.get("support")), fmt(r.get("support_chance")), (Double) r.get("segments_per_snapshot"),
-                    (Long) r.get("support_snapshots"), SegmentSupport.PERIOD_US / 1000);
+                    (Long) r.get("support_snapshots"), SegmentSupport.PERIOD_US / 1000, SegmentSupport.PERIOD_EVENTS);
         }
         if (r.containsKey("png")) o.println("  wrote " + r.get("png"));
         return 0;

@@ -12,7 +12,11 @@ import java.util.Map;
  * Support of line segments by the events around them, on any recording (no truth needed).
  *
  * <p>Snapshots are scored every {@value #PERIOD_US} µs (the first snapshot at or after each
- * multiple of the period). Each segment is sampled every pixel along its length; a sample is
+ * multiple of the period), or every {@value #PERIOD_EVENTS} events when those come sooner (the
+ * first snapshot after that many events since the last one scored): on a fast sensor (an HD
+ * street scene at 24 M events/s: 2 ms) a clip of a few ms holds several scored snapshots, where
+ * every 20 ms it held one or two, both before the detector's buffer had filled; below 2.5 M
+ * events/s the period is 20 ms as before. Each segment is sampled every pixel along its length; a sample is
  * supported when an event fired within {@value #RADIUS_PX} px of it (distance to the pixel's
  * centre) among the last {@value #WINDOW_EVENTS} events before the snapshot, or within the last
  * {@value #WINDOW_US} µs when those events span less. Support is the supported fraction of all
@@ -31,6 +35,7 @@ import java.util.Map;
  */
 public final class SegmentSupport {
     public static final long PERIOD_US = 20_000;
+    public static final long PERIOD_EVENTS = 50_000;
     public static final int WINDOW_EVENTS = 1000;
     public static final long WINDOW_US = 50_000;
     public static final double RADIUS_PX = 2;
@@ -46,6 +51,8 @@ public final class SegmentSupport {
     private long outside;
     private final ArrayDeque<SegmentSnapshot> pending = new ArrayDeque<>();
     private long lastSlot = Long.MIN_VALUE;
+    /** Events seen when the last snapshot was taken. */
+    private long takenAtSeen;
 
     private long snapshots;
     private long segments;
@@ -60,11 +67,15 @@ public final class SegmentSupport {
         Arrays.fill(last, Long.MIN_VALUE);
     }
 
-    /** Takes a snapshot if it is the first at or after a multiple of the period; scored later. */
+    /**
+     * Takes a snapshot if it is the first at or after a multiple of the period, or the first after
+     * PERIOD_EVENTS events (those added so far) since the last one taken; scored later.
+     */
     public void addSnapshot(SegmentSnapshot s) {
         long slot = Math.floorDiv(s.timeUs(), PERIOD_US);
-        if (slot <= lastSlot) return;
-        lastSlot = slot;
+        if (slot <= lastSlot && seen - takenAtSeen < PERIOD_EVENTS) return;
+        lastSlot = Math.max(lastSlot, slot);
+        takenAtSeen = seen;
         pending.add(s);
     }
 
@@ -137,8 +148,8 @@ public final class SegmentSupport {
      * checkpointed replay (the Flink job) resumes it exactly.
      */
     public void saveState(io.aerkit.pipeline.StateWriter w) {
-        w.tag("segment-support/1").i32(width).i32(height).longs(last).longs(ring);
-        w.i64(seen).i64(outside).i64(lastSlot).i64(snapshots).i64(segments).f64(length).f64(supported).f64(chanceSupported);
+        w.tag("segment-support/2").i32(width).i32(height).longs(last).longs(ring);
+        w.i64(seen).i64(outside).i64(lastSlot).i64(takenAtSeen).i64(snapshots).i64(segments).f64(length).f64(supported).f64(chanceSupported);
         w.i32(pending.size());
         for (SegmentSnapshot s : pending) {
             int n = s.size();
@@ -161,7 +172,7 @@ public final class SegmentSupport {
 
     /** Restores what {@link #saveState} wrote, into a measure of the same sensor size. */
     public void restoreState(io.aerkit.pipeline.StateReader r) {
-        r.expectTag("segment-support/1");
+        r.expectTag("segment-support/2");
         int w = r.i32(), h = r.i32();
         if (w != width || h != height) throw new IllegalStateException("segment support state of a " + w + "x" + h + " sensor, this one is " + width + "x" + height);
         r.longs(last);
@@ -169,6 +180,7 @@ public final class SegmentSupport {
         seen = r.i64();
         outside = r.i64();
         lastSlot = r.i64();
+        takenAtSeen = r.i64();
         snapshots = r.i64();
         segments = r.i64();
         length = r.f64();
@@ -202,6 +214,7 @@ public final class SegmentSupport {
         m.put("segments_per_snapshot", segmentsPerSnapshot());
         m.put("mean_segment_length_px", nullIfNaN(meanLengthPx()));
         m.put("support_period_us", PERIOD_US);
+        m.put("support_period_events", PERIOD_EVENTS);
         if (outside > 0) m.put("support_events_outside_sensor", outside);
         return m;
     }

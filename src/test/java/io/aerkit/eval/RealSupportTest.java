@@ -57,4 +57,17 @@ class RealSupportTest {
             assertEquals(plain.support(), hot.support(), 0.05, m);
         }
     }
+
+    @Test
+    void theHdClipIsScoredEvery50000EventsAndItsSegmentsAreSupported() throws Exception {
+        // measured 2026-12-24: 5 scored snapshots in the 8.8 ms clip (every 20 ms: 2, both before
+        // the buffer of 28,800 events had filled), support 1.00 against chance 0.78, 24.8
+        // segments per scored snapshot (the first one, before the buffer fills, has none)
+        SegmentSupport s = support("expelliarmus_evt3_sample.raw", "elised");
+        String m = s.report().toString();
+        System.out.println("RealSupportTest expelliarmus_evt3_sample.raw: " + m);
+        assertTrue(s.snapshots() >= 4, m);
+        assertTrue(s.support() >= 0.85 && s.support() >= s.chance() + 0.1, m);
+        assertTrue(s.segmentsPerSnapshot() >= 10, m);
+    }
 }

@@ -75,6 +75,24 @@ class SegmentSupportTest {
         assertTrue(Double.isNaN(new SegmentSupport(8, 8).support()));
     }
 
+    @Test
+    void onAFastSensorASnapshotIsScoredEvery50000EventsWithinA20MsSlot() {
+        SegmentSupport m = new SegmentSupport(128, 128);
+        m.addSnapshot(segments(1_000, 20, 40.5, 60, 40.5));   // the slot's first: scored
+        EventPacket p = new EventPacket();
+        for (int i = 0; i < 49_999; i++) p.add(1_000 + i / 100, 100, 100, true);
+        m.addEvents(p);
+        m.addSnapshot(segments(2_000, 20, 40.5, 60, 40.5));   // 49,999 events since: not scored
+        EventPacket q = new EventPacket();
+        q.add(2_100, 100, 100, true);
+        m.addEvents(q);
+        m.addSnapshot(segments(3_000, 20, 40.5, 60, 40.5));   // 50,000: scored
+        m.addSnapshot(segments(4_000, 20, 40.5, 60, 40.5));   // none since: not scored
+        m.finish();
+        assertEquals(2, m.snapshots());
+        assertEquals(SegmentSupport.PERIOD_EVENTS, m.report().get("support_period_events"));
+    }
+
     /**
      * Saved in the middle of a stream (snapshots still pending, the event ring part full) and
      * restored into a new measure, it ends with the report of the measure that ran through.
