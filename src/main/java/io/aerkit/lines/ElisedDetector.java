@@ -493,9 +493,12 @@ public final class ElisedDetector {
      */
     static int quietJoins(int bufferSize) { return Math.max(JOIN_STEP, bufferSize / 14); }
 
-    /** See {@link #retireStale}: 2 to 4 give the same figures on the stop-and-go scene. */
-    static final double QUIET_SIGMAS = 3;
-    static final double QUIET_FLOOR_US = 20_000;
+    /**
+     * See {@link #retireStale}: from 1.5 to 4 (floors of 10 and 20 ms) the stop-and-go scene's
+     * figures are the same; 1.5 with 10 ms gives the moving dark box 0.72 support instead of 0.69.
+     */
+    static final double QUIET_SIGMAS = 1.5;
+    static final double QUIET_FLOOR_US = 10_000;
 
     /**
      * Detaches r's members older than memberAgeUs / 2 before the mean time of its members (so a

@@ -38,12 +38,12 @@ class RealSupportTest {
 
     @Test
     void segmentsAreSupportedAboveChanceOnTheSlowAndFlickeringRecordingsWithAndWithoutHotpixel() throws Exception {
-        // measured 2026-12-24 13:00 with the defaults (in brackets: before issue 27's detector changes):
-        // dark box 0.69 against chance 0.45 (0.41 against 0.34), tmpdiff 0.79 against 0.71 (0.74 against 0.68),
+        // measured 2026-12-24 13:08 with the defaults (in brackets: before issue 27's detector changes):
+        // dark box 0.716 against chance 0.453 (0.41 against 0.34), tmpdiff 0.79 against 0.71 (0.74 against 0.68),
         // aestream_davis 1.00 against 0.93; the issue's goal, 0.85 on every recording and chance
         // + 0.3 on the dark box, is not reached on the two slow DVS128 recordings
         String[][] cases = {
-                {"dvs128_moving_dark_box_aedat2.aedat", "0.66", "0.2"},
+                {"dvs128_moving_dark_box_aedat2.aedat", "0.70", "0.25"},
                 {"dvs128_tmpdiff_2007_aedat1.dat", "0.77", "0.04"},
                 {"aestream_davis.aedat4", "0.95", "0.03"}};
         for (String[] k : cases) {
