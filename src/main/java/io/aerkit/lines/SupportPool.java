@@ -169,14 +169,7 @@ public final class SupportPool {
         LevelLineMap m = map;
         SupportRegion r = regions[m.label(p)];
         r.accumulate(x, y, m.accountedUs[p], m.c2(p), m.s2(p), m.weight(p), -1);
-        // a pending re-firing settles: the pixel leaves with its latest time and weight (without
-        // a branch: whether the pixel is pending is data; pend is -1 when it is, else 0)
-        int[] cell = m.cell;
-        int c = LevelLineMap.CELL * p;
-        int st = cell[c];
-        int pend = (st << (31 - LevelLineMap.DIRTY_BIT)) >> 31;
-        cell[c] = st & ~LevelLineMap.DIRTY;
-        cell[c + LevelLineMap.W] = (cell[c + LevelLineMap.PENDING_W] & pend) | (cell[c + LevelLineMap.W] & ~pend);
+        settle(m.cell, p);
         int pr = m.prev(p), nx = m.next(p);
         if (pr != LevelLineMap.NONE) m.setNext(pr, nx); else r.head = nx;
         if (nx != LevelLineMap.NONE) m.setPrev(nx, pr);
@@ -187,9 +180,46 @@ public final class SupportPool {
         else if (r.needsRecompute()) r.recompute(m);
     }
 
-    /** Detaches every member of r, which dies with the last. */
+    /**
+     * A pending re-firing of pixel p settles: the pixel leaves its region with its latest time and
+     * weight (without a branch: whether the pixel is pending is data; pend is -1 when it is, else 0).
+     */
+    private static void settle(int[] cell, int p) {
+        int c = LevelLineMap.CELL * p;
+        int st = cell[c];
+        int pend = (st << (31 - LevelLineMap.DIRTY_BIT)) >> 31;
+        cell[c] = st & ~LevelLineMap.DIRTY;
+        cell[c + LevelLineMap.W] = (cell[c + LevelLineMap.PENDING_W] & pend) | (cell[c + LevelLineMap.W] & ~pend);
+    }
+
+    /**
+     * Detaches every member of r, which dies: what {@link #detach} does to each member's cell,
+     * without the removals from r's sums (and the recomputes they call for), which nothing reads
+     * once r is dead. The other regions and every member's cell end as a detach of each would
+     * leave them; only the dead slot's sums differ (a reused slot starts them afresh).
+     */
     void dissolve(SupportRegion r, long tUs) {
-        while (r.count > 0) detach(r.head, tUs);
+        LevelLineMap m = map;
+        int[] cell = m.cell;
+        int p = r.head;
+        while (p != LevelLineMap.NONE) {
+            int nx = m.next(p);
+            settle(cell, p);
+            m.setLabel(p, LevelLineMap.NONE);
+            m.setNext(p, LevelLineMap.NONE);
+            m.setPrev(p, LevelLineMap.NONE);
+            p = nx;
+        }
+        empty(r);
+        kill(r, tUs);
+    }
+
+    /** A region whose members have all gone without its sums being told: empty sums, a new version. */
+    private static void empty(SupportRegion r) {
+        r.head = LevelLineMap.NONE;
+        r.count = 0;
+        r.m00 = r.m10 = r.m01 = r.m20 = r.m11 = r.m02 = 0;
+        r.version++;
     }
 
     /** Merges two regions; the survivor holds the pixels and the older id and birth time. */
@@ -198,13 +228,20 @@ public final class SupportPool {
         SupportRegion small = big == a ? b : a;
         long id = Math.min(a.id, b.id);
         long birth = Math.min(a.birthUs, b.birthUs);
+        // each pixel moves as a detach and an attach would move it, in the same order (so big's
+        // sums get the same additions, and recompute at the same points), but small's sums are
+        // not kept: it dies empty (its removals were half of a merge's work)
+        LevelLineMap m = map;
+        int[] cell = m.cell;
         int p = small.head;
         while (p != LevelLineMap.NONE) {
-            int nx = map.next(p);
-            detach(p, tUs);
+            int nx = m.next(p);
+            settle(cell, p);
             attach(p, big);
             p = nx;
         }
+        empty(small);
+        kill(small, tUs);
         big.id = id;
         big.birthUs = birth;
         return big;

@@ -20,27 +20,25 @@ final class WidthSplit {
     /** Splits {@code r} by the model last fitted by {@code fitter} (which must have fitted r). */
     void apply(SupportRegion r, SegmentFitter fitter, SupportPool pool, long tUs) {
         LevelLineMap m = map;
+        int[] s = scratch;
+        int end = s.length;
+        // one walk: the negative side from the front of scratch, the other from its back (in
+        // reverse list order), so the side that moves needs no second walk over the residuals
         int neg = 0, pos = 0;
         for (int p = r.head; p != LevelLineMap.NONE; p = m.next(p)) {
             int y = p / width;
-            if (fitter.residual(p - y * width, y, m.timeUs(p)) < 0) scratch[neg++] = p; else pos++;
+            if (fitter.residual(p - y * width, y, m.timeUs(p)) < 0) s[neg++] = p; else s[end - 1 - pos++] = p;
         }
         if (neg == 0 || pos == 0) return;
-        int k = 0;
-        if (neg > pos) {
-            for (int p = r.head; p != LevelLineMap.NONE; p = m.next(p)) {
-                int y = p / width;
-                if (fitter.residual(p - y * width, y, m.timeUs(p)) >= 0) scratch[k++] = p;
-            }
-        } else {
-            k = neg;
-        }
-        int first = scratch[0];
+        // the smaller side moves, in list order
+        int from, step, k;
+        if (neg > pos) { from = end - 1; step = -1; k = pos; } else { from = 0; step = 1; k = neg; }
+        int first = s[from];
         SupportRegion fresh = pool.create(tUs, first % width, first / width);
         fresh.lastUs = Long.MIN_VALUE;
-        for (int i = 0; i < k; i++) {
-            pool.detach(scratch[i], tUs);
-            pool.attach(scratch[i], fresh);
+        for (int i = 0, j = from; i < k; i++, j += step) {
+            pool.detach(s[j], tUs);
+            pool.attach(s[j], fresh);
         }
     }
 }
