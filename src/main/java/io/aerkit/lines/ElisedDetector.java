@@ -72,6 +72,7 @@ public final class ElisedDetector {
     /** The 8 neighbours' offsets ElisedEventPath.NDX + NDY·width. */
     final int[] nOffset = new int[8];
     private int[] emitOrder = new int[64];
+    private long[] emitIds = new long[64];
     private final WidthSplit widthSplit;
     private final CollinearMerge collinearMerge;
 
@@ -335,7 +336,7 @@ public final class ElisedDetector {
             if ((st & LevelLineMap.DIRTY) == 0) continue;
             cell[c] = st & ~LevelLineMap.DIRTY;
             SupportRegion r = pl.get(cell[c + LevelLineMap.LABEL]);
-            int y = p / w;
+            int y = m.row(p);
             float newW = Float.intBitsToFloat(cell[c + LevelLineMap.PENDING_W]);
             long t = m.timeUs(p);
             r.retime(p - y * w, y, accounted[p], t, Float.intBitsToFloat(cell[c + LevelLineMap.W]), newW);
@@ -461,14 +462,22 @@ public final class ElisedDetector {
     /** Reports every region of at least minSupport pixels, fitted, in order of id. */
     private void emit(long tUs, SegmentSink sink) {
         int n = 0;
+        int[] order = emitOrder;
+        long[] ids = emitIds;
         for (int i = 0; i < pool.activeCount(); i++) {
             SupportRegion r = pool.active(i);
             if (r.size() < minSupport) continue;
-            if (n == emitOrder.length) emitOrder = java.util.Arrays.copyOf(emitOrder, 2 * n);
-            // insertion by id: a snapshot holds few segments, and this allocates nothing
+            if (n == order.length) {
+                emitOrder = order = java.util.Arrays.copyOf(order, 2 * n);
+                emitIds = ids = java.util.Arrays.copyOf(ids, 2 * n);
+            }
+            // insertion by id: a snapshot holds few segments, and this allocates nothing (the ids
+            // beside the slots, so the comparisons read no region)
+            long id = r.id;
             int j = n++;
-            while (j > 0 && pool.get(emitOrder[j - 1]).id > r.id) { emitOrder[j] = emitOrder[j - 1]; j--; }
-            emitOrder[j] = r.index;
+            while (j > 0 && ids[j - 1] > id) { order[j] = order[j - 1]; ids[j] = ids[j - 1]; j--; }
+            order[j] = r.index;
+            ids[j] = id;
         }
         for (int i = 0; i < n; i++) {
             SupportRegion r = pool.get(emitOrder[i]);

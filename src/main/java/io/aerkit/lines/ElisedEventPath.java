@@ -87,7 +87,7 @@ final class ElisedEventPath {
      * them for it.
      */
     static void tail(ElisedDetector d, int idx, long tUs, int lab, int state, int pol, double gx, double gy, long scale, long oldestUs) {
-        int y = idx / d.width, x = idx - y * d.width;
+        int y = d.map.row(idx), x = idx - y * d.width;
         if (lab != LevelLineMap.NONE) d.pool.detach(idx, x, y, tUs);
         LevelLineMap m = d.map;
         int c = LevelLineMap.CELL * idx;

@@ -24,6 +24,9 @@ public final class LevelLineMap {
 
     final int width;
     final int height;
+    /** {@link #row}'s multiplier ⌈2^rowShift / width⌉ and shift. */
+    private final long rowMul;
+    private final int rowShift;
     /**
      * Time of the pixel's event its region's moments hold, µs: equal to {@link #timeUs(int)} except
      * for a member whose re-firing is pending ({@link #DIRTY}; see {@link ElisedDetector}).
@@ -55,6 +58,13 @@ public final class LevelLineMap {
         this.width = width;
         this.height = height;
         int n = width * height;
+        // p / width as a multiply and a shift (the walks over members divide per pixel, and an
+        // integer division costs several times a multiply). Exact for 0 ≤ p < n: with
+        // 2^s > 2·n·width and M = ⌈2^s / width⌉ = (2^s + e) / width, 0 ≤ e < width, p·M / 2^s =
+        // p / width + p·e / (width·2^s), and p·e < n·width < 2^s / 2 keeps the floor; p·M <
+        // n·(4·n·width / width + 1) < 2^63 for n ≤ 2^30 (any sensor of at most 32767×32767)
+        rowShift = rowShiftFor(n, width);
+        rowMul = rowMulFor(rowShift, width);
         links = new int[2 * n];
         accountedUs = new long[n];
         cell = new int[CELL * n];
@@ -104,6 +114,12 @@ public final class LevelLineMap {
     }
 
     public int width() { return width; }
+    /** {@link #row}'s shift for n pixels of rows of {@code width} (package-private for its test). */
+    static int rowShiftFor(long n, int width) { return 1 + (64 - Long.numberOfLeadingZeros(n * width)); }
+    /** {@link #row}'s multiplier for that shift. */
+    static long rowMulFor(int shift, int width) { return ((1L << shift) + width - 1) / width; }
+    /** The row of pixel index p (0 ≤ p < width·height): p / width, exactly, without a division. */
+    int row(int p) { return (int) ((p * rowMul) >>> rowShift); }
     public int height() { return height; }
     public int count(int pixel) { return state(pixel) >>> 3; }
     /** Time of the pixel's latest event, µs. */

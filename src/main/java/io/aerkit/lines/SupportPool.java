@@ -140,7 +140,7 @@ public final class SupportPool {
     }
 
     void attach(int p, SupportRegion r) {
-        int y = p / width;
+        int y = map.row(p);
         attach(p, p - y * width, y, r);
     }
 
@@ -161,7 +161,7 @@ public final class SupportPool {
     }
 
     void detach(int p, long tUs) {
-        int y = p / width;
+        int y = map.row(p);
         detach(p, p - y * width, y, tUs);
     }
 

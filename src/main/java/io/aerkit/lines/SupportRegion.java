@@ -226,7 +226,7 @@ public final class SupportRegion {
         b0 = b1 = b2 = b3 = b4 = b5 = 0;
         cos2Sum = sin2Sum = 0;
         for (int p = head; p != LevelLineMap.NONE; p = map.next(p)) {
-            int y = p / w;
+            int y = map.row(p);
             accumulate(p - y * w, y, map.accountedUs[p], map.c2(p), map.s2(p), map.weight(p), 1);
         }
         updatesSinceRecompute = 0;

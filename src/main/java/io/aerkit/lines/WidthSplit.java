@@ -26,7 +26,7 @@ final class WidthSplit {
         // reverse list order), so the side that moves needs no second walk over the residuals
         int neg = 0, pos = 0;
         for (int p = r.head; p != LevelLineMap.NONE; p = m.next(p)) {
-            int y = p / width;
+            int y = m.row(p);
             if (fitter.residual(p - y * width, y, m.timeUs(p)) < 0) s[neg++] = p; else s[end - 1 - pos++] = p;
         }
         if (neg == 0 || pos == 0) return;
