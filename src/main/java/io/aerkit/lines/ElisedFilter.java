@@ -63,6 +63,7 @@ public final class ElisedFilter extends AbstractEventFilter {
         }
         detector.clear();
         feeder.reset();
+        collector.last = null;
     }
 
     /** The detector (for tests and tools that want the regions themselves). */
@@ -132,6 +133,9 @@ public final class ElisedFilter extends AbstractEventFilter {
             n++;
         }
 
-        SegmentSnapshot build(long tUs) { return new SegmentSnapshot(tUs, n, ids, coords, support, birth); }
+        /** The last snapshot built, whose unchanged arrays the next one shares. */
+        SegmentSnapshot last;
+
+        SegmentSnapshot build(long tUs) { return last = SegmentSnapshot.sharing(last, tUs, n, ids, coords, support, birth); }
     }
 }

@@ -33,6 +33,30 @@ public final class SegmentSnapshot implements Result {
         this.birthUs = Arrays.copyOf(birthUs, count);
     }
 
+    /** Takes the arrays as they are ({@code owned}: only to tell this from the copying constructor). */
+    private SegmentSnapshot(long timeUs, int count, long[] ids, double[] coords, int[] support, long[] birthUs, boolean owned) {
+        this.timeUs = timeUs;
+        this.count = count;
+        this.ids = ids;
+        this.coords = coords;
+        this.support = support;
+        this.birthUs = birthUs;
+    }
+
+    /**
+     * As the constructor, but each of the four arrays whose first segments equal {@code prev}'s
+     * (to the bit) is shared with prev rather than copied: a snapshot while the segments do not
+     * change allocates only itself. Both are immutable, so sharing is safe. prev may be null.
+     */
+    static SegmentSnapshot sharing(SegmentSnapshot prev, long timeUs, int count, long[] ids, double[] coords, int[] support, long[] birthUs) {
+        if (prev == null || prev.count != count) return new SegmentSnapshot(timeUs, count, ids, coords, support, birthUs);
+        return new SegmentSnapshot(timeUs, count,
+                Arrays.equals(prev.ids, 0, count, ids, 0, count) ? prev.ids : Arrays.copyOf(ids, count),
+                Arrays.equals(prev.coords, 0, 4 * count, coords, 0, 4 * count) ? prev.coords : Arrays.copyOf(coords, 4 * count),
+                Arrays.equals(prev.support, 0, count, support, 0, count) ? prev.support : Arrays.copyOf(support, count),
+                Arrays.equals(prev.birthUs, 0, count, birthUs, 0, count) ? prev.birthUs : Arrays.copyOf(birthUs, count), true);
+    }
+
     @Override public long timeUs() { return timeUs; }
     public int size() { return count; }
     public long id(int i) { return ids[i]; }
