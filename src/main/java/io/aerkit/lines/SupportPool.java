@@ -199,27 +199,37 @@ public final class SupportPool {
      * leave them; only the dead slot's sums differ (a reused slot starts them afresh).
      */
     void dissolve(SupportRegion r, long tUs) {
+        emptyInto(r, null, tUs);
+    }
+
+    /**
+     * Moves every member of r, in list order, into {@code into} as a {@link #detach} and an
+     * {@link #attach} would (so into's sums get the same additions and recompute at the same
+     * points), or out of any region for null, and kills r, whose own sums are not kept: nothing
+     * reads them once it is dead (their removals were half of a merge's work), and a reused slot
+     * starts them afresh.
+     */
+    private void emptyInto(SupportRegion r, SupportRegion into, long tUs) {
         LevelLineMap m = map;
         int[] cell = m.cell;
         int p = r.head;
         while (p != LevelLineMap.NONE) {
             int nx = m.next(p);
             settle(cell, p);
-            m.setLabel(p, LevelLineMap.NONE);
-            m.setNext(p, LevelLineMap.NONE);
-            m.setPrev(p, LevelLineMap.NONE);
+            if (into != null) {
+                attach(p, into);
+            } else {
+                m.setLabel(p, LevelLineMap.NONE);
+                m.setNext(p, LevelLineMap.NONE);
+                m.setPrev(p, LevelLineMap.NONE);
+            }
             p = nx;
         }
-        empty(r);
-        kill(r, tUs);
-    }
-
-    /** A region whose members have all gone without its sums being told: empty sums, a new version. */
-    private static void empty(SupportRegion r) {
         r.head = LevelLineMap.NONE;
         r.count = 0;
         r.m00 = r.m10 = r.m01 = r.m20 = r.m11 = r.m02 = 0;
         r.version++;
+        kill(r, tUs);
     }
 
     /** Merges two regions; the survivor holds the pixels and the older id and birth time. */
@@ -228,20 +238,7 @@ public final class SupportPool {
         SupportRegion small = big == a ? b : a;
         long id = Math.min(a.id, b.id);
         long birth = Math.min(a.birthUs, b.birthUs);
-        // each pixel moves as a detach and an attach would move it, in the same order (so big's
-        // sums get the same additions, and recompute at the same points), but small's sums are
-        // not kept: it dies empty (its removals were half of a merge's work)
-        LevelLineMap m = map;
-        int[] cell = m.cell;
-        int p = small.head;
-        while (p != LevelLineMap.NONE) {
-            int nx = m.next(p);
-            settle(cell, p);
-            attach(p, big);
-            p = nx;
-        }
-        empty(small);
-        kill(small, tUs);
+        emptyInto(small, big, tUs);
         big.id = id;
         big.birthUs = birth;
         return big;
