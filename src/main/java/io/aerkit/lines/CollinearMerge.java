@@ -36,6 +36,15 @@ final class CollinearMerge {
     /** Slots of the regions taking part (-1: merged away), and their segments (GEOM each). */
     private int[] candidates = new int[64];
     private double[] geom = new double[GEOM * 64];
+    /**
+     * Per candidate, its segment's doubled-angle unit vector (cos 2θ, sin 2θ), beside geom: a
+     * pair whose dot product is below ρ's by a margin far above rounding cannot pass
+     * {@link #parallel}, so it is neither collinear nor beside on its line, and is passed over
+     * with two loads and a multiply-add instead of the full tests (most pairs of a busy scene
+     * are not parallel; the tests of the rest are the same, so the outcome is exact).
+     */
+    private double[] dir2 = new double[2 * 64];
+    static final double PARALLEL_MARGIN = 1e-9;
     /** Per candidate: changed since the last apply (its pairs are tested), or not (its pairs with unchanged ones are not). */
     private boolean[] changed = new boolean[64];
     /**
@@ -68,6 +77,7 @@ final class CollinearMerge {
         if (candidates.length < n) {
             candidates = new int[Math.max(2 * candidates.length, n)];
             geom = new double[GEOM * candidates.length];
+            dir2 = new double[2 * candidates.length];
             changed = new boolean[candidates.length];
             retired = new boolean[candidates.length];
         }
@@ -88,6 +98,8 @@ final class CollinearMerge {
             retired[nc] = false;
             candidates[nc++] = r.index;
         }
+        final double notParallel = cos2Tolerance - PARALLEL_MARGIN;
+        final double[] d2 = dir2;
         boolean merged = true;
         while (merged) {
             merged = false;
@@ -95,6 +107,8 @@ final class CollinearMerge {
                 if (candidates[i] < 0) continue;
                 for (int j = i + 1; j < nc; j++) {
                     if (candidates[j] < 0 || !(changed[i] || changed[j])) continue;
+                    // cannot be parallel (NaN, a segment without length, goes on to the tests)
+                    if (d2[2 * i] * d2[2 * j] + d2[2 * i + 1] * d2[2 * j + 1] < notParallel) continue;
                     if (!collinear(GEOM * i, GEOM * j)
                             || (sideBySide(GEOM * i, GEOM * j) && apartInTime(pool.get(candidates[i]), pool.get(candidates[j])))) {
                         if (supersedeUs != Long.MAX_VALUE && besideOnItsLine(GEOM * i, GEOM * j)) {
@@ -172,6 +186,9 @@ final class CollinearMerge {
         double ax = f.x2 - f.x1, ay = f.y2 - f.y1, la = Math.sqrt(ax * ax + ay * ay);
         g[k] = f.x1; g[k + 1] = f.y1; g[k + 2] = f.x2; g[k + 3] = f.y2;
         g[k + 4] = ax / la; g[k + 5] = ay / la; g[k + 6] = la;
+        double ux = g[k + 4], uy = g[k + 5];
+        dir2[2 * c] = ux * ux - uy * uy;
+        dir2[2 * c + 1] = 2 * ux * uy;
     }
 
     /** Segments a and b (offsets into geom) on one line: angle, distances, gap. */
