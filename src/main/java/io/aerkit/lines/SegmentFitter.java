@@ -40,6 +40,8 @@ public final class SegmentFitter {
     final double[] beta = new double[4];
     private final double[] chol = new double[16];
     private final double[] tmp = new double[4];
+    /** The reciprocals of the factor's diagonal (a division each, then multiplies). */
+    private final double[] invDiag = new double[4];
     // the last model, in the region's local coordinates, for residual()
     private boolean plainModel;
     private double fcx, fcy, fux, fuy, fmt, fsigma;
@@ -84,19 +86,22 @@ public final class SegmentFitter {
      */
     public boolean fitCompensated(SupportRegion r, long tEvalUs) {
         if (r.count < 3) return false;
-        double n = r.m00;
-        m0[0] = 1; m0[1] = r.m10 / n; m0[2] = r.m01 / n; m0[3] = r.m20 / n; m0[4] = r.m11 / n; m0[5] = r.m02 / n;
+        // one division, then multiplies (a division costs several multiplies, and a fit is made
+        // for every region that changed, at every snapshot)
+        double inv = 1 / (double) r.m00;
+        m0[0] = 1; m0[1] = r.m10 * inv; m0[2] = r.m01 * inv; m0[3] = r.m20 * inv; m0[4] = r.m11 * inv; m0[5] = r.m02 * inv;
         r.timeMoments(t1, t2);
-        double mt = t1[0] / n;
+        double mt = t1[0] * inv;
         for (int k = 0; k < 6; k++) {
-            double e1 = t1[k] / n, e2 = t2[k] / n;
+            double e1 = t1[k] * inv, e2 = t2[k] * inv;
             c1[k] = e1 - mt * m0[k];
             c2[k] = e2 - 2 * mt * e1 + mt * mt * m0[k];
         }
         double varT = c2[0];
         boolean timed = varT >= 1.0;
         double sigma = timed ? Math.sqrt(varT) : 1;
-        double te = timed ? Math.min(3.0, (tEvalUs - r.tRefUs - mt) / sigma) : 0;
+        double invSigma = 1 / sigma, invVarT = timed ? 1 / varT : 0;
+        double te = timed ? Math.min(3.0, (tEvalUs - r.tRefUs - mt) * invSigma) : 0;
         double cx = m0[1], cy = m0[2];
         // the line direction without trigonometry (a fit is made for every changed region at
         // every snapshot, and sin, cos and atan were most of its time): the half angle of the
@@ -119,15 +124,15 @@ public final class SegmentFitter {
             int k = 2;
             if (timed) {
                 A(0, 2, 0);
-                double a03 = q(c1, 1, 0, 0, s0, ux, uy) / sigma;
+                double a03 = q(c1, 1, 0, 0, s0, ux, uy) * invSigma;
                 A(0, 3, a03);
                 A(1, 2, a03);
-                A(1, 3, q(c1, s0, ux, uy, s0, ux, uy) / sigma);
+                A(1, 3, q(c1, s0, ux, uy, s0, ux, uy) * invSigma);
                 A(2, 2, 1);
-                A(2, 3, q(c2, 1, 0, 0, s0, ux, uy) / varT);
-                A(3, 3, q(c2, s0, ux, uy, s0, ux, uy) / varT);
-                rhs[2] = q(c1, 1, 0, 0, d0, nx, ny) / sigma;
-                rhs[3] = q(c1, s0, ux, uy, d0, nx, ny) / sigma;
+                A(2, 3, q(c2, 1, 0, 0, s0, ux, uy) * invVarT);
+                A(3, 3, q(c2, s0, ux, uy, s0, ux, uy) * invVarT);
+                rhs[2] = q(c1, 1, 0, 0, d0, nx, ny) * invSigma;
+                rhs[3] = q(c1, s0, ux, uy, d0, nx, ny) * invSigma;
                 k = solve4() ? 4 : solve(3) ? 3 : 2;
             }
             if (k == 2 && !solve(2)) return false;
@@ -204,44 +209,47 @@ public final class SegmentFitter {
     boolean solve4() {
         final double[] A = a;
         double s, l00, l10, l11, l20, l21, l22, l30, l31, l32, l33;
+        // the factor's diagonal kept as reciprocals: 4 divisions instead of 14
+        double i00, i11, i22, i33;
         s = A[0];
         if (!(s > 1e-9 * Math.max(1e-12, A[0]))) return false;
-        l00 = Math.sqrt(s);
-        l10 = A[4] / l00;
+        l00 = Math.sqrt(s); i00 = 1 / l00;
+        l10 = A[4] * i00;
         s = A[5]; s -= l10 * l10;
         if (!(s > 1e-9 * Math.max(1e-12, A[5]))) return false;
-        l11 = Math.sqrt(s);
-        l20 = A[8] / l00;
-        s = A[9]; s -= l20 * l10; l21 = s / l11;
+        l11 = Math.sqrt(s); i11 = 1 / l11;
+        l20 = A[8] * i00;
+        s = A[9]; s -= l20 * l10; l21 = s * i11;
         s = A[10]; s -= l20 * l20; s -= l21 * l21;
         if (!(s > 1e-9 * Math.max(1e-12, A[10]))) return false;
-        l22 = Math.sqrt(s);
-        l30 = A[12] / l00;
-        s = A[13]; s -= l30 * l10; l31 = s / l11;
-        s = A[14]; s -= l30 * l20; s -= l31 * l21; l32 = s / l22;
+        l22 = Math.sqrt(s); i22 = 1 / l22;
+        l30 = A[12] * i00;
+        s = A[13]; s -= l30 * l10; l31 = s * i11;
+        s = A[14]; s -= l30 * l20; s -= l31 * l21; l32 = s * i22;
         s = A[15]; s -= l30 * l30; s -= l31 * l31; s -= l32 * l32;
         if (!(s > 1e-9 * Math.max(1e-12, A[15]))) return false;
-        l33 = Math.sqrt(s);
+        l33 = Math.sqrt(s); i33 = 1 / l33;
         final double[] r = rhs;
-        double t0 = r[0] / l00;
-        s = r[1]; s -= l10 * t0; double t1 = s / l11;
-        s = r[2]; s -= l20 * t0; s -= l21 * t1; double t2 = s / l22;
-        s = r[3]; s -= l30 * t0; s -= l31 * t1; s -= l32 * t2; double t3 = s / l33;
+        double t0 = r[0] * i00;
+        s = r[1]; s -= l10 * t0; double t1 = s * i11;
+        s = r[2]; s -= l20 * t0; s -= l21 * t1; double t2 = s * i22;
+        s = r[3]; s -= l30 * t0; s -= l31 * t1; s -= l32 * t2; double t3 = s * i33;
         final double[] b = beta;
-        double b3 = t3 / l33;
-        s = t2; s -= l32 * b3; double b2 = s / l22;
-        s = t1; s -= l21 * b2; s -= l31 * b3; double b1 = s / l11;
-        s = t0; s -= l10 * b1; s -= l20 * b2; s -= l30 * b3; double b0 = s / l00;
+        double b3 = t3 * i33;
+        s = t2; s -= l32 * b3; double b2 = s * i22;
+        s = t1; s -= l21 * b2; s -= l31 * b3; double b1 = s * i11;
+        s = t0; s -= l10 * b1; s -= l20 * b2; s -= l30 * b3; double b0 = s * i00;
         b[0] = b0; b[1] = b1; b[2] = b2; b[3] = b3;
         return true;
     }
 
     /**
      * Solves the leading k×k block of the symmetric system by Cholesky into {@link #beta};
-     * false when it is not safely positive definite. Hand-written: 4×4 at most, no allocation.
+     * false when it is not safely positive definite. Hand-written: 4×4 at most, no allocation;
+     * the factor's diagonal is inverted once and multiplied by.
      */
     boolean solve(int k) {
-        double[] L = chol;
+        double[] L = chol, inv = invDiag;
         for (int i = 0; i < k; i++) {
             for (int j = 0; j <= i; j++) {
                 double s = a[i * 4 + j];
@@ -249,20 +257,21 @@ public final class SegmentFitter {
                 if (i == j) {
                     if (!(s > 1e-9 * Math.max(1e-12, a[i * 4 + i]))) return false;
                     L[i * 4 + i] = Math.sqrt(s);
+                    inv[i] = 1 / L[i * 4 + i];
                 } else {
-                    L[i * 4 + j] = s / L[j * 4 + j];
+                    L[i * 4 + j] = s * inv[j];
                 }
             }
         }
         for (int i = 0; i < k; i++) {
             double s = rhs[i];
             for (int m = 0; m < i; m++) s -= L[i * 4 + m] * tmp[m];
-            tmp[i] = s / L[i * 4 + i];
+            tmp[i] = s * inv[i];
         }
         for (int i = k - 1; i >= 0; i--) {
             double s = tmp[i];
             for (int m = i + 1; m < k; m++) s -= L[m * 4 + i] * beta[m];
-            beta[i] = s / L[i * 4 + i];
+            beta[i] = s * inv[i];
         }
         return true;
     }
