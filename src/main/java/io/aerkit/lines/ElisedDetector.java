@@ -536,9 +536,13 @@ public final class ElisedDetector {
         int n = 0;
         int[] order = emitOrder;
         long[] ids = emitIds;
-        for (int i = 0; i < pool.activeCount(); i++) {
-            SupportRegion r = pool.active(i);
-            if (r.size() < minSupport) continue;
+        SupportPool pl = pool;
+        int live = pl.activeCount(), min = minSupport;
+        for (int i = 0; i < live; i++) {
+            // the sizes from the pool's dense array: only the few large regions are read
+            int slot = pl.activeSlot(i);
+            if (pl.sizeOf(slot) < min) continue;
+            SupportRegion r = pl.get(slot);
             if (n == order.length) {
                 emitOrder = order = java.util.Arrays.copyOf(order, 2 * n);
                 emitIds = ids = java.util.Arrays.copyOf(ids, 2 * n);

@@ -24,6 +24,13 @@ public final class SupportPool {
     private int allocated;
     private int[] active = new int[64];
     private int[] activePos = new int[64];
+    /**
+     * Per slot, its region's member count (kept beside the regions by every attach, detach and
+     * merge), so a pass over the live regions that wants only the large ones (a snapshot's
+     * report: a few of the hundreds alive on a real recording) reads a dense array instead of
+     * every region object.
+     */
+    private int[] sizes = new int[64];
     private int activeCount;
     private long nextId = 1;
     private long born;
@@ -44,6 +51,12 @@ public final class SupportPool {
     /** The {@code i}-th live region (order changes as regions die). */
     public SupportRegion active(int i) { return regions[active[i]]; }
 
+    /** The slot of the {@code i}-th live region. */
+    int activeSlot(int i) { return active[i]; }
+
+    /** The member count of the region in slot {@code index} (its {@link SupportRegion#size()}). */
+    int sizeOf(int index) { return sizes[index]; }
+
     public long born() { return born; }
     public long died() { return died; }
 
@@ -60,11 +73,13 @@ public final class SupportPool {
                 active = Arrays.copyOf(active, cap);
                 activePos = Arrays.copyOf(activePos, cap);
                 free = Arrays.copyOf(free, cap);
+                sizes = Arrays.copyOf(sizes, cap);
             }
             regions[idx] = new SupportRegion(idx);
         }
         SupportRegion r = regions[idx];
         r.start(nextId++, tUs, x, y);
+        sizes[idx] = 0;
         activePos[idx] = activeCount;
         active[activeCount++] = idx;
         born++;
@@ -118,7 +133,10 @@ public final class SupportPool {
             throw new IllegalStateException("region pool state: " + nf + " free and " + na + " live of " + n + " slots");
         in.ints(pos, 0, n);
         long id = in.i64(), b = in.i64(), d = in.i64();
+        int[] sz = new int[cap];
+        for (int i = 0; i < n; i++) sz[i] = rs[i].size();
         regions = rs;
+        sizes = sz;
         free = fr;
         active = ac;
         activePos = pos;
@@ -155,6 +173,7 @@ public final class SupportPool {
         long t = m.timeUs(p);
         m.accountedUs[p] = t;
         r.accumulate(x, y, t, m.c2(p), m.s2(p), m.weight(p), 1);
+        sizes[r.index] = (int) r.count;
         r.lastUs = Math.max(r.lastUs, t);
         r.minMemberUs = Math.min(r.minMemberUs, t);
         if (r.needsRecompute()) r.recompute(m);
@@ -169,6 +188,7 @@ public final class SupportPool {
         LevelLineMap m = map;
         SupportRegion r = regions[m.label(p)];
         r.accumulate(x, y, m.accountedUs[p], m.c2(p), m.s2(p), m.weight(p), -1);
+        sizes[r.index] = (int) r.count;
         settle(m.cell, p);
         int pr = m.prev(p), nx = m.next(p);
         if (pr != LevelLineMap.NONE) m.setNext(pr, nx); else r.head = nx;
@@ -227,6 +247,7 @@ public final class SupportPool {
         }
         r.head = LevelLineMap.NONE;
         r.count = 0;
+        sizes[r.index] = 0;
         r.m00 = r.m10 = r.m01 = r.m20 = r.m11 = r.m02 = 0;
         r.version++;
         kill(r, tUs);
