@@ -436,6 +436,79 @@ public final class ElisedDetector {
             c.supersedeUs = memberAgeUs == Long.MAX_VALUE ? Long.MAX_VALUE : memberAgeUs / 2;
             c.apply(pool, tUs, compensated);
         }
+        // the compensated fit's segments only: the plain fit's lie, by design (the paper's), behind a
+        // moving edge, in the middle of its smear, where the edge's events are not
+        if (memberAgeUs != Long.MAX_VALUE && compensated) retireUnsupported(tUs);
+    }
+
+    /**
+     * {@link #retireUnsupported}: the fraction of a segment's length that must have had an event
+     * within 2 px since the window began. Measured 2026-12-24 (support of the moving dark box and
+     * tmpdiff; the stop-and-go scene, seed 1), with a window of bufferSize/28 joins: 0.5 gives
+     * 0.87 and 0.81, 0.7 0.93 and 0.83, 0.85 0.95 and 0.84, 0.95 0.97 and 0.87 but the scene's
+     * coverage 0.981 (0.985 otherwise); with bufferSize/40 joins and 0.85 (these defaults): 0.956
+     * and 0.884, the scene 0.988 precision, 0.984 coverage.
+     */
+    static final double SUPPORTED_FRACTION = 0.85;
+
+    /**
+     * {@link #retireUnsupported}'s window on the activity clock: the last bufferSize/40 joins (200
+     * on a DVS128), and at least {@link #QUIET_FLOOR_US}. A fourteenth of the buffer (the quiet
+     * rule's) kept more of the stale segments (dark box 0.83 with half of the length required), a
+     * fifty-sixth cost the stop-and-go scene coverage (0.90); without the 10 ms floor, the
+     * flicker scene's fast bars, whose pixels fire along an edge a few at a time within 200
+     * joins, were retired (coverage 0.61 instead of 1.00).
+     */
+    static int supportJoins(int bufferSize) { return Math.max(JOIN_STEP, bufferSize / 40); }
+
+    /**
+     * Retires every region of at least minSupport pixels whose fitted segment has had too few
+     * events along it lately: sampled every pixel along its length, a sample is supported when a
+     * pixel within 2 px of it (a 5×5 window, either polarity, any event, the
+     * region's or not) fired since the window began; with fewer than {@link #SUPPORTED_FRACTION}
+     * of the samples supported, the region dissolves. The window is on the activity clock, so
+     * while a scene pauses (only noise fires, nothing joins) it stays where the motion was and
+     * the segments of edges held still stay; while the scene moves, an edge the motion has left
+     * (a region whose members fired hundreds of ms ago, kept alive by a few late ones: most of
+     * the dark box's unsupported length) is retired. Runs at maintenance, on the timestamp
+     * surfaces (at most 5·10 reads per sample, stopping at the first recent one).
+     */
+    private void retireUnsupported(long tUs) {
+        long since = joinTimeBefore(supportJoins(buffer.capacity()));
+        if (since == Long.MIN_VALUE) return;
+        since = Math.min(since, tUs - (long) QUIET_FLOOR_US);
+        int[] s = surface.cells();
+        int stride = surface.stride();
+        long rel = since - surface.epochUs();
+        int from = rel <= -TimestampSurface.RANGE ? Integer.MIN_VALUE + 1 : rel >= TimestampSurface.RANGE ? Integer.MAX_VALUE : (int) rel;
+        for (int i = 0; i < pool.activeCount(); i++) {
+            SupportRegion r = pool.active(i);
+            if (r.size() < minSupport || !fit(r, tUs)) continue;
+            SegmentFitter f = fitter;
+            double dx = f.x2 - f.x1, dy = f.y2 - f.y1, len = Math.sqrt(dx * dx + dy * dy);
+            int n = Math.max(1, (int) Math.ceil(len));
+            int ok = 0;
+            for (int k = 0; k <= n; k++) {
+                double u = (double) k / n;
+                int px = Math.max(0, Math.min(width - 1, (int) Math.floor(f.x1 + u * dx)));
+                int py = Math.max(0, Math.min(height - 1, (int) Math.floor(f.y1 + u * dy)));
+                if (recentAround(s, stride, px, py, from)) ok++;
+            }
+            if (ok < SUPPORTED_FRACTION * (n + 1)) {
+                // the region dies, and the last live region takes its place
+                pool.dissolve(r, tUs);
+                i--;
+            }
+        }
+    }
+
+    /** True when a pixel within 2 px of (x, y) (a 5×5 window, either polarity; the surfaces are padded by 2) fired at or after relative time {@code from}. */
+    private static boolean recentAround(int[] s, int stride, int x, int y, int from) {
+        for (int dy = -2; dy <= 2; dy++) {
+            int c = TimestampSurface.index(stride, x - 2, y + dy, false);
+            for (int k = 0; k < 10; k++) if (s[c + k] >= from) return true;
+        }
+        return false;
     }
 
     /**

@@ -75,7 +75,7 @@ class ElisedAccuracyTableTest {
     @Test
     void translatingBars400PxPerS() throws IOException {
         check("translating-bars", "speedPxPerS", "400", 1_000_000,
-                new Row("aerkit", 2423, 0.224, 0.015, 99.42, 9),
+                new Row("aerkit", 2423, 0.214, 0.014, 99.42, 8),
                 new Row("plain fit", 2423, 1.236, 0.020, 99.34, 10),
                 new Row("paper", 2423, 1.236, 0.020, 99.34, 13));
     }

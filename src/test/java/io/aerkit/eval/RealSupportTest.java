@@ -38,13 +38,13 @@ class RealSupportTest {
 
     @Test
     void segmentsAreSupportedAboveChanceOnTheSlowAndFlickeringRecordingsWithAndWithoutHotpixel() throws Exception {
-        // measured 2026-12-24 13:08 with the defaults (in brackets: before issue 27's detector changes):
-        // dark box 0.716 against chance 0.453 (0.41 against 0.34), tmpdiff 0.79 against 0.71 (0.74 against 0.68),
-        // aestream_davis 1.00 against 0.93; the issue's goal, 0.85 on every recording and chance
-        // + 0.3 on the dark box, is not reached on the two slow DVS128 recordings
+        // measured 2026-12-24 14:10 with the defaults (in brackets: before issue 27's detector changes):
+        // dark box 0.956 against chance 0.466 (0.41 against 0.34), tmpdiff 0.884 against 0.772
+        // (0.74 against 0.68), aestream_davis 0.99 against 0.93: the issue's goal, 0.85 on every
+        // recording and chance + 0.3 on the dark box, is met
         String[][] cases = {
-                {"dvs128_moving_dark_box_aedat2.aedat", "0.70", "0.25"},
-                {"dvs128_tmpdiff_2007_aedat1.dat", "0.77", "0.04"},
+                {"dvs128_moving_dark_box_aedat2.aedat", "0.85", "0.3"},
+                {"dvs128_tmpdiff_2007_aedat1.dat", "0.85", "0.05"},
                 {"aestream_davis.aedat4", "0.95", "0.03"}};
         for (String[] k : cases) {
             SegmentSupport plain = support(k[0], "elised");
@@ -69,5 +69,19 @@ class RealSupportTest {
         assertTrue(s.snapshots() >= 4, m);
         assertTrue(s.support() >= 0.85 && s.support() >= s.chance() + 0.1, m);
         assertTrue(s.segmentsPerSnapshot() >= 10, m);
+    }
+
+    @Test
+    void everyOtherRealRecordingsSegmentsAreSupported() throws Exception {
+        // measured 2026-12-24 14:10 (support, chance): grasp 0.989 (0.933), tonic_sample 0.991
+        // (0.904), faery_evt2 0.992 (0.819), expelliarmus_evt2 0.980 (0.820), tonic_sample_ncars
+        // 1.00 (0.79; 2009 events, 0.8 segments per snapshot)
+        for (String f : new String[] {"dvs128_grasp_2007_aedat1.dat", "tonic_sample.aedat4", "faery_evt2.raw",
+                "expelliarmus_evt2_sample.raw", "tonic_sample_ncars.dat"}) {
+            SegmentSupport s = support(f, "elised");
+            String m = f + ": " + s.report();
+            System.out.println("RealSupportTest " + m);
+            assertTrue(s.support() >= 0.85 && s.support() > s.chance(), m);
+        }
     }
 }

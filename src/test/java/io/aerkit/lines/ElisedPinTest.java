@@ -39,11 +39,11 @@ class ElisedPinTest {
         PINS.put("defaults", "2127 da7bf21767733fa9bbd78a77ed9af597cd2b1ae1a7166a6daa39e42aef6ac0d7");
         PINS.put("sobel=3,clustering=aerkit,fit=compensated", "2127 da7bf21767733fa9bbd78a77ed9af597cd2b1ae1a7166a6daa39e42aef6ac0d7");
         PINS.put("sobel=3,clustering=aerkit,fit=plain", "5045 612bc2bc85e41eb531bab00e3c6319d29f97856d56691e975ec366d4dafe937a");
-        PINS.put("sobel=3,clustering=paper,fit=compensated", "4078 b1126f6496c50afa15439cdaea947bb842b37d28331e124274f4b7859c0c52dd");
+        PINS.put("sobel=3,clustering=paper,fit=compensated", "4071 4cc6ff89b5d1c025b540629ea33c3dd89890833b30692e5237d3c2af439e1a59");
         PINS.put("sobel=3,clustering=paper,fit=plain", "8103 c2e6c1d7156413de0181d52f154dec2030a19a4d3f83f21e938e852901b328e5");
         PINS.put("sobel=5,clustering=aerkit,fit=compensated", "2158 2e547ab4a8307c6bd532495d8d681a95f36f80354f8a1a2b68a173b0ef9ae521");
         PINS.put("sobel=5,clustering=aerkit,fit=plain", "7923 5a1ef7ef47c6aef74718b979936e07656f42cc6914000d8e1059f0f9c44107d3");
-        PINS.put("sobel=5,clustering=paper,fit=compensated", "4108 311f0bf87f6eb6f7ffdf02377c4d48c9e7d900c8a313d205c2a8ca133694b121");
+        PINS.put("sobel=5,clustering=paper,fit=compensated", "4103 016dcde2d8d7c7a1c44e536fc284cb077231cfd6c7c13f157880a64a9c6b31be");
         PINS.put("sobel=5,clustering=paper,fit=plain", "8188 4a6b3daf7251be424314f4c52eab93a6d1b4e1ac96b70f55b4aa1bb48475524e");
     }
 
