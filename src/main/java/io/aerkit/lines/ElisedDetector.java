@@ -487,14 +487,16 @@ public final class ElisedDetector {
             SegmentFitter f = fitter;
             double dx = f.x2 - f.x1, dy = f.y2 - f.y1, len = Math.sqrt(dx * dx + dy * dy);
             int n = Math.max(1, (int) Math.ceil(len));
+            // the samples until the outcome is certain: enough supported, or too few left to be
+            double need = SUPPORTED_FRACTION * (n + 1);
             int ok = 0;
-            for (int k = 0; k <= n; k++) {
+            for (int k = 0; k <= n && ok < need && ok + (n + 1 - k) >= need; k++) {
                 double u = (double) k / n;
                 int px = Math.max(0, Math.min(width - 1, (int) Math.floor(f.x1 + u * dx)));
                 int py = Math.max(0, Math.min(height - 1, (int) Math.floor(f.y1 + u * dy)));
                 if (recentAround(s, stride, px, py, from)) ok++;
             }
-            if (ok < SUPPORTED_FRACTION * (n + 1)) {
+            if (ok < need) {
                 // the region dies, and the last live region takes its place
                 pool.dissolve(r, tUs);
                 i--;
@@ -504,9 +506,12 @@ public final class ElisedDetector {
 
     /** True when a pixel within 2 px of (x, y) (a 5×5 window, either polarity; the surfaces are padded by 2) fired at or after relative time {@code from}. */
     private static boolean recentAround(int[] s, int stride, int x, int y, int from) {
-        for (int dy = -2; dy <= 2; dy++) {
-            int c = TimestampSurface.index(stride, x - 2, y + dy, false);
-            for (int k = 0; k < 10; k++) if (s[c + k] >= from) return true;
+        // the middle row first, then outwards: on an edge the event is usually found sooner
+        int c = TimestampSurface.index(stride, x - 2, y, false), row = 2 * stride;
+        for (int k = 0; k < 10; k++) if (s[c + k] >= from) return true;
+        for (int d = 1; d <= 2; d++) {
+            int up = c - d * row, down = c + d * row;
+            for (int k = 0; k < 10; k++) if (s[up + k] >= from || s[down + k] >= from) return true;
         }
         return false;
     }
