@@ -113,39 +113,50 @@ public final class SegmentFitter {
             ux = Math.sqrt(Math.max(0, (1 + c) / 2));
             uy = Math.copySign(Math.sqrt(Math.max(0, (1 - c) / 2)), r.sin2Sum);
         }
+        final double[] m = m0, u1 = c1, u2 = c2;
         for (int iter = 0; iter < 3; iter++) {
             nx = -uy; ny = ux;
             double s0 = -(ux * cx + uy * cy), d0 = -(nx * cx + ny * cy);
-            double aS = q(m0, 1, 0, 0, s0, ux, uy);
-            double aSS = q(m0, s0, ux, uy, s0, ux, uy);
+            // the quadratic forms E[(a·[1,x,y])(b·[1,x,y])] through the moment matrices times the
+            // line's two vectors s = (s0, ux, uy) and d = (d0, nx, ny), each product once: the
+            // forms with a = (1, 0, 0) are those products' first rows, the same operations in the
+            // same order as q's (so the same bits); the others are a·(M·b)
+            double ms0 = s0 * m[0] + ux * m[1] + uy * m[2], ms1 = s0 * m[1] + ux * m[3] + uy * m[4], ms2 = s0 * m[2] + ux * m[4] + uy * m[5];
+            double md0 = d0 * m[0] + nx * m[1] + ny * m[2], md1 = d0 * m[1] + nx * m[3] + ny * m[4], md2 = d0 * m[2] + nx * m[4] + ny * m[5];
+            double aS = ms0;
+            double aSS = s0 * ms0 + ux * ms1 + uy * ms2;
             A(0, 0, 1); A(0, 1, aS); A(1, 1, aSS);
-            rhs[0] = q(m0, 1, 0, 0, d0, nx, ny);
-            rhs[1] = q(m0, s0, ux, uy, d0, nx, ny);
+            rhs[0] = md0;
+            rhs[1] = s0 * md0 + ux * md1 + uy * md2;
             int k = 2;
             if (timed) {
+                double cs0 = s0 * u1[0] + ux * u1[1] + uy * u1[2], cs1 = s0 * u1[1] + ux * u1[3] + uy * u1[4], cs2 = s0 * u1[2] + ux * u1[4] + uy * u1[5];
+                double cd0 = d0 * u1[0] + nx * u1[1] + ny * u1[2], cd1 = d0 * u1[1] + nx * u1[3] + ny * u1[4], cd2 = d0 * u1[2] + nx * u1[4] + ny * u1[5];
+                double es0 = s0 * u2[0] + ux * u2[1] + uy * u2[2], es1 = s0 * u2[1] + ux * u2[3] + uy * u2[4], es2 = s0 * u2[2] + ux * u2[4] + uy * u2[5];
                 A(0, 2, 0);
-                double a03 = q(c1, 1, 0, 0, s0, ux, uy) * invSigma;
+                double a03 = cs0 * invSigma;
                 A(0, 3, a03);
                 A(1, 2, a03);
-                A(1, 3, q(c1, s0, ux, uy, s0, ux, uy) * invSigma);
+                A(1, 3, (s0 * cs0 + ux * cs1 + uy * cs2) * invSigma);
                 A(2, 2, 1);
-                A(2, 3, q(c2, 1, 0, 0, s0, ux, uy) * invVarT);
-                A(3, 3, q(c2, s0, ux, uy, s0, ux, uy) * invVarT);
-                rhs[2] = q(c1, 1, 0, 0, d0, nx, ny) * invSigma;
-                rhs[3] = q(c1, s0, ux, uy, d0, nx, ny) * invSigma;
+                A(2, 3, es0 * invVarT);
+                A(3, 3, (s0 * es0 + ux * es1 + uy * es2) * invVarT);
+                rhs[2] = cd0 * invSigma;
+                rhs[3] = (s0 * cd0 + ux * cd1 + uy * cd2) * invSigma;
                 k = solve4() ? 4 : solve(3) ? 3 : 2;
             }
             if (k == 2 && !solve(2)) return false;
             for (int j = k; j < 4; j++) beta[j] = 0;
             aNow = beta[0] + beta[2] * te;
             bNow = beta[1] + beta[3] * te;
-            double dd = q(m0, d0, nx, ny, d0, nx, ny);
-            res = dd;
-            for (int j = 0; j < k; j++) res -= beta[j] * rhs[j];
             if (iter < 2) {
                 double norm = 1 / Math.sqrt(1 + bNow * bNow), sx = ux, sy = uy;
                 ux = (sx - sy * bNow) * norm;
                 uy = (sy + sx * bNow) * norm;
+            } else {
+                // the residual of the last model only (the earlier ones are not read)
+                res = d0 * md0 + nx * md1 + ny * md2;
+                for (int j = 0; j < k; j++) res -= beta[j] * rhs[j];
             }
         }
         nx = -uy; ny = ux;
