@@ -47,4 +47,41 @@ class SegmentFitterSolveTest {
         }
         assertTrue(solved > 1000 && refused > 1000, "solved " + solved + ", refused " + refused);
     }
+
+    @Test
+    void unitSolveIsTheUnrolledOneWhenTheFirstEntryIsOne() {
+        SplittableRandom rnd = new SplittableRandom(12);
+        SegmentFitter f = new SegmentFitter();
+        int solved = 0, refused = 0;
+        for (int n = 0; n < 20_000; n++) {
+            // the timed fit's structure: a[0] = 1 (and a[10] = 1, a[2] = 0 mostly), the rest random
+            double[] m = new double[16];
+            double[] v = new double[10];
+            for (int i = 0; i < 10; i++) v[i] = rnd.nextDouble(-1, 1) * Math.pow(10, rnd.nextInt(-3, 3));
+            int k = 0;
+            for (int i = 0; i < 4; i++) for (int j = i; j < 4; j++) { m[i * 4 + j] = v[k]; m[j * 4 + i] = v[k]; k++; }
+            m[0] = 1;
+            if (rnd.nextDouble() < 0.8) { m[10] = 1; m[2] = m[8] = 0; }
+            m[5] = Math.abs(m[5]) + rnd.nextDouble(0, 2);
+            m[15] = Math.abs(m[15]) + rnd.nextDouble(0, 2);
+            double[] r = {rnd.nextDouble(-5, 5), rnd.nextDouble(-5, 5), rnd.nextDouble(-5, 5), rnd.nextDouble(-5, 5)};
+            System.arraycopy(m, 0, f.a, 0, 16);
+            System.arraycopy(r, 0, f.rhs, 0, 4);
+            java.util.Arrays.fill(f.beta, Double.NaN);
+            boolean unrolled = f.solve4();
+            double[] expected = f.beta.clone();
+            java.util.Arrays.fill(f.beta, Double.NaN);
+            boolean unit = f.solve4Unit();
+            assertEquals(unrolled, unit, "outcome of case " + n);
+            if (unrolled) {
+                solved++;
+                for (int i = 0; i < 4; i++) {
+                    assertEquals(Double.doubleToRawLongBits(expected[i]), Double.doubleToRawLongBits(f.beta[i]), "case " + n + ", beta " + i);
+                }
+            } else {
+                refused++;
+            }
+        }
+        assertTrue(solved > 1000 && refused > 1000, "solved " + solved + ", refused " + refused);
+    }
 }
