@@ -481,39 +481,58 @@ public final class ElisedDetector {
         int stride = surface.stride();
         long rel = since - surface.epochUs();
         int from = rel <= -TimestampSurface.RANGE ? Integer.MIN_VALUE + 1 : rel >= TimestampSurface.RANGE ? Integer.MAX_VALUE : (int) rel;
+        long epoch = surface.epochUs();
         for (int i = 0; i < pool.activeCount(); i++) {
             SupportRegion r = pool.active(i);
-            if (r.size() < minSupport || !fit(r, tUs)) continue;
+            if (r.size() < minSupport) continue;
+            // unchanged since it was found supported, with every sample counted then holding an
+            // event at or after supportedSinceUs: those cells only get newer, so it is again
+            if (r.supportCheckedVersion == r.version && since <= r.supportedSinceUs) continue;
+            if (!fit(r, tUs)) continue;
             SegmentFitter f = fitter;
             double dx = f.x2 - f.x1, dy = f.y2 - f.y1, len = Math.sqrt(dx * dx + dy * dy);
             int n = Math.max(1, (int) Math.ceil(len));
             // the samples until the outcome is certain: enough supported, or too few left to be
             double need = SUPPORTED_FRACTION * (n + 1);
-            int ok = 0;
+            int ok = 0, least = Integer.MAX_VALUE;
             for (int k = 0; k <= n && ok < need && ok + (n + 1 - k) >= need; k++) {
                 double u = (double) k / n;
                 int px = Math.max(0, Math.min(width - 1, (int) Math.floor(f.x1 + u * dx)));
                 int py = Math.max(0, Math.min(height - 1, (int) Math.floor(f.y1 + u * dy)));
-                if (recentAround(s, stride, px, py, from)) ok++;
+                int hit = recentAround(s, stride, px, py, from);
+                if (hit != TimestampSurface.NEVER_REL) {
+                    ok++;
+                    least = Math.min(least, hit);
+                }
             }
             if (ok < need) {
                 // the region dies, and the last live region takes its place
                 pool.dissolve(r, tUs);
                 i--;
+            } else {
+                r.supportCheckedVersion = r.version;
+                r.supportedSinceUs = epoch + least;
             }
         }
     }
 
-    /** True when a pixel within 2 px of (x, y) (a 5×5 window, either polarity; the surfaces are padded by 2) fired at or after relative time {@code from}. */
-    private static boolean recentAround(int[] s, int stride, int x, int y, int from) {
+    /**
+     * The time (relative, as the cells hold it) of the first cell found within 2 px of (x, y) (a
+     * 5×5 window, either polarity; the surfaces are padded by 2) that fired at or after relative
+     * time {@code from}, or {@link TimestampSurface#NEVER_REL} when none did.
+     */
+    private static int recentAround(int[] s, int stride, int x, int y, int from) {
         // the middle row first, then outwards: on an edge the event is usually found sooner
         int c = TimestampSurface.index(stride, x - 2, y, false), row = 2 * stride;
-        for (int k = 0; k < 10; k++) if (s[c + k] >= from) return true;
+        for (int k = 0; k < 10; k++) if (s[c + k] >= from) return s[c + k];
         for (int d = 1; d <= 2; d++) {
             int up = c - d * row, down = c + d * row;
-            for (int k = 0; k < 10; k++) if (s[up + k] >= from || s[down + k] >= from) return true;
+            for (int k = 0; k < 10; k++) {
+                if (s[up + k] >= from) return s[up + k];
+                if (s[down + k] >= from) return s[down + k];
+            }
         }
-        return false;
+        return TimestampSurface.NEVER_REL;
     }
 
     /**

@@ -44,6 +44,15 @@ public final class SupportRegion {
      * part of the saved state (a restored region walks once, with the same outcome).
      */
     long minMemberUs = Long.MIN_VALUE;
+    /**
+     * ElisedDetector.retireUnsupported's last verdict "supported": the version it was given for,
+     * and the least time of the events that supported the samples counted then (a cache: a
+     * region unchanged since, with the window not past that time, is supported again without
+     * sampling). Not part of the saved state (a restored region is sampled once, with the same
+     * outcome).
+     */
+    long supportCheckedVersion = -1;
+    long supportedSinceUs;
 
     int ox;
     int oy;
