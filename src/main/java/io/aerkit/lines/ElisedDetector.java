@@ -63,6 +63,26 @@ public final class ElisedDetector {
      */
     static final int MAINTENANCE_EVENTS = 128;
     private int maintainedStamp = -1;
+    /**
+     * The activity clock: pixels that joined a region so far ({@link ElisedEventPath#join}). An
+     * edge that moves adds pixels to its region all the time; isolated noise almost never joins
+     * one (its neighbours fired too long ago for a gradient). So while a scene pauses and only
+     * noise fires, this clock stands still, where the count of events goes on.
+     */
+    long joins;
+    /**
+     * Set per event before its clustering: its gradient had taps younger than maxAgeUs along one
+     * axis only (aerkit's clustering; see {@link ElisedEventPath#cluster}). Scratch.
+     */
+    boolean oneAxis;
+    /**
+     * The event time at which {@link #joins} passed each multiple of {@link #JOIN_STEP} (the time of
+     * the snapshot that saw it), for the last {@code joinTimes.length} multiples: a ring indexed
+     * by multiple modulo its length; {@link #joinStepsSeen} multiples recorded so far.
+     */
+    final long[] joinTimes;
+    long joinStepsSeen;
+    static final int JOIN_STEP = 16;
 
     // scratch, rewritten before every use (no state carried from one event or snapshot to the next)
     private final SegmentFitter fitter = new SegmentFitter();
@@ -72,6 +92,7 @@ public final class ElisedDetector {
     /** The 8 neighbours' offsets ElisedEventPath.NDX + NDY·width. */
     final int[] nOffset = new int[8];
     private int[] emitOrder = new int[64];
+    private long[] emitIds = new long[64];
     private final WidthSplit widthSplit;
     private final CollinearMerge collinearMerge;
 
@@ -115,6 +136,7 @@ public final class ElisedDetector {
         buffer = new EventRingBuffer(bufferSize);
         map = new LevelLineMap(width, height);
         dirty = new int[Math.max(1024, Math.min(width * height, 1 << 16))];
+        joinTimes = new long[Math.max(retireJoins(bufferSize), quietJoins(bufferSize)) / JOIN_STEP + 2];
         pool = new SupportPool(map);
         for (int k = 0; k < 8; k++) nOffset[k] = ElisedEventPath.NDX[k] + ElisedEventPath.NDY[k] * width;
         widthSplit = new WidthSplit(map);
@@ -198,12 +220,14 @@ public final class ElisedDetector {
      * order, the merge's and split's arrays) is rewritten before every use and is not written.
      */
     public void saveState(StateWriter out) {
-        out.tag("elised-detector 2").i32(width).i32(height).i32(buffer.capacity());
+        out.tag("elised-detector 3").i32(width).i32(height).i32(buffer.capacity());
         surface.saveState(out);
         buffer.saveState(out);
         map.saveState(out);
         pool.saveState(out);
         out.ints(dirty, 0, dirtyCount).i32(splitStamp).i64(eventsSeen).i64(maintainedAt).i32(maintainedStamp);
+        out.i64(joins).i64(joinStepsSeen);
+        for (long t : joinTimes) out.i64(t);
         out.f64(cos2Tolerance).i32(sobelSize).i64(maxAgeUs).i64(memberAgeUs).f64(minSlownessUsPerPx).i32(minNeighbours).i32(minSupport).f64(widthToSplitPx)
                 .bool(compensated).f64(mergeDistancePx).f64(mergeGapPx).bool(guardedMerges);
     }
@@ -213,7 +237,7 @@ public final class ElisedDetector {
      * detector to be cleared) when it was another sensor's or buffer size's, or is damaged.
      */
     public void restoreState(StateReader in) {
-        in.expectTag("elised-detector 2");
+        in.expectTag("elised-detector 3");
         int w = in.i32(), h = in.i32(), cap = in.i32();
         if (w != width || h != height)
             throw new IllegalStateException("ELiSeD state of a " + w + "×" + h + " sensor, this detector's is " + width + "×" + height);
@@ -232,6 +256,9 @@ public final class ElisedDetector {
         eventsSeen = in.i64();
         maintainedAt = in.i64();
         maintainedStamp = in.i32();
+        joins = in.i64();
+        joinStepsSeen = in.i64();
+        for (int k = 0; k < joinTimes.length; k++) joinTimes[k] = in.i64();
         cos2Tolerance = in.f64();
         sobelSize = in.i32();
         maxAgeUs = in.i64();
@@ -256,6 +283,9 @@ public final class ElisedDetector {
         eventsSeen = 0;
         maintainedAt = 0;
         maintainedStamp = -1;
+        joins = 0;
+        joinStepsSeen = 0;
+        java.util.Arrays.fill(joinTimes, 0);
     }
 
     /**
@@ -335,7 +365,7 @@ public final class ElisedDetector {
             if ((st & LevelLineMap.DIRTY) == 0) continue;
             cell[c] = st & ~LevelLineMap.DIRTY;
             SupportRegion r = pl.get(cell[c + LevelLineMap.LABEL]);
-            int y = p / w;
+            int y = m.row(p);
             float newW = Float.intBitsToFloat(cell[c + LevelLineMap.PENDING_W]);
             long t = m.timeUs(p);
             r.retime(p - y * w, y, accounted[p], t, Float.intBitsToFloat(cell[c + LevelLineMap.W]), newW);
@@ -354,6 +384,8 @@ public final class ElisedDetector {
      */
     public void snapshot(long tUs, SegmentSink sink) {
         flush();
+        // the activity clock's multiples passed since the last snapshot, stamped with its time
+        for (long k = joins / JOIN_STEP; joinStepsSeen < k; ) joinTimes[(int) (++joinStepsSeen % joinTimes.length)] = tUs;
         int stamp = splitStamp;
         boolean mergeOn = guardedMerges && mergeGapPx > 0;
         // the split and merge settings as a stamp too: a change runs them at once
@@ -404,29 +436,167 @@ public final class ElisedDetector {
             c.supersedeUs = memberAgeUs == Long.MAX_VALUE ? Long.MAX_VALUE : memberAgeUs / 2;
             c.apply(pool, tUs, compensated);
         }
+        // the compensated fit's segments only: the plain fit's lie, by design (the paper's), behind a
+        // moving edge, in the middle of its smear, where the edge's events are not
+        if (memberAgeUs != Long.MAX_VALUE && compensated) retireUnsupported(tUs);
     }
 
     /**
-     * Dissolves every region with no event for memberAgeUs and none among the last quarter of the
-     * buffer's events: its edge has moved on while the recording went on elsewhere. A region
-     * whose edge has stopped while the whole scene is quiet (a pause, only noise firing) keeps
-     * its segment until that many events came, as the count-based buffer would keep it.
+     * {@link #retireUnsupported}: the fraction of a segment's length that must have had an event
+     * within 2 px since the window began. Measured 2026-12-24 (support of the moving dark box and
+     * tmpdiff; the stop-and-go scene, seed 1), with a window of bufferSize/28 joins: 0.5 gives
+     * 0.87 and 0.81, 0.7 0.93 and 0.83, 0.85 0.95 and 0.84, 0.95 0.97 and 0.87 but the scene's
+     * coverage 0.981 (0.985 otherwise); with bufferSize/40 joins and 0.85 (these defaults): 0.956
+     * and 0.884, the scene 0.988 precision, 0.984 coverage.
      */
-    private void retireStale(long tUs) {
-        EventRingBuffer b = buffer;
-        int k = b.capacity() / 4;
-        if (b.size() < k) return;
-        int slot = b.head() + b.size() - k;
-        if (slot >= b.capacity()) slot -= b.capacity();
-        long before = Math.min(b.times()[slot], tUs - memberAgeUs);
+    static final double SUPPORTED_FRACTION = 0.85;
+
+    /**
+     * {@link #retireUnsupported}'s window on the activity clock: the last bufferSize/40 joins (200
+     * on a DVS128), and at least {@link #QUIET_FLOOR_US}. A fourteenth of the buffer (the quiet
+     * rule's) kept more of the stale segments (dark box 0.83 with half of the length required), a
+     * fifty-sixth cost the stop-and-go scene coverage (0.90); without the 10 ms floor, the
+     * flicker scene's fast bars, whose pixels fire along an edge a few at a time within 200
+     * joins, were retired (coverage 0.61 instead of 1.00).
+     */
+    static int supportJoins(int bufferSize) { return Math.max(JOIN_STEP, bufferSize / 40); }
+
+    /**
+     * Retires every region of at least minSupport pixels whose fitted segment has had too few
+     * events along it lately: sampled every pixel along its length, a sample is supported when a
+     * pixel within 2 px of it (a 5×5 window, either polarity, any event, the
+     * region's or not) fired since the window began; with fewer than {@link #SUPPORTED_FRACTION}
+     * of the samples supported, the region dissolves. The window is on the activity clock, so
+     * while a scene pauses (only noise fires, nothing joins) it stays where the motion was and
+     * the segments of edges held still stay; while the scene moves, an edge the motion has left
+     * (a region whose members fired hundreds of ms ago, kept alive by a few late ones: most of
+     * the dark box's unsupported length) is retired. Runs at maintenance, on the timestamp
+     * surfaces (at most 5·10 reads per sample, stopping at the first recent one).
+     */
+    private void retireUnsupported(long tUs) {
+        long since = joinTimeBefore(supportJoins(buffer.capacity()));
+        if (since == Long.MIN_VALUE) return;
+        since = Math.min(since, tUs - (long) QUIET_FLOOR_US);
+        int[] s = surface.cells();
+        int stride = surface.stride();
+        long rel = since - surface.epochUs();
+        int from = rel <= -TimestampSurface.RANGE ? Integer.MIN_VALUE + 1 : rel >= TimestampSurface.RANGE ? Integer.MAX_VALUE : (int) rel;
+        long epoch = surface.epochUs();
         for (int i = 0; i < pool.activeCount(); i++) {
             SupportRegion r = pool.active(i);
-            if (r.lastUs >= before) continue;
+            if (r.size() < minSupport) continue;
+            // unchanged since it was found supported, with every sample counted then holding an
+            // event at or after supportedSinceUs: those cells only get newer, so it is again
+            if (r.supportCheckedVersion == r.version && since <= r.supportedSinceUs) continue;
+            if (!fit(r, tUs)) continue;
+            SegmentFitter f = fitter;
+            double dx = f.x2 - f.x1, dy = f.y2 - f.y1, len = Math.sqrt(dx * dx + dy * dy);
+            int n = Math.max(1, (int) Math.ceil(len));
+            // the samples until the outcome is certain: enough supported, or too few left to be
+            double need = SUPPORTED_FRACTION * (n + 1);
+            int ok = 0, least = Integer.MAX_VALUE;
+            for (int k = 0; k <= n && ok < need && ok + (n + 1 - k) >= need; k++) {
+                double u = (double) k / n;
+                int px = Math.max(0, Math.min(width - 1, (int) Math.floor(f.x1 + u * dx)));
+                int py = Math.max(0, Math.min(height - 1, (int) Math.floor(f.y1 + u * dy)));
+                int hit = recentAround(s, stride, px, py, from);
+                if (hit != TimestampSurface.NEVER_REL) {
+                    ok++;
+                    least = Math.min(least, hit);
+                }
+            }
+            if (ok < need) {
+                // the region dies, and the last live region takes its place
+                pool.dissolve(r, tUs);
+                i--;
+            } else {
+                r.supportCheckedVersion = r.version;
+                r.supportedSinceUs = epoch + least;
+            }
+        }
+    }
+
+    /**
+     * The time (relative, as the cells hold it) of the first cell found within 2 px of (x, y) (a
+     * 5×5 window, either polarity; the surfaces are padded by 2) that fired at or after relative
+     * time {@code from}, or {@link TimestampSurface#NEVER_REL} when none did.
+     */
+    private static int recentAround(int[] s, int stride, int x, int y, int from) {
+        // the middle row first, then outwards: on an edge the event is usually found sooner
+        int c = TimestampSurface.index(stride, x - 2, y, false), row = 2 * stride;
+        for (int k = 0; k < 10; k++) if (s[c + k] >= from) return s[c + k];
+        for (int d = 1; d <= 2; d++) {
+            int up = c - d * row, down = c + d * row;
+            for (int k = 0; k < 10; k++) {
+                if (s[up + k] >= from) return s[up + k];
+                if (s[down + k] >= from) return s[down + k];
+            }
+        }
+        return TimestampSurface.NEVER_REL;
+    }
+
+    /**
+     * Dissolves the regions whose edge has moved on while the scene went on elsewhere. Time is
+     * counted on the activity clock, pixels that joined a region ({@link #joins}), not in events:
+     * while the whole scene pauses only noise fires, which joins no region, so a region whose edge
+     * has stopped keeps its segment through the pause (counted in events, the 2000 events of noise
+     * of a DVS128's 0.5 s pause retired the segments of a square held still by hand before it
+     * moved again). A region retires
+     * <ul>
+     * <li>with no event for memberAgeUs and none among the last {@link #retireJoins} joins, or
+     * <li>with no event among the last {@link #quietJoins} joins, and none for longer than
+     * {@link #QUIET_SIGMAS} times the spread (standard deviation) of its members' times, at least
+     * {@link #QUIET_FLOOR_US}: its own event rate says its edge has left (a small region left
+     * behind where the edge turned fires for a few tens of ms, then holds still for hundreds
+     * while the edge moves on; the first rule kept it for memberAgeUs, a diagonal off every edge).
+     * </ul>
+     * Where nothing joins for long, the count-based buffer still evicts the region's pixels, as
+     * without this. On a fast scene every live region has events within the last ms: neither acts.
+     */
+    private void retireStale(long tUs) {
+        long before = joinTimeBefore(retireJoins(buffer.capacity()));
+        if (before == Long.MIN_VALUE) return;
+        before = Math.min(before, tUs - memberAgeUs);
+        long quiet = joinTimeBefore(quietJoins(buffer.capacity()));
+        for (int i = 0; i < pool.activeCount(); i++) {
+            SupportRegion r = pool.active(i);
+            if (r.lastUs >= before) {
+                if (r.lastUs >= quiet) continue;
+                double mt = r.a0 / r.m00, var = Math.max(0, r.b0 / r.m00 - mt * mt);
+                if (tUs - r.lastUs <= Math.max(QUIET_FLOOR_US, QUIET_SIGMAS * Math.sqrt(var))) continue;
+            }
             // the region dies with its last member, and the last live region takes its place
             pool.dissolve(r, tUs);
             i--;
         }
     }
+
+    /**
+     * The time at or before which the last {@code q} joins began on the activity clock (the time
+     * of the multiple of JOIN_STEP at or below joins − q), Long.MIN_VALUE when not known (fewer joins so far).
+     */
+    private long joinTimeBefore(long q) {
+        long k = (joins - q) / JOIN_STEP;
+        if (joins < q || k < 1 || k > joinStepsSeen || k <= joinStepsSeen - joinTimes.length) return Long.MIN_VALUE;
+        return joinTimes[(int) (k % joinTimes.length)];
+    }
+
+    /** Joins after a region's last event that retire it with memberAgeUs ({@link #retireStale}): a quarter of the buffer. */
+    static int retireJoins(int bufferSize) { return Math.max(JOIN_STEP, bufferSize / 4); }
+
+    /**
+     * Joins after a region's last event after which its own event rate decides ({@link #retireStale}):
+     * a fourteenth of the buffer, 571 on a DVS128. Chosen on the stop-and-go scene (seed 1): from a
+     * sixteenth to a tenth of the buffer its precision is 0.95–0.964 at the same coverage.
+     */
+    static int quietJoins(int bufferSize) { return Math.max(JOIN_STEP, bufferSize / 14); }
+
+    /**
+     * See {@link #retireStale}: from 1.5 to 4 (floors of 10 and 20 ms) the stop-and-go scene's
+     * figures are the same; 1.5 with 10 ms gives the moving dark box 0.72 support instead of 0.69.
+     */
+    static final double QUIET_SIGMAS = 1.5;
+    static final double QUIET_FLOOR_US = 10_000;
 
     /**
      * Detaches r's members older than memberAgeUs / 2 before the mean time of its members (so a
@@ -461,14 +631,26 @@ public final class ElisedDetector {
     /** Reports every region of at least minSupport pixels, fitted, in order of id. */
     private void emit(long tUs, SegmentSink sink) {
         int n = 0;
-        for (int i = 0; i < pool.activeCount(); i++) {
-            SupportRegion r = pool.active(i);
-            if (r.size() < minSupport) continue;
-            if (n == emitOrder.length) emitOrder = java.util.Arrays.copyOf(emitOrder, 2 * n);
-            // insertion by id: a snapshot holds few segments, and this allocates nothing
+        int[] order = emitOrder;
+        long[] ids = emitIds;
+        SupportPool pl = pool;
+        int live = pl.activeCount(), min = minSupport;
+        for (int i = 0; i < live; i++) {
+            // the sizes from the pool's dense array: only the few large regions are read
+            int slot = pl.activeSlot(i);
+            if (pl.sizeOf(slot) < min) continue;
+            SupportRegion r = pl.get(slot);
+            if (n == order.length) {
+                emitOrder = order = java.util.Arrays.copyOf(order, 2 * n);
+                emitIds = ids = java.util.Arrays.copyOf(ids, 2 * n);
+            }
+            // insertion by id: a snapshot holds few segments, and this allocates nothing (the ids
+            // beside the slots, so the comparisons read no region)
+            long id = r.id;
             int j = n++;
-            while (j > 0 && pool.get(emitOrder[j - 1]).id > r.id) { emitOrder[j] = emitOrder[j - 1]; j--; }
-            emitOrder[j] = r.index;
+            while (j > 0 && ids[j - 1] > id) { order[j] = order[j - 1]; ids[j] = ids[j - 1]; j--; }
+            order[j] = r.index;
+            ids[j] = id;
         }
         for (int i = 0; i < n; i++) {
             SupportRegion r = pool.get(emitOrder[i]);

@@ -40,6 +40,8 @@ public final class SegmentFitter {
     final double[] beta = new double[4];
     private final double[] chol = new double[16];
     private final double[] tmp = new double[4];
+    /** The reciprocals of the factor's diagonal (a division each, then multiplies). */
+    private final double[] invDiag = new double[4];
     // the last model, in the region's local coordinates, for residual()
     private boolean plainModel;
     private double fcx, fcy, fux, fuy, fmt, fsigma;
@@ -84,19 +86,22 @@ public final class SegmentFitter {
      */
     public boolean fitCompensated(SupportRegion r, long tEvalUs) {
         if (r.count < 3) return false;
-        double n = r.m00;
-        m0[0] = 1; m0[1] = r.m10 / n; m0[2] = r.m01 / n; m0[3] = r.m20 / n; m0[4] = r.m11 / n; m0[5] = r.m02 / n;
+        // one division, then multiplies (a division costs several multiplies, and a fit is made
+        // for every region that changed, at every snapshot)
+        double inv = 1 / (double) r.m00;
+        m0[0] = 1; m0[1] = r.m10 * inv; m0[2] = r.m01 * inv; m0[3] = r.m20 * inv; m0[4] = r.m11 * inv; m0[5] = r.m02 * inv;
         r.timeMoments(t1, t2);
-        double mt = t1[0] / n;
+        double mt = t1[0] * inv;
         for (int k = 0; k < 6; k++) {
-            double e1 = t1[k] / n, e2 = t2[k] / n;
+            double e1 = t1[k] * inv, e2 = t2[k] * inv;
             c1[k] = e1 - mt * m0[k];
             c2[k] = e2 - 2 * mt * e1 + mt * mt * m0[k];
         }
         double varT = c2[0];
         boolean timed = varT >= 1.0;
         double sigma = timed ? Math.sqrt(varT) : 1;
-        double te = timed ? Math.min(3.0, (tEvalUs - r.tRefUs - mt) / sigma) : 0;
+        double invSigma = 1 / sigma, invVarT = timed ? 1 / varT : 0;
+        double te = timed ? Math.min(3.0, (tEvalUs - r.tRefUs - mt) * invSigma) : 0;
         double cx = m0[1], cy = m0[2];
         // the line direction without trigonometry (a fit is made for every changed region at
         // every snapshot, and sin, cos and atan were most of its time): the half angle of the
@@ -108,39 +113,50 @@ public final class SegmentFitter {
             ux = Math.sqrt(Math.max(0, (1 + c) / 2));
             uy = Math.copySign(Math.sqrt(Math.max(0, (1 - c) / 2)), r.sin2Sum);
         }
+        final double[] m = m0, u1 = c1, u2 = c2;
         for (int iter = 0; iter < 3; iter++) {
             nx = -uy; ny = ux;
             double s0 = -(ux * cx + uy * cy), d0 = -(nx * cx + ny * cy);
-            double aS = q(m0, 1, 0, 0, s0, ux, uy);
-            double aSS = q(m0, s0, ux, uy, s0, ux, uy);
+            // the quadratic forms E[(a·[1,x,y])(b·[1,x,y])] through the moment matrices times the
+            // line's two vectors s = (s0, ux, uy) and d = (d0, nx, ny), each product once: the
+            // forms with a = (1, 0, 0) are those products' first rows, the same operations in the
+            // same order as q's (so the same bits); the others are a·(M·b)
+            double ms0 = s0 * m[0] + ux * m[1] + uy * m[2], ms1 = s0 * m[1] + ux * m[3] + uy * m[4], ms2 = s0 * m[2] + ux * m[4] + uy * m[5];
+            double md0 = d0 * m[0] + nx * m[1] + ny * m[2], md1 = d0 * m[1] + nx * m[3] + ny * m[4], md2 = d0 * m[2] + nx * m[4] + ny * m[5];
+            double aS = ms0;
+            double aSS = s0 * ms0 + ux * ms1 + uy * ms2;
             A(0, 0, 1); A(0, 1, aS); A(1, 1, aSS);
-            rhs[0] = q(m0, 1, 0, 0, d0, nx, ny);
-            rhs[1] = q(m0, s0, ux, uy, d0, nx, ny);
+            rhs[0] = md0;
+            rhs[1] = s0 * md0 + ux * md1 + uy * md2;
             int k = 2;
             if (timed) {
+                double cs0 = s0 * u1[0] + ux * u1[1] + uy * u1[2], cs1 = s0 * u1[1] + ux * u1[3] + uy * u1[4], cs2 = s0 * u1[2] + ux * u1[4] + uy * u1[5];
+                double cd0 = d0 * u1[0] + nx * u1[1] + ny * u1[2], cd1 = d0 * u1[1] + nx * u1[3] + ny * u1[4], cd2 = d0 * u1[2] + nx * u1[4] + ny * u1[5];
+                double es0 = s0 * u2[0] + ux * u2[1] + uy * u2[2], es1 = s0 * u2[1] + ux * u2[3] + uy * u2[4], es2 = s0 * u2[2] + ux * u2[4] + uy * u2[5];
                 A(0, 2, 0);
-                double a03 = q(c1, 1, 0, 0, s0, ux, uy) / sigma;
+                double a03 = cs0 * invSigma;
                 A(0, 3, a03);
                 A(1, 2, a03);
-                A(1, 3, q(c1, s0, ux, uy, s0, ux, uy) / sigma);
+                A(1, 3, (s0 * cs0 + ux * cs1 + uy * cs2) * invSigma);
                 A(2, 2, 1);
-                A(2, 3, q(c2, 1, 0, 0, s0, ux, uy) / varT);
-                A(3, 3, q(c2, s0, ux, uy, s0, ux, uy) / varT);
-                rhs[2] = q(c1, 1, 0, 0, d0, nx, ny) / sigma;
-                rhs[3] = q(c1, s0, ux, uy, d0, nx, ny) / sigma;
-                k = solve4() ? 4 : solve(3) ? 3 : 2;
+                A(2, 3, es0 * invVarT);
+                A(3, 3, (s0 * es0 + ux * es1 + uy * es2) * invVarT);
+                rhs[2] = cd0 * invSigma;
+                rhs[3] = (s0 * cd0 + ux * cd1 + uy * cd2) * invSigma;
+                k = solve4Unit() ? 4 : solve(3) ? 3 : 2;
             }
             if (k == 2 && !solve(2)) return false;
             for (int j = k; j < 4; j++) beta[j] = 0;
             aNow = beta[0] + beta[2] * te;
             bNow = beta[1] + beta[3] * te;
-            double dd = q(m0, d0, nx, ny, d0, nx, ny);
-            res = dd;
-            for (int j = 0; j < k; j++) res -= beta[j] * rhs[j];
             if (iter < 2) {
                 double norm = 1 / Math.sqrt(1 + bNow * bNow), sx = ux, sy = uy;
                 ux = (sx - sy * bNow) * norm;
                 uy = (sy + sx * bNow) * norm;
+            } else {
+                // the residual of the last model only (the earlier ones are not read)
+                res = d0 * md0 + nx * md1 + ny * md2;
+                for (int j = 0; j < k; j++) res -= beta[j] * rhs[j];
             }
         }
         nx = -uy; ny = ux;
@@ -204,44 +220,88 @@ public final class SegmentFitter {
     boolean solve4() {
         final double[] A = a;
         double s, l00, l10, l11, l20, l21, l22, l30, l31, l32, l33;
+        // the factor's diagonal kept as reciprocals: 4 divisions instead of 14
+        double i00, i11, i22, i33;
         s = A[0];
         if (!(s > 1e-9 * Math.max(1e-12, A[0]))) return false;
-        l00 = Math.sqrt(s);
-        l10 = A[4] / l00;
+        l00 = Math.sqrt(s); i00 = 1 / l00;
+        l10 = A[4] * i00;
         s = A[5]; s -= l10 * l10;
         if (!(s > 1e-9 * Math.max(1e-12, A[5]))) return false;
-        l11 = Math.sqrt(s);
-        l20 = A[8] / l00;
-        s = A[9]; s -= l20 * l10; l21 = s / l11;
+        l11 = Math.sqrt(s); i11 = 1 / l11;
+        l20 = A[8] * i00;
+        s = A[9]; s -= l20 * l10; l21 = s * i11;
         s = A[10]; s -= l20 * l20; s -= l21 * l21;
         if (!(s > 1e-9 * Math.max(1e-12, A[10]))) return false;
-        l22 = Math.sqrt(s);
-        l30 = A[12] / l00;
-        s = A[13]; s -= l30 * l10; l31 = s / l11;
-        s = A[14]; s -= l30 * l20; s -= l31 * l21; l32 = s / l22;
+        l22 = Math.sqrt(s); i22 = 1 / l22;
+        l30 = A[12] * i00;
+        s = A[13]; s -= l30 * l10; l31 = s * i11;
+        s = A[14]; s -= l30 * l20; s -= l31 * l21; l32 = s * i22;
         s = A[15]; s -= l30 * l30; s -= l31 * l31; s -= l32 * l32;
         if (!(s > 1e-9 * Math.max(1e-12, A[15]))) return false;
-        l33 = Math.sqrt(s);
+        l33 = Math.sqrt(s); i33 = 1 / l33;
         final double[] r = rhs;
-        double t0 = r[0] / l00;
-        s = r[1]; s -= l10 * t0; double t1 = s / l11;
-        s = r[2]; s -= l20 * t0; s -= l21 * t1; double t2 = s / l22;
-        s = r[3]; s -= l30 * t0; s -= l31 * t1; s -= l32 * t2; double t3 = s / l33;
+        double t0 = r[0] * i00;
+        s = r[1]; s -= l10 * t0; double t1 = s * i11;
+        s = r[2]; s -= l20 * t0; s -= l21 * t1; double t2 = s * i22;
+        s = r[3]; s -= l30 * t0; s -= l31 * t1; s -= l32 * t2; double t3 = s * i33;
         final double[] b = beta;
-        double b3 = t3 / l33;
-        s = t2; s -= l32 * b3; double b2 = s / l22;
-        s = t1; s -= l21 * b2; s -= l31 * b3; double b1 = s / l11;
-        s = t0; s -= l10 * b1; s -= l20 * b2; s -= l30 * b3; double b0 = s / l00;
+        double b3 = t3 * i33;
+        s = t2; s -= l32 * b3; double b2 = s * i22;
+        s = t1; s -= l21 * b2; s -= l31 * b3; double b1 = s * i11;
+        s = t0; s -= l10 * b1; s -= l20 * b2; s -= l30 * b3; double b0 = s * i00;
+        b[0] = b0; b[1] = b1; b[2] = b2; b[3] = b3;
+        return true;
+    }
+
+    /**
+     * {@link #solve4} for a system whose first diagonal entry is exactly 1 (the timed fit's: its
+     * first unknown is the mean offset, normalised), with the factor's first column taken as it
+     * is: √1 = 1 and every multiply by 1 exact, so the same bits as solve4 without its first
+     * square root and division (a serial chain of four of each per solve, three solves per fit).
+     * Falls back to solve4 when the entry is not 1.
+     */
+    boolean solve4Unit() {
+        final double[] A = a;
+        if (A[0] != 1) return solve4();
+        double s, l10, l11, l20, l21, l22, l30, l31, l32, l33;
+        double i11, i22, i33;
+        l10 = A[4];
+        s = A[5]; s -= l10 * l10;
+        if (!(s > 1e-9 * Math.max(1e-12, A[5]))) return false;
+        l11 = Math.sqrt(s); i11 = 1 / l11;
+        l20 = A[8];
+        s = A[9]; s -= l20 * l10; l21 = s * i11;
+        s = A[10]; s -= l20 * l20; s -= l21 * l21;
+        if (!(s > 1e-9 * Math.max(1e-12, A[10]))) return false;
+        l22 = Math.sqrt(s); i22 = 1 / l22;
+        l30 = A[12];
+        s = A[13]; s -= l30 * l10; l31 = s * i11;
+        s = A[14]; s -= l30 * l20; s -= l31 * l21; l32 = s * i22;
+        s = A[15]; s -= l30 * l30; s -= l31 * l31; s -= l32 * l32;
+        if (!(s > 1e-9 * Math.max(1e-12, A[15]))) return false;
+        l33 = Math.sqrt(s); i33 = 1 / l33;
+        final double[] r = rhs;
+        double t0 = r[0];
+        s = r[1]; s -= l10 * t0; double t1 = s * i11;
+        s = r[2]; s -= l20 * t0; s -= l21 * t1; double t2 = s * i22;
+        s = r[3]; s -= l30 * t0; s -= l31 * t1; s -= l32 * t2; double t3 = s * i33;
+        final double[] b = beta;
+        double b3 = t3 * i33;
+        s = t2; s -= l32 * b3; double b2 = s * i22;
+        s = t1; s -= l21 * b2; s -= l31 * b3; double b1 = s * i11;
+        s = t0; s -= l10 * b1; s -= l20 * b2; s -= l30 * b3; double b0 = s;
         b[0] = b0; b[1] = b1; b[2] = b2; b[3] = b3;
         return true;
     }
 
     /**
      * Solves the leading k×k block of the symmetric system by Cholesky into {@link #beta};
-     * false when it is not safely positive definite. Hand-written: 4×4 at most, no allocation.
+     * false when it is not safely positive definite. Hand-written: 4×4 at most, no allocation;
+     * the factor's diagonal is inverted once and multiplied by.
      */
     boolean solve(int k) {
-        double[] L = chol;
+        double[] L = chol, inv = invDiag;
         for (int i = 0; i < k; i++) {
             for (int j = 0; j <= i; j++) {
                 double s = a[i * 4 + j];
@@ -249,20 +309,21 @@ public final class SegmentFitter {
                 if (i == j) {
                     if (!(s > 1e-9 * Math.max(1e-12, a[i * 4 + i]))) return false;
                     L[i * 4 + i] = Math.sqrt(s);
+                    inv[i] = 1 / L[i * 4 + i];
                 } else {
-                    L[i * 4 + j] = s / L[j * 4 + j];
+                    L[i * 4 + j] = s * inv[j];
                 }
             }
         }
         for (int i = 0; i < k; i++) {
             double s = rhs[i];
             for (int m = 0; m < i; m++) s -= L[i * 4 + m] * tmp[m];
-            tmp[i] = s / L[i * 4 + i];
+            tmp[i] = s * inv[i];
         }
         for (int i = k - 1; i >= 0; i--) {
             double s = tmp[i];
             for (int m = i + 1; m < k; m++) s -= L[m * 4 + i] * beta[m];
-            beta[i] = s / L[i * 4 + i];
+            beta[i] = s * inv[i];
         }
         return true;
     }

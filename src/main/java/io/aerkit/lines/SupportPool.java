@@ -24,6 +24,13 @@ public final class SupportPool {
     private int allocated;
     private int[] active = new int[64];
     private int[] activePos = new int[64];
+    /**
+     * Per slot, its region's member count (kept beside the regions by every attach, detach and
+     * merge), so a pass over the live regions that wants only the large ones (a snapshot's
+     * report: a few of the hundreds alive on a real recording) reads a dense array instead of
+     * every region object.
+     */
+    private int[] sizes = new int[64];
     private int activeCount;
     private long nextId = 1;
     private long born;
@@ -44,6 +51,12 @@ public final class SupportPool {
     /** The {@code i}-th live region (order changes as regions die). */
     public SupportRegion active(int i) { return regions[active[i]]; }
 
+    /** The slot of the {@code i}-th live region. */
+    int activeSlot(int i) { return active[i]; }
+
+    /** The member count of the region in slot {@code index} (its {@link SupportRegion#size()}). */
+    int sizeOf(int index) { return sizes[index]; }
+
     public long born() { return born; }
     public long died() { return died; }
 
@@ -60,11 +73,13 @@ public final class SupportPool {
                 active = Arrays.copyOf(active, cap);
                 activePos = Arrays.copyOf(activePos, cap);
                 free = Arrays.copyOf(free, cap);
+                sizes = Arrays.copyOf(sizes, cap);
             }
             regions[idx] = new SupportRegion(idx);
         }
         SupportRegion r = regions[idx];
         r.start(nextId++, tUs, x, y);
+        sizes[idx] = 0;
         activePos[idx] = activeCount;
         active[activeCount++] = idx;
         born++;
@@ -118,7 +133,10 @@ public final class SupportPool {
             throw new IllegalStateException("region pool state: " + nf + " free and " + na + " live of " + n + " slots");
         in.ints(pos, 0, n);
         long id = in.i64(), b = in.i64(), d = in.i64();
+        int[] sz = new int[cap];
+        for (int i = 0; i < n; i++) sz[i] = rs[i].size();
         regions = rs;
+        sizes = sz;
         free = fr;
         active = ac;
         activePos = pos;
@@ -140,7 +158,7 @@ public final class SupportPool {
     }
 
     void attach(int p, SupportRegion r) {
-        int y = p / width;
+        int y = map.row(p);
         attach(p, p - y * width, y, r);
     }
 
@@ -155,13 +173,14 @@ public final class SupportPool {
         long t = m.timeUs(p);
         m.accountedUs[p] = t;
         r.accumulate(x, y, t, m.c2(p), m.s2(p), m.weight(p), 1);
+        sizes[r.index] = (int) r.count;
         r.lastUs = Math.max(r.lastUs, t);
         r.minMemberUs = Math.min(r.minMemberUs, t);
         if (r.needsRecompute()) r.recompute(m);
     }
 
     void detach(int p, long tUs) {
-        int y = p / width;
+        int y = map.row(p);
         detach(p, p - y * width, y, tUs);
     }
 
@@ -169,14 +188,8 @@ public final class SupportPool {
         LevelLineMap m = map;
         SupportRegion r = regions[m.label(p)];
         r.accumulate(x, y, m.accountedUs[p], m.c2(p), m.s2(p), m.weight(p), -1);
-        // a pending re-firing settles: the pixel leaves with its latest time and weight (without
-        // a branch: whether the pixel is pending is data; pend is -1 when it is, else 0)
-        int[] cell = m.cell;
-        int c = LevelLineMap.CELL * p;
-        int st = cell[c];
-        int pend = (st << (31 - LevelLineMap.DIRTY_BIT)) >> 31;
-        cell[c] = st & ~LevelLineMap.DIRTY;
-        cell[c + LevelLineMap.W] = (cell[c + LevelLineMap.PENDING_W] & pend) | (cell[c + LevelLineMap.W] & ~pend);
+        sizes[r.index] = (int) r.count;
+        settle(m.cell, p);
         int pr = m.prev(p), nx = m.next(p);
         if (pr != LevelLineMap.NONE) m.setNext(pr, nx); else r.head = nx;
         if (nx != LevelLineMap.NONE) m.setPrev(nx, pr);
@@ -187,9 +200,57 @@ public final class SupportPool {
         else if (r.needsRecompute()) r.recompute(m);
     }
 
-    /** Detaches every member of r, which dies with the last. */
+    /**
+     * A pending re-firing of pixel p settles: the pixel leaves its region with its latest time and
+     * weight (without a branch: whether the pixel is pending is data; pend is -1 when it is, else 0).
+     */
+    private static void settle(int[] cell, int p) {
+        int c = LevelLineMap.CELL * p;
+        int st = cell[c];
+        int pend = (st << (31 - LevelLineMap.DIRTY_BIT)) >> 31;
+        cell[c] = st & ~LevelLineMap.DIRTY;
+        cell[c + LevelLineMap.W] = (cell[c + LevelLineMap.PENDING_W] & pend) | (cell[c + LevelLineMap.W] & ~pend);
+    }
+
+    /**
+     * Detaches every member of r, which dies: what {@link #detach} does to each member's cell,
+     * without the removals from r's sums (and the recomputes they call for), which nothing reads
+     * once r is dead. The other regions and every member's cell end as a detach of each would
+     * leave them; only the dead slot's sums differ (a reused slot starts them afresh).
+     */
     void dissolve(SupportRegion r, long tUs) {
-        while (r.count > 0) detach(r.head, tUs);
+        emptyInto(r, null, tUs);
+    }
+
+    /**
+     * Moves every member of r, in list order, into {@code into} as a {@link #detach} and an
+     * {@link #attach} would (so into's sums get the same additions and recompute at the same
+     * points), or out of any region for null, and kills r, whose own sums are not kept: nothing
+     * reads them once it is dead (their removals were half of a merge's work), and a reused slot
+     * starts them afresh.
+     */
+    private void emptyInto(SupportRegion r, SupportRegion into, long tUs) {
+        LevelLineMap m = map;
+        int[] cell = m.cell;
+        int p = r.head;
+        while (p != LevelLineMap.NONE) {
+            int nx = m.next(p);
+            settle(cell, p);
+            if (into != null) {
+                attach(p, into);
+            } else {
+                m.setLabel(p, LevelLineMap.NONE);
+                m.setNext(p, LevelLineMap.NONE);
+                m.setPrev(p, LevelLineMap.NONE);
+            }
+            p = nx;
+        }
+        r.head = LevelLineMap.NONE;
+        r.count = 0;
+        sizes[r.index] = 0;
+        r.m00 = r.m10 = r.m01 = r.m20 = r.m11 = r.m02 = 0;
+        r.version++;
+        kill(r, tUs);
     }
 
     /** Merges two regions; the survivor holds the pixels and the older id and birth time. */
@@ -198,13 +259,7 @@ public final class SupportPool {
         SupportRegion small = big == a ? b : a;
         long id = Math.min(a.id, b.id);
         long birth = Math.min(a.birthUs, b.birthUs);
-        int p = small.head;
-        while (p != LevelLineMap.NONE) {
-            int nx = map.next(p);
-            detach(p, tUs);
-            attach(p, big);
-            p = nx;
-        }
+        emptyInto(small, big, tUs);
         big.id = id;
         big.birthUs = birth;
         return big;
