@@ -218,13 +218,27 @@ public final class SegmentFitter {
      * array alone: nothing reads it after a solve.
      */
     boolean solve4() {
+        double s = a[0];
+        if (!(s > 1e-9 * Math.max(1e-12, a[0]))) return false;
+        return solve4From(1 / Math.sqrt(s));
+    }
+
+    /**
+     * {@link #solve4} for a system whose first diagonal entry is exactly 1 (the timed fit's: its
+     * first unknown is the mean offset, normalised): √1 = 1, so the first reciprocal is 1 and the
+     * same bits follow without the first square root and division (a serial chain of four of each
+     * per solve, three solves per fit). Falls back to solve4 when the entry is not 1.
+     */
+    boolean solve4Unit() {
+        return a[0] == 1 ? solve4From(1) : solve4();
+    }
+
+    /** {@link #solve4} after the factor's first diagonal entry, given as its reciprocal {@code i00}. */
+    private boolean solve4From(double i00) {
         final double[] A = a;
-        double s, l00, l10, l11, l20, l21, l22, l30, l31, l32, l33;
+        double s, l10, l11, l20, l21, l22, l30, l31, l32, l33;
         // the factor's diagonal kept as reciprocals: 4 divisions instead of 14
-        double i00, i11, i22, i33;
-        s = A[0];
-        if (!(s > 1e-9 * Math.max(1e-12, A[0]))) return false;
-        l00 = Math.sqrt(s); i00 = 1 / l00;
+        double i11, i22, i33;
         l10 = A[4] * i00;
         s = A[5]; s -= l10 * l10;
         if (!(s > 1e-9 * Math.max(1e-12, A[5]))) return false;
@@ -250,47 +264,6 @@ public final class SegmentFitter {
         s = t2; s -= l32 * b3; double b2 = s * i22;
         s = t1; s -= l21 * b2; s -= l31 * b3; double b1 = s * i11;
         s = t0; s -= l10 * b1; s -= l20 * b2; s -= l30 * b3; double b0 = s * i00;
-        b[0] = b0; b[1] = b1; b[2] = b2; b[3] = b3;
-        return true;
-    }
-
-    /**
-     * {@link #solve4} for a system whose first diagonal entry is exactly 1 (the timed fit's: its
-     * first unknown is the mean offset, normalised), with the factor's first column taken as it
-     * is: √1 = 1 and every multiply by 1 exact, so the same bits as solve4 without its first
-     * square root and division (a serial chain of four of each per solve, three solves per fit).
-     * Falls back to solve4 when the entry is not 1.
-     */
-    boolean solve4Unit() {
-        final double[] A = a;
-        if (A[0] != 1) return solve4();
-        double s, l10, l11, l20, l21, l22, l30, l31, l32, l33;
-        double i11, i22, i33;
-        l10 = A[4];
-        s = A[5]; s -= l10 * l10;
-        if (!(s > 1e-9 * Math.max(1e-12, A[5]))) return false;
-        l11 = Math.sqrt(s); i11 = 1 / l11;
-        l20 = A[8];
-        s = A[9]; s -= l20 * l10; l21 = s * i11;
-        s = A[10]; s -= l20 * l20; s -= l21 * l21;
-        if (!(s > 1e-9 * Math.max(1e-12, A[10]))) return false;
-        l22 = Math.sqrt(s); i22 = 1 / l22;
-        l30 = A[12];
-        s = A[13]; s -= l30 * l10; l31 = s * i11;
-        s = A[14]; s -= l30 * l20; s -= l31 * l21; l32 = s * i22;
-        s = A[15]; s -= l30 * l30; s -= l31 * l31; s -= l32 * l32;
-        if (!(s > 1e-9 * Math.max(1e-12, A[15]))) return false;
-        l33 = Math.sqrt(s); i33 = 1 / l33;
-        final double[] r = rhs;
-        double t0 = r[0];
-        s = r[1]; s -= l10 * t0; double t1 = s * i11;
-        s = r[2]; s -= l20 * t0; s -= l21 * t1; double t2 = s * i22;
-        s = r[3]; s -= l30 * t0; s -= l31 * t1; s -= l32 * t2; double t3 = s * i33;
-        final double[] b = beta;
-        double b3 = t3 * i33;
-        s = t2; s -= l32 * b3; double b2 = s * i22;
-        s = t1; s -= l21 * b2; s -= l31 * b3; double b1 = s * i11;
-        s = t0; s -= l10 * b1; s -= l20 * b2; s -= l30 * b3; double b0 = s;
         b[0] = b0; b[1] = b1; b[2] = b2; b[3] = b3;
         return true;
     }
