@@ -1,51 +1,50 @@
 package io.aerkit.segment;
 
 import java.util.Arrays;
+import java.util.List;
 
 /**
  * Contrast maximisation of the image of warped events (IWE; Gallego et al. 2018) for one parametric
- * motion model. Events are warped to the window's middle time, splatted bilinearly and blurred
- * with a 5-tap Gaussian (σ = 1 px, so the splat is close to a Gaussian of σ ≈ 1.1 px); the contrast
- * is the sum of squares of that image, and its gradient with respect to the model parameters is
- * analytic: the Gaussian is its own adjoint, so the gradient is the gradient of the bilinear
- * interpolation of {@code blur(IWE)} at each warped event times the warp's derivative.
+ * motion model. Events are warped to the window's middle time and splatted with a Gaussian of
+ * standard deviation σ (default 1 px, truncated at 3σ); the contrast is the sum of squares of that
+ * image, and its gradient with respect to the model parameters is analytic: the derivative of each
+ * event's Gaussian weights with respect to its warped position, against 2·IWE, times the warp's
+ * derivative. Unlike a bilinear splat, the Gaussian splat makes the contrast smooth in the
+ * parameters (no kinks where events cross pixel borders), so the gradient is exact everywhere.
  *
- * <p>Model parameters ({@link MotionModel}): {@code vx, vy} (px/s) and, for the similarity model,
+ * <p>The weights of an event are separable, g(X − x)·g(Y − y); each axis's 2R + 2 taps (R = ⌈3σ⌉)
+ * and their derivatives come from tables precomputed for 256 sub-pixel offsets.
+ *
+ * <p>Model parameters ({@link #flow}): {@code vx, vy} (px/s) and, for the similarity model,
  * {@code w} (rotation, rad/s) and {@code s} (scale rate, 1/s) about the sensor's centre. Only the
- * region the warped events touch is blurred and summed. Not thread-safe (reused work arrays).
+ * region the warped events touch is summed and cleared. Not thread-safe (reused work arrays).
  */
 final class ContrastMaximizer {
-    private double[] K = gaussian(1.0);
-
-    /** The 5-tap Gaussian of standard deviation {@code sigma} px, normalised (σ 0: no blur). */
-    static double[] gaussian(double sigma) {
-        if (sigma <= 0) return new double[]{0, 0, 1, 0, 0};
-        double[] k = new double[5];
-        double s = 0;
-        for (int i = 0; i < 5; i++) {
-            k[i] = Math.exp(-0.5 * (i - 2) * (i - 2) / (sigma * sigma));
-            s += k[i];
-        }
-        for (int i = 0; i < 5; i++) k[i] /= s;
-        return k;
-    }
-
-    /** Sets the blur's standard deviation (px). */
-    void setSigma(double sigma) { K = gaussian(sigma); }
-
     private final int w;
     private final int h;
     private final double cx;
     private final double cy;
     private final float[] img;
-    private final float[] tmp;
-    private final float[] blurred;
     private float[] wx = new float[0];
     private float[] wy = new float[0];
     private int x0;
     private int x1;
     private int y0;
     private int y1;
+    private double sigma;
+    private int radius;
+    private int taps;
+    private double inv2s2;
+    private double invS2;
+    /** Sub-pixel offsets of the tables (1/256 px). */
+    private static final int BINS = 256;
+    /** Gaussian taps and their derivatives with respect to the position, a row of {@code taps} per sub-pixel offset. */
+    private double[] table;
+    private double[] dtable;
+    private final double[] gx = new double[32];
+    private final double[] gy = new double[32];
+    private final double[] dgx = new double[32];
+    private final double[] dgy = new double[32];
 
     ContrastMaximizer(int width, int height) {
         w = width;
@@ -53,9 +52,34 @@ final class ContrastMaximizer {
         cx = (width - 1) / 2.0;
         cy = (height - 1) / 2.0;
         img = new float[width * height];
-        tmp = new float[width * height];
-        blurred = new float[width * height];
+        setSigma(1.0);
     }
+
+    /** Sets the splat's standard deviation (px; 0.3 to 4). */
+    void setSigma(double s) {
+        double v = Math.max(0.3, Math.min(4, s));
+        if (v == sigma) return;
+        sigma = v;
+        radius = (int) Math.ceil(3 * v);
+        taps = 2 * radius + 2;
+        inv2s2 = 1 / (2 * v * v);
+        invS2 = 1 / (v * v);
+        // the taps of every sub-pixel offset (BINS of them, each at its bin's centre), computed
+        // once: four exponentials per event would cost as much as the splat itself
+        table = new double[BINS * taps];
+        dtable = new double[BINS * taps];
+        for (int b = 0; b < BINS; b++) {
+            double f = (b + 0.5) / BINS;
+            for (int t = 0; t < taps; t++) {
+                double u = t - radius - f;   // tap position − p
+                double g = Math.exp(-u * u * inv2s2);
+                table[b * taps + t] = g;
+                dtable[b * taps + t] = g * u * invS2;
+            }
+        }
+    }
+
+    double sigma() { return sigma; }
 
     int width() { return w; }
 
@@ -70,15 +94,23 @@ final class ContrastMaximizer {
     }
 
     /**
-     * Warps the events {@code idx[0..count)} with model {@code m} to the reference time and leaves
-     * the blurred IWE in {@link #blurred} (over the bounding box {@link #x0}..), returning its sum
-     * of squares. {@code dt} is each event's time from the reference, seconds.
+     * Warps the events {@code idx[0..count)} (null: {@code 0..count)}) with model {@code m} to the
+     * reference time and splats them into the IWE, returning its sum of squares; the IWE stays in
+     * {@link #img} over the box {@link #x0}.. until {@link #clear}. {@code dt} is each event's time
+     * from the reference, seconds.
      */
-    double image(double[] m, float[] ex, float[] ey, float[] dt, int[] idx, int count) {
+    private double image(double[] m, float[] ex, float[] ey, float[] dt, int[] idx, int count) {
         ensure(count);
         warp(m, ex, ey, dt, idx, count);
-        splatAndBlur(count, null);
+        splat(count);
         return sumSquares();
+    }
+
+    /** The contrast of model m over the events idx[0..count) (null: the first count). */
+    double contrast(double[] m, float[] ex, float[] ey, float[] dt, int[] idx, int count) {
+        double f = image(m, ex, ey, dt, idx, count);
+        clear();
+        return f;
     }
 
     private void ensure(int count) {
@@ -103,70 +135,64 @@ final class ContrastMaximizer {
         }
     }
 
-    /** Splats the warped positions (weights {@code weight} or 1) and blurs; sets the bounding box. */
-    private void splatAndBlur(int count, float[] weight) {
+    /** True when a warped position is splatted (its centre on the sensor). */
+    private boolean onSensor(float px, float py) {
+        return px >= 0 && py >= 0 && px <= w - 1 && py <= h - 1;
+    }
+
+    /**
+     * The 1-D Gaussian taps of position p (first tap at ⌊p⌋ − R) into g and, when d is not null,
+     * their derivatives with respect to p into d: rows of the tables for p's sub-pixel offset.
+     */
+    private void weights(double p, int base, double[] g, double[] d) {
+        int bin = (int) ((p - base - radius) * BINS);
+        if (bin >= BINS) bin = BINS - 1;
+        System.arraycopy(table, bin * taps, g, 0, taps);
+        if (d != null) System.arraycopy(dtable, bin * taps, d, 0, taps);
+    }
+
+    /** Splats the warped positions; sets the bounding box. */
+    private void splat(int count) {
         int bx0 = w;
         int bx1 = -1;
         int by0 = h;
         int by1 = -1;
+        double[] ax = gx;
+        double[] ay = gy;
         for (int k = 0; k < count; k++) {
             float px = wx[k];
             float py = wy[k];
-            if (!(px >= 0 && py >= 0 && px < w - 1 && py < h - 1)) continue;
-            int ix = (int) px;
-            int iy = (int) py;
-            float fx = px - ix;
-            float fy = py - iy;
-            float a = weight == null ? 1f : weight[k];
-            int i = iy * w + ix;
-            img[i] += a * (1 - fx) * (1 - fy);
-            img[i + 1] += a * fx * (1 - fy);
-            img[i + w] += a * (1 - fx) * fy;
-            img[i + w + 1] += a * fx * fy;
-            if (ix < bx0) bx0 = ix;
-            if (ix > bx1) bx1 = ix;
-            if (iy < by0) by0 = iy;
-            if (iy > by1) by1 = iy;
+            if (!onSensor(px, py)) continue;
+            int bx = (int) px - radius;
+            int by = (int) py - radius;
+            weights(px, bx, ax, null);
+            weights(py, by, ay, null);
+            int ta = Math.max(0, -bx);
+            int tb = Math.min(taps, w - bx);
+            int sa = Math.max(0, -by);
+            int sb = Math.min(taps, h - by);
+            for (int s = sa; s < sb; s++) {
+                int r = (by + s) * w + bx;
+                float q = (float) ay[s];
+                for (int t = ta; t < tb; t++) img[r + t] += q * (float) ax[t];
+            }
+            if (bx + ta < bx0) bx0 = bx + ta;
+            if (bx + tb - 1 > bx1) bx1 = bx + tb - 1;
+            if (by + sa < by0) by0 = by + sa;
+            if (by + sb - 1 > by1) by1 = by + sb - 1;
         }
         if (bx1 < 0) {
             x0 = 0; x1 = -1; y0 = 0; y1 = -1;
             return;
         }
-        x0 = Math.max(0, bx0 - 2);
-        x1 = Math.min(w - 1, bx1 + 3);
-        y0 = Math.max(0, by0 - 2);
-        y1 = Math.min(h - 1, by1 + 3);
-        blur(img, blurred, true);
+        x0 = bx0;
+        x1 = bx1;
+        y0 = by0;
+        y1 = by1;
     }
 
-    /** Separable 5-tap Gaussian of src (over the box) into dst; clears src's box when {@code clear}. */
-    private void blur(float[] src, float[] dst, boolean clear) {
-        float k0 = (float) K[0];
-        float k1 = (float) K[1];
-        float k2 = (float) K[2];
-        for (int y = y0; y <= y1; y++) {
-            int r = y * w;
-            for (int x = x0; x <= x1; x++) {
-                float s = k2 * src[r + x];
-                if (x - 1 >= x0) s += k1 * src[r + x - 1];
-                if (x + 1 <= x1) s += k1 * src[r + x + 1];
-                if (x - 2 >= x0) s += k0 * src[r + x - 2];
-                if (x + 2 <= x1) s += k0 * src[r + x + 2];
-                tmp[r + x] = s;
-            }
-        }
-        if (clear) for (int y = y0; y <= y1; y++) Arrays.fill(src, y * w + x0, y * w + x1 + 1, 0f);
-        for (int y = y0; y <= y1; y++) {
-            int r = y * w;
-            for (int x = x0; x <= x1; x++) {
-                float s = k2 * tmp[r + x];
-                if (y - 1 >= y0) s += k1 * tmp[r - w + x];
-                if (y + 1 <= y1) s += k1 * tmp[r + w + x];
-                if (y - 2 >= y0) s += k0 * tmp[r - 2 * w + x];
-                if (y + 2 <= y1) s += k0 * tmp[r + 2 * w + x];
-                dst[r + x] = s;
-            }
-        }
+    private void clear() {
+        for (int y = y0; y <= y1; y++) Arrays.fill(img, y * w + x0, y * w + x1 + 1, 0f);
     }
 
     private double sumSquares() {
@@ -174,120 +200,181 @@ final class ContrastMaximizer {
         for (int y = y0; y <= y1; y++) {
             int r = y * w;
             for (int x = x0; x <= x1; x++) {
-                double v = blurred[r + x];
+                double v = img[r + x];
                 s += v * v;
             }
         }
         return s;
     }
 
-    /** Bilinear value of the last blurred IWE at (x, y); 0 outside its box. */
-    float sample(float x, float y) {
-        if (!(x >= x0 && y >= y0 && x < x1 && y < y1)) return 0f;
-        int ix = (int) x;
-        int iy = (int) y;
-        float fx = x - ix;
-        float fy = y - iy;
-        int i = iy * w + ix;
-        return (1 - fx) * (1 - fy) * blurred[i] + fx * (1 - fy) * blurred[i + 1]
-                + (1 - fx) * fy * blurred[i + w] + fx * fy * blurred[i + w + 1];
-    }
-
-    /** The largest value of the last blurred IWE. */
-    float maxValue() {
-        float m = 0;
-        for (int y = y0; y <= y1; y++) {
-            int r = y * w;
-            for (int x = x0; x <= x1; x++) m = Math.max(m, blurred[r + x]);
-        }
-        return m;
-    }
-
     /**
-     * Data fidelity of every event {@code 0..n)} under model {@code m}, the IWE built from the events
-     * {@code members[0..count)}: the IWE at each event's warped position divided by the IWE's
-     * largest value, capped at 1, into {@code out} (0 for events warped off the sensor).
+     * Data fidelity of every event {@code 0..n)} under model {@code m}: the IWE of all n events
+     * warped by m, read at each event's warped position through its own Gaussian weights, less the
+     * event's own contribution (leave one out: an isolated event, such as noise, scores 0 under
+     * every model), into {@code out} (0 for events warped off the sensor). The same events make
+     * every model's IWE, so the values of different models are in the same units (events per
+     * pixel) and are compared as they are.
      */
-    void normalisedValues(double[] m, float[] ex, float[] ey, float[] dt, int n, int[] members, int count, float[] out) {
-        image(m, ex, ey, dt, members, count);
-        float mx = maxValue();
-        ensure(n);
-        warp(m, ex, ey, dt, null, n);
-        if (mx <= 0) {
-            Arrays.fill(out, 0, n, 0f);
-            return;
-        }
-        float inv = 1f / mx;
-        for (int e = 0; e < n; e++) out[e] = Math.min(1f, sample(wx[e], wy[e]) * inv);
-        if (members == null) return;
-        // leave one out: a member's own splat is taken off its value, so that belonging to a
-        // cluster is no advantage in itself (without this a cluster of zero motion explains
-        // every pixel that fires repeatedly: its IWE is its members' own histogram)
-        float k1 = (float) K[1];
-        float k2 = (float) K[2];
-        for (int j = 0; j < count; j++) {
-            int e = members[j];
+    void values(double[] m, float[] ex, float[] ey, float[] dt, int n, float[] out) {
+        image(m, ex, ey, dt, null, n);
+        for (int e = 0; e < n; e++) {
             float px = wx[e];
             float py = wy[e];
-            if (!(px >= 0 && py >= 0 && px < w - 1 && py < h - 1)) continue;
-            float fx = px - (int) px;
-            float fy = py - (int) py;
-            float sx = ((1 - fx) * (1 - fx) + fx * fx) * k2 + 2 * fx * (1 - fx) * k1;
-            float sy = ((1 - fy) * (1 - fy) + fy * fy) * k2 + 2 * fy * (1 - fy) * k1;
-            out[e] = Math.max(0f, Math.min(1f, (sample(px, py) - sx * sy) * inv));
+            if (!onSensor(px, py)) { out[e] = 0; continue; }
+            int bx = (int) px - radius;
+            int by = (int) py - radius;
+            weights(px, bx, gx, null);
+            weights(py, by, gy, null);
+            int ta = Math.max(0, -bx);
+            int tb = Math.min(taps, w - bx);
+            int sa = Math.max(0, -by);
+            int sb = Math.min(taps, h - by);
+            double sum = 0;
+            double selfX = 0;
+            double selfY = 0;
+            for (int t = ta; t < tb; t++) selfX += gx[t] * gx[t];
+            for (int s = sa; s < sb; s++) {
+                int r = (by + s) * w + bx;
+                double row = 0;
+                for (int t = ta; t < tb; t++) row += img[r + t] * gx[t];
+                sum += row * gy[s];
+                selfY += gy[s] * gy[s];
+            }
+            out[e] = (float) Math.max(0, sum - selfX * selfY);
         }
+        clear();
     }
 
     /**
      * Fits {@code m} in place by gradient ascent of the contrast over the events {@code idx}; the
-     * parameters with {@code free[k]} false stay fixed. Steps are taken in displacement units (px
-     * over the window's half length {@code halfS}) along the preconditioned gradient, grown on
-     * success and halved on failure, until they are below 0.02 px. Returns the contrast reached.
+     * parameters with {@code free[k]} false stay fixed. The steps are in displacement units (px
+     * over the window's half length {@code halfS}): Barzilai–Borwein steps from the last two
+     * gradients, a trial that does not raise the contrast is halved (at most six times), and the
+     * fit ends when a step moves the events by less than 0.02 px. Returns the contrast reached.
      */
     double fit(double[] m, boolean[] free, float[] ex, float[] ey, float[] dt, int[] idx, int count, double halfS,
                int maxIter) {
         double[] sens = sensitivities(halfS);
         double[] g = new double[4];
+        double[] gPrev = new double[4];
+        double[] u = new double[4];       // parameters in displacement units
+        double[] uPrev = new double[4];
         double[] trial = new double[4];
         double f = gradient(m, ex, ey, dt, idx, count, g);
-        double step = 0.5;
-        for (int it = 0; it < maxIter && step > 0.02; it++) {
+        if (f <= 0) return f;
+        // first step: 0.5 px along the gradient
+        double alpha = -1;
+        for (int it = 0; it < maxIter; it++) {
+            // gradient in displacement units: dF/du = dF/dm / sens
             double norm = 0;
-            for (int k = 0; k < 4; k++) if (free[k]) norm += (g[k] / sens[k]) * (g[k] / sens[k]);
+            for (int k = 0; k < 4; k++) {
+                u[k] = m[k] * sens[k];
+                if (free[k]) norm += (g[k] / sens[k]) * (g[k] / sens[k]);
+            }
             norm = Math.sqrt(norm);
             if (norm == 0) break;
-            for (int k = 0; k < 4; k++) trial[k] = m[k] + (free[k] ? step * (g[k] / sens[k]) / norm / sens[k] : 0);
-            double ft = image(trial, ex, ey, dt, idx, count);
-            if (ft > f) {
-                System.arraycopy(trial, 0, m, 0, 4);
-                f = gradient(m, ex, ey, dt, idx, count, g);
-                step *= 1.5;
-            } else {
-                step *= 0.5;
+            double a = alpha > 0 ? alpha : 0.5 / norm;
+            // never more than 2 px in one step
+            a = Math.min(a, 2 / norm);
+            boolean accepted = false;
+            for (int tries = 0; tries < 7; tries++) {
+                for (int k = 0; k < 4; k++) trial[k] = free[k] ? (u[k] + a * g[k] / sens[k]) / sens[k] : m[k];
+                double ft = contrast(trial, ex, ey, dt, idx, count);
+                if (ft > f) { accepted = true; break; }
+                a *= 0.5;
             }
-            if (step <= 0.02 && it + 1 < maxIter) {
-                // the contrast of a bilinear splat has kinks where events cross pixel borders, and
-                // there the gradient can point the wrong way: probe each free axis by ±0.25 px
-                // before giving up
-                boolean moved = false;
-                for (int k = 0; k < 4 && !moved; k++) {
-                    if (!free[k]) continue;
-                    for (int sgn = -1; sgn <= 1 && !moved; sgn += 2) {
-                        System.arraycopy(m, 0, trial, 0, 4);
-                        trial[k] += sgn * 0.25 / sens[k];
-                        double fp = image(trial, ex, ey, dt, idx, count);
-                        if (fp > f) {
-                            System.arraycopy(trial, 0, m, 0, 4);
-                            f = gradient(m, ex, ey, dt, idx, count, g);
-                            moved = true;
-                        }
-                    }
-                }
-                if (moved) step = 0.25;
+            if (!accepted) break;
+            System.arraycopy(g, 0, gPrev, 0, 4);
+            System.arraycopy(u, 0, uPrev, 0, 4);
+            System.arraycopy(trial, 0, m, 0, 4);
+            f = gradient(m, ex, ey, dt, idx, count, g);
+            // Barzilai–Borwein (ascent): a = sᵀs / −sᵀy, s = Δu, y = Δ(dF/du)
+            double ss = 0;
+            double sy = 0;
+            for (int k = 0; k < 4; k++) {
+                if (!free[k]) continue;
+                double s = m[k] * sens[k] - uPrev[k];
+                double y = g[k] / sens[k] - gPrev[k] / sens[k];
+                ss += s * s;
+                sy += s * y;
             }
+            if (Math.sqrt(ss) < 0.02) break;
+            alpha = sy < 0 ? ss / -sy : -1;
         }
         return f;
     }
+
+    /**
+     * A coarse search for a starting model of the events {@code idx[0..count)}: each of
+     * {@code candidates}, and translations from rest on a grid (steps of 2 px out to
+     * ±{@code reachPx} over the half window {@code halfS}, then the 1 px steps around the best),
+     * scored by the contrast of a histogram of 2 × 2-pixel bins (one add per event: cheap enough
+     * for a hundred trials, where the Gaussian splat is not). Returns a copy of the best.
+     */
+    double[] coarseSearch(List<double[]> candidates, float[] ex, float[] ey, float[] dt, int[] idx, int count,
+                          double halfS, double reachPx) {
+        int bw = (w + 1) / 2;
+        int bh = (h + 1) / 2;
+        if (bins.length < bw * bh) bins = new int[bw * bh];
+        if (touched.length < count) touched = new int[count];
+        double[] best = null;
+        long bestF = -1;
+        for (double[] c : candidates) {
+            long f = binnedContrast(c, ex, ey, dt, idx, count, bw);
+            if (f > bestF) { bestF = f; best = c; }
+        }
+        double[] zero = new double[4];
+        ensure(count);
+        warp(zero, ex, ey, dt, idx, count);
+        int reach = (int) Math.round(reachPx / 2);
+        int bx = 0;
+        int by = 0;
+        long gridF = -1;
+        for (int iy = -reach; iy <= reach; iy++) {
+            for (int ix = -reach; ix <= reach; ix++) {
+                long f = shiftedContrast(2 * ix / halfS, 2 * iy / halfS, dt, idx, count, bw);
+                if (f > gridF) { gridF = f; bx = 2 * ix; by = 2 * iy; }
+            }
+        }
+        int cx0 = bx;
+        int cy0 = by;
+        for (int iy = -1; iy <= 1; iy++) {
+            for (int ix = -1; ix <= 1; ix++) {
+                if (ix == 0 && iy == 0) continue;
+                long f = shiftedContrast((cx0 + ix) / halfS, (cy0 + iy) / halfS, dt, idx, count, bw);
+                if (f > gridF) { gridF = f; bx = cx0 + ix; by = cy0 + iy; }
+            }
+        }
+        if (best != null && bestF >= gridF) return best.clone();
+        return new double[]{bx / halfS, by / halfS, 0, 0};
+    }
+
+    private long binnedContrast(double[] m, float[] ex, float[] ey, float[] dt, int[] idx, int count, int bw) {
+        ensure(count);
+        warp(m, ex, ey, dt, idx, count);
+        return shiftedContrast(0, 0, dt, idx, count, bw);
+    }
+
+    /** Binned contrast of the warped positions moved on by (−t·ddx, −t·ddy). */
+    private long shiftedContrast(double ddx, double ddy, float[] dt, int[] idx, int count, int bw) {
+        long f = 0;
+        int nt = 0;
+        for (int k = 0; k < count; k++) {
+            double t = dt[idx == null ? k : idx[k]];
+            double px = wx[k] - t * ddx;
+            double py = wy[k] - t * ddy;
+            if (!(px >= 0 && py >= 0 && px < w && py < h)) continue;
+            int b = ((int) py >> 1) * bw + ((int) px >> 1);
+            int v = bins[b]++;
+            f += 2L * v + 1;
+            touched[nt++] = b;
+        }
+        for (int q = 0; q < nt; q++) bins[touched[q]] = 0;
+        return f;
+    }
+
+    private int[] touched = new int[0];
+    private int[] bins = new int[0];
 
     /** Displacement (px) over {@code halfS} seconds per unit of each parameter (at a typical radius for w and s). */
     double[] sensitivities(double halfS) {
@@ -299,37 +386,46 @@ final class ContrastMaximizer {
     /** Contrast and its analytic gradient (into g) at m. */
     double gradient(double[] m, float[] ex, float[] ey, float[] dt, int[] idx, int count, double[] g) {
         double f = image(m, ex, ey, dt, idx, count);
-        // J = blur(blurred): the adjoint of the blur applied to dF/dI = 2 I
-        blur(blurred, img, false);
         Arrays.fill(g, 0);
         for (int k = 0; k < count; k++) {
             float px = wx[k];
             float py = wy[k];
-            if (!(px >= x0 && py >= y0 && px < x1 && py < y1)) continue;
-            int ix = (int) px;
-            int iy = (int) py;
-            float fx = px - ix;
-            float fy = py - iy;
-            int i = iy * w + ix;
-            float a = img[i];
-            float b = img[i + 1];
-            float c = img[i + w];
-            float d = img[i + w + 1];
-            double gx = (1 - fy) * (b - a) + fy * (d - c);
-            double gy = (1 - fx) * (c - a) + fx * (d - b);
+            if (!onSensor(px, py)) continue;
+            int bx = (int) px - radius;
+            int by = (int) py - radius;
+            weights(px, bx, gx, dgx);
+            weights(py, by, gy, dgy);
+            int ta = Math.max(0, -bx);
+            int tb = Math.min(taps, w - bx);
+            int sa = Math.max(0, -by);
+            int sb = Math.min(taps, h - by);
+            // dF/dpx = Σ 2 I(X, Y) g'(X − px) g(Y − py), and likewise for py
+            double sx = 0;
+            double sy = 0;
+            for (int s = sa; s < sb; s++) {
+                int r = (by + s) * w + bx;
+                double rowG = 0;
+                double rowD = 0;
+                for (int t = ta; t < tb; t++) {
+                    double v = img[r + t];
+                    rowG += v * gx[t];
+                    rowD += v * dgx[t];
+                }
+                sx += rowD * gy[s];
+                sy += rowG * dgy[s];
+            }
             int e = idx == null ? k : idx[k];
             double t = dt[e];
             double rx = ex[e] - cx;
             double ry = ey[e] - cy;
             // x' = x - t (vx - w ry + s rx), y' = y - t (vy + w rx + s ry)
-            g[0] += -t * gx;
-            g[1] += -t * gy;
-            g[2] += -t * (-ry * gx + rx * gy);
-            g[3] += -t * (rx * gx + ry * gy);
+            g[0] += -t * sx;
+            g[1] += -t * sy;
+            g[2] += -t * (-ry * sx + rx * sy);
+            g[3] += -t * (rx * sx + ry * sy);
         }
         for (int k = 0; k < 4; k++) g[k] *= 2;
-        // img held J over the box; clear it for the next splat
-        for (int y = y0; y <= y1; y++) Arrays.fill(img, y * w + x0, y * w + x1 + 1, 0f);
+        clear();
         return f;
     }
 }

@@ -28,13 +28,13 @@ public final class MotionSegmenter {
     public static final class Config {
         public boolean similarity = false;
         public boolean delaunay = false;
-        public double sigmaPx = 0.5;
-        public double seedLevel = 0.1;
+        public double sigmaPx = 1.0;
+        public double seedLevel = 0.35;
         public double lambda = 0.3;
         public double temporalWeight = 0.5;
         public double maxEdgePx = 4;
-        public double labelCost = 200;
-        public double noiseLevel = 0.06;
+        public double labelCost = 0.01;
+        public double noiseLevel = 0.15;
         public int gridX = 4;
         public int gridY = 3;
         public int iterations = 2;
@@ -51,6 +51,10 @@ public final class MotionSegmenter {
     }
 
     private final int width;
+    private double coarseReachPx = 6;
+    /** The most events a refit uses. */
+    private static final int MAX_FIT = 4000;
+    static final boolean DBG = Boolean.getBoolean("segdbg");
     private final int height;
     private final ContrastMaximizer cm;
     private final SpatioTemporalGraph graph = new SpatioTemporalGraph();
@@ -71,6 +75,22 @@ public final class MotionSegmenter {
      * (the previous window's models, possibly empty).
      */
     public Output segment(short[] xs, short[] ys, long[] ts, int n, List<double[]> warm, Config c) {
+        long c0 = TIMING ? java.lang.management.ManagementFactory.getThreadMXBean().getCurrentThreadCpuTime() : 0;
+        Output o = segment0(xs, ys, ts, n, warm, c);
+        if (TIMING) {
+            long c1 = java.lang.management.ManagementFactory.getThreadMXBean().getCurrentThreadCpuTime();
+            totalNs += c1 - c0;
+            windows++;
+            System.err.printf("window %d: %d events, %.1f ms cpu (mean %.1f)%n", windows, n, (c1 - c0) / 1e6, totalNs / 1e6 / windows);
+        }
+        return o;
+    }
+
+    static final boolean TIMING = Boolean.getBoolean("segtime");
+    private static long totalNs;
+    private static int windows;
+
+    private Output segment0(short[] xs, short[] ys, long[] ts, int n, List<double[]> warm, Config c) {
         Output out = new Output();
         out.labels = new int[n];
         if (n == 0) return out;
@@ -106,7 +126,7 @@ public final class MotionSegmenter {
             int cnt = 0;
             for (int e = 0; e < n; e += stride) idx[cnt++] = e;
             int[] sub = Arrays.copyOf(idx, cnt);
-            double[] global = start(pool, sub, cnt, halfS, 2, 3);
+            double[] global = start(pool, sub, cnt, halfS);
             cm.fit(global, free, ex, ey, dt, sub, cnt, halfS, 25);
             pool.add(global);
             origin.add(-1);
@@ -124,8 +144,14 @@ public final class MotionSegmenter {
                 }
                 if (cnt < minCell) continue;
                 int[] cell = Arrays.copyOf(idx, cnt);
-                double[] m = start(pool, cell, cnt, halfS, 1, 2);
+                double[] m = start(pool, cell, cnt, halfS);
+                // a cell that a pool model already explains best needs no fit of its own
+                if (duplicate(pool, m, halfS, c.mergePx)) continue;
+                if (DBG) System.err.printf("cell %d,%d: %d events, start %.1f,%.1f", gx, gy, cnt, m[0], m[1]);
                 cm.fit(m, free, ex, ey, dt, cell, cnt, halfS, 20);
+                if (DBG) System.err.printf(" fit %.1f,%.1f  C(fit)=%.1f C(-35,-75)=%.1f C(0,0)=%.1f C(40,10)=%.1f%n", m[0], m[1],
+                        cm.contrast(m, ex, ey, dt, cell, cnt), cm.contrast(new double[]{-35, -75, 0, 0}, ex, ey, dt, cell, cnt),
+                        cm.contrast(new double[4], ex, ey, dt, cell, cnt), cm.contrast(new double[]{40, 10, 0, 0}, ex, ey, dt, cell, cnt));
                 pool.add(m);
                 origin.add(-1);
             }
@@ -136,7 +162,7 @@ public final class MotionSegmenter {
         int k = pool.size();
         int[] lab = out.labels;
         float[][] data = new float[k][n];
-        for (int l = 0; l < k; l++) cm.normalisedValues(pool.get(l), ex, ey, dt, n, null, n, data[l]);
+        dataTerms(pool, k, n, data);
         assignBest(data, k, n, c.noiseLevel, lab);
         graph.build(xs, ys, n, width, height, c.maxEdgePx, c.lambda, c.lambda * c.temporalWeight, c.delaunay);
 
@@ -168,12 +194,20 @@ public final class MotionSegmenter {
             // whose cluster explains them poorly are given a model of their own, which the next
             // cut keeps only where it explains them better
             if (c.seedLevel > 0) {
+                // worst aligned relative to their cluster: the values' scale differs from one
+                // cluster to another (a textured blob's events pile up more than sparse dots')
+                double[] mean = new double[k];
+                int[] num = new int[k];
+                for (int e = 0; e < n; e++) if (lab[e] >= 0) { mean[lab[e]] += data[lab[e]][e]; num[lab[e]]++; }
+                for (int l = 0; l < k; l++) mean[l] = num[l] > 0 ? mean[l] / num[l] : 0;
                 int cnt = 0;
-                for (int e = 0; e < n; e++) if (lab[e] >= 0 && data[lab[e]][e] < c.seedLevel) idx[cnt++] = e;
+                for (int e = 0; e < n; e++) if (lab[e] >= 0 && data[lab[e]][e] < c.seedLevel * mean[lab[e]]) idx[cnt++] = e;
                 if (cnt >= 2 * minCell) {
                     int[] sel = Arrays.copyOf(idx, cnt);
-                    double[] m = start(pool, sel, cnt, halfS, 2, 2);
+                    double[] m = start(pool, sel, cnt, halfS);
+                    if (DBG) System.err.printf("seed: %d events, start %.1f,%.1f%n", cnt, m[0], m[1]);
                     cm.fit(m, free, ex, ey, dt, sel, cnt, halfS, 20);
+                    if (DBG) System.err.printf("seed fit %.1f,%.1f%n", m[0], m[1]);
                     if (!duplicate(pool, m, halfS, c.mergePx)) {
                         for (int e : sel) lab[e] = k;
                         pool.add(m);
@@ -187,7 +221,14 @@ public final class MotionSegmenter {
             // refits on the members, then the members' own IWEs
             for (int l = 0; l < k; l++) {
                 int cnt = members(lab, n, l);
-                if (cnt >= 3) cm.fit(pool.get(l), free, ex, ey, dt, idx, cnt, halfS, 25);
+                // a large cluster is fitted on an even subsample of its members
+                if (cnt > MAX_FIT) {
+                    int stride = (cnt + MAX_FIT - 1) / MAX_FIT;
+                    int m = 0;
+                    for (int j = 0; j < cnt; j += stride) idx[m++] = idx[j];
+                    cnt = m;
+                }
+                if (cnt >= 3) cm.fit(pool.get(l), free, ex, ey, dt, idx, cnt, halfS, 12);
             }
             int before = pool.size();
             mergePool(pool, origin, lab, halfS, c.mergePx);
@@ -195,10 +236,7 @@ public final class MotionSegmenter {
                 k = pool.size();
                 data = new float[k][n];
             }
-            for (int l = 0; l < k; l++) {
-                int cnt = members(lab, n, l);
-                cm.normalisedValues(pool.get(l), ex, ey, dt, n, idx, cnt, data[l]);
-            }
+            dataTerms(pool, k, n, data);
         }
         expandAll(data, k, n, c, lab);
         // drop clusters left empty
@@ -215,6 +253,29 @@ public final class MotionSegmenter {
         return out;
     }
 
+    /**
+     * The data terms: for each model, every event's value in the IWE of all events warped by that
+     * model (leave one out), divided by the mean over events of their best model's value. All
+     * models' IWEs are made of the same events, so their values are comparable as they are; the
+     * one normaliser only sets the scale against λ and the noise level. (An IWE of a cluster's
+     * members alone, normalised per cluster, rewards a cluster of near-zero motion for any pixel
+     * that fires repeatedly: its IWE is its members' own histogram.)
+     */
+    private void dataTerms(List<double[]> pool, int k, int n, float[][] data) {
+        for (int l = 0; l < k; l++) cm.values(pool.get(l), ex, ey, dt, n, data[l]);
+        double sum = 0;
+        for (int e = 0; e < n; e++) {
+            float best = 0;
+            for (int l = 0; l < k; l++) best = Math.max(best, data[l][e]);
+            sum += best;
+        }
+        float inv = sum > 0 ? (float) (n / sum) : 0f;
+        for (int l = 0; l < k; l++) {
+            float[] d = data[l];
+            for (int e = 0; e < n; e++) d[e] *= inv;
+        }
+    }
+
     /** The members of label l into {@link #idx}; returns their count. */
     private int members(int[] lab, int n, int l) {
         int cnt = 0;
@@ -224,32 +285,10 @@ public final class MotionSegmenter {
 
     /**
      * The best starting model for a fit to {@code sel} (null: all events): the best of the pool's
-     * models and a coarse grid of translations around the best, by contrast.
+     * models and a coarse grid of translations from rest, by a binned contrast.
      */
-    private double[] start(List<double[]> pool, int[] sel, int count, double halfS, int reach, double stepPx) {
-        // the zero model only when there is nothing else: a cluster of zero motion explains any
-        // events at pixels that fire repeatedly (its members-only IWE is their own histogram);
-        // seen in models.csv holding on to noise and to parts of objects
-        double[] best = new double[4];
-        double bestF = pool.isEmpty() ? cm.image(best, ex, ey, dt, sel, count) : Double.NEGATIVE_INFINITY;
-        for (double[] m : pool) {
-            double f = cm.image(m, ex, ey, dt, sel, count);
-            if (f > bestF) { bestF = f; best = m.clone(); }
-        }
-        // coarse search: displacements in steps of stepPx over the half window (out to stepPx · reach) around the best
-        double[] centre = best.clone();
-        double[] trial = new double[4];
-        for (int iy = -reach; iy <= reach; iy++) {
-            for (int ix = -reach; ix <= reach; ix++) {
-                if (ix == 0 && iy == 0) continue;
-                System.arraycopy(centre, 0, trial, 0, 4);
-                trial[0] += ix * stepPx / halfS;
-                trial[1] += iy * stepPx / halfS;
-                double f = cm.image(trial, ex, ey, dt, sel, count);
-                if (f > bestF) { bestF = f; best = trial.clone(); }
-            }
-        }
-        return best;
+    private double[] start(List<double[]> pool, int[] sel, int count, double halfS) {
+        return cm.coarseSearch(pool, ex, ey, dt, sel, count, halfS, coarseReachPx);
     }
 
     /**
@@ -386,7 +425,7 @@ public final class MotionSegmenter {
                 if (lab[e] != l) continue;
                 gain += data[l][e] - bestOther(data, k, keep, l, e, c.noiseLevel);
             }
-            if (count[l] < minMembers || gain < c.labelCost) {
+            if (count[l] < minMembers || gain < c.labelCost * n) {
                 keep[l] = false;
                 for (int e = 0; e < n; e++) {
                     if (lab[e] != l) continue;

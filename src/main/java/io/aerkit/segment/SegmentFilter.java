@@ -38,7 +38,7 @@ public final class SegmentFilter extends AbstractEventFilter {
             "Motion model per cluster: 2-D translation flow, or translation with rotation and scale about the centre");
     private final DoubleParam lambda = params.doubleParam("lambda", DEFAULTS.lambda, 0, 100, "",
             "Potts smoothness weight per graph edge (data costs lie in [-1, 0])");
-    private final DoubleParam labelCost = params.doubleParam("labelCost", DEFAULTS.labelCost, 0, 1e6, "",
+    private final DoubleParam labelCost = params.doubleParam("labelCost", DEFAULTS.labelCost, 0, 1, "per event",
             "Cost of each cluster used: a cluster whose events gain less than this over their next best labels is dropped");
     private final DoubleParam noiseLevel = params.doubleParam("noiseLevel", DEFAULTS.noiseLevel, 0, 1, "",
             "Normalised IWE value below which an event is cheaper as noise (label -1)");
