@@ -12,7 +12,7 @@ import java.util.List;
  * derivative. Unlike a bilinear splat, the Gaussian splat makes the contrast smooth in the
  * parameters (no kinks where events cross pixel borders), so the gradient is exact everywhere.
  *
- * <p>The weights of an event are separable, g(X − x)·g(Y − y); each axis's 2R + 2 taps (R = ⌈3σ⌉)
+ * <p>The weights of an event are separable, g(X − x)·g(Y − y); each axis's 2R + 1 taps (R = ⌈3σ⌉) about the nearest pixel
  * and their derivatives come from tables precomputed for 256 sub-pixel offsets.
  *
  * <p>Model parameters ({@link #flow}): {@code vx, vy} (px/s) and, for the similarity model,
@@ -39,12 +39,12 @@ final class ContrastMaximizer {
     /** Sub-pixel offsets of the tables (1/256 px). */
     private static final int BINS = 256;
     /** Gaussian taps and their derivatives with respect to the position, a row of {@code taps} per sub-pixel offset. */
-    private double[] table;
-    private double[] dtable;
-    private final double[] gx = new double[32];
-    private final double[] gy = new double[32];
-    private final double[] dgx = new double[32];
-    private final double[] dgy = new double[32];
+    private float[] table;
+    private float[] dtable;
+    private final float[] gx = new float[32];
+    private final float[] gy = new float[32];
+    private final float[] dgx = new float[32];
+    private final float[] dgy = new float[32];
 
     ContrastMaximizer(int width, int height) {
         w = width;
@@ -61,20 +61,20 @@ final class ContrastMaximizer {
         if (v == sigma) return;
         sigma = v;
         radius = (int) Math.ceil(3 * v);
-        taps = 2 * radius + 2;
+        taps = 2 * radius + 1;
         inv2s2 = 1 / (2 * v * v);
         invS2 = 1 / (v * v);
         // the taps of every sub-pixel offset (BINS of them, each at its bin's centre), computed
         // once: four exponentials per event would cost as much as the splat itself
-        table = new double[BINS * taps];
-        dtable = new double[BINS * taps];
+        table = new float[BINS * taps];
+        dtable = new float[BINS * taps];
         for (int b = 0; b < BINS; b++) {
-            double f = (b + 0.5) / BINS;
+            double f = (b + 0.5) / BINS - 0.5;   // p − its nearest pixel
             for (int t = 0; t < taps; t++) {
                 double u = t - radius - f;   // tap position − p
                 double g = Math.exp(-u * u * inv2s2);
-                table[b * taps + t] = g;
-                dtable[b * taps + t] = g * u * invS2;
+                table[b * taps + t] = (float) g;
+                dtable[b * taps + t] = (float) (g * u * invS2);
             }
         }
     }
@@ -141,11 +141,12 @@ final class ContrastMaximizer {
     }
 
     /**
-     * The 1-D Gaussian taps of position p (first tap at ⌊p⌋ − R) into g and, when d is not null,
+     * The 1-D Gaussian taps of position p (first tap at round(p) − R) into g and, when d is not null,
      * their derivatives with respect to p into d: rows of the tables for p's sub-pixel offset.
      */
-    private void weights(double p, int base, double[] g, double[] d) {
-        int bin = (int) ((p - base - radius) * BINS);
+    private void weights(double p, int base, float[] g, float[] d) {
+        int bin = (int) ((p - base - radius + 0.5) * BINS);
+        if (bin < 0) bin = 0;
         if (bin >= BINS) bin = BINS - 1;
         System.arraycopy(table, bin * taps, g, 0, taps);
         if (d != null) System.arraycopy(dtable, bin * taps, d, 0, taps);
@@ -157,14 +158,14 @@ final class ContrastMaximizer {
         int bx1 = -1;
         int by0 = h;
         int by1 = -1;
-        double[] ax = gx;
-        double[] ay = gy;
+        float[] ax = gx;
+        float[] ay = gy;
         for (int k = 0; k < count; k++) {
             float px = wx[k];
             float py = wy[k];
             if (!onSensor(px, py)) continue;
-            int bx = (int) px - radius;
-            int by = (int) py - radius;
+            int bx = (int) (px + 0.5f) - radius;
+            int by = (int) (py + 0.5f) - radius;
             weights(px, bx, ax, null);
             weights(py, by, ay, null);
             int ta = Math.max(0, -bx);
@@ -173,8 +174,8 @@ final class ContrastMaximizer {
             int sb = Math.min(taps, h - by);
             for (int s = sa; s < sb; s++) {
                 int r = (by + s) * w + bx;
-                float q = (float) ay[s];
-                for (int t = ta; t < tb; t++) img[r + t] += q * (float) ax[t];
+                float q = ay[s];
+                for (int t = ta; t < tb; t++) img[r + t] += q * ax[t];
             }
             if (bx + ta < bx0) bx0 = bx + ta;
             if (bx + tb - 1 > bx1) bx1 = bx + tb - 1;
@@ -221,8 +222,8 @@ final class ContrastMaximizer {
             float px = wx[e];
             float py = wy[e];
             if (!onSensor(px, py)) { out[e] = 0; continue; }
-            int bx = (int) px - radius;
-            int by = (int) py - radius;
+            int bx = (int) (px + 0.5f) - radius;
+            int by = (int) (py + 0.5f) - radius;
             weights(px, bx, gx, null);
             weights(py, by, gy, null);
             int ta = Math.max(0, -bx);
@@ -312,7 +313,7 @@ final class ContrastMaximizer {
      * for a hundred trials, where the Gaussian splat is not). Returns a copy of the best.
      */
     double[] coarseSearch(List<double[]> candidates, float[] ex, float[] ey, float[] dt, int[] idx, int count,
-                          double halfS, double reachPx) {
+                          double halfS, double reachPx, double gainMargin) {
         int bw = (w + 1) / 2;
         int bh = (h + 1) / 2;
         if (bins.length < bw * bh) bins = new int[bw * bh];
@@ -345,7 +346,9 @@ final class ContrastMaximizer {
                 if (f > gridF) { gridF = f; bx = cx0 + ix; by = cy0 + iy; }
             }
         }
-        if (best != null && bestF >= gridF) return best.clone();
+        // a pool model is kept unless the grid sharpens the histogram by more than gainMargin: a
+        // new model must earn its fit (on unstructured events, noise, no displacement does)
+        if (best != null && gridF <= bestF * (1 + gainMargin)) return best.clone();
         return new double[]{bx / halfS, by / halfS, 0, 0};
     }
 
@@ -391,8 +394,8 @@ final class ContrastMaximizer {
             float px = wx[k];
             float py = wy[k];
             if (!onSensor(px, py)) continue;
-            int bx = (int) px - radius;
-            int by = (int) py - radius;
+            int bx = (int) (px + 0.5f) - radius;
+            int by = (int) (py + 0.5f) - radius;
             weights(px, bx, gx, dgx);
             weights(py, by, gy, dgy);
             int ta = Math.max(0, -bx);

@@ -30,10 +30,10 @@ public final class MotionSegmenter {
         public boolean delaunay = false;
         public double sigmaPx = 1.0;
         public double seedLevel = 0.35;
-        public double lambda = 0.3;
+        public double lambda = 1.0;
         public double temporalWeight = 0.5;
         public double maxEdgePx = 4;
-        public double labelCost = 0.01;
+        public double labelCost = 0.003;
         public double noiseLevel = 0.15;
         public int gridX = 4;
         public int gridY = 3;
@@ -52,6 +52,8 @@ public final class MotionSegmenter {
 
     private final int width;
     private double coarseReachPx = 6;
+    /** How much sharper (binned contrast) a coarse search's translation must make the events than the best pool model to be fitted as a new one. */
+    private static final double GAIN_MARGIN = Double.parseDouble(System.getProperty("seg.gm", "0.03"));
     /** The most events a refit uses. */
     private static final int MAX_FIT = 4000;
     static final boolean DBG = Boolean.getBoolean("segdbg");
@@ -108,6 +110,11 @@ public final class MotionSegmenter {
             ey[e] = ys[e];
             dt[e] = (float) ((ts[e] - tMid) * 1e-6);
         }
+        if (System.getProperty("seg.mcf") != null) c.minClusterFraction = Double.parseDouble(System.getProperty("seg.mcf"));
+        if (System.getProperty("seg.it") != null) c.iterations = Integer.parseInt(System.getProperty("seg.it"));
+        if (System.getProperty("seg.merge") != null) c.mergePx = Double.parseDouble(System.getProperty("seg.merge"));
+        if (System.getProperty("seg.tw") != null) c.temporalWeight = Double.parseDouble(System.getProperty("seg.tw"));
+        if (System.getProperty("seg.seed") != null) c.seedLevel = Double.parseDouble(System.getProperty("seg.seed"));
         boolean[] free = {true, true, c.similarity, c.similarity};
         cm.setSigma(c.sigmaPx);
 
@@ -166,8 +173,11 @@ public final class MotionSegmenter {
         assignBest(data, k, n, c.noiseLevel, lab);
         graph.build(xs, ys, n, width, height, c.maxEdgePx, c.lambda, c.lambda * c.temporalWeight, c.delaunay);
 
-        for (int it = 0; it < c.iterations; it++) {
+        // a cold start (no models carried over) gets one round more
+        int rounds = c.iterations + (warm.isEmpty() ? 1 : 0);
+        for (int it = 0; it < rounds; it++) {
             expandAll(data, k, n, c, lab);
+            if (DBG) { StringBuilder b = new StringBuilder("it " + it + ":"); for (double[] q : pool) b.append(String.format(" %.0f,%.0f", q[0], q[1])); System.err.println(b); }
             // label cost and tiny clusters
             int minMembers = (int) Math.ceil(c.minClusterFraction * n);
             boolean[] keep = labelCost(data, k, n, c, lab, minMembers);
@@ -288,7 +298,7 @@ public final class MotionSegmenter {
      * models and a coarse grid of translations from rest, by a binned contrast.
      */
     private double[] start(List<double[]> pool, int[] sel, int count, double halfS) {
-        return cm.coarseSearch(pool, ex, ey, dt, sel, count, halfS, coarseReachPx);
+        return cm.coarseSearch(pool, ex, ey, dt, sel, count, halfS, coarseReachPx, GAIN_MARGIN);
     }
 
     /**
@@ -425,6 +435,7 @@ public final class MotionSegmenter {
                 if (lab[e] != l) continue;
                 gain += data[l][e] - bestOther(data, k, keep, l, e, c.noiseLevel);
             }
+            if (DBG) System.err.printf("  labelcost l=%d count=%d gain=%.1f h=%.1f%n", l, count[l], gain, c.labelCost * n);
             if (count[l] < minMembers || gain < c.labelCost * n) {
                 keep[l] = false;
                 for (int e = 0; e < n; e++) {

@@ -18,7 +18,8 @@ import java.util.List;
  * {@code segment}: motion segmentation of independently moving objects by spatio-temporal graph
  * cuts (EMSGC, Zhou et al. 2021; {@link MotionSegmenter}); docs/segmentation.md. An analyser: every
  * event on the sensor passes unchanged; the events are cut into windows of {@code windowEvents}
- * events (or of {@code windowUs} of stream time when that is set), and each window publishes the
+ * events, none longer than {@code windowUs} of stream time (a slow stream, such as a DVS128
+ * recording of one object, gets windows of that length), and each window publishes the
  * label of every event ({@link SegmentLabels}, labels.csv), the window ({@link SegmentWindow},
  * windows.csv) and each cluster's motion ({@link SegmentModels}, models.csv). Clusters keep their
  * ids from one window to the next: the previous window's models start the next one's.
@@ -31,9 +32,9 @@ public final class SegmentFilter extends AbstractEventFilter {
     private static final int MAX_WINDOW = 1 << 20;
 
     private final IntParam windowEvents = params.intParam("windowEvents", 15_000, 100, MAX_WINDOW, "",
-            "Events per window (when windowUs is 0)");
-    private final LongParam windowUs = params.longParam("windowUs", 0, 0, 10_000_000, "µs",
-            "Window length in stream time; 0: windows of windowEvents events");
+            "Events per window at most (a window closes at windowEvents events or windowUs of stream time, whichever comes first)");
+    private final LongParam windowUs = params.longParam("windowUs", 100_000, 0, 10_000_000, "µs",
+            "Longest window in stream time (a slow stream gets windows of this length); 0: windows of windowEvents events only");
     private final ChoiceParam model = params.choiceParam("model", "translation", List.of("translation", "similarity"),
             "Motion model per cluster: 2-D translation flow, or translation with rotation and scale about the centre");
     private final DoubleParam lambda = params.doubleParam("lambda", DEFAULTS.lambda, 0, 100, "",
@@ -108,7 +109,7 @@ public final class SegmentFilter extends AbstractEventFilter {
             bx[count] = (short) x;
             by[count] = (short) y;
             count++;
-            if ((span <= 0 && count >= per) || count >= MAX_WINDOW) segmentWindow();
+            if (count >= per || count >= MAX_WINDOW) segmentWindow();
         }
         drops.add("outside_sensor", outside);
         return outside == 0 ? in : select(in, keep);
