@@ -53,10 +53,9 @@ public final class MotionSegmenter {
     private final int width;
     private double coarseReachPx = 6;
     /** How much sharper (binned contrast) a coarse search's translation must make the events than the best pool model to be fitted as a new one. */
-    private static final double GAIN_MARGIN = Double.parseDouble(System.getProperty("seg.gm", "0.03"));
+    private static final double GAIN_MARGIN = 0.03;
     /** The most events a refit uses. */
     private static final int MAX_FIT = 4000;
-    static final boolean DBG = Boolean.getBoolean("segdbg");
     private final int height;
     private final ContrastMaximizer cm;
     private final SpatioTemporalGraph graph = new SpatioTemporalGraph();
@@ -77,22 +76,6 @@ public final class MotionSegmenter {
      * (the previous window's models, possibly empty).
      */
     public Output segment(short[] xs, short[] ys, long[] ts, int n, List<double[]> warm, Config c) {
-        long c0 = TIMING ? java.lang.management.ManagementFactory.getThreadMXBean().getCurrentThreadCpuTime() : 0;
-        Output o = segment0(xs, ys, ts, n, warm, c);
-        if (TIMING) {
-            long c1 = java.lang.management.ManagementFactory.getThreadMXBean().getCurrentThreadCpuTime();
-            totalNs += c1 - c0;
-            windows++;
-            System.err.printf("window %d: %d events, %.1f ms cpu (mean %.1f)%n", windows, n, (c1 - c0) / 1e6, totalNs / 1e6 / windows);
-        }
-        return o;
-    }
-
-    static final boolean TIMING = Boolean.getBoolean("segtime");
-    private static long totalNs;
-    private static int windows;
-
-    private Output segment0(short[] xs, short[] ys, long[] ts, int n, List<double[]> warm, Config c) {
         Output out = new Output();
         out.labels = new int[n];
         if (n == 0) return out;
@@ -110,11 +93,6 @@ public final class MotionSegmenter {
             ey[e] = ys[e];
             dt[e] = (float) ((ts[e] - tMid) * 1e-6);
         }
-        if (System.getProperty("seg.mcf") != null) c.minClusterFraction = Double.parseDouble(System.getProperty("seg.mcf"));
-        if (System.getProperty("seg.it") != null) c.iterations = Integer.parseInt(System.getProperty("seg.it"));
-        if (System.getProperty("seg.merge") != null) c.mergePx = Double.parseDouble(System.getProperty("seg.merge"));
-        if (System.getProperty("seg.tw") != null) c.temporalWeight = Double.parseDouble(System.getProperty("seg.tw"));
-        if (System.getProperty("seg.seed") != null) c.seedLevel = Double.parseDouble(System.getProperty("seg.seed"));
         boolean[] free = {true, true, c.similarity, c.similarity};
         cm.setSigma(c.sigmaPx);
 
@@ -154,11 +132,7 @@ public final class MotionSegmenter {
                 double[] m = start(pool, cell, cnt, halfS);
                 // a cell that a pool model already explains best needs no fit of its own
                 if (duplicate(pool, m, halfS, c.mergePx)) continue;
-                if (DBG) System.err.printf("cell %d,%d: %d events, start %.1f,%.1f", gx, gy, cnt, m[0], m[1]);
                 cm.fit(m, free, ex, ey, dt, cell, cnt, halfS, 20);
-                if (DBG) System.err.printf(" fit %.1f,%.1f  C(fit)=%.1f C(-35,-75)=%.1f C(0,0)=%.1f C(40,10)=%.1f%n", m[0], m[1],
-                        cm.contrast(m, ex, ey, dt, cell, cnt), cm.contrast(new double[]{-35, -75, 0, 0}, ex, ey, dt, cell, cnt),
-                        cm.contrast(new double[4], ex, ey, dt, cell, cnt), cm.contrast(new double[]{40, 10, 0, 0}, ex, ey, dt, cell, cnt));
                 pool.add(m);
                 origin.add(-1);
             }
@@ -177,7 +151,6 @@ public final class MotionSegmenter {
         int rounds = c.iterations + (warm.isEmpty() ? 1 : 0);
         for (int it = 0; it < rounds; it++) {
             expandAll(data, k, n, c, lab);
-            if (DBG) { StringBuilder b = new StringBuilder("it " + it + ":"); for (double[] q : pool) b.append(String.format(" %.0f,%.0f", q[0], q[1])); System.err.println(b); }
             // label cost and tiny clusters
             int minMembers = (int) Math.ceil(c.minClusterFraction * n);
             boolean[] keep = labelCost(data, k, n, c, lab, minMembers);
@@ -215,9 +188,7 @@ public final class MotionSegmenter {
                 if (cnt >= 2 * minCell) {
                     int[] sel = Arrays.copyOf(idx, cnt);
                     double[] m = start(pool, sel, cnt, halfS);
-                    if (DBG) System.err.printf("seed: %d events, start %.1f,%.1f%n", cnt, m[0], m[1]);
                     cm.fit(m, free, ex, ey, dt, sel, cnt, halfS, 20);
-                    if (DBG) System.err.printf("seed fit %.1f,%.1f%n", m[0], m[1]);
                     if (!duplicate(pool, m, halfS, c.mergePx)) {
                         for (int e : sel) lab[e] = k;
                         pool.add(m);
@@ -435,7 +406,6 @@ public final class MotionSegmenter {
                 if (lab[e] != l) continue;
                 gain += data[l][e] - bestOther(data, k, keep, l, e, c.noiseLevel);
             }
-            if (DBG) System.err.printf("  labelcost l=%d count=%d gain=%.1f h=%.1f%n", l, count[l], gain, c.labelCost * n);
             if (count[l] < minMembers || gain < c.labelCost * n) {
                 keep[l] = false;
                 for (int e = 0; e < n; e++) {
