@@ -151,6 +151,13 @@ public final class MotionSegmenter {
         int rounds = c.iterations + (warm.isEmpty() ? 1 : 0);
         for (int it = 0; it < rounds; it++) {
             expandAll(data, k, n, c, lab);
+            // merge proposals: two neighbouring clusters that one model explains as well
+            if (k > 1) {
+                int before = pool.size();
+                data = mergeProposals(pool, origin, data, n, c, lab, free, halfS, it == 0);
+                k = pool.size();
+                if (k != before) expandAll(data, k, n, c, lab);
+            }
             // label cost and tiny clusters
             int minMembers = (int) Math.ceil(c.minClusterFraction * n);
             boolean[] keep = labelCost(data, k, n, c, lab, minMembers);
@@ -251,10 +258,114 @@ public final class MotionSegmenter {
             sum += best;
         }
         float inv = sum > 0 ? (float) (n / sum) : 0f;
+        scale = inv;
         for (int l = 0; l < k; l++) {
             float[] d = data[l];
             for (int e = 0; e < n; e++) d[e] *= inv;
         }
+    }
+
+    /** The normaliser of the last {@link #dataTerms}: a new model's values are scaled by it to be compared with the others'. */
+    private float scale = 1f;
+    /** The most merge proposals tested per round. */
+    private static final int MAX_MERGE_TESTS = 4;
+
+    /**
+     * Merge proposals. A cluster split in two along its edges' orientations (aperture: the events
+     * of a textured object's vertical edges fix vx only, those of its horizontal edges vy only, so
+     * two models each right in one component explain them as well as the true one) is held apart by
+     * nothing but the label cost, and each part's refit on its own members drifts along the
+     * direction its events do not fix. For pairs of clusters joined by graph edges (largest cut
+     * first), a model fitted to the union of their members is tried: when the union's data cost
+     * under it, less the cut's smoothness cost and one label cost, is below their data cost now,
+     * the two become one cluster with that model. Returns the (possibly new) data array.
+     */
+    private float[][] mergeProposals(List<double[]> pool, List<Integer> origin, float[][] data, int n, Config c,
+                                     int[] lab, boolean[] free, double halfS, boolean firstRound) {
+        int k = pool.size();
+        double[] cut = new double[k * k];
+        SpatioTemporalGraph gr = graph;
+        for (int q = 0; q < gr.edges; q++) {
+            int la = lab[gr.a[q]];
+            int lb = lab[gr.b[q]];
+            if (la < 0 || lb < 0 || la == lb) continue;
+            int lo = Math.min(la, lb);
+            int hi = Math.max(la, lb);
+            cut[lo * k + hi] += gr.weight[q];
+        }
+        List<int[]> pairs = new ArrayList<>();
+        for (int a = 0; a < k; a++) for (int b = a + 1; b < k; b++) if (cut[a * k + b] > 0) pairs.add(new int[]{a, b});
+        pairs.sort((p, q) -> Double.compare(cut[q[0] * k + q[1]], cut[p[0] * k + p[1]]));
+        boolean[] touched = new boolean[k];
+        int[] gone = new int[k];
+        Arrays.fill(gone, -1);
+        int tests = 0;
+        float[] vals = null;
+        for (int[] pr : pairs) {
+            if (tests >= MAX_MERGE_TESTS) break;
+            int a = pr[0];
+            int b = pr[1];
+            if (touched[a] || touched[b]) continue;
+            tests++;
+            int cnt = 0;
+            for (int e = 0; e < n; e++) if (lab[e] == a || lab[e] == b) idx[cnt++] = e;
+            double now = 0;
+            for (int j = 0; j < cnt; j++) now += data[lab[idx[j]]][idx[j]];
+            int[] sel = Arrays.copyOf(idx, cnt);
+            int fitN = cnt;
+            if (cnt > MAX_FIT) {
+                int stride = (cnt + MAX_FIT - 1) / MAX_FIT;
+                fitN = 0;
+                for (int j = 0; j < cnt; j += stride) idx[fitN++] = sel[j];
+            }
+            int[] fitSel = Arrays.copyOf(idx, fitN);
+            double[] m = cm.coarseSearch(List.of(pool.get(a), pool.get(b)), ex, ey, dt, fitSel, fitN, halfS,
+                    coarseReachPx, GAIN_MARGIN);
+            cm.fit(m, free, ex, ey, dt, fitSel, fitN, halfS, 20);
+            if (vals == null) vals = new float[n];
+            cm.values(m, ex, ey, dt, n, vals);
+            double merged = 0;
+            for (int j = 0; j < cnt; j++) merged += vals[sel[j]] * scale;
+            // energy change: −merged + now − cut − h
+            int na = 0;
+            int nb = 0;
+            for (int e : sel) { if (lab[e] == a) na++; else nb++; }
+            // the first round's labels come from rough models and are fragmented (thousands of cut
+            // edges between clusters that end with tens), so its cut is left out there
+            double cutCost = firstRound ? 0 : cut[a * k + b];
+            if (now - merged - cutCost - c.labelCost * n >= 0) continue;
+            // a keeps the larger's identity
+            if (nb > na) origin.set(a, origin.get(b));
+            pool.set(a, m);
+            for (int e = 0; e < n; e++) vals[e] *= scale;
+            data[a] = vals;
+            vals = null;
+            for (int e : sel) lab[e] = a;
+            touched[a] = true;
+            touched[b] = true;
+            gone[b] = a;
+        }
+        boolean any = false;
+        for (int l = 0; l < k; l++) any |= gone[l] >= 0;
+        if (!any) return data;
+        int[] remap = new int[k];
+        int kept = 0;
+        for (int l = 0; l < k; l++) remap[l] = gone[l] >= 0 ? -1 : kept++;
+        List<double[]> p2 = new ArrayList<>();
+        List<Integer> o2 = new ArrayList<>();
+        float[][] d2 = new float[kept][];
+        for (int l = 0; l < k; l++) {
+            if (gone[l] >= 0) continue;
+            p2.add(pool.get(l));
+            o2.add(origin.get(l));
+            d2[remap[l]] = data[l];
+        }
+        for (int e = 0; e < n; e++) if (lab[e] >= 0) lab[e] = remap[lab[e]];
+        pool.clear();
+        pool.addAll(p2);
+        origin.clear();
+        origin.addAll(o2);
+        return d2;
     }
 
     /** The members of label l into {@link #idx}; returns their count. */
