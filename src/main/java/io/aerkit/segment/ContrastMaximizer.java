@@ -24,6 +24,16 @@ final class ContrastMaximizer {
     private final int h;
     private final double cx;
     private final double cy;
+    /**
+     * The IWE's margin beyond the sensor on each side (px): an object leaving or entering the
+     * sensor has events whose warped positions lie just outside it, and without the margin they
+     * would count for nothing under the object's own model (their values 0) while a wrong model
+     * that keeps them inside would be preferred.
+     */
+    static final int PAD = 16;
+    /** The IWE's width and height (the sensor's plus the margins). */
+    private final int iw;
+    private final int ih;
     private final float[] img;
     private float[] wx = new float[0];
     private float[] wy = new float[0];
@@ -51,7 +61,9 @@ final class ContrastMaximizer {
         h = height;
         cx = (width - 1) / 2.0;
         cy = (height - 1) / 2.0;
-        img = new float[width * height];
+        iw = width + 2 * PAD;
+        ih = height + 2 * PAD;
+        img = new float[iw * ih];
         setSigma(1.0);
     }
 
@@ -130,14 +142,14 @@ final class ContrastMaximizer {
             double rx = ex[e] - cx;
             double ry = ey[e] - cy;
             double t = dt[e];
-            wx[k] = (float) (ex[e] - t * (vx - om * ry + sc * rx));
-            wy[k] = (float) (ey[e] - t * (vy + om * rx + sc * ry));
+            wx[k] = (float) (PAD + ex[e] - t * (vx - om * ry + sc * rx));
+            wy[k] = (float) (PAD + ey[e] - t * (vy + om * rx + sc * ry));
         }
     }
 
-    /** True when a warped position is splatted (its centre on the sensor). */
+    /** True when a warped position (image coordinates) is splatted: its centre on the sensor or its margins. */
     private boolean onSensor(float px, float py) {
-        return px >= 0 && py >= 0 && px <= w - 1 && py <= h - 1;
+        return px >= 0 && py >= 0 && px <= iw - 1 && py <= ih - 1;
     }
 
     /**
@@ -154,9 +166,9 @@ final class ContrastMaximizer {
 
     /** Splats the warped positions; sets the bounding box. */
     private void splat(int count) {
-        int bx0 = w;
+        int bx0 = iw;
         int bx1 = -1;
-        int by0 = h;
+        int by0 = ih;
         int by1 = -1;
         float[] ax = gx;
         float[] ay = gy;
@@ -169,11 +181,11 @@ final class ContrastMaximizer {
             weights(px, bx, ax, null);
             weights(py, by, ay, null);
             int ta = Math.max(0, -bx);
-            int tb = Math.min(taps, w - bx);
+            int tb = Math.min(taps, iw - bx);
             int sa = Math.max(0, -by);
-            int sb = Math.min(taps, h - by);
+            int sb = Math.min(taps, ih - by);
             for (int s = sa; s < sb; s++) {
-                int r = (by + s) * w + bx;
+                int r = (by + s) * iw + bx;
                 float q = ay[s];
                 for (int t = ta; t < tb; t++) img[r + t] += q * ax[t];
             }
@@ -193,13 +205,13 @@ final class ContrastMaximizer {
     }
 
     private void clear() {
-        for (int y = y0; y <= y1; y++) Arrays.fill(img, y * w + x0, y * w + x1 + 1, 0f);
+        for (int y = y0; y <= y1; y++) Arrays.fill(img, y * iw + x0, y * iw + x1 + 1, 0f);
     }
 
     private double sumSquares() {
         double s = 0;
         for (int y = y0; y <= y1; y++) {
-            int r = y * w;
+            int r = y * iw;
             for (int x = x0; x <= x1; x++) {
                 double v = img[r + x];
                 s += v * v;
@@ -212,7 +224,7 @@ final class ContrastMaximizer {
      * Data fidelity of every event {@code 0..n)} under model {@code m}: the IWE of all n events
      * warped by m, read at each event's warped position through its own Gaussian weights, less the
      * event's own contribution (leave one out: an isolated event, such as noise, scores 0 under
-     * every model), into {@code out} (0 for events warped off the sensor). The same events make
+     * every model), into {@code out} (0 for events warped beyond the margins). The same events make
      * every model's IWE, so the values of different models are in the same units (events per
      * pixel) and are compared as they are.
      */
@@ -227,15 +239,15 @@ final class ContrastMaximizer {
             weights(px, bx, gx, null);
             weights(py, by, gy, null);
             int ta = Math.max(0, -bx);
-            int tb = Math.min(taps, w - bx);
+            int tb = Math.min(taps, iw - bx);
             int sa = Math.max(0, -by);
-            int sb = Math.min(taps, h - by);
+            int sb = Math.min(taps, ih - by);
             double sum = 0;
             double selfX = 0;
             double selfY = 0;
             for (int t = ta; t < tb; t++) selfX += gx[t] * gx[t];
             for (int s = sa; s < sb; s++) {
-                int r = (by + s) * w + bx;
+                int r = (by + s) * iw + bx;
                 double row = 0;
                 for (int t = ta; t < tb; t++) row += img[r + t] * gx[t];
                 sum += row * gy[s];
@@ -314,8 +326,8 @@ final class ContrastMaximizer {
      */
     double[] coarseSearch(List<double[]> candidates, float[] ex, float[] ey, float[] dt, int[] idx, int count,
                           double halfS, double reachPx, double gainMargin) {
-        int bw = (w + 1) / 2;
-        int bh = (h + 1) / 2;
+        int bw = (iw + 1) / 2;
+        int bh = (ih + 1) / 2;
         if (bins.length < bw * bh) bins = new int[bw * bh];
         if (touched.length < count) touched = new int[count];
         double[] best = null;
@@ -366,7 +378,7 @@ final class ContrastMaximizer {
             double t = dt[idx == null ? k : idx[k]];
             double px = wx[k] - t * ddx;
             double py = wy[k] - t * ddy;
-            if (!(px >= 0 && py >= 0 && px < w && py < h)) continue;
+            if (!(px >= 0 && py >= 0 && px < iw && py < ih)) continue;
             int b = ((int) py >> 1) * bw + ((int) px >> 1);
             int v = bins[b]++;
             f += 2L * v + 1;
@@ -399,14 +411,14 @@ final class ContrastMaximizer {
             weights(px, bx, gx, dgx);
             weights(py, by, gy, dgy);
             int ta = Math.max(0, -bx);
-            int tb = Math.min(taps, w - bx);
+            int tb = Math.min(taps, iw - bx);
             int sa = Math.max(0, -by);
-            int sb = Math.min(taps, h - by);
+            int sb = Math.min(taps, ih - by);
             // dF/dpx = Σ 2 I(X, Y) g'(X − px) g(Y − py), and likewise for py
             double sx = 0;
             double sy = 0;
             for (int s = sa; s < sb; s++) {
-                int r = (by + s) * w + bx;
+                int r = (by + s) * iw + bx;
                 double rowG = 0;
                 double rowD = 0;
                 for (int t = ta; t < tb; t++) {
