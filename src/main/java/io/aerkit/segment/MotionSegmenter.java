@@ -153,10 +153,8 @@ public final class MotionSegmenter {
             expandAll(data, k, n, c, lab);
             // merge proposals: two neighbouring clusters that one model explains as well
             if (k > 1) {
-                int before = pool.size();
                 data = mergeProposals(pool, origin, data, n, c, lab, free, halfS, it == 0);
                 k = pool.size();
-                if (k != before) expandAll(data, k, n, c, lab);
             }
             // label cost and tiny clusters
             int minMembers = (int) Math.ceil(c.minClusterFraction * n);
@@ -269,6 +267,8 @@ public final class MotionSegmenter {
     private float scale = 1f;
     /** The most merge proposals tested per round. */
     private static final int MAX_MERGE_TESTS = 4;
+    /** The least loss per event of the smaller cluster that a merge of two motions is expected to cost. */
+    private static final double MIN_MERGE_LOSS = 0.03;
 
     /**
      * Merge proposals. A cluster split in two along its edges' orientations (aperture: the events
@@ -296,6 +296,8 @@ public final class MotionSegmenter {
         List<int[]> pairs = new ArrayList<>();
         for (int a = 0; a < k; a++) for (int b = a + 1; b < k; b++) if (cut[a * k + b] > 0) pairs.add(new int[]{a, b});
         pairs.sort((p, q) -> Double.compare(cut[q[0] * k + q[1]], cut[p[0] * k + p[1]]));
+        int[] size = new int[k];
+        for (int e = 0; e < n; e++) if (lab[e] >= 0) size[lab[e]]++;
         boolean[] touched = new boolean[k];
         int[] gone = new int[k];
         Arrays.fill(gone, -1);
@@ -306,6 +308,12 @@ public final class MotionSegmenter {
             int a = pr[0];
             int b = pr[1];
             if (touched[a] || touched[b]) continue;
+            // the first round's labels come from rough models and are fragmented (thousands of cut
+            // edges between clusters that end with tens), so its cut is left out there
+            double cutCost = firstRound ? 0 : cut[a * k + b];
+            // a union model loses at least a few hundredths per event of the smaller cluster
+            // unless the two are one motion: pairs that could gain only less are not tried
+            if (cutCost + c.labelCost * n < MIN_MERGE_LOSS * Math.min(size[a], size[b])) continue;
             tests++;
             int cnt = 0;
             for (int e = 0; e < n; e++) if (lab[e] == a || lab[e] == b) idx[cnt++] = e;
@@ -321,7 +329,7 @@ public final class MotionSegmenter {
             int[] fitSel = Arrays.copyOf(idx, fitN);
             double[] m = cm.coarseSearch(List.of(pool.get(a), pool.get(b)), ex, ey, dt, fitSel, fitN, halfS,
                     coarseReachPx, GAIN_MARGIN);
-            cm.fit(m, free, ex, ey, dt, fitSel, fitN, halfS, 20);
+            cm.fit(m, free, ex, ey, dt, fitSel, fitN, halfS, 12);
             if (vals == null) vals = new float[n];
             cm.values(m, ex, ey, dt, n, vals);
             double merged = 0;
@@ -330,9 +338,6 @@ public final class MotionSegmenter {
             int na = 0;
             int nb = 0;
             for (int e : sel) { if (lab[e] == a) na++; else nb++; }
-            // the first round's labels come from rough models and are fragmented (thousands of cut
-            // edges between clusters that end with tens), so its cut is left out there
-            double cutCost = firstRound ? 0 : cut[a * k + b];
             if (now - merged - cutCost - c.labelCost * n >= 0) continue;
             // a keeps the larger's identity
             if (nb > na) origin.set(a, origin.get(b));
