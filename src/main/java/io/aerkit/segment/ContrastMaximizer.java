@@ -72,8 +72,13 @@ final class ContrastMaximizer {
         double v = Math.max(0.3, Math.min(4, s));
         if (v == sigma) return;
         sigma = v;
-        radius = (int) Math.ceil(3 * v);
+        // taps out to 2σ, the Gaussian tapered to 0 (with its slope) half a pixel beyond the last
+        // tap, so the weights stay smooth as an event crosses a pixel border: 5 × 5 taps at σ 1
+        // where a 3σ cut needed 7 × 7
+        radius = (int) Math.ceil(2 * v);
         taps = 2 * radius + 1;
+        double reach = radius + 0.5;
+        double invR2 = 1 / (reach * reach);
         inv2s2 = 1 / (2 * v * v);
         invS2 = 1 / (v * v);
         // the taps of every sub-pixel offset (BINS of them, each at its bin's centre), computed
@@ -84,9 +89,11 @@ final class ContrastMaximizer {
             double f = (b + 0.5) / BINS - 0.5;   // p − its nearest pixel
             for (int t = 0; t < taps; t++) {
                 double u = t - radius - f;   // tap position − p
+                double q = Math.max(0, 1 - u * u * invR2);
                 double g = Math.exp(-u * u * inv2s2);
-                table[b * taps + t] = (float) g;
-                dtable[b * taps + t] = (float) (g * u * invS2);
+                // weight g·q², and its derivative with respect to p (u = tap − p)
+                table[b * taps + t] = (float) (g * q * q);
+                dtable[b * taps + t] = (float) (g * u * (invS2 * q * q + 4 * invR2 * q));
             }
         }
     }
