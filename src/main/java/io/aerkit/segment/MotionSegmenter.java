@@ -146,6 +146,7 @@ public final class MotionSegmenter {
         dataTerms(pool, k, n, data);
         assignBest(data, k, n, c.noiseLevel, lab);
         graph.build(xs, ys, n, width, height, c.maxEdgePx, c.lambda, c.lambda * c.temporalWeight, c.delaunay);
+        degrees(n);
 
         // a cold start (no models carried over) gets one round more
         int rounds = c.iterations + (warm.isEmpty() ? 1 : 0);
@@ -463,40 +464,91 @@ public final class MotionSegmenter {
         return false;
     }
 
-    /** One expansion of α; true when a label changed. */
+    /** Per event, the sum of its graph edges' weights (the most smoothness a change of its label can save). */
+    private float[] degree = new float[0];
+    /** Per event, its node in the current expansion's graph, or −1 when its label is fixed. */
+    private int[] node = new int[0];
+    private int[] eventOf = new int[0];
+
+    private void degrees(int n) {
+        if (degree.length < n) {
+            degree = new float[n];
+            node = new int[n];
+            eventOf = new int[n];
+        }
+        Arrays.fill(degree, 0, n, 0f);
+        SpatioTemporalGraph gr = graph;
+        for (int q = 0; q < gr.edges; q++) {
+            degree[gr.a[q]] += gr.weight[q];
+            degree[gr.b[q]] += gr.weight[q];
+        }
+    }
+
+    /**
+     * One expansion of α; true when a label changed. Only the events that could take α are nodes
+     * of the cut: an event already labelled α, or one whose data cost would rise under α by more
+     * than its edges' total weight (the most smoothness it could save), keeps its label in the
+     * expansion's optimum (taking α back out of any labelling lowers its energy), so it is fixed
+     * and its edges to the free events become their unary terms. The minimum is the same as over
+     * all events; the cut is over the few events near α's region instead of the whole window.
+     */
     private boolean expand(float[][] data, int n, Config c, int[] lab, int alpha) {
-        MaxFlow g = flow;
-        g.reset(n);
         double noise = c.noiseLevel;
+        int m = 0;
         for (int e = 0; e < n; e++) {
+            int l = lab[e];
+            if (l == alpha || cost(data, noise, alpha, e) - cost(data, noise, l, e) > degree[e]) {
+                node[e] = -1;
+                continue;
+            }
+            node[e] = m;
+            eventOf[m++] = e;
+        }
+        if (m == 0) return false;
+        MaxFlow g = flow;
+        g.reset(m);
+        for (int i = 0; i < m; i++) {
+            int e = eventOf[i];
             // cost 0: keep the label; cost 1: take α; both shifted by +1 to be ≥ 0
             double keep = 1 + cost(data, noise, lab[e], e);
             double take = 1 + cost(data, noise, alpha, e);
-            g.addTerminal(e, take, keep);
+            g.addTerminal(i, take, keep);
         }
         SpatioTemporalGraph gr = graph;
         for (int k = 0; k < gr.edges; k++) {
             int p = gr.a[k];
             int q = gr.b[k];
+            int np = node[p];
+            int nq = node[q];
+            if (np < 0 && nq < 0) continue;
             double wgt = gr.weight[k];
             int lp = lab[p];
             int lq = lab[q];
             double a00 = lp != lq ? wgt : 0;
             double a01 = lp != alpha ? wgt : 0;
             double a10 = alpha != lq ? wgt : 0;
+            if (nq < 0) {
+                // q keeps its label: p pays a00 keeping, a10 taking α
+                g.addTerminal(np, a10, a00);
+                continue;
+            }
+            if (np < 0) {
+                g.addTerminal(nq, a01, a00);
+                continue;
+            }
             // E = A + (C - A) x_p + (D - C) x_q + (B + C - A - D)(1 - x_p) x_q, with D = 0
             double cp = a10 - a00;
-            if (cp > 0) g.addTerminal(p, cp, 0);
-            else g.addTerminal(p, 0, -cp);
-            g.addTerminal(q, 0, a10);
+            if (cp > 0) g.addTerminal(np, cp, 0);
+            else g.addTerminal(np, 0, -cp);
+            g.addTerminal(nq, 0, a10);
             double pq = a01 + a10 - a00;
-            if (pq > 0) g.addEdge(p, q, pq, 0);
+            if (pq > 0) g.addEdge(np, nq, pq, 0);
         }
         g.solve();
         boolean changed = false;
-        for (int e = 0; e < n; e++) {
-            if (g.inSinkSet(e) && lab[e] != alpha) {
-                lab[e] = alpha;
+        for (int i = 0; i < m; i++) {
+            if (g.inSinkSet(i)) {
+                lab[eventOf[i]] = alpha;
                 changed = true;
             }
         }
