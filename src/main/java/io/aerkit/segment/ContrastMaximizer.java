@@ -236,33 +236,50 @@ final class ContrastMaximizer {
      * pixel) and are compared as they are.
      */
     void values(double[] m, float[] ex, float[] ey, float[] dt, int n, float[] out) {
-        image(m, ex, ey, dt, null, n);
-        for (int e = 0; e < n; e++) {
-            float px = wx[e];
-            float py = wy[e];
-            if (!onSensor(px, py)) { out[e] = 0; continue; }
-            int bx = (int) (px + 0.5f) - radius;
-            int by = (int) (py + 0.5f) - radius;
-            weights(px, bx, gx, null);
-            weights(py, by, gy, null);
-            int ta = Math.max(0, -bx);
-            int tb = Math.min(taps, iw - bx);
-            int sa = Math.max(0, -by);
-            int sb = Math.min(taps, ih - by);
-            double sum = 0;
-            double selfX = 0;
-            double selfY = 0;
-            for (int t = ta; t < tb; t++) selfX += gx[t] * gx[t];
-            for (int s = sa; s < sb; s++) {
-                int r = (by + s) * iw + bx;
-                double row = 0;
-                for (int t = ta; t < tb; t++) row += img[r + t] * gx[t];
-                sum += row * gy[s];
-                selfY += gy[s] * gy[s];
-            }
-            out[e] = (float) Math.max(0, sum - selfX * selfY);
+        values(m, ex, ey, dt, n, out, null, n);
+    }
+
+    /**
+     * As {@link #values(double[], float[], float[], float[], int, float[])}, the IWE made of all n
+     * events, but read only at the events {@code sel[0..count)} (null: all n); the others' entries
+     * of {@code out} are left as they were.
+     */
+    void values(double[] m, float[] ex, float[] ey, float[] dt, int n, float[] out, int[] sel, int count) {
+        ensure(n);
+        warp(m, ex, ey, dt, null, n);
+        splat(n);
+        for (int j = 0; j < count; j++) {
+            int e = sel == null ? j : sel[j];
+            out[e] = valueAt(e);
         }
         clear();
+    }
+
+    /** The IWE in {@link #img} read at event e's warped position, less its own splat. */
+    private float valueAt(int e) {
+        float px = wx[e];
+        float py = wy[e];
+        if (!onSensor(px, py)) return 0;
+        int bx = (int) (px + 0.5f) - radius;
+        int by = (int) (py + 0.5f) - radius;
+        weights(px, bx, gx, null);
+        weights(py, by, gy, null);
+        int ta = Math.max(0, -bx);
+        int tb = Math.min(taps, iw - bx);
+        int sa = Math.max(0, -by);
+        int sb = Math.min(taps, ih - by);
+        double sum = 0;
+        double selfX = 0;
+        double selfY = 0;
+        for (int t = ta; t < tb; t++) selfX += gx[t] * gx[t];
+        for (int s = sa; s < sb; s++) {
+            int r = (by + s) * iw + bx;
+            double row = 0;
+            for (int t = ta; t < tb; t++) row += img[r + t] * gx[t];
+            sum += row * gy[s];
+            selfY += gy[s] * gy[s];
+        }
+        return (float) Math.max(0, sum - selfX * selfY);
     }
 
     /**

@@ -332,7 +332,8 @@ public final class MotionSegmenter {
                     coarseReachPx, GAIN_MARGIN);
             cm.fit(m, free, ex, ey, dt, fitSel, fitN, halfS, 12);
             if (vals == null) vals = new float[n];
-            cm.values(m, ex, ey, dt, n, vals);
+            // the union's values only; all of them once the merge is taken
+            cm.values(m, ex, ey, dt, n, vals, sel, cnt);
             double merged = 0;
             for (int j = 0; j < cnt; j++) merged += vals[sel[j]] * scale;
             // energy change: −merged + now − cut − h
@@ -343,6 +344,7 @@ public final class MotionSegmenter {
             // a keeps the larger's identity
             if (nb > na) origin.set(a, origin.get(b));
             pool.set(a, m);
+            cm.values(m, ex, ey, dt, n, vals);
             for (int e = 0; e < n; e++) vals[e] *= scale;
             data[a] = vals;
             vals = null;
