@@ -28,7 +28,7 @@ public final class MotionSegmenter {
     public static final class Config {
         public boolean similarity = false;
         public boolean delaunay = false;
-        public double sigmaPx = 1.0;
+        public double sigmaPx = 0.65;
         public double seedLevel = 0.35;
         public double lambda = 1.0;
         public double temporalWeight = 0.5;
