@@ -9,7 +9,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 /**
  * The segment filter on generator streams, scored against the generator's exact per-event labels
- * (short runs: a few 15 000-event windows each; the full figures are in docs/segmentation.md).
+ * and its objects' true velocities (short runs: a few windows each, to keep the suite fast; the
+ * 1 s figures over four seeds are in docs/segmentation.md).
  */
 class SegmentFilterTest {
     @Test
@@ -20,17 +21,37 @@ class SegmentFilterTest {
         assertTrue(r.score.windows() >= 4, r.score.toString());
         assertTrue(r.score.detectionRate() >= MIN_DETECTION_DENSE, r.score.toString());
         assertTrue(r.score.meanIou() >= MIN_IOU_DENSE, r.score.toString());
-        // a full window late in the run: two clusters, background (80, 0) px/s and object (-60, 50) px/s
+        // a full window late in the run: its two largest clusters are the background (80, 0) px/s and
+        // the object (-60, 50) px/s; a third, when there is one (a mix of the background's vx and the
+        // object's vy on some edges, seen in windows 2 and 3), holds under 5 % of the events
         SegmentModels last = r.models.get(r.models.size() - 2);
-        assertEquals(2, last.size(), "clusters of a full window");
-        double[] a = last.model(0);
-        double[] b = last.model(1);
+        Integer[] order = new Integer[last.size()];
+        int total = 0;
+        for (int i = 0; i < order.length; i++) { order[i] = i; total += last.events(i); }
+        java.util.Arrays.sort(order, (p, q) -> Integer.compare(last.events(q), last.events(p)));
+        assertTrue(order.length >= 2, "clusters of a full window: " + order.length);
+        for (int i = 2; i < order.length; i++) {
+            assertTrue(last.events(order[i]) < 0.05 * total, "cluster " + i + " holds " + last.events(order[i]) + " of " + total);
+        }
+        double[] a = last.model(order[0]);
+        double[] b = last.model(order[1]);
         double[] bg = a[0] > 0 ? a : b;
         double[] obj = a[0] > 0 ? b : a;
-        assertEquals(80, bg[0], 12, "background vx");
+        assertEquals(80, bg[0], 5, "background vx");
         assertEquals(0, bg[1], 5, "background vy");
-        assertEquals(-60, obj[0], 10, "object vx");
-        assertEquals(50, obj[1], 12, "object vy");
+        assertEquals(-60, obj[0], 8, "object vx");
+        assertEquals(50, obj[1], 8, "object vy");
+    }
+
+    /** The noisy variant: threshold spread σ 0.05 and 2 Hz of background noise per pixel. */
+    @Test
+    void separatesTheObjectUnderThresholdSpreadAndNoise() {
+        SegmentOnGenerator r = new SegmentOnGenerator("independent-object", 200_000, 5,
+                List.of("sim.thresholdSigma=0.05", "sim.noiseRateHz=2"), List.of());
+        System.out.println("segment, independent-object, noisy: " + r.score);
+        assertTrue(r.score.windows() >= 5, r.score.toString());
+        assertTrue(r.score.detectionRate() >= MIN_DETECTION_NOISY, r.score.toString());
+        assertTrue(r.score.meanIou() >= MIN_IOU_NOISY, r.score.toString());
     }
 
     @Test
@@ -39,15 +60,30 @@ class SegmentFilterTest {
         System.out.println("segment, scattered-blobs: " + r.score);
         assertTrue(r.score.detectionRate() >= MIN_DETECTION_BLOBS, r.score.toString());
         assertTrue(r.score.meanIou() >= MIN_IOU_BLOBS, r.score.toString());
+        // windows 0–4: every true motion (fixed by the scene) has a cluster near it: each blob within
+        // 4 px/s, the background's sparse 4 px dots within 6 px/s (their vy comes out 5–7 for 10:
+        // half a pixel over a window)
+        double[][] truth = {{40, 10}, {-60, 50}, {70, -45}, {-35, -75}};
+        for (int w = 0; w <= 4; w++) {
+            SegmentModels m = r.models.get(w);
+            for (int t = 0; t < truth.length; t++) {
+                double[] v = truth[t];
+                double tol = t == 0 ? 6 : 4;
+                double best = Double.MAX_VALUE;
+                for (int i = 0; i < m.size(); i++) best = Math.min(best, Math.hypot(m.model(i)[0] - v[0], m.model(i)[1] - v[1]));
+                assertTrue(best <= tol, "window " + w + ": no cluster within " + tol + " px/s of (" + v[0] + ", " + v[1] + "), nearest " + best);
+            }
+        }
     }
 
     /**
-     * What these short runs reach now (dense, 0.16 s: IoU 0.646, 4 of 5 windows; blobs, 0.6 s: IoU 0.776, 15 of 18 objects),
-     * a little below for platform differences: regression bounds, well under the issue's targets
-     * (docs/segmentation.md has the longer runs and what is not met).
+     * Regression bounds a little under what these short runs reach now (docs/segmentation.md has the
+     * full runs, which are what the issue's targets are measured on).
      */
-    static final double MIN_IOU_DENSE = 0.6;
+    static final double MIN_IOU_DENSE = 0.75;
     static final double MIN_DETECTION_DENSE = 0.8;
-    static final double MIN_IOU_BLOBS = 0.72;
-    static final double MIN_DETECTION_BLOBS = 0.8;
+    static final double MIN_IOU_NOISY = 0.7;
+    static final double MIN_DETECTION_NOISY = 0.8;
+    static final double MIN_IOU_BLOBS = 0.8;
+    static final double MIN_DETECTION_BLOBS = 0.85;
 }
