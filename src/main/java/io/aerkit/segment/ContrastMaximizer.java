@@ -6,7 +6,7 @@ import java.util.List;
 /**
  * Contrast maximisation of the image of warped events (IWE; Gallego et al. 2018) for one parametric
  * motion model. Events are warped to the window's middle time and splatted with a Gaussian of
- * standard deviation σ (default 1 px, truncated at 3σ); the contrast is the sum of squares of that
+ * standard deviation σ (the segmenter's 0.65 px; taps out to 2σ, tapered to 0 half a pixel beyond); the contrast is the sum of squares of that
  * image, and its gradient with respect to the model parameters is analytic: the derivative of each
  * event's Gaussian weights with respect to its warped position, against 2·IWE, times the warp's
  * derivative. Unlike a bilinear splat, the Gaussian splat makes the contrast smooth in the

@@ -15,8 +15,9 @@ import java.util.List;
  * noise label costs −{@code noiseLevel}, the pairs are the edges of the {@link SpatioTemporalGraph}
  * and h is the label cost. It is minimised by α-expansion ({@link MaxFlow} per expansion), with the
  * label cost applied after each sweep (a cluster whose members gain less than h over their next
- * best labels is dropped), alternating with refits of every model by contrast maximisation
- * ({@link ContrastMaximizer}) on its members.
+ * best labels is dropped), alternating with merge proposals (a model fitted to the union of two
+ * neighbouring clusters replaces both when it lowers the energy) and refits of every model by
+ * contrast maximisation ({@link ContrastMaximizer}) on its members.
  *
  * <p>The model pool: the previous window's models (warm start), a fit to all events, and fits to
  * the events of each cell of a {@code gridX × gridY} subdivision of the sensor, each started from
