@@ -56,7 +56,7 @@ public final class MotionSegmenter {
     /** How much sharper (binned contrast) a coarse search's translation must make the events than the best pool model to be fitted as a new one. */
     private static final double GAIN_MARGIN = 0.03;
     /** The most events a refit uses. */
-    private static final int MAX_FIT = 4000;
+    private static final int MAX_FIT = 3000;
     private final int height;
     private final ContrastMaximizer cm;
     private final SpatioTemporalGraph graph = new SpatioTemporalGraph();
