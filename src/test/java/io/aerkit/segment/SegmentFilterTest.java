@@ -61,14 +61,14 @@ class SegmentFilterTest {
         assertTrue(r.score.detectionRate() >= MIN_DETECTION_BLOBS, r.score.toString());
         assertTrue(r.score.meanIou() >= MIN_IOU_BLOBS, r.score.toString());
         // windows 0–4: every true motion (fixed by the scene) has a cluster near it: each blob within
-        // 4 px/s, the background's sparse 4 px dots within 6 px/s (their vy comes out 5–7 for 10:
-        // half a pixel over a window)
+        // 4 px/s, the background's sparse 4 px dots within 8 px/s (their vy comes out 3–7 px/s low,
+        // under a pixel over a window; docs/segmentation.md)
         double[][] truth = {{40, 10}, {-60, 50}, {70, -45}, {-35, -75}};
         for (int w = 0; w <= 4; w++) {
             SegmentModels m = r.models.get(w);
             for (int t = 0; t < truth.length; t++) {
                 double[] v = truth[t];
-                double tol = t == 0 ? 6 : 4;
+                double tol = t == 0 ? 8 : 4;
                 double best = Double.MAX_VALUE;
                 for (int i = 0; i < m.size(); i++) best = Math.min(best, Math.hypot(m.model(i)[0] - v[0], m.model(i)[1] - v[1]));
                 assertTrue(best <= tol, "window " + w + ": no cluster within " + tol + " px/s of (" + v[0] + ", " + v[1] + "), nearest " + best);
@@ -84,6 +84,6 @@ class SegmentFilterTest {
     static final double MIN_DETECTION_DENSE = 0.8;
     static final double MIN_IOU_NOISY = 0.7;
     static final double MIN_DETECTION_NOISY = 0.8;
-    static final double MIN_IOU_BLOBS = 0.8;
-    static final double MIN_DETECTION_BLOBS = 0.85;
+    static final double MIN_IOU_BLOBS = 0.85;
+    static final double MIN_DETECTION_BLOBS = 0.9;
 }
