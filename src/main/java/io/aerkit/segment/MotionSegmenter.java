@@ -15,8 +15,9 @@ import java.util.List;
  * noise label costs −{@code noiseLevel}, the pairs are the edges of the {@link SpatioTemporalGraph}
  * and h is the label cost. It is minimised by α-expansion ({@link MaxFlow} per expansion), with the
  * label cost applied after each sweep (a cluster whose members gain less than h over their next
- * best labels is dropped), alternating with refits of every model by contrast maximisation
- * ({@link ContrastMaximizer}) on its members.
+ * best labels is dropped), alternating with merge proposals (a model fitted to the union of two
+ * neighbouring clusters replaces both when it lowers the energy) and refits of every model by
+ * contrast maximisation ({@link ContrastMaximizer}) on its members.
  *
  * <p>The model pool: the previous window's models (warm start), a fit to all events, and fits to
  * the events of each cell of a {@code gridX × gridY} subdivision of the sensor, each started from
@@ -28,13 +29,13 @@ public final class MotionSegmenter {
     public static final class Config {
         public boolean similarity = false;
         public boolean delaunay = false;
-        public double sigmaPx = 0.5;
-        public double seedLevel = 0.1;
-        public double lambda = 0.3;
+        public double sigmaPx = 0.65;
+        public double seedLevel = 0.35;
+        public double lambda = 1.0;
         public double temporalWeight = 0.5;
         public double maxEdgePx = 4;
-        public double labelCost = 200;
-        public double noiseLevel = 0.06;
+        public double labelCost = 0.003;
+        public double noiseLevel = 0.15;
         public int gridX = 4;
         public int gridY = 3;
         public int iterations = 2;
@@ -51,6 +52,11 @@ public final class MotionSegmenter {
     }
 
     private final int width;
+    private double coarseReachPx = 6;
+    /** How much sharper (binned contrast) a coarse search's translation must make the events than the best pool model to be fitted as a new one. */
+    private static final double GAIN_MARGIN = 0.03;
+    /** The most events a refit uses. */
+    private static final int MAX_FIT = 3000;
     private final int height;
     private final ContrastMaximizer cm;
     private final SpatioTemporalGraph graph = new SpatioTemporalGraph();
@@ -106,7 +112,7 @@ public final class MotionSegmenter {
             int cnt = 0;
             for (int e = 0; e < n; e += stride) idx[cnt++] = e;
             int[] sub = Arrays.copyOf(idx, cnt);
-            double[] global = start(pool, sub, cnt, halfS, 2, 3);
+            double[] global = start(pool, sub, cnt, halfS);
             cm.fit(global, free, ex, ey, dt, sub, cnt, halfS, 25);
             pool.add(global);
             origin.add(-1);
@@ -124,7 +130,9 @@ public final class MotionSegmenter {
                 }
                 if (cnt < minCell) continue;
                 int[] cell = Arrays.copyOf(idx, cnt);
-                double[] m = start(pool, cell, cnt, halfS, 1, 2);
+                double[] m = start(pool, cell, cnt, halfS);
+                // a cell that a pool model already explains best needs no fit of its own
+                if (duplicate(pool, m, halfS, c.mergePx)) continue;
                 cm.fit(m, free, ex, ey, dt, cell, cnt, halfS, 20);
                 pool.add(m);
                 origin.add(-1);
@@ -136,12 +144,20 @@ public final class MotionSegmenter {
         int k = pool.size();
         int[] lab = out.labels;
         float[][] data = new float[k][n];
-        for (int l = 0; l < k; l++) cm.normalisedValues(pool.get(l), ex, ey, dt, n, null, n, data[l]);
+        dataTerms(pool, k, n, data);
         assignBest(data, k, n, c.noiseLevel, lab);
         graph.build(xs, ys, n, width, height, c.maxEdgePx, c.lambda, c.lambda * c.temporalWeight, c.delaunay);
+        degrees(n);
 
-        for (int it = 0; it < c.iterations; it++) {
+        // a cold start (no models carried over) gets one round more
+        int rounds = c.iterations + (warm.isEmpty() ? 1 : 0);
+        for (int it = 0; it < rounds; it++) {
             expandAll(data, k, n, c, lab);
+            // merge proposals: two neighbouring clusters that one model explains as well
+            if (k > 1) {
+                data = mergeProposals(pool, origin, data, n, c, lab, free, halfS, it == 0);
+                k = pool.size();
+            }
             // label cost and tiny clusters
             int minMembers = (int) Math.ceil(c.minClusterFraction * n);
             boolean[] keep = labelCost(data, k, n, c, lab, minMembers);
@@ -168,11 +184,17 @@ public final class MotionSegmenter {
             // whose cluster explains them poorly are given a model of their own, which the next
             // cut keeps only where it explains them better
             if (c.seedLevel > 0) {
+                // worst aligned relative to their cluster: the values' scale differs from one
+                // cluster to another (a textured blob's events pile up more than sparse dots')
+                double[] mean = new double[k];
+                int[] num = new int[k];
+                for (int e = 0; e < n; e++) if (lab[e] >= 0) { mean[lab[e]] += data[lab[e]][e]; num[lab[e]]++; }
+                for (int l = 0; l < k; l++) mean[l] = num[l] > 0 ? mean[l] / num[l] : 0;
                 int cnt = 0;
-                for (int e = 0; e < n; e++) if (lab[e] >= 0 && data[lab[e]][e] < c.seedLevel) idx[cnt++] = e;
+                for (int e = 0; e < n; e++) if (lab[e] >= 0 && data[lab[e]][e] < c.seedLevel * mean[lab[e]]) idx[cnt++] = e;
                 if (cnt >= 2 * minCell) {
                     int[] sel = Arrays.copyOf(idx, cnt);
-                    double[] m = start(pool, sel, cnt, halfS, 2, 2);
+                    double[] m = start(pool, sel, cnt, halfS);
                     cm.fit(m, free, ex, ey, dt, sel, cnt, halfS, 20);
                     if (!duplicate(pool, m, halfS, c.mergePx)) {
                         for (int e : sel) lab[e] = k;
@@ -187,7 +209,14 @@ public final class MotionSegmenter {
             // refits on the members, then the members' own IWEs
             for (int l = 0; l < k; l++) {
                 int cnt = members(lab, n, l);
-                if (cnt >= 3) cm.fit(pool.get(l), free, ex, ey, dt, idx, cnt, halfS, 25);
+                // a large cluster is fitted on an even subsample of its members
+                if (cnt > MAX_FIT) {
+                    int stride = (cnt + MAX_FIT - 1) / MAX_FIT;
+                    int m = 0;
+                    for (int j = 0; j < cnt; j += stride) idx[m++] = idx[j];
+                    cnt = m;
+                }
+                if (cnt >= 3) cm.fit(pool.get(l), free, ex, ey, dt, idx, cnt, halfS, 12);
             }
             int before = pool.size();
             mergePool(pool, origin, lab, halfS, c.mergePx);
@@ -195,10 +224,7 @@ public final class MotionSegmenter {
                 k = pool.size();
                 data = new float[k][n];
             }
-            for (int l = 0; l < k; l++) {
-                int cnt = members(lab, n, l);
-                cm.normalisedValues(pool.get(l), ex, ey, dt, n, idx, cnt, data[l]);
-            }
+            dataTerms(pool, k, n, data);
         }
         expandAll(data, k, n, c, lab);
         // drop clusters left empty
@@ -215,6 +241,142 @@ public final class MotionSegmenter {
         return out;
     }
 
+    /**
+     * The data terms: for each model, every event's value in the IWE of all events warped by that
+     * model (leave one out), divided by the mean over events of their best model's value. All
+     * models' IWEs are made of the same events, so their values are comparable as they are; the
+     * one normaliser only sets the scale against λ and the noise level. (An IWE of a cluster's
+     * members alone, normalised per cluster, rewards a cluster of near-zero motion for any pixel
+     * that fires repeatedly: its IWE is its members' own histogram.)
+     */
+    private void dataTerms(List<double[]> pool, int k, int n, float[][] data) {
+        for (int l = 0; l < k; l++) cm.values(pool.get(l), ex, ey, dt, n, data[l]);
+        double sum = 0;
+        for (int e = 0; e < n; e++) {
+            float best = 0;
+            for (int l = 0; l < k; l++) best = Math.max(best, data[l][e]);
+            sum += best;
+        }
+        float inv = sum > 0 ? (float) (n / sum) : 0f;
+        scale = inv;
+        for (int l = 0; l < k; l++) {
+            float[] d = data[l];
+            for (int e = 0; e < n; e++) d[e] *= inv;
+        }
+    }
+
+    /** The normaliser of the last {@link #dataTerms}: a new model's values are scaled by it to be compared with the others'. */
+    private float scale = 1f;
+    /** The most merge proposals tested per round. */
+    private static final int MAX_MERGE_TESTS = 4;
+    /** The least loss per event of the smaller cluster that a merge of two motions is expected to cost. */
+    private static final double MIN_MERGE_LOSS = 0.03;
+
+    /**
+     * Merge proposals. A cluster split in two along its edges' orientations (aperture: the events
+     * of a textured object's vertical edges fix vx only, those of its horizontal edges vy only, so
+     * two models each right in one component explain them as well as the true one) is held apart by
+     * nothing but the label cost, and each part's refit on its own members drifts along the
+     * direction its events do not fix. For pairs of clusters joined by graph edges (largest cut
+     * first), a model fitted to the union of their members is tried: when the union's data cost
+     * under it, less the cut's smoothness cost and one label cost, is below their data cost now,
+     * the two become one cluster with that model. Returns the (possibly new) data array.
+     */
+    private float[][] mergeProposals(List<double[]> pool, List<Integer> origin, float[][] data, int n, Config c,
+                                     int[] lab, boolean[] free, double halfS, boolean firstRound) {
+        int k = pool.size();
+        double[] cut = new double[k * k];
+        SpatioTemporalGraph gr = graph;
+        for (int q = 0; q < gr.edges; q++) {
+            int la = lab[gr.a[q]];
+            int lb = lab[gr.b[q]];
+            if (la < 0 || lb < 0 || la == lb) continue;
+            int lo = Math.min(la, lb);
+            int hi = Math.max(la, lb);
+            cut[lo * k + hi] += gr.weight[q];
+        }
+        List<int[]> pairs = new ArrayList<>();
+        for (int a = 0; a < k; a++) for (int b = a + 1; b < k; b++) if (cut[a * k + b] > 0) pairs.add(new int[]{a, b});
+        pairs.sort((p, q) -> Double.compare(cut[q[0] * k + q[1]], cut[p[0] * k + p[1]]));
+        int[] size = new int[k];
+        for (int e = 0; e < n; e++) if (lab[e] >= 0) size[lab[e]]++;
+        boolean[] touched = new boolean[k];
+        int[] gone = new int[k];
+        Arrays.fill(gone, -1);
+        int tests = 0;
+        float[] vals = null;
+        for (int[] pr : pairs) {
+            if (tests >= MAX_MERGE_TESTS) break;
+            int a = pr[0];
+            int b = pr[1];
+            if (touched[a] || touched[b]) continue;
+            // the first round's labels come from rough models and are fragmented (thousands of cut
+            // edges between clusters that end with tens), so its cut is left out there
+            double cutCost = firstRound ? 0 : cut[a * k + b];
+            // a union model loses at least a few hundredths per event of the smaller cluster
+            // unless the two are one motion: pairs that could gain only less are not tried
+            if (cutCost + c.labelCost * n < MIN_MERGE_LOSS * Math.min(size[a], size[b])) continue;
+            tests++;
+            int cnt = 0;
+            for (int e = 0; e < n; e++) if (lab[e] == a || lab[e] == b) idx[cnt++] = e;
+            double now = 0;
+            for (int j = 0; j < cnt; j++) now += data[lab[idx[j]]][idx[j]];
+            int[] sel = Arrays.copyOf(idx, cnt);
+            int fitN = cnt;
+            if (cnt > MAX_FIT) {
+                int stride = (cnt + MAX_FIT - 1) / MAX_FIT;
+                fitN = 0;
+                for (int j = 0; j < cnt; j += stride) idx[fitN++] = sel[j];
+            }
+            int[] fitSel = Arrays.copyOf(idx, fitN);
+            double[] m = cm.coarseSearch(List.of(pool.get(a), pool.get(b)), ex, ey, dt, fitSel, fitN, halfS,
+                    coarseReachPx, GAIN_MARGIN);
+            cm.fit(m, free, ex, ey, dt, fitSel, fitN, halfS, 12);
+            if (vals == null) vals = new float[n];
+            // the union's values only; all of them once the merge is taken
+            cm.values(m, ex, ey, dt, n, vals, sel, cnt);
+            double merged = 0;
+            for (int j = 0; j < cnt; j++) merged += vals[sel[j]] * scale;
+            // energy change: −merged + now − cut − h
+            int na = 0;
+            int nb = 0;
+            for (int e : sel) { if (lab[e] == a) na++; else nb++; }
+            if (now - merged - cutCost - c.labelCost * n >= 0) continue;
+            // a keeps the larger's identity
+            if (nb > na) origin.set(a, origin.get(b));
+            pool.set(a, m);
+            cm.values(m, ex, ey, dt, n, vals);
+            for (int e = 0; e < n; e++) vals[e] *= scale;
+            data[a] = vals;
+            vals = null;
+            for (int e : sel) lab[e] = a;
+            touched[a] = true;
+            touched[b] = true;
+            gone[b] = a;
+        }
+        boolean any = false;
+        for (int l = 0; l < k; l++) any |= gone[l] >= 0;
+        if (!any) return data;
+        int[] remap = new int[k];
+        int kept = 0;
+        for (int l = 0; l < k; l++) remap[l] = gone[l] >= 0 ? -1 : kept++;
+        List<double[]> p2 = new ArrayList<>();
+        List<Integer> o2 = new ArrayList<>();
+        float[][] d2 = new float[kept][];
+        for (int l = 0; l < k; l++) {
+            if (gone[l] >= 0) continue;
+            p2.add(pool.get(l));
+            o2.add(origin.get(l));
+            d2[remap[l]] = data[l];
+        }
+        for (int e = 0; e < n; e++) if (lab[e] >= 0) lab[e] = remap[lab[e]];
+        pool.clear();
+        pool.addAll(p2);
+        origin.clear();
+        origin.addAll(o2);
+        return d2;
+    }
+
     /** The members of label l into {@link #idx}; returns their count. */
     private int members(int[] lab, int n, int l) {
         int cnt = 0;
@@ -224,32 +386,10 @@ public final class MotionSegmenter {
 
     /**
      * The best starting model for a fit to {@code sel} (null: all events): the best of the pool's
-     * models and a coarse grid of translations around the best, by contrast.
+     * models and a coarse grid of translations from rest, by a binned contrast.
      */
-    private double[] start(List<double[]> pool, int[] sel, int count, double halfS, int reach, double stepPx) {
-        // the zero model only when there is nothing else: a cluster of zero motion explains any
-        // events at pixels that fire repeatedly (its members-only IWE is their own histogram);
-        // seen in models.csv holding on to noise and to parts of objects
-        double[] best = new double[4];
-        double bestF = pool.isEmpty() ? cm.image(best, ex, ey, dt, sel, count) : Double.NEGATIVE_INFINITY;
-        for (double[] m : pool) {
-            double f = cm.image(m, ex, ey, dt, sel, count);
-            if (f > bestF) { bestF = f; best = m.clone(); }
-        }
-        // coarse search: displacements in steps of stepPx over the half window (out to stepPx · reach) around the best
-        double[] centre = best.clone();
-        double[] trial = new double[4];
-        for (int iy = -reach; iy <= reach; iy++) {
-            for (int ix = -reach; ix <= reach; ix++) {
-                if (ix == 0 && iy == 0) continue;
-                System.arraycopy(centre, 0, trial, 0, 4);
-                trial[0] += ix * stepPx / halfS;
-                trial[1] += iy * stepPx / halfS;
-                double f = cm.image(trial, ex, ey, dt, sel, count);
-                if (f > bestF) { bestF = f; best = trial.clone(); }
-            }
-        }
-        return best;
+    private double[] start(List<double[]> pool, int[] sel, int count, double halfS) {
+        return cm.coarseSearch(pool, ex, ey, dt, sel, count, halfS, coarseReachPx, GAIN_MARGIN);
     }
 
     /**
@@ -327,40 +467,91 @@ public final class MotionSegmenter {
         return false;
     }
 
-    /** One expansion of α; true when a label changed. */
+    /** Per event, the sum of its graph edges' weights (the most smoothness a change of its label can save). */
+    private float[] degree = new float[0];
+    /** Per event, its node in the current expansion's graph, or −1 when its label is fixed. */
+    private int[] node = new int[0];
+    private int[] eventOf = new int[0];
+
+    private void degrees(int n) {
+        if (degree.length < n) {
+            degree = new float[n];
+            node = new int[n];
+            eventOf = new int[n];
+        }
+        Arrays.fill(degree, 0, n, 0f);
+        SpatioTemporalGraph gr = graph;
+        for (int q = 0; q < gr.edges; q++) {
+            degree[gr.a[q]] += gr.weight[q];
+            degree[gr.b[q]] += gr.weight[q];
+        }
+    }
+
+    /**
+     * One expansion of α; true when a label changed. Only the events that could take α are nodes
+     * of the cut: an event already labelled α, or one whose data cost would rise under α by more
+     * than its edges' total weight (the most smoothness it could save), keeps its label in the
+     * expansion's optimum (taking α back out of any labelling lowers its energy), so it is fixed
+     * and its edges to the free events become their unary terms. The minimum is the same as over
+     * all events; the cut is over the few events near α's region instead of the whole window.
+     */
     private boolean expand(float[][] data, int n, Config c, int[] lab, int alpha) {
-        MaxFlow g = flow;
-        g.reset(n);
         double noise = c.noiseLevel;
+        int m = 0;
         for (int e = 0; e < n; e++) {
+            int l = lab[e];
+            if (l == alpha || cost(data, noise, alpha, e) - cost(data, noise, l, e) > degree[e]) {
+                node[e] = -1;
+                continue;
+            }
+            node[e] = m;
+            eventOf[m++] = e;
+        }
+        if (m == 0) return false;
+        MaxFlow g = flow;
+        g.reset(m);
+        for (int i = 0; i < m; i++) {
+            int e = eventOf[i];
             // cost 0: keep the label; cost 1: take α; both shifted by +1 to be ≥ 0
             double keep = 1 + cost(data, noise, lab[e], e);
             double take = 1 + cost(data, noise, alpha, e);
-            g.addTerminal(e, take, keep);
+            g.addTerminal(i, take, keep);
         }
         SpatioTemporalGraph gr = graph;
         for (int k = 0; k < gr.edges; k++) {
             int p = gr.a[k];
             int q = gr.b[k];
+            int np = node[p];
+            int nq = node[q];
+            if (np < 0 && nq < 0) continue;
             double wgt = gr.weight[k];
             int lp = lab[p];
             int lq = lab[q];
             double a00 = lp != lq ? wgt : 0;
             double a01 = lp != alpha ? wgt : 0;
             double a10 = alpha != lq ? wgt : 0;
+            if (nq < 0) {
+                // q keeps its label: p pays a00 keeping, a10 taking α
+                g.addTerminal(np, a10, a00);
+                continue;
+            }
+            if (np < 0) {
+                g.addTerminal(nq, a01, a00);
+                continue;
+            }
             // E = A + (C - A) x_p + (D - C) x_q + (B + C - A - D)(1 - x_p) x_q, with D = 0
             double cp = a10 - a00;
-            if (cp > 0) g.addTerminal(p, cp, 0);
-            else g.addTerminal(p, 0, -cp);
-            g.addTerminal(q, 0, a10);
+            if (cp > 0) g.addTerminal(np, cp, 0);
+            else g.addTerminal(np, 0, -cp);
+            g.addTerminal(nq, 0, a10);
             double pq = a01 + a10 - a00;
-            if (pq > 0) g.addEdge(p, q, pq, 0);
+            if (pq > 0) g.addEdge(np, nq, pq, 0);
         }
         g.solve();
         boolean changed = false;
-        for (int e = 0; e < n; e++) {
-            if (g.inSinkSet(e) && lab[e] != alpha) {
-                lab[e] = alpha;
+        for (int i = 0; i < m; i++) {
+            if (g.inSinkSet(i)) {
+                lab[eventOf[i]] = alpha;
                 changed = true;
             }
         }
@@ -386,7 +577,7 @@ public final class MotionSegmenter {
                 if (lab[e] != l) continue;
                 gain += data[l][e] - bestOther(data, k, keep, l, e, c.noiseLevel);
             }
-            if (count[l] < minMembers || gain < c.labelCost) {
+            if (count[l] < minMembers || gain < c.labelCost * n) {
                 keep[l] = false;
                 for (int e = 0; e < n; e++) {
                     if (lab[e] != l) continue;
