@@ -183,6 +183,7 @@ public final class MotionSegmenter {
             // a new hypothesis from the worst-aligned events (after Stoffregen et al. 2019): those
             // whose cluster explains them poorly are given a model of their own, which the next
             // cut keeps only where it explains them better
+            int kData = k;
             if (c.seedLevel > 0) {
                 // worst aligned relative to their cluster: the values' scale differs from one
                 // cluster to another (a textured blob's events pile up more than sparse dots')
@@ -206,6 +207,13 @@ public final class MotionSegmenter {
                     }
                 }
             }
+            // split proposals: a cluster whose members form spatially separate groups (two objects
+            // far apart that one model happens to explain better than the others, such as a blob
+            // entering the sensor taken by another blob's cluster) gets a model fitted to each of
+            // its other large groups; the next cut keeps one only where it explains them better
+            k = splitProposals(pool, origin, data, n, lab, free, halfS, c, minMembers, k, kData);
+            data = Arrays.copyOf(data, k);
+            for (int l = 0; l < k; l++) if (data[l] == null) data[l] = new float[n];
             // refits on the members, then the members' own IWEs
             for (int l = 0; l < k; l++) {
                 int cnt = members(lab, n, l);
@@ -375,6 +383,112 @@ public final class MotionSegmenter {
         origin.clear();
         origin.addAll(o2);
         return d2;
+    }
+
+    /** The most split proposals per round. */
+    private static final int MAX_SPLITS = 3;
+    private int[] comp = new int[0];
+    private float[] splitVals;
+
+    private int findRoot(int e) {
+        while (comp[e] != e) {
+            comp[e] = comp[comp[e]];
+            e = comp[e];
+        }
+        return e;
+    }
+
+    /**
+     * Split proposals: the connected components of each cluster (graph edges between its members).
+     * For each component of at least {@code minMembers} events other than its cluster's largest
+     * (those its cluster explains worst first, by their mean value relative to the cluster's mean;
+     * at most {@link #MAX_SPLITS}), a model is fitted to its events; it becomes a new label of those
+     * events when it duplicates no pool model and relabelling the component lowers the energy (the
+     * events' data gain exceeds one label cost; a component has no edge to the rest of its cluster,
+     * so the smoothness term is unchanged). Only clusters {@code < kData} (those with data terms) are
+     * split. Returns the new number of labels.
+     */
+    private int splitProposals(List<double[]> pool, List<Integer> origin, float[][] data, int n, int[] lab,
+                               boolean[] free, double halfS, Config c, int minMembers, int k, int kData) {
+        if (comp.length < n) comp = new int[n];
+        for (int e = 0; e < n; e++) comp[e] = e;
+        SpatioTemporalGraph gr = graph;
+        for (int q = 0; q < gr.edges; q++) {
+            int p = gr.a[q];
+            int r = gr.b[q];
+            if (lab[p] < 0 || lab[p] != lab[r]) continue;
+            int rp = findRoot(p);
+            int rr = findRoot(r);
+            if (rp != rr) comp[rp] = rr;
+        }
+        int[] size = new int[n];
+        for (int e = 0; e < n; e++) {
+            if (lab[e] < 0) continue;
+            int r = findRoot(e);
+            comp[e] = r;
+            size[r]++;
+        }
+        // each cluster's largest component
+        int[] largest = new int[k];
+        Arrays.fill(largest, -1);
+        for (int e = 0; e < n; e++) {
+            if (lab[e] < 0 || comp[e] != e) continue;
+            int l = lab[e];
+            if (largest[l] < 0 || size[e] > size[largest[l]]) largest[l] = e;
+        }
+        List<Integer> cand = new ArrayList<>();
+        for (int e = 0; e < n; e++) {
+            if (lab[e] < 0 || lab[e] >= kData || comp[e] != e || size[e] < minMembers || largest[lab[e]] == e) continue;
+            cand.add(e);
+        }
+        // worst explained first: a component's mean value under its cluster relative to the
+        // cluster's mean (a dot of the background that its model explains scores about 1)
+        double[] clMean = new double[k];
+        int[] clNum = new int[k];
+        double[] cpSum = new double[n];
+        for (int e = 0; e < n; e++) {
+            if (lab[e] < 0) continue;
+            clMean[lab[e]] += data[lab[e]][e];
+            clNum[lab[e]]++;
+            cpSum[comp[e]] += data[lab[e]][e];
+        }
+        double[] ratio = new double[n];
+        for (int r : cand) {
+            int l = lab[r];
+            double mean = clMean[l] / Math.max(1, clNum[l]);
+            ratio[r] = mean > 0 ? cpSum[r] / size[r] / mean : 1;
+        }
+        cand.sort((p, q) -> Double.compare(ratio[p], ratio[q]));
+        int k0 = k;
+        for (int j = 0; j < Math.min(MAX_SPLITS, cand.size()); j++) {
+            int root = cand.get(j);
+            int cnt = 0;
+            for (int e = 0; e < n; e++) if (lab[e] >= 0 && lab[e] < k0 && comp[e] == root) idx[cnt++] = e;
+            if (cnt < minMembers) continue;
+            int[] sel = Arrays.copyOf(idx, cnt);
+            int fitN = cnt;
+            if (cnt > MAX_FIT) {
+                int stride = (cnt + MAX_FIT - 1) / MAX_FIT;
+                fitN = 0;
+                for (int i = 0; i < cnt; i += stride) idx[fitN++] = sel[i];
+            }
+            int[] fitSel = Arrays.copyOf(idx, fitN);
+            double[] m = start(pool, fitSel, fitN, halfS);
+            cm.fit(m, free, ex, ey, dt, fitSel, fitN, halfS, 20);
+            if (duplicate(pool, m, halfS, c.mergePx)) continue;
+            // the energy change of relabelling the component: its data gain under the new model
+            // (read from the IWE of all events, as every data term) less one label cost
+            if (splitVals == null || splitVals.length < n) splitVals = new float[n];
+            cm.values(m, ex, ey, dt, n, splitVals, sel, cnt);
+            double gain = 0;
+            for (int e : sel) gain += splitVals[e] * scale - data[lab[e]][e];
+            if (gain < c.labelCost * n) continue;
+            for (int e : sel) lab[e] = k;
+            pool.add(m);
+            origin.add(-1);
+            k++;
+        }
+        return k;
     }
 
     /** The members of label l into {@link #idx}; returns their count. */
