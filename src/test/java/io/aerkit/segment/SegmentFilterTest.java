@@ -77,6 +77,19 @@ class SegmentFilterTest {
     }
 
     /**
+     * Seed 2 over 1 s: in window 9 blob 3 enters at the bottom edge (476 events) while blob 2 leaves
+     * at the top; without split proposals blob 2's cluster took both (0.850 IoU, 29 of 32
+     * window-objects detected). With them 0.878 and 30 of 32 (docs/segmentation.md).
+     */
+    @Test
+    void splitsAnEnteringBlobFromAFarCluster() {
+        SegmentOnGenerator r = new SegmentOnGenerator("scattered-blobs", 1_000_000, 2, List.of(), List.of());
+        System.out.println("segment, scattered-blobs seed 2: " + r.score);
+        assertTrue(r.score.detectionRate() >= 0.93, r.score.toString());
+        assertTrue(r.score.meanIou() >= 0.87, r.score.toString());
+    }
+
+    /**
      * Regression bounds a little under what these short runs reach now (docs/segmentation.md has the
      * full runs, which are what the issue's targets are measured on).
      */
