@@ -57,6 +57,18 @@ public final class MotionSegmenter {
     private static final double GAIN_MARGIN = 0.03;
     /** The most events a refit uses. */
     private static final int MAX_FIT = 3000;
+
+    /**
+     * Thins {@code idx[0, cnt)} in place to an even subsample of at most {@link #MAX_FIT} entries
+     * (every stride-th, in order; what a fit runs on); returns how many are left.
+     */
+    static int thin(int[] idx, int cnt) {
+        if (cnt <= MAX_FIT) return cnt;
+        int stride = (cnt + MAX_FIT - 1) / MAX_FIT;
+        int m = 0;
+        for (int j = 0; j < cnt; j += stride) idx[m++] = idx[j];
+        return m;
+    }
     private final int height;
     private final ContrastMaximizer cm;
     private final SpatioTemporalGraph graph = new SpatioTemporalGraph();
@@ -218,12 +230,7 @@ public final class MotionSegmenter {
             for (int l = 0; l < k; l++) {
                 int cnt = members(lab, n, l);
                 // a large cluster is fitted on an even subsample of its members
-                if (cnt > MAX_FIT) {
-                    int stride = (cnt + MAX_FIT - 1) / MAX_FIT;
-                    int m = 0;
-                    for (int j = 0; j < cnt; j += stride) idx[m++] = idx[j];
-                    cnt = m;
-                }
+                cnt = thin(idx, cnt);
                 if (cnt >= 3) cm.fit(pool.get(l), free, ex, ey, dt, idx, cnt, halfS, 12);
             }
             int before = pool.size();
@@ -330,12 +337,7 @@ public final class MotionSegmenter {
             double now = 0;
             for (int j = 0; j < cnt; j++) now += data[lab[idx[j]]][idx[j]];
             int[] sel = Arrays.copyOf(idx, cnt);
-            int fitN = cnt;
-            if (cnt > MAX_FIT) {
-                int stride = (cnt + MAX_FIT - 1) / MAX_FIT;
-                fitN = 0;
-                for (int j = 0; j < cnt; j += stride) idx[fitN++] = sel[j];
-            }
+            int fitN = thin(idx, cnt);
             int[] fitSel = Arrays.copyOf(idx, fitN);
             double[] m = cm.coarseSearch(List.of(pool.get(a), pool.get(b)), ex, ey, dt, fitSel, fitN, halfS,
                     coarseReachPx, GAIN_MARGIN);
@@ -466,12 +468,7 @@ public final class MotionSegmenter {
             for (int e = 0; e < n; e++) if (lab[e] >= 0 && lab[e] < k0 && comp[e] == root) idx[cnt++] = e;
             if (cnt < minMembers) continue;
             int[] sel = Arrays.copyOf(idx, cnt);
-            int fitN = cnt;
-            if (cnt > MAX_FIT) {
-                int stride = (cnt + MAX_FIT - 1) / MAX_FIT;
-                fitN = 0;
-                for (int i = 0; i < cnt; i += stride) idx[fitN++] = sel[i];
-            }
+            int fitN = thin(idx, cnt);
             int[] fitSel = Arrays.copyOf(idx, fitN);
             double[] m = start(pool, fitSel, fitN, halfS);
             cm.fit(m, free, ex, ey, dt, fitSel, fitN, halfS, 20);
