@@ -115,19 +115,30 @@ class DvStreamSourceTest {
             long t0 = System.nanoTime();
             job.cancel().get(10, java.util.concurrent.TimeUnit.SECONDS);
             org.apache.flink.core.execution.JobClient j = job;
+            // the terminal status as the poll saw it: once the job has ended, its local MiniCluster
+            // shuts down and answers no more questions
+            java.util.concurrent.atomic.AtomicReference<org.apache.flink.api.common.JobStatus> last = new java.util.concurrent.atomic.AtomicReference<>();
             LiveReaderTest.await(() -> {
                 try {
-                    return j.getJobStatus().get().isGloballyTerminalState();
+                    last.set(j.getJobStatus().get());
+                    return last.get().isGloballyTerminalState();
                 } catch (Exception e) {
                     throw new AssertionError(e);
                 }
             }, "the job cancelled");
             double seconds = (System.nanoTime() - t0) / 1e9;
-            assertEquals(org.apache.flink.api.common.JobStatus.CANCELED, job.getJobStatus().get());
+            assertEquals(org.apache.flink.api.common.JobStatus.CANCELED, last.get());
             assertTrue(seconds < 5, "cancelled in " + seconds + " s");
             job = null;
         } finally {
-            if (job != null) job.cancel();
+            if (job != null) {
+                // the job may have ended already (and its MiniCluster with it): the test's own failure is what counts
+                try {
+                    job.cancel().get(10, java.util.concurrent.TimeUnit.SECONDS);
+                } catch (Exception | Error ignored) {
+                    // nothing left to cancel
+                }
+            }
             server.close(0);
         }
     }
