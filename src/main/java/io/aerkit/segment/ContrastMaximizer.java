@@ -12,7 +12,7 @@ import java.util.List;
  * derivative. Unlike a bilinear splat, the Gaussian splat makes the contrast smooth in the
  * parameters (no kinks where events cross pixel borders), so the gradient is exact everywhere.
  *
- * <p>The weights of an event are separable, g(X − x)·g(Y − y); each axis's 2R + 1 taps (R = ⌈3σ⌉) about the nearest pixel
+ * <p>The weights of an event are separable, g(X − x)·g(Y − y); each axis's 2R + 1 taps (R = ⌈2σ⌉) about the nearest pixel
  * and their derivatives come from tables precomputed for 256 sub-pixel offsets.
  *
  * <p>Model parameters ({@link #flow}): {@code vx, vy} (px/s) and, for the similarity model,
@@ -171,6 +171,25 @@ final class ContrastMaximizer {
         if (d != null) System.arraycopy(dtable, bin * taps, d, 0, taps);
     }
 
+    /** The last {@link #place}: the first tap's pixel and the taps [ta, tb) × [sa, sb) inside the IWE. */
+    private int bx, by, ta, tb, sa, sb;
+
+    /**
+     * Places the taps of the warped position (px, py): its weights into {@link #gx}, {@link #gy}
+     * (and their derivatives into {@link #dgx}, {@link #dgy} when {@code derivatives}), the first
+     * tap's pixel into {@link #bx}, {@link #by} and the range of taps inside the IWE.
+     */
+    private void place(float px, float py, boolean derivatives) {
+        bx = (int) (px + 0.5f) - radius;
+        by = (int) (py + 0.5f) - radius;
+        weights(px, bx, gx, derivatives ? dgx : null);
+        weights(py, by, gy, derivatives ? dgy : null);
+        ta = Math.max(0, -bx);
+        tb = Math.min(taps, iw - bx);
+        sa = Math.max(0, -by);
+        sb = Math.min(taps, ih - by);
+    }
+
     /** Splats the warped positions; sets the bounding box. */
     private void splat(int count) {
         int bx0 = iw;
@@ -183,14 +202,8 @@ final class ContrastMaximizer {
             float px = wx[k];
             float py = wy[k];
             if (!onSensor(px, py)) continue;
-            int bx = (int) (px + 0.5f) - radius;
-            int by = (int) (py + 0.5f) - radius;
-            weights(px, bx, ax, null);
-            weights(py, by, ay, null);
-            int ta = Math.max(0, -bx);
-            int tb = Math.min(taps, iw - bx);
-            int sa = Math.max(0, -by);
-            int sb = Math.min(taps, ih - by);
+            place(px, py, false);
+            int bx = this.bx, by = this.by, ta = this.ta, tb = this.tb, sa = this.sa, sb = this.sb;
             for (int s = sa; s < sb; s++) {
                 int r = (by + s) * iw + bx;
                 float q = ay[s];
@@ -260,14 +273,8 @@ final class ContrastMaximizer {
         float px = wx[e];
         float py = wy[e];
         if (!onSensor(px, py)) return 0;
-        int bx = (int) (px + 0.5f) - radius;
-        int by = (int) (py + 0.5f) - radius;
-        weights(px, bx, gx, null);
-        weights(py, by, gy, null);
-        int ta = Math.max(0, -bx);
-        int tb = Math.min(taps, iw - bx);
-        int sa = Math.max(0, -by);
-        int sb = Math.min(taps, ih - by);
+        place(px, py, false);
+        int bx = this.bx, by = this.by, ta = this.ta, tb = this.tb, sa = this.sa, sb = this.sb;
         double sum = 0;
         double selfX = 0;
         double selfY = 0;
@@ -430,14 +437,8 @@ final class ContrastMaximizer {
             float px = wx[k];
             float py = wy[k];
             if (!onSensor(px, py)) continue;
-            int bx = (int) (px + 0.5f) - radius;
-            int by = (int) (py + 0.5f) - radius;
-            weights(px, bx, gx, dgx);
-            weights(py, by, gy, dgy);
-            int ta = Math.max(0, -bx);
-            int tb = Math.min(taps, iw - bx);
-            int sa = Math.max(0, -by);
-            int sb = Math.min(taps, ih - by);
+            place(px, py, true);
+            int bx = this.bx, by = this.by, ta = this.ta, tb = this.tb, sa = this.sa, sb = this.sb;
             // dF/dpx = Σ 2 I(X, Y) g'(X − px) g(Y − py), and likewise for py
             double sx = 0;
             double sy = 0;

@@ -10,14 +10,16 @@ import java.util.List;
  * <pre>
  *   E(L) = Σ_e D(e, L_e) + λ Σ_(e,f) w_ef [L_e ≠ L_f] + h · |clusters used|
  * </pre>
- * where D(e, l) = −Ĩ_l(W_l(e)) is the negated normalised image of warped events of cluster l (its
- * members warped by its model, blurred, divided by its largest value) at e's warped position, the
- * noise label costs −{@code noiseLevel}, the pairs are the edges of the {@link SpatioTemporalGraph}
- * and h is the label cost. It is minimised by α-expansion ({@link MaxFlow} per expansion), with the
- * label cost applied after each sweep (a cluster whose members gain less than h over their next
- * best labels is dropped), alternating with merge proposals (a model fitted to the union of two
- * neighbouring clusters replaces both when it lowers the energy) and refits of every model by
- * contrast maximisation ({@link ContrastMaximizer}) on its members.
+ * where D(e, l) = −Ĩ_l(W_l(e)) is the negated image of all the window's events warped by model l
+ * (Gaussian splat, leave one out) read at e's warped position, every model's values divided by one
+ * normaliser (see {@link #dataTerms}); the noise label costs −{@code noiseLevel}, the pairs are the
+ * edges of the {@link SpatioTemporalGraph} and h is the label cost. It is minimised by
+ * α-expansion ({@link MaxFlow} per expansion), with the label cost applied after each sweep (a
+ * cluster whose members gain less than h over their next best labels is dropped), alternating
+ * with merge proposals (a model fitted to the union of two neighbouring clusters replaces both when
+ * it lowers the energy), a new hypothesis from the worst-aligned events, split proposals (a
+ * cluster's spatially separate groups), and refits of every model by contrast maximisation
+ * ({@link ContrastMaximizer}) on its members.
  *
  * <p>The model pool: the previous window's models (warm start), a fit to all events, and fits to
  * the events of each cell of a {@code gridX × gridY} subdivision of the sensor, each started from
@@ -57,18 +59,6 @@ public final class MotionSegmenter {
     private static final double GAIN_MARGIN = 0.03;
     /** The most events a refit uses. */
     private static final int MAX_FIT = 3000;
-
-    /**
-     * Thins {@code idx[0, cnt)} in place to an even subsample of at most {@link #MAX_FIT} entries
-     * (every stride-th, in order; what a fit runs on); returns how many are left.
-     */
-    static int thin(int[] idx, int cnt) {
-        if (cnt <= MAX_FIT) return cnt;
-        int stride = (cnt + MAX_FIT - 1) / MAX_FIT;
-        int m = 0;
-        for (int j = 0; j < cnt; j += stride) idx[m++] = idx[j];
-        return m;
-    }
     private final int height;
     private final ContrastMaximizer cm;
     private final SpatioTemporalGraph graph = new SpatioTemporalGraph();
@@ -173,25 +163,8 @@ public final class MotionSegmenter {
             // label cost and tiny clusters
             int minMembers = (int) Math.ceil(c.minClusterFraction * n);
             boolean[] keep = labelCost(data, k, n, c, lab, minMembers);
-            int kept = 0;
-            int[] remap = new int[k];
-            for (int l = 0; l < k; l++) remap[l] = keep[l] ? kept++ : -1;
-            if (kept < k) {
-                List<double[]> p2 = new ArrayList<>();
-                List<Integer> o2 = new ArrayList<>();
-                float[][] d2 = new float[kept][];
-                for (int l = 0; l < k; l++) {
-                    if (!keep[l]) continue;
-                    p2.add(pool.get(l));
-                    o2.add(origin.get(l));
-                    d2[remap[l]] = data[l];
-                }
-                for (int e = 0; e < n; e++) lab[e] = lab[e] < 0 ? -1 : remap[lab[e]];
-                pool = p2;
-                origin = o2;
-                data = d2;
-                k = kept;
-            }
+            data = compact(keep, pool, origin, data, lab, n);
+            k = pool.size();
             // a new hypothesis from the worst-aligned events (after Stoffregen et al. 2019): those
             // whose cluster explains them poorly are given a model of their own, which the next
             // cut keeps only where it explains them better
@@ -364,26 +337,32 @@ public final class MotionSegmenter {
             touched[b] = true;
             gone[b] = a;
         }
-        boolean any = false;
-        for (int l = 0; l < k; l++) any |= gone[l] >= 0;
-        if (!any) return data;
+        boolean[] keep = new boolean[k];
+        for (int l = 0; l < k; l++) keep[l] = gone[l] < 0;
+        return compact(keep, pool, origin, data, lab, n);
+    }
+
+    /**
+     * Drops the labels l with {@code keep[l]} false: from the pool, the origins (in place) and the
+     * data terms, and renumbers the events' labels in order; an event of a dropped label becomes
+     * noise (−1). Returns the data terms of the labels kept (the same array when all are kept).
+     */
+    private static float[][] compact(boolean[] keep, List<double[]> pool, List<Integer> origin, float[][] data, int[] lab, int n) {
+        int k = pool.size();
         int[] remap = new int[k];
         int kept = 0;
-        for (int l = 0; l < k; l++) remap[l] = gone[l] >= 0 ? -1 : kept++;
-        List<double[]> p2 = new ArrayList<>();
-        List<Integer> o2 = new ArrayList<>();
+        for (int l = 0; l < k; l++) remap[l] = keep[l] ? kept++ : -1;
+        if (kept == k) return data;
         float[][] d2 = new float[kept][];
-        for (int l = 0; l < k; l++) {
-            if (gone[l] >= 0) continue;
-            p2.add(pool.get(l));
-            o2.add(origin.get(l));
-            d2[remap[l]] = data[l];
+        for (int l = k - 1; l >= 0; l--) {
+            if (keep[l]) {
+                d2[remap[l]] = data[l];
+            } else {
+                pool.remove(l);
+                origin.remove(l);
+            }
         }
-        for (int e = 0; e < n; e++) if (lab[e] >= 0) lab[e] = remap[lab[e]];
-        pool.clear();
-        pool.addAll(p2);
-        origin.clear();
-        origin.addAll(o2);
+        for (int e = 0; e < n; e++) lab[e] = lab[e] < 0 ? -1 : remap[lab[e]];
         return d2;
     }
 
@@ -486,6 +465,18 @@ public final class MotionSegmenter {
             k++;
         }
         return k;
+    }
+
+    /**
+     * Thins {@code idx[0, cnt)} in place to an even subsample of at most {@link #MAX_FIT} entries
+     * (every stride-th, in order; what a fit runs on); returns how many are left.
+     */
+    static int thin(int[] idx, int cnt) {
+        if (cnt <= MAX_FIT) return cnt;
+        int stride = (cnt + MAX_FIT - 1) / MAX_FIT;
+        int m = 0;
+        for (int j = 0; j < cnt; j += stride) idx[m++] = idx[j];
+        return m;
     }
 
     /** The members of label l into {@link #idx}; returns their count. */
