@@ -113,6 +113,7 @@ public final class Aedat4Stream {
         private final DropCounts drops;
         private final Codec codec;
         private final PacketDecoder decoder;
+        /** A compressed body's copy for the codec, and its decompressed bytes. */
         private final GrowableBytes raw = new GrowableBytes(1 << 16);
         private final GrowableBytes unpacked = new GrowableBytes(1 << 16);
         private final int[] firstOfKind = {Integer.MIN_VALUE, Integer.MIN_VALUE, Integer.MIN_VALUE, Integer.MIN_VALUE};
@@ -134,30 +135,11 @@ public final class Aedat4Stream {
         public boolean declares(int streamId) { return header.h.streams().containsKey(streamId); }
 
         /**
-         * A little-endian buffer of at least {@code size} bytes (grown keeping what it held), position 0 and limit {@code size},
-         * for the caller to fill with the next packet body before {@link #decode}.
-         */
-        public ByteBuffer body(int size) {
-            raw.ensure(size);
-            ByteBuffer b = raw.buffer();
-            b.clear();
-            b.limit(size);
-            return b;
-        }
-
-        /**
-         * Decodes the body (of {@code size} bytes, put into {@link #body}) of a packet of
-         * {@code streamId} into {@code into}. A declared stream of a type aerkit does not decode
+         * Decodes the body of a packet of {@code streamId}, {@code body[0, size)} (little-endian,
+         * heap or direct: a socket's read buffer, decoded where it is when the stream is
+         * uncompressed), into {@code into}. A declared stream of a type aerkit does not decode
          * (POSE, BBOX, ...) is skipped and counted as {@code stream_<TYPE>_packets}; false then.
-         */
-        public boolean decode(int streamId, int size, Batch into) throws FormatProblem {
-            return decode(streamId, null, size, into);
-        }
-
-        /**
-         * As {@link #decode(int, int, Batch)} for a body already in {@code body[0, size)}
-         * (little-endian, heap or direct: a socket's read buffer, decoded where it is when the
-         * stream is uncompressed). The limit of {@code body} is set to {@code size}.
+         * The limit of {@code body} is set to {@code size}.
          */
         public boolean decode(int streamId, ByteBuffer body, int size, Batch into) throws FormatProblem {
             StreamInfo s = header.h.streams().get(streamId);
@@ -169,8 +151,7 @@ public final class Aedat4Stream {
                 return false;
             }
             try {
-                if (body == null) decoder.packet(kind, codec, raw, size, unpacked, into);
-                else decoder.packet(kind, codec, body, size, raw, unpacked, into);
+                decoder.packet(kind, codec, body, size, raw, unpacked, into);
             } catch (Codec.DecodeException e) {
                 throw new FormatProblem(e.at, "undecodable " + header.compression() + " packet of " + size + " bytes: " + e.getMessage(), null);
             } catch (FbException e) {

@@ -54,8 +54,7 @@ class DirectDecodeTest {
                     in.put(32, p, 8, size);
                     dec.decode(0, in.slice(32, size).order(ByteOrder.LITTLE_ENDIAN), size, b);
                 } else {
-                    dec.body(size).put(p, 8, size);
-                    dec.decode(0, size, b);
+                    dec.decode(0, ByteBuffer.wrap(Arrays.copyOfRange(p, 8, 8 + size)).order(ByteOrder.LITTLE_ENDIAN), size, b);
                 }
             }
         }

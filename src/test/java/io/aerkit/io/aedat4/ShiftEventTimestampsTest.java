@@ -34,8 +34,7 @@ class ShiftEventTimestampsTest {
         Batch b = new Batch();
         try (Aedat4Stream.Decoder dec = new Aedat4Stream.Decoder(header, drops)) {
             int size = ByteBuffer.wrap(p).order(ByteOrder.LITTLE_ENDIAN).getInt(4);
-            dec.body(size).put(p, 8, size);
-            dec.decode(0, size, b);
+            dec.decode(0, ByteBuffer.wrap(p, 8, size).slice().order(ByteOrder.LITTLE_ENDIAN), size, b);
         }
         EventPacket out = b.events();
         assertEquals(1000, out.size());
