@@ -61,12 +61,8 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
     }
 
     private final List<RecordingSplit> splits;
-    /** {@link LiveOptions}' members (it is not Serializable) */
-    private final String overflow;
-    private final int queuePackets;
-    private final double reconnectSeconds;
-    private final double stallSeconds;
-    private final double mergeWaitMs;
+    /** How a live stream is read. */
+    private final LiveOptions live;
     private final int maxEvents;
     /** The --calib calibration, as {@link BatchCodec} bytes (a calibration is not Serializable). */
     private final byte[] calibrationBytes;
@@ -76,7 +72,7 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
      * @param calibration the calibration of --calib for every recording (before each one's own), or null
      */
     public RecordingSource(List<ReplayParts.Input> inputs, int maxEvents, CameraCalibration calibration) {
-        this(inputs, List.of(), 0, maxEvents, calibration);
+        this(inputs, List.of(), LiveOptions.DEFAULT, maxEvents, calibration);
     }
 
     /**
@@ -85,17 +81,8 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
      * per camera, read until its stream ends, its output folder named after the address
      * ({@link #folderName}).
      *
-     * @param reconnectSeconds how long a stream's reader tries to reconnect to a server that went
-     *                         away before it ends the stream (aerkit run's --reconnect-s)
-     */
-    public RecordingSource(List<ReplayParts.Input> inputs, List<String> streams, double reconnectSeconds, int maxEvents,
-                           CameraCalibration calibration) {
-        this(inputs, streams, LiveOptions.DEFAULT.withReconnectSeconds(reconnectSeconds), maxEvents, calibration);
-    }
-
-    /**
-     * The same, with every option of how a stream is read ({@code aerkit run}'s --live-overflow,
-     * --live-queue, --reconnect-s, --stall-s).
+     * @param live how a stream is read ({@code aerkit run}'s --live-overflow, --live-queue,
+     *             --reconnect-s, --stall-s)
      */
     public RecordingSource(List<ReplayParts.Input> inputs, List<String> streams, LiveOptions live, int maxEvents,
                            CameraCalibration calibration) {
@@ -106,11 +93,7 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
             s.add(new RecordingSplit(a, folderName(a), 0));
         }
         this.splits = s;
-        this.overflow = live.overflow().name();
-        this.queuePackets = live.queuePackets();
-        this.reconnectSeconds = live.reconnectSeconds();
-        this.stallSeconds = live.stallSeconds();
-        this.mergeWaitMs = live.mergeWaitMs();
+        this.live = live;
         this.maxEvents = maxEvents;
         StateWriter w = new StateWriter();
         BatchCodec.writeCalibration(w, calibration);
@@ -137,8 +120,7 @@ public final class RecordingSource implements Source<Chunk, RecordingSplit, List
     @Override
     public SourceReader<Chunk, RecordingSplit> createReader(SourceReaderContext ctx) {
         CameraCalibration c = BatchCodec.readCalibration(new io.aerkit.pipeline.StateReader(calibrationBytes, "--calib"));
-        return new Reader(ctx, new ReadOptions(maxEvents, 0), c,
-                new LiveOptions(LiveOptions.Overflow.valueOf(overflow), queuePackets, reconnectSeconds, stallSeconds, mergeWaitMs));
+        return new Reader(ctx, new ReadOptions(maxEvents, 0), c, live);
     }
 
     @Override

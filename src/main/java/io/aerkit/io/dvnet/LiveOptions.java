@@ -1,7 +1,7 @@
 package io.aerkit.io.dvnet;
 
 /**
- * How a live stream is read.
+ * How a live stream is read. Serializable, so a job's source (Flink's) carries it to its tasks.
  *
  * @param overflow        what happens when the chain is slower than the stream: {@link Overflow#BLOCK}
  *                        (default: the connection stops reading until the chain catches up; TCP then
@@ -16,7 +16,8 @@ package io.aerkit.io.dvnet;
  * @param mergeWaitMs     with several servers: how long a server that sent nothing may hold back the
  *                        others' data for time order
  */
-public record LiveOptions(Overflow overflow, int queuePackets, double reconnectSeconds, double stallSeconds, double mergeWaitMs) {
+public record LiveOptions(Overflow overflow, int queuePackets, double reconnectSeconds, double stallSeconds, double mergeWaitMs)
+        implements java.io.Serializable {
     public enum Overflow {
         BLOCK, DROP;
 
