@@ -21,8 +21,8 @@ public final class FlinkJob {
     private FlinkJob() { }
 
     /**
-     * What a job runs: recordings and live DV streams (addresses; {@code reconnectSeconds} for
-     * them), the chain (in ChainFile form), where results go.
+     * What a job runs: recordings and live DV streams (addresses; {@code live}, how they are
+     * read), the chain (in ChainFile form), where results go.
      */
     public record Spec(List<ReplayParts.Input> inputs, List<String> streams, LiveOptions live, String chainText, Path out,
                        int packetEvents, CameraCalibration calibration) {

@@ -15,7 +15,7 @@ import java.util.TreeMap;
 
 /**
  * One recording to read: its path (as {@code aerkit run} names it in summary.json), its output
- * folder name (the split's id and the key of its records), how many chunks of it were already
+ * folder name (the split's id, and its records' recording), how many chunks of it were already
  * emitted (0 for a new split; after a restore, the reader skips that many) and, for a live stream,
  * what its reader had dropped up to the last chunk emitted (after a restore the new connection's
  * drops are added to them, so summary.json's counts are the whole stream's).
