@@ -43,6 +43,14 @@ public final class MotionSegmenter {
         public int iterations = 2;
         public double mergePx = 1.0;
         public double minClusterFraction = 0.01;
+        /**
+         * The footprint prior: the data bonus of a carried cluster's label for an event that falls,
+         * carried back along the cluster's motion to the previous window's middle time, on a pixel
+         * whose latest event there was that cluster's (0: no prior).
+         */
+        public double footprintBonus = 0.2;
+        /** The least share of the previous window's events a cluster must have had for its footprint to count. */
+        public double footprintShare = 0.05;
     }
 
     /** One window's outcome: per-event label (index into models, −1 noise), the models and their provenance. */
@@ -51,6 +59,10 @@ public final class MotionSegmenter {
         public final List<double[]> models = new ArrayList<>();
         /** For each model, the index of the warm-start model it continues, or −1 for a new one. */
         public final List<Integer> origin = new ArrayList<>();
+        /** Per pixel (y·width + x), the label of its latest labelled event (−1: none). */
+        public int[] footprint;
+        /** The window's middle time (µs), the time of {@link #footprint}. */
+        public long tMid;
     }
 
     private final int width;
@@ -79,6 +91,18 @@ public final class MotionSegmenter {
      * (the previous window's models, possibly empty).
      */
     public Output segment(short[] xs, short[] ys, long[] ts, int n, List<double[]> warm, Config c) {
+        return segment(xs, ys, ts, n, warm, null, null, 0, c);
+    }
+
+    /**
+     * As {@link #segment(short[], short[], long[], int, List, Config)}, with the footprint prior:
+     * {@code warmShare[k]}, the share of the previous window's events that warm model k's cluster
+     * had, and {@code footprint}, per pixel (y·width + x) the warm model of the previous window's
+     * latest labelled event there (−1: none), at that window's middle time {@code footMid} (µs);
+     * {@link Output#footprint} and {@link Output#tMid} give them for the next window. Null: no prior.
+     */
+    public Output segment(short[] xs, short[] ys, long[] ts, int n, List<double[]> warm, double[] warmShare,
+                          int[] footprint, long footMid, Config c) {
         Output out = new Output();
         out.labels = new int[n];
         if (n == 0) return out;
@@ -98,6 +122,8 @@ public final class MotionSegmenter {
         }
         boolean[] free = {true, true, c.similarity, c.similarity};
         cm.setSigma(c.sigmaPx);
+        out.tMid = tMid;
+        inFoot = footprints(xs, ys, ts, n, warm, warmShare, footprint, footMid, c);
 
         // --- the model pool
         List<double[]> pool = new ArrayList<>();
@@ -147,6 +173,7 @@ public final class MotionSegmenter {
         int[] lab = out.labels;
         float[][] data = new float[k][n];
         dataTerms(pool, k, n, data);
+        prior(data, origin, k, n, c);
         assignBest(data, k, n, c.noiseLevel, lab);
         graph.build(xs, ys, n, width, height, c.maxEdgePx, c.lambda, c.lambda * c.temporalWeight, c.delaunay);
         degrees(n);
@@ -213,6 +240,7 @@ public final class MotionSegmenter {
                 data = new float[k][n];
             }
             dataTerms(pool, k, n, data);
+            prior(data, origin, k, n, c);
         }
         expandAll(data, k, n, c, lab);
         // drop clusters left empty
@@ -226,7 +254,61 @@ public final class MotionSegmenter {
             out.origin.add(origin.get(l));
         }
         for (int e = 0; e < n; e++) if (lab[e] >= 0) lab[e] = remap[lab[e]];
+        int[] fp = new int[width * height];
+        Arrays.fill(fp, -1);
+        for (int e = 0; e < n; e++) if (lab[e] >= 0) fp[ys[e] * width + xs[e]] = lab[e];
+        out.footprint = fp;
         return out;
+    }
+
+    /** Per warm model, which of the window's events fall in its footprint (null: no footprint prior, or the model's cluster too small). */
+    private boolean[][] inFoot;
+
+    /**
+     * The footprint prior's events: for each warm model whose cluster had at least
+     * {@code footprintShare} of the previous window's events, the events that, carried back along
+     * that model's flow to the previous window's middle time {@code footMid}, land on a pixel whose
+     * latest labelled event in the previous window was that cluster's. An object's events in this
+     * window are where its events were, moved by its motion; the prior holds a tracked object to its
+     * cluster where the data alone cannot tell the models apart, such as a blob's last columns as it
+     * leaves the sensor (each texture point is seen for a few ms, and a model with no motion across
+     * the edge piles its events up as well as the true one does). The exact pixel only: a wider
+     * footprint (3×3) gave more to the wrong cluster where two blobs overlap (seed 7, window 8).
+     */
+    private boolean[][] footprints(short[] xs, short[] ys, long[] ts, int n, List<double[]> warm, double[] warmShare,
+                                   int[] footprint, long footMid, Config c) {
+        if (footprint == null || warmShare == null || c.footprintBonus <= 0 || footprint.length != width * height) return null;
+        boolean[][] in = new boolean[warm.size()][];
+        double[] f = new double[2];
+        for (int o = 0; o < warm.size(); o++) {
+            if (o >= warmShare.length || warmShare[o] < c.footprintShare) continue;
+            double[] m = warm.get(o).clone();
+            if (!c.similarity) { m[2] = 0; m[3] = 0; }
+            boolean[] b = new boolean[n];
+            for (int e = 0; e < n; e++) {
+                double back = (ts[e] - footMid) * 1e-6;
+                cm.flow(m, xs[e], ys[e], f);
+                int px = (int) Math.round(xs[e] - f[0] * back);
+                int py = (int) Math.round(ys[e] - f[1] * back);
+                b[e] = px >= 0 && py >= 0 && px < width && py < height && footprint[py * width + px] == o;
+            }
+            in[o] = b;
+        }
+        return in;
+    }
+
+    /** Adds the footprint bonus to every label's data where the label continues a warm model whose footprint holds the event. */
+    private void prior(float[][] data, List<Integer> origin, int k, int n, Config c) {
+        if (inFoot == null) return;
+        for (int l = 0; l < k; l++) prior(data[l], origin.get(l), n, c);
+    }
+
+    /** The footprint bonus added to one label's data d, the label continuing warm model o (−1: none). */
+    private void prior(float[] d, int o, int n, Config c) {
+        if (inFoot == null || o < 0 || o >= inFoot.length || inFoot[o] == null) return;
+        boolean[] b = inFoot[o];
+        float bonus = (float) c.footprintBonus;
+        for (int e = 0; e < n; e++) if (b[e]) d[e] += bonus;
     }
 
     /**
@@ -320,6 +402,13 @@ public final class MotionSegmenter {
             cm.values(m, ex, ey, dt, n, vals, sel, cnt);
             double merged = 0;
             for (int j = 0; j < cnt; j++) merged += vals[sel[j]] * scale;
+            // the union continues the larger's identity, so its footprint prior counts in the test
+            int na0 = 0;
+            for (int e : sel) if (lab[e] == a) na0++;
+            int oNew = cnt - na0 > na0 ? origin.get(b) : origin.get(a);
+            if (inFoot != null && oNew >= 0 && oNew < inFoot.length && inFoot[oNew] != null) {
+                for (int e : sel) if (inFoot[oNew][e]) merged += c.footprintBonus;
+            }
             // energy change: −merged + now − cut − h
             int na = 0;
             int nb = 0;
@@ -330,6 +419,7 @@ public final class MotionSegmenter {
             pool.set(a, m);
             cm.values(m, ex, ey, dt, n, vals);
             for (int e = 0; e < n; e++) vals[e] *= scale;
+            prior(vals, origin.get(a), n, c);
             data[a] = vals;
             vals = null;
             for (int e : sel) lab[e] = a;

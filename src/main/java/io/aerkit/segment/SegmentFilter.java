@@ -55,6 +55,11 @@ public final class SegmentFilter extends AbstractEventFilter {
     private long nextId;
     private final List<double[]> warm = new ArrayList<>();
     private long[] warmIds = new long[0];
+    /** Each warm model's share of the previous window's events (its cluster's members / the window's events). */
+    private double[] warmShare = new double[0];
+    /** Per pixel, the warm model (index) of the previous window's latest labelled event there; empty: none. */
+    private int[] footprint = new int[0];
+    private long footMid;
 
     public SegmentFilter() {
         super("segment", "Motion segmentation of independently moving objects (EMSGC-style graph cuts over windows of events)");
@@ -80,6 +85,9 @@ public final class SegmentFilter extends AbstractEventFilter {
         nextId = 1;
         warm.clear();
         warmIds = new long[0];
+        warmShare = new double[0];
+        footprint = new int[0];
+        footMid = 0;
     }
 
     @Override
@@ -139,7 +147,8 @@ public final class SegmentFilter extends AbstractEventFilter {
 
     private void segmentWindow() {
         int n = count;
-        MotionSegmenter.Output o = segmenter.segment(bx, by, bt, n, warm, config());
+        MotionSegmenter.Output o = segmenter.segment(bx, by, bt, n, warm, warmShare,
+                footprint.length == 0 ? null : footprint, footMid, config());
         int k = o.models.size();
         long[] ids = new long[k];
         for (int l = 0; l < k; l++) {
@@ -175,22 +184,30 @@ public final class SegmentFilter extends AbstractEventFilter {
         warm.clear();
         for (double[] m : o.models) warm.add(m.clone());
         warmIds = ids;
+        double[] share = new double[k];
+        for (int e = 0; e < n; e++) if (o.labels[e] >= 0) share[o.labels[e]]++;
+        for (int l = 0; l < k; l++) share[l] /= n;
+        warmShare = share;
+        footprint = o.footprint == null ? new int[0] : o.footprint;
+        footMid = o.tMid;
         window++;
         count = 0;
     }
 
     @Override
     public void saveState(StateWriter out) {
-        writeStateHeader(out, 1);
+        writeStateHeader(out, 2);
         out.i32(count).longs(bt, 0, count).shorts(bx, 0, count).shorts(by, 0, count);
         out.i64(window).i64(nextId).i32(warm.size());
         for (double[] m : warm) out.doubles(m);
         out.longs(warmIds);
+        out.doubles(warmShare);
+        out.ints(footprint).i64(footMid);
     }
 
     @Override
     public void restoreState(StateReader in) {
-        readStateHeader(in, 1);
+        readStateHeader(in, 2);
         int n = in.i32();
         while (bt.length < n) grow();
         in.longs(bt, 0, n);
@@ -203,5 +220,8 @@ public final class SegmentFilter extends AbstractEventFilter {
         warm.clear();
         for (int l = 0; l < k; l++) warm.add(in.doubleArray());
         warmIds = in.longArray();
+        warmShare = in.doubleArray();
+        footprint = in.intArray();
+        footMid = in.i64();
     }
 }
