@@ -1,5 +1,6 @@
 package io.aerkit.segment;
 
+import io.aerkit.eval.SegmentsEvaluator;
 import org.junit.jupiter.api.Test;
 
 import java.util.List;
@@ -79,14 +80,20 @@ class SegmentFilterTest {
     /**
      * Seed 2 over 1 s: in window 9 blob 3 enters at the bottom edge (476 events) while blob 2 leaves
      * at the top; without split proposals blob 2's cluster took both (0.850 IoU, 29 of 32
-     * window-objects detected). With them 0.878 and 30 of 32 (docs/segmentation.md).
+     * window-objects detected). With them 0.878 and 30 of 32. In window 10 blob 1 leaves at the left
+     * edge, 235 events in columns 0–1 that no model's contrast tells apart; without the footprint
+     * prior blob 3's cluster took them (IoU 0.26). With it blob 1's carried cluster keeps them:
+     * 0.921 and 31 of 32 (docs/segmentation.md); 5a9b31b's code fails both checks.
      */
     @Test
-    void splitsAnEnteringBlobFromAFarCluster() {
+    void splitsAnEnteringBlobFromAFarClusterAndKeepsALeavingOne() {
         SegmentOnGenerator r = new SegmentOnGenerator("scattered-blobs", 1_000_000, 2, List.of(), List.of());
         System.out.println("segment, scattered-blobs seed 2: " + r.score);
-        assertTrue(r.score.detectionRate() >= 0.93, r.score.toString());
-        assertTrue(r.score.meanIou() >= 0.87, r.score.toString());
+        assertTrue(r.score.detectionRate() >= 0.95, r.score.toString());
+        assertTrue(r.score.meanIou() >= 0.90, r.score.toString());
+        SegmentsEvaluator.Score leaving = r.score.scores().stream()
+                .filter(s -> s.window() == 10 && s.object() == 1).findFirst().orElseThrow();
+        assertTrue(leaving.detected(), "window 10, blob 1 leaving at the left edge: " + leaving);
     }
 
     /**
