@@ -24,8 +24,12 @@ import java.util.List;
  * windows.csv) and each cluster's motion ({@link SegmentModels}, models.csv). Clusters keep their
  * ids from one window to the next: the previous window's models start the next one's.
  *
- * <p>The last, partial window is segmented at {@link #finish}. Parameters take effect at the next
- * window.
+ * <p>The last, partial window is segmented at {@link #finish}, together with the events just before
+ * it (the end of the previous window, up to a full window's events and length in all): only its
+ * own events are labelled, but the models are fitted and the labels chosen with a full window's
+ * evidence. A recording's tail of a few ms holds too little motion for contrast maximisation to
+ * tell the clusters apart (their flows differ by less than a pixel over it), and segmented alone it
+ * came out as one cluster. Parameters take effect at the next window.
  */
 public final class SegmentFilter extends AbstractEventFilter {
     private static final MotionSegmenter.Config DEFAULTS = new MotionSegmenter.Config();
@@ -60,6 +64,11 @@ public final class SegmentFilter extends AbstractEventFilter {
     /** Per pixel, the warm model (index) of the previous window's latest labelled event there; empty: none. */
     private int[] footprint = new int[0];
     private long footMid;
+    /** The previous window's last events (at most windowEvents), the context of a partial last window. */
+    private long[] pt = new long[0];
+    private short[] px = new short[0];
+    private short[] py = new short[0];
+    private int prevCount;
 
     public SegmentFilter() {
         super("segment", "Motion segmentation of independently moving objects (EMSGC-style graph cuts over windows of events)");
@@ -88,6 +97,7 @@ public final class SegmentFilter extends AbstractEventFilter {
         warmShare = new double[0];
         footprint = new int[0];
         footMid = 0;
+        prevCount = 0;
     }
 
     @Override
@@ -125,7 +135,28 @@ public final class SegmentFilter extends AbstractEventFilter {
 
     @Override
     public void finish() {
-        if (count > 0) segmentWindow();
+        if (count == 0) return;
+        // the context: the previous window's latest events, as many as make up a full window of
+        // events, none older than windowUs before the last event
+        int per = windowEvents.get();
+        long span = windowUs.get();
+        int ctx = Math.min(prevCount, Math.max(0, per - count));
+        long tEnd = bt[count - 1];
+        if (span > 0) while (ctx > 0 && tEnd - pt[prevCount - ctx] >= span) ctx--;
+        if (ctx == 0) {
+            segmentWindow();
+            return;
+        }
+        while (bt.length < count + ctx) grow();
+        // the window's own events after the context
+        System.arraycopy(bt, 0, bt, ctx, count);
+        System.arraycopy(bx, 0, bx, ctx, count);
+        System.arraycopy(by, 0, by, ctx, count);
+        System.arraycopy(pt, prevCount - ctx, bt, 0, ctx);
+        System.arraycopy(px, prevCount - ctx, bx, 0, ctx);
+        System.arraycopy(py, prevCount - ctx, by, 0, ctx);
+        count += ctx;
+        segmentWindow(ctx);
     }
 
     private void grow() {
@@ -146,41 +177,73 @@ public final class SegmentFilter extends AbstractEventFilter {
     }
 
     private void segmentWindow() {
+        segmentWindow(0);
+    }
+
+    /**
+     * Segments the buffered events; the first {@code ctx} of them are context (the previous
+     * window's, for the last window): they take part in the fits and the cuts, but only the
+     * events after them are the window's, labelled and counted.
+     */
+    private void segmentWindow(int ctx) {
         int n = count;
         MotionSegmenter.Output o = segmenter.segment(bx, by, bt, n, warm, warmShare,
                 footprint.length == 0 ? null : footprint, footMid, config());
         int k = o.models.size();
+        // the clusters with members among the window's own events (all of them without context)
+        int[] members = new int[k];
+        for (int e = ctx; e < n; e++) if (o.labels[e] >= 0) members[o.labels[e]]++;
+        int[] slot = new int[k];
+        int kk = 0;
+        for (int l = 0; l < k; l++) slot[l] = ctx == 0 || members[l] > 0 ? kk++ : -1;
         long[] ids = new long[k];
         for (int l = 0; l < k; l++) {
             int from = o.origin.get(l);
-            ids[l] = from >= 0 ? warmIds[from] : nextId++;
+            ids[l] = from >= 0 ? warmIds[from] : slot[l] >= 0 ? nextId++ : -1;
         }
         long tEnd = bt[n - 1];
+        int own = n - ctx;
         if (results.hasListeners(SegmentLabels.KIND)) {
-            int[] labels = new int[n];
-            for (int e = 0; e < n; e++) labels[e] = o.labels[e] < 0 ? -1 : (int) ids[o.labels[e]];
-            results.publish(SegmentLabels.KIND, new SegmentLabels(window, tEnd, Arrays.copyOf(bt, n),
-                    Arrays.copyOf(bx, n), Arrays.copyOf(by, n), labels));
+            int[] labels = new int[own];
+            for (int e = ctx; e < n; e++) labels[e - ctx] = o.labels[e] < 0 ? -1 : (int) ids[o.labels[e]];
+            results.publish(SegmentLabels.KIND, new SegmentLabels(window, tEnd, Arrays.copyOfRange(bt, ctx, n),
+                    Arrays.copyOfRange(bx, ctx, n), Arrays.copyOfRange(by, ctx, n), labels));
         }
-        results.publish(SegmentWindow.KIND, new SegmentWindow(window, bt[0], tEnd, n, k));
+        results.publish(SegmentWindow.KIND, new SegmentWindow(window, bt[ctx], tEnd, own, kk));
         if (results.hasListeners(SegmentModels.KIND)) {
-            int[] members = new int[k];
-            double[] centroids = new double[2 * k];
-            for (int e = 0; e < n; e++) {
+            double[] sums = new double[2 * k];
+            for (int e = ctx; e < n; e++) {
                 int l = o.labels[e];
                 if (l < 0) continue;
-                members[l]++;
-                centroids[2 * l] += bx[e];
-                centroids[2 * l + 1] += by[e];
+                sums[2 * l] += bx[e];
+                sums[2 * l + 1] += by[e];
             }
-            double[][] models = new double[k][];
+            long[] outIds = new long[kk];
+            int[] outMembers = new int[kk];
+            double[][] models = new double[kk][];
+            double[] centroids = new double[2 * kk];
             for (int l = 0; l < k; l++) {
-                models[l] = o.models.get(l).clone();
-                centroids[2 * l] /= Math.max(1, members[l]);
-                centroids[2 * l + 1] /= Math.max(1, members[l]);
+                int s = slot[l];
+                if (s < 0) continue;
+                outIds[s] = ids[l];
+                outMembers[s] = members[l];
+                models[s] = o.models.get(l).clone();
+                centroids[2 * s] = sums[2 * l] / Math.max(1, members[l]);
+                centroids[2 * s + 1] = sums[2 * l + 1] / Math.max(1, members[l]);
             }
-            results.publish(SegmentModels.KIND, new SegmentModels(window, tEnd, ids, models, members, centroids));
+            results.publish(SegmentModels.KIND, new SegmentModels(window, tEnd, outIds, models, outMembers, centroids));
         }
+        // this window's latest events, the context of a last window that may follow
+        int keepN = Math.min(own, windowEvents.get());
+        if (pt.length < keepN) {
+            pt = new long[keepN];
+            px = new short[keepN];
+            py = new short[keepN];
+        }
+        System.arraycopy(bt, n - keepN, pt, 0, keepN);
+        System.arraycopy(bx, n - keepN, px, 0, keepN);
+        System.arraycopy(by, n - keepN, py, 0, keepN);
+        prevCount = keepN;
         warm.clear();
         for (double[] m : o.models) warm.add(m.clone());
         warmIds = ids;
@@ -196,18 +259,19 @@ public final class SegmentFilter extends AbstractEventFilter {
 
     @Override
     public void saveState(StateWriter out) {
-        writeStateHeader(out, 2);
+        writeStateHeader(out, 3);
         out.i32(count).longs(bt, 0, count).shorts(bx, 0, count).shorts(by, 0, count);
         out.i64(window).i64(nextId).i32(warm.size());
         for (double[] m : warm) out.doubles(m);
         out.longs(warmIds);
         out.doubles(warmShare);
         out.ints(footprint).i64(footMid);
+        out.i32(prevCount).longs(pt, 0, prevCount).shorts(px, 0, prevCount).shorts(py, 0, prevCount);
     }
 
     @Override
     public void restoreState(StateReader in) {
-        readStateHeader(in, 2);
+        readStateHeader(in, 3);
         int n = in.i32();
         while (bt.length < n) grow();
         in.longs(bt, 0, n);
@@ -223,5 +287,14 @@ public final class SegmentFilter extends AbstractEventFilter {
         warmShare = in.doubleArray();
         footprint = in.intArray();
         footMid = in.i64();
+        prevCount = in.i32();
+        if (pt.length < prevCount) {
+            pt = new long[prevCount];
+            px = new short[prevCount];
+            py = new short[prevCount];
+        }
+        in.longs(pt, 0, prevCount);
+        in.shorts(px, 0, prevCount);
+        in.shorts(py, 0, prevCount);
     }
 }

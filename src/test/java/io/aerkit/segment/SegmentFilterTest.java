@@ -97,6 +97,27 @@ class SegmentFilterTest {
     }
 
     /**
+     * Seed 5 over 1 s ends in a window of 1 790 events over 17 ms, holding blobs 2 and 3. Segmented
+     * alone, its models' flows differ by less than a pixel over it, and blob 2 (164 events) went to
+     * the background's cluster (IoU 0.10). Segmented with the previous window's latest events as
+     * context, it is detected; only the window's own events are labelled, each event once.
+     */
+    @Test
+    void segmentsTheLastPartialWindowWithTheEventsBeforeIt() {
+        SegmentOnGenerator r = new SegmentOnGenerator("scattered-blobs", 1_000_000, 5, List.of(), List.of());
+        System.out.println("segment, scattered-blobs seed 5: " + r.score);
+        int labelled = 0;
+        for (SegmentLabels l : r.labels) labelled += l.size();
+        assertEquals(r.events, labelled);
+        SegmentLabels last = r.labels.get(r.labels.size() - 1), before = r.labels.get(r.labels.size() - 2);
+        assertTrue(last.size() < 2000 && last.t(0) > before.t(before.size() - 1), "the last window holds its own events only");
+        List<SegmentsEvaluator.Score> tail = r.score.scores().stream().filter(s -> s.window() == last.window()).toList();
+        assertTrue(tail.size() >= 2, tail.toString());
+        for (SegmentsEvaluator.Score s : tail) assertTrue(s.detected(), "last window: " + s);
+        assertTrue(r.score.detectionRate() >= 0.95, r.score.toString());
+    }
+
+    /**
      * Regression bounds a little under what these short runs reach now (docs/segmentation.md has the
      * full runs, which are what the issue's targets are measured on).
      */
