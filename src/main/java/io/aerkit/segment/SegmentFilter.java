@@ -159,6 +159,14 @@ public final class SegmentFilter extends AbstractEventFilter {
         segmentWindow(ctx);
     }
 
+    /** Room for n events of context (the arrays' contents are not kept). */
+    private void ensureContext(int n) {
+        if (pt.length >= n) return;
+        pt = new long[n];
+        px = new short[n];
+        py = new short[n];
+    }
+
     private void grow() {
         int c = Math.max(1024, Math.min(MAX_WINDOW, bt.length * 2));
         bt = Arrays.copyOf(bt, c);
@@ -235,11 +243,7 @@ public final class SegmentFilter extends AbstractEventFilter {
         }
         // this window's latest events, the context of a last window that may follow
         int keepN = Math.min(own, windowEvents.get());
-        if (pt.length < keepN) {
-            pt = new long[keepN];
-            px = new short[keepN];
-            py = new short[keepN];
-        }
+        ensureContext(keepN);
         System.arraycopy(bt, n - keepN, pt, 0, keepN);
         System.arraycopy(bx, n - keepN, px, 0, keepN);
         System.arraycopy(by, n - keepN, py, 0, keepN);
@@ -288,11 +292,7 @@ public final class SegmentFilter extends AbstractEventFilter {
         footprint = in.intArray();
         footMid = in.i64();
         prevCount = in.i32();
-        if (pt.length < prevCount) {
-            pt = new long[prevCount];
-            px = new short[prevCount];
-            py = new short[prevCount];
-        }
+        ensureContext(prevCount);
         in.longs(pt, 0, prevCount);
         in.shorts(px, 0, prevCount);
         in.shorts(py, 0, prevCount);
