@@ -47,7 +47,7 @@ public final class MotionSegmenter {
         /**
          * The footprint prior: the data bonus of a carried cluster's label for an event that falls,
          * carried back along the cluster's motion to the previous window's middle time, on a pixel
-         * whose latest event there was that cluster's (0: no prior).
+         * whose latest labelled event there was that cluster's (0: no prior).
          */
         public double footprintBonus = 0.2;
         /** The least share of the previous window's events a cluster must have had for its footprint to count. */
@@ -403,17 +403,15 @@ public final class MotionSegmenter {
             cm.values(m, ex, ey, dt, n, vals, sel, cnt);
             double merged = 0;
             for (int j = 0; j < cnt; j++) merged += vals[sel[j]] * scale;
+            int na = 0;
+            int nb = 0;
+            for (int e : sel) { if (lab[e] == a) na++; else nb++; }
             // the union continues the larger's identity, so its footprint prior counts in the test
-            int na0 = 0;
-            for (int e : sel) if (lab[e] == a) na0++;
-            int oNew = cnt - na0 > na0 ? origin.get(b) : origin.get(a);
+            int oNew = nb > na ? origin.get(b) : origin.get(a);
             if (inFoot != null && oNew >= 0 && oNew < inFoot.length && inFoot[oNew] != null) {
                 for (int e : sel) if (inFoot[oNew][e]) merged += c.footprintBonus;
             }
             // energy change: −merged + now − cut − h
-            int na = 0;
-            int nb = 0;
-            for (int e : sel) { if (lab[e] == a) na++; else nb++; }
             if (now - merged - cutCost - c.labelCost * n >= 0) continue;
             // a keeps the larger's identity
             if (nb > na) origin.set(a, origin.get(b));

@@ -26,8 +26,8 @@ import java.util.List;
  *
  * <p>The last, partial window is segmented at {@link #finish}, together with the events just before
  * it (the end of the previous window, up to a full window's events and length in all): only its
- * own events are labelled, but the models are fitted and the labels chosen with a full window's
- * evidence. A recording's tail of a few ms holds too little motion for contrast maximisation to
+ * own events are labelled, but the models are fitted and the labels chosen with up to a full
+ * window's evidence. A recording's tail of a few ms holds too little motion for contrast maximisation to
  * tell the clusters apart (their flows differ by less than a pixel over it), and segmented alone it
  * came out as one cluster. Parameters take effect at the next window.
  */
@@ -248,14 +248,32 @@ public final class SegmentFilter extends AbstractEventFilter {
         System.arraycopy(bx, n - keepN, px, 0, keepN);
         System.arraycopy(by, n - keepN, py, 0, keepN);
         prevCount = keepN;
+        // what the next window starts from: the clusters with members among this window's own
+        // events (all of them without context), their shares of those events, and their footprint
+        // (only the last window has context, but a filter fed on after finish() continues from it
+        // as from any other window)
         warm.clear();
-        for (double[] m : o.models) warm.add(m.clone());
-        warmIds = ids;
-        double[] share = new double[k];
-        for (int e = 0; e < n; e++) if (o.labels[e] >= 0) share[o.labels[e]]++;
-        for (int l = 0; l < k; l++) share[l] /= n;
+        long[] carriedIds = new long[kk];
+        double[] share = new double[kk];
+        int[] remap = new int[k];
+        for (int l = 0; l < k; l++) {
+            int s = slot[l];
+            remap[l] = s;
+            if (s < 0) continue;
+            warm.add(o.models.get(l).clone());
+            carriedIds[s] = ids[l];
+            share[s] = (double) members[l] / own;
+        }
+        warmIds = carriedIds;
         warmShare = share;
-        footprint = o.footprint == null ? new int[0] : o.footprint;
+        if (o.footprint == null) footprint = new int[0];
+        else if (ctx == 0) footprint = o.footprint;
+        else {
+            int w = geometry().width();
+            footprint = new int[o.footprint.length];
+            Arrays.fill(footprint, -1);
+            for (int e = ctx; e < n; e++) if (o.labels[e] >= 0) footprint[by[e] * w + bx[e]] = remap[o.labels[e]];
+        }
         footMid = o.tMid;
         window++;
         count = 0;

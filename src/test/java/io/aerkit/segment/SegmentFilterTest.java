@@ -83,7 +83,9 @@ class SegmentFilterTest {
      * window-objects detected). With them 0.878 and 30 of 32. In window 10 blob 1 leaves at the left
      * edge, 235 events in columns 0–1 that no model's contrast tells apart; without the footprint
      * prior blob 3's cluster took them (IoU 0.26). With it blob 1's carried cluster keeps them:
-     * 0.921 and 31 of 32 (docs/segmentation.md); 5a9b31b's code fails both checks.
+     * 0.921 and 31 of 32 (docs/segmentation.md); 5a9b31b's code fails both checks. Window 10 is the
+     * run's last, which is segmented with context since 1fe0c8d: with that and the prior's bonus
+     * at 0 the run gives 0.881 / 93.8 % and fails.
      */
     @Test
     void splitsAnEnteringBlobFromAFarClusterAndKeepsALeavingOne() {
@@ -111,10 +113,70 @@ class SegmentFilterTest {
         assertEquals(r.events, labelled);
         SegmentLabels last = r.labels.get(r.labels.size() - 1), before = r.labels.get(r.labels.size() - 2);
         assertTrue(last.size() < 2000 && last.t(0) > before.t(before.size() - 1), "the last window holds its own events only");
+        // its models: the clusters with members among its own events, and only those
+        SegmentModels models = r.models.get(r.models.size() - 1);
+        assertEquals(last.window(), models.window());
+        java.util.Set<Long> modelIds = new java.util.HashSet<>(), labelIds = new java.util.HashSet<>();
+        for (int i = 0; i < models.size(); i++) {
+            assertTrue(models.events(i) > 0, "cluster " + models.id(i) + " has no event of the last window");
+            modelIds.add(models.id(i));
+        }
+        for (int e = 0; e < last.size(); e++) if (last.label(e) >= 0) labelIds.add((long) last.label(e));
+        assertEquals(labelIds, modelIds);
         List<SegmentsEvaluator.Score> tail = r.score.scores().stream().filter(s -> s.window() == last.window()).toList();
         assertTrue(tail.size() >= 2, tail.toString());
         for (SegmentsEvaluator.Score s : tail) assertTrue(s.detected(), "last window: " + s);
         assertTrue(r.score.detectionRate() >= 0.95, r.score.toString());
+    }
+
+    /**
+     * A cluster of the last window's context with no event of the window's own is not reported:
+     * seed 5 over 1 s with blob 2's events dropped from 0.98 s on (its last window starts at
+     * 0.983 s), so blob 2's cluster, carried and fed by the context's events of blob 2, has no
+     * member among the last window's own events. Its models are exactly the clusters of its labels.
+     */
+    @Test
+    void aContextOnlyClusterOfTheLastWindowIsNotReported() {
+        io.aerkit.sim.Simulator sim = new io.aerkit.sim.Simulator(io.aerkit.sim.Scenes.create("scattered-blobs"));
+        sim.parameters().set("seed", "5");
+        sim.start(null, 1_000_000);
+        io.aerkit.event.EventPacket all = new io.aerkit.event.EventPacket(1 << 16);
+        io.aerkit.event.Batch b = new io.aerkit.event.Batch();
+        while (sim.next(b)) all.addAll(b.events());
+        io.aerkit.sim.EventLabels truth = sim.labels();
+        byte[] keep = new byte[all.size()];
+        int dropped = 0;
+        for (int i = 0; i < all.size(); i++) {
+            boolean drop = all.t(i) >= 980_000 && truth.get(i) == 2;
+            keep[i] = (byte) (drop ? 0 : 1);
+            if (drop) dropped++;
+        }
+        assertTrue(dropped > 50, "blob 2 has events after 0.98 s: " + dropped);
+        io.aerkit.event.EventPacket in = new io.aerkit.event.EventPacket(all.size());
+        in.addSelected(all, keep);
+        SegmentFilter f = new SegmentFilter();
+        f.initialize(sim.geometry());
+        List<SegmentLabels> labels = new java.util.ArrayList<>();
+        List<SegmentModels> models = new java.util.ArrayList<>();
+        List<SegmentWindow> windows = new java.util.ArrayList<>();
+        f.results().subscribe(SegmentLabels.KIND, labels::add);
+        f.results().subscribe(SegmentModels.KIND, models::add);
+        f.results().subscribe(SegmentWindow.KIND, windows::add);
+        for (int s = 0; s < in.size(); s += 4096) f.filterPacket(in.slice(s, Math.min(in.size(), s + 4096)));
+        f.finish();
+        SegmentLabels last = labels.get(labels.size() - 1);
+        SegmentModels lastModels = models.get(models.size() - 1);
+        SegmentModels before = models.get(models.size() - 2);
+        java.util.Set<Long> labelIds = new java.util.HashSet<>(), modelIds = new java.util.HashSet<>();
+        for (int e = 0; e < last.size(); e++) if (last.label(e) >= 0) labelIds.add((long) last.label(e));
+        for (int i = 0; i < lastModels.size(); i++) {
+            assertTrue(lastModels.events(i) > 0, "cluster " + lastModels.id(i) + " has no event of the last window");
+            modelIds.add(lastModels.id(i));
+        }
+        assertEquals(labelIds, modelIds);
+        assertEquals(lastModels.size(), windows.get(windows.size() - 1).clusters());
+        // the window before held more clusters than the last one reports: blob 2's is the one gone
+        assertTrue(before.size() > lastModels.size(), before.size() + " clusters before, " + lastModels.size() + " in the last window");
     }
 
     /**
