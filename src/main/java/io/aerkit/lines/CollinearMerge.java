@@ -220,9 +220,7 @@ final class CollinearMerge {
 
     /** The mean member times of a and b further apart than SIDE_BY_SIDE_TIME_SIGMAS of their spreads in time. */
     private static boolean apartInTime(SupportRegion a, SupportRegion b) {
-        double ma = a.a0 / a.m00, mb = b.a0 / b.m00;
-        double va = Math.max(0, a.b0 / a.m00 - ma * ma), vb = Math.max(0, b.b0 / b.m00 - mb * mb);
-        double d = (a.tRefUs - b.tRefUs) + ma - mb;
-        return d * d > SIDE_BY_SIDE_TIME_SIGMAS * SIDE_BY_SIDE_TIME_SIGMAS * Math.max(va, vb);
+        double d = (a.tRefUs - b.tRefUs) + a.meanTimeRelUs() - b.meanTimeRelUs();
+        return d * d > SIDE_BY_SIDE_TIME_SIGMAS * SIDE_BY_SIDE_TIME_SIGMAS * Math.max(a.timeVarianceUs2(), b.timeVarianceUs2());
     }
 }

@@ -562,8 +562,7 @@ public final class ElisedDetector {
             SupportRegion r = pool.active(i);
             if (r.lastUs >= before) {
                 if (r.lastUs >= quiet) continue;
-                double mt = r.a0 / r.m00, var = Math.max(0, r.b0 / r.m00 - mt * mt);
-                if (tUs - r.lastUs <= Math.max(QUIET_FLOOR_US, QUIET_SIGMAS * Math.sqrt(var))) continue;
+                if (tUs - r.lastUs <= Math.max(QUIET_FLOOR_US, QUIET_SIGMAS * Math.sqrt(r.timeVarianceUs2()))) continue;
             }
             // the region dies with its last member, and the last live region takes its place
             pool.dissolve(r, tUs);
@@ -605,7 +604,7 @@ public final class ElisedDetector {
      * died of it.
      */
     private boolean pruneStale(SupportRegion r, long tUs) {
-        long limit = r.tRefUs + (long) (r.a0 / r.m00) - memberAgeUs / 2;
+        long limit = r.tRefUs + (long) r.meanTimeRelUs() - memberAgeUs / 2;
         // no member can be that old: no walk (on a fast scene the buffer spans far less than
         // memberAgeUs, so this is every region; the walk was a tenth of the time there)
         if (r.minMemberUs >= limit) return false;

@@ -122,6 +122,15 @@ public final class SupportRegion {
     /** Number of member pixels. */
     public int size() { return (int) count; }
 
+    /** The mean of the members' event times, µs after {@link #tRefUs} (from the time moments). */
+    double meanTimeRelUs() { return a0 / m00; }
+
+    /** The variance of the members' event times, µs² (from the time moments; never negative). */
+    double timeVarianceUs2() {
+        double mt = a0 / m00;
+        return Math.max(0, b0 / m00 - mt * mt);
+    }
+
     void start(long newId, long tUs, int x, int y) {
         id = newId;
         birthUs = tUs;

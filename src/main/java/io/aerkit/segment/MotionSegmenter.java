@@ -200,10 +200,7 @@ public final class MotionSegmenter {
             if (c.seedLevel > 0) {
                 // worst aligned relative to their cluster: the values' scale differs from one
                 // cluster to another (a textured blob's events pile up more than sparse dots')
-                double[] mean = new double[k];
-                int[] num = new int[k];
-                for (int e = 0; e < n; e++) if (lab[e] >= 0) { mean[lab[e]] += data[lab[e]][e]; num[lab[e]]++; }
-                for (int l = 0; l < k; l++) mean[l] = num[l] > 0 ? mean[l] / num[l] : 0;
+                double[] mean = memberMeans(data, lab, n, k);
                 int cnt = 0;
                 for (int e = 0; e < n; e++) if (lab[e] >= 0 && data[lab[e]][e] < c.seedLevel * mean[lab[e]]) idx[cnt++] = e;
                 if (cnt >= 2 * minCell) {
@@ -513,19 +510,12 @@ public final class MotionSegmenter {
         }
         // worst explained first: a component's mean value under its cluster relative to the
         // cluster's mean (a dot of the background that its model explains scores about 1)
-        double[] clMean = new double[k];
-        int[] clNum = new int[k];
+        double[] clMean = memberMeans(data, lab, n, k);
         double[] cpSum = new double[n];
-        for (int e = 0; e < n; e++) {
-            if (lab[e] < 0) continue;
-            clMean[lab[e]] += data[lab[e]][e];
-            clNum[lab[e]]++;
-            cpSum[comp[e]] += data[lab[e]][e];
-        }
+        for (int e = 0; e < n; e++) if (lab[e] >= 0) cpSum[comp[e]] += data[lab[e]][e];
         double[] ratio = new double[n];
         for (int r : cand) {
-            int l = lab[r];
-            double mean = clMean[l] / Math.max(1, clNum[l]);
+            double mean = clMean[lab[r]];
             ratio[r] = mean > 0 ? cpSum[r] / size[r] / mean : 1;
         }
         cand.sort((p, q) -> Double.compare(ratio[p], ratio[q]));
@@ -566,6 +556,15 @@ public final class MotionSegmenter {
         int m = 0;
         for (int j = 0; j < cnt; j += stride) idx[m++] = idx[j];
         return m;
+    }
+
+    /** Each label's mean data value over its members (0 for a label without any). */
+    private static double[] memberMeans(float[][] data, int[] lab, int n, int k) {
+        double[] mean = new double[k];
+        int[] num = new int[k];
+        for (int e = 0; e < n; e++) if (lab[e] >= 0) { mean[lab[e]] += data[lab[e]][e]; num[lab[e]]++; }
+        for (int l = 0; l < k; l++) mean[l] = num[l] > 0 ? mean[l] / num[l] : 0;
+        return mean;
     }
 
     /** The members of label l into {@link #idx}; returns their count. */
