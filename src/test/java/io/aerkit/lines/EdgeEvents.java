@@ -25,9 +25,7 @@ public final class EdgeEvents {
     public static void main(String[] a) {
         Scene scene = Scenes.create(a[0]);
         SimRun.parse(a[1]).forEach(scene.parameters()::set);
-        Simulator sim = new Simulator(scene);
-        sim.parameters().set("frameRateHz", "0");
-        sim.parameters().set("imuRateHz", "0");
+        Simulator sim = SimRun.eventsOnly(scene);
         SimRun.parse(a[2]).forEach(sim.parameters()::set);
         long from = Long.parseLong(a[3]), to = Long.parseLong(a[4]);
         ElisedConfig cfg = new ElisedConfig();

@@ -83,7 +83,7 @@ public final class SimRun {
     }
 
     /** A simulator of the scene with no frames and no IMU. */
-    private static Simulator eventsOnly(Scene scene) {
+    static Simulator eventsOnly(Scene scene) {
         Simulator sim = new Simulator(scene);
         sim.parameters().set("frameRateHz", "0");
         sim.parameters().set("imuRateHz", "0");
