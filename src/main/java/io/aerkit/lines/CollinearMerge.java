@@ -98,17 +98,19 @@ final class CollinearMerge {
             retired[nc] = false;
             candidates[nc++] = r.index;
         }
-        final double notParallel = cos2Tolerance - PARALLEL_MARGIN;
-        final double[] d2 = dir2;
+        if (partners.length < nc) partners = new int[Math.max(2 * partners.length, nc)];
+        final int[] pj = partners;
         boolean merged = true;
         while (merged) {
             merged = false;
             for (int i = 0; i < nc; i++) {
                 if (candidates[i] < 0) continue;
-                for (int j = i + 1; j < nc; j++) {
-                    if (candidates[j] < 0 || !(changed[i] || changed[j])) continue;
-                    // cannot be parallel (NaN, a segment without length, goes on to the tests)
-                    if (d2[2 * i] * d2[2 * j] + d2[2 * i + 1] * d2[2 * j + 1] < notParallel) continue;
+                // the partners j > i that may be parallel to i, ascending: the pairs the tests
+                // below are for, in the order they were tested one by one
+                int np = parallelPartners(i, nc);
+                for (int k = 0; k < np; k++) {
+                    int j = pj[k];
+                    if (candidates[j] < 0) continue;
                     if (!collinear(GEOM * i, GEOM * j)
                             || (sideBySide(GEOM * i, GEOM * j) && apartInTime(pool.get(candidates[i]), pool.get(candidates[j])))) {
                         if (supersedeUs != Long.MAX_VALUE && besideOnItsLine(GEOM * i, GEOM * j)) {
@@ -130,7 +132,9 @@ final class CollinearMerge {
                         break;
                     }
                     setGeometry(i, fit.fitter());
-                    j = i;
+                    // i changed: its partners from i + 1 on again
+                    np = parallelPartners(i, nc);
+                    k = -1;
                 }
             }
         }
@@ -140,6 +144,36 @@ final class CollinearMerge {
         for (int i = 0; i < nc; i++) {
             if (candidates[i] >= 0 && retired[i]) pool.dissolve(pool.get(candidates[i]), tUs);
         }
+    }
+
+    /** Scratch of {@link #parallelPartners}. */
+    private int[] partners = new int[64];
+
+    /**
+     * The candidates j > i, ascending, into {@link #partners} (returns their number) whose pair
+     * with i is to be tested: one of the two changed since the last apply, and their segments'
+     * doubled-angle vectors' dot product not below ρ's less {@link #PARALLEL_MARGIN} (NaN, a
+     * segment without length, is kept for the tests). The same pairs, in the same order, as
+     * testing each j in turn, but a pair that cannot be parallel costs a few arithmetic
+     * operations and no branch: on a busy scene most pairs are not parallel, and a branch on that
+     * (data) was mispredicted about as often as not. Merged-away candidates are kept (their
+     * geometry is stale; the caller skips them).
+     */
+    private int parallelPartners(int i, int nc) {
+        final double[] d2 = dir2;
+        final int[] out = partners;
+        final boolean[] ch = changed;
+        final double notParallel = cos2Tolerance - PARALLEL_MARGIN;
+        final double cx = d2[2 * i], cy = d2[2 * i + 1];
+        final boolean ci = ch[i];
+        int np = 0;
+        for (int j = i + 1; j < nc; j++) {
+            out[np] = j;
+            // kept unless below the margin: !(dot < notParallel) holds for NaN too
+            boolean keep = !(cx * d2[2 * j] + cy * d2[2 * j + 1] < notParallel) & (ci | ch[j]);
+            np += keep ? 1 : 0;
+        }
+        return np;
     }
 
     /** Segments a and b side by side on one line: parallel, overlapping along it, centres within 2 · mergeDistancePx across it. */
