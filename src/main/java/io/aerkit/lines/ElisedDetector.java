@@ -609,7 +609,40 @@ public final class ElisedDetector {
         // memberAgeUs, so this is every region; the walk was a tenth of the time there)
         if (r.minMemberUs >= limit) return false;
         LevelLineMap m = map;
-        long least = Long.MAX_VALUE;
+        int[] old = r.oldest;
+        if (limit <= r.oldestBoundUs) {
+            // every member older than the limit is recorded, in list order (SupportRegion.oldest):
+            // the same detaches in the same order as the walk's, over at most OLDEST pixels
+            long bound = r.oldestBoundUs, least = bound;
+            int n = r.oldestCount, kept = 0;
+            for (int i = 0; i < n; i++) {
+                int p = old[i];
+                if (m.label(p) != r.index) continue;
+                long t = m.timeUs(p);
+                if (t < limit) {
+                    boolean last = r.count == 1;
+                    pool.detach(p, tUs);
+                    if (last) return true;
+                } else if (t < bound) {
+                    // still below the bound: still recorded (one that left and joined again
+                    // did so at or after the bound, and is not)
+                    old[kept++] = p;
+                    least = Math.min(least, t);
+                }
+            }
+            r.oldestCount = kept;
+            r.minMemberUs = least;
+            return false;
+        }
+        // the walk, recording in list order the members that stay but are older than a horizon
+        // ahead of the limit (four times the limit's advance since this region's last walk, at
+        // least PRUNE_HORIZON_US), as many as the record holds: every member not recorded is at
+        // least as new as the horizon or as the least of those that did not fit
+        long horizon = limit + Math.max(PRUNE_HORIZON_US, r.prunedLimitUs == Long.MIN_VALUE ? 0 : 4 * (limit - r.prunedLimitUs));
+        if (horizon < limit) horizon = Long.MAX_VALUE;
+        r.prunedLimitUs = limit;
+        long bound = horizon, least = Long.MAX_VALUE;
+        int no = 0;
         int p = r.head;
         while (p != LevelLineMap.NONE) {
             int nx = m.next(p);
@@ -618,14 +651,23 @@ public final class ElisedDetector {
                 boolean last = r.count == 1;
                 pool.detach(p, tUs);
                 if (last) return true;
-            } else if (t < least) {
-                least = t;
+            } else {
+                if (t < least) least = t;
+                if (t < horizon) {
+                    if (no < SupportRegion.OLDEST) old[no++] = p;
+                    else bound = Math.min(bound, t);
+                }
             }
             p = nx;
         }
         r.minMemberUs = least;
+        r.oldestBoundUs = bound;
+        r.oldestCount = no;
         return false;
     }
+
+    /** {@link #pruneStale}'s least horizon of the record of the oldest members, µs. */
+    static final long PRUNE_HORIZON_US = 2_000;
 
     /** Reports every region of at least minSupport pixels, fitted, in order of id. */
     private void emit(long tUs, SegmentSink sink) {

@@ -176,6 +176,7 @@ public final class SupportPool {
         sizes[r.index] = (int) r.count;
         r.lastUs = Math.max(r.lastUs, t);
         r.minMemberUs = Math.min(r.minMemberUs, t);
+        r.oldestBoundUs = Math.min(r.oldestBoundUs, t);
         if (r.needsRecompute()) r.recompute(m);
     }
 

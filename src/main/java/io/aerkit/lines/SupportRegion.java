@@ -45,6 +45,24 @@ public final class SupportRegion {
      */
     long minMemberUs = Long.MIN_VALUE;
     /**
+     * ElisedDetector.pruneStale's record of the oldest members: up to {@link #OLDEST} member
+     * pixels in list order ({@code oldest}, {@code oldestCount}: the last ones of the list at the
+     * last walk, which head insertion makes mostly the oldest) and a bound such that every other
+     * member's time is at least {@code oldestBoundUs} (the least time not recorded at the last
+     * walk, lowered by every join since, as {@link #minMemberUs} is; a power of two). A member list only
+     * grows at its head and loses pixels anywhere, so the recorded pixels that are still members
+     * keep their order; one that left and joined again did so with a time at least the bound. So
+     * while the pruning's limit is at most the bound, the members to detach are the recorded ones
+     * older than the limit, in the recorded order, and no walk is needed. Long.MIN_VALUE: no
+     * record (a fresh or restored region walks). Not part of the saved state.
+     */
+    long oldestBoundUs = Long.MIN_VALUE;
+    final int[] oldest = new int[OLDEST];
+    int oldestCount;
+    static final int OLDEST = 64;
+    /** The member-age limit of the last walk over the members (Long.MIN_VALUE: none). */
+    long prunedLimitUs = Long.MIN_VALUE;
+    /**
      * ElisedDetector.retireUnsupported's last verdict "supported": the version it was given for,
      * and the least time of the events that supported the samples counted then (a cache: a
      * region unchanged since, with the window not past that time, is supported again without
@@ -104,6 +122,9 @@ public final class SupportRegion {
     void restoreState(StateReader i) {
         id = i.i64(); birthUs = i.i64(); deathUs = i.i64(); lastUs = i.i64(); cos2Sum = i.f64(); sin2Sum = i.f64();
         minMemberUs = Long.MIN_VALUE;
+        oldestBoundUs = Long.MIN_VALUE;
+        oldestCount = 0;
+        prunedLimitUs = Long.MIN_VALUE;
         head = i.i32(); ox = i.i32(); oy = i.i32(); tRefUs = i.i64(); count = i.i64();
         m00 = i.i64(); m10 = i.i64(); m01 = i.i64(); m20 = i.i64(); m11 = i.i64(); m02 = i.i64();
         w00 = i.f64(); w10 = i.f64(); w01 = i.f64(); w20 = i.f64(); w11 = i.f64(); w02 = i.f64();
@@ -138,6 +159,9 @@ public final class SupportRegion {
         lastUs = tUs;
         head = LevelLineMap.NONE;
         minMemberUs = Long.MAX_VALUE;
+        oldestBoundUs = Long.MIN_VALUE;
+        oldestCount = 0;
+        prunedLimitUs = Long.MIN_VALUE;
         ox = x;
         oy = y;
         tRefUs = tUs;
