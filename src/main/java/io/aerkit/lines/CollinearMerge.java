@@ -90,8 +90,11 @@ final class CollinearMerge {
         // has hundreds of small live regions: only these few are compared pairwise)
         int nc = 0;
         for (int i = 0; i < n; i++) {
-            SupportRegion r = pool.active(i);
-            if (r.size() < minSupport || !fit.fit(r, tUs)) continue;
+            // the sizes from the pool's dense array: only the large regions are read
+            int slot = pool.activeSlot(i);
+            if (pool.sizeOf(slot) < minSupport) continue;
+            SupportRegion r = pool.get(slot);
+            if (!fit.fit(r, tUs)) continue;
             setGeometry(nc, fit.fitter());
             if (r.index >= testedVersion.length) testedVersion = java.util.Arrays.copyOf(testedVersion, Math.max(2 * testedVersion.length, r.index + 1));
             changed[nc] = all || testedVersion[r.index] != r.version;

@@ -483,8 +483,10 @@ public final class ElisedDetector {
         int from = rel <= -TimestampSurface.RANGE ? Integer.MIN_VALUE + 1 : rel >= TimestampSurface.RANGE ? Integer.MAX_VALUE : (int) rel;
         long epoch = surface.epochUs();
         for (int i = 0; i < pool.activeCount(); i++) {
-            SupportRegion r = pool.active(i);
-            if (r.size() < minSupport) continue;
+            // the sizes from the pool's dense array: only the large regions are read
+            int slot = pool.activeSlot(i);
+            if (pool.sizeOf(slot) < minSupport) continue;
+            SupportRegion r = pool.get(slot);
             // unchanged since it was found supported, with every sample counted then holding an
             // event at or after supportedSinceUs: those cells only get newer, so it is again
             if (r.supportCheckedVersion == r.version && since <= r.supportedSinceUs) continue;
