@@ -523,14 +523,30 @@ public final class ElisedDetector {
             // the samples until the outcome is certain: enough supported, or too few left to be
             double need = SUPPORTED_FRACTION * (n + 1);
             int ok = 0, least = Integer.MAX_VALUE;
+            // the last cell found recent (a witness) and its pixel: the samples are a pixel apart,
+            // so it usually lies within the next one's window too, which then holds a recent
+            // event without a search (any recent cell in the window decides the same; the cells
+            // do not change during the pass)
+            int wx = Integer.MIN_VALUE / 2, wy = 0, wt = 0;
             for (int k = 0; k <= n && ok < need && ok + (n + 1 - k) >= need; k++) {
                 double u = (double) k / n;
                 int px = Math.max(0, Math.min(width - 1, (int) Math.floor(f.x1 + u * dx)));
                 int py = Math.max(0, Math.min(height - 1, (int) Math.floor(f.y1 + u * dy)));
-                int hit = recentAround(s, stride, px, py, from);
-                if (hit != TimestampSurface.NEVER_REL) {
+                if (Math.abs(px - wx) <= 2 && Math.abs(py - wy) <= 2) {
                     ok++;
-                    least = Math.min(least, hit);
+                    least = Math.min(least, wt);
+                    continue;
+                }
+                int at = recentAround(s, stride, px, py, from);
+                if (at >= 0) {
+                    ok++;
+                    wt = s[at];
+                    least = Math.min(least, wt);
+                    // the witness's pixel: its row and column relative to the sample's
+                    int off = at - TimestampSurface.index(stride, px, py, false);
+                    int dr = Math.floorDiv(off + 5, 2 * stride);
+                    wy = py + dr;
+                    wx = px + ((off - dr * 2 * stride) >> 1);
                 }
             }
             if (ok < need) {
@@ -545,22 +561,22 @@ public final class ElisedDetector {
     }
 
     /**
-     * The time (relative, as the cells hold it) of the first cell found within 2 px of (x, y) (a
-     * 5×5 window, either polarity; the surfaces are padded by 2) that fired at or after relative
-     * time {@code from}, or {@link TimestampSurface#NEVER_REL} when none did.
+     * The index in {@code s} of the first cell found within 2 px of (x, y) (a 5×5 window, either
+     * polarity; the surfaces are padded by 2) that fired at or after relative time {@code from},
+     * or -1 when none did.
      */
     private static int recentAround(int[] s, int stride, int x, int y, int from) {
         // the middle row first, then outwards: on an edge the event is usually found sooner
         int c = TimestampSurface.index(stride, x - 2, y, false), row = 2 * stride;
-        for (int k = 0; k < 10; k++) if (s[c + k] >= from) return s[c + k];
+        for (int k = 0; k < 10; k++) if (s[c + k] >= from) return c + k;
         for (int d = 1; d <= 2; d++) {
             int up = c - d * row, down = c + d * row;
             for (int k = 0; k < 10; k++) {
-                if (s[up + k] >= from) return s[up + k];
-                if (s[down + k] >= from) return s[down + k];
+                if (s[up + k] >= from) return up + k;
+                if (s[down + k] >= from) return down + k;
             }
         }
-        return TimestampSurface.NEVER_REL;
+        return -1;
     }
 
     /**
