@@ -55,13 +55,6 @@ public final class ElisedDetector {
     long eventsSeen;
     long maintainedAt;
     /**
-     * The split stamp of the last maintenance pass over the live regions, valid since the last
-     * clear or restore: with the same stamp the next pass reads the pool's touched flags instead
-     * of every region (not part of the saved state: a restored detector's first pass reads them all).
-     */
-    private int denseStamp;
-    private boolean denseValid;
-    /**
      * The width split and the collinear merge run at a snapshot when at least this many events
      * came since they last ran (or their settings changed): at every snapshot on a fast scene
      * (hundreds of events per millisecond), every few snapshots on a slow recording (ten events
@@ -263,7 +256,6 @@ public final class ElisedDetector {
         eventsSeen = in.i64();
         maintainedAt = in.i64();
         maintainedStamp = in.i32();
-        denseValid = false;
         joins = in.i64();
         joinStepsSeen = in.i64();
         for (int k = 0; k < joinTimes.length; k++) joinTimes[k] = in.i64();
@@ -291,7 +283,6 @@ public final class ElisedDetector {
         eventsSeen = 0;
         maintainedAt = 0;
         maintainedStamp = -1;
-        denseValid = false;
         joins = 0;
         joinStepsSeen = 0;
         java.util.Arrays.fill(joinTimes, 0);
@@ -378,7 +369,6 @@ public final class ElisedDetector {
             float newW = Float.intBitsToFloat(cell[c + LevelLineMap.PENDING_W]);
             long t = m.timeUs(p);
             r.retime(p - y * w, y, accounted[p], t, Float.intBitsToFloat(cell[c + LevelLineMap.W]), newW);
-            pl.setTouched(r.index, true);
             accounted[p] = t;
             cell[c + LevelLineMap.W] = Float.floatToRawIntBits(newW);
             if (r.needsRecompute()) return i;
@@ -415,35 +405,21 @@ public final class ElisedDetector {
      */
     private void maintain(long tUs, int stamp, boolean mergeOn) {
         if (memberAgeUs != Long.MAX_VALUE) retireStale(tUs);
-        // with the stamp of the last pass, a region not touched since is one that pass left
-        // checked for this stamp (SupportPool.touched): the dense flags decide, no region is read
-        boolean dense = denseStamp == stamp && denseValid;
         for (int i = 0; i < pool.activeCount(); i++) {
-            int slot = pool.activeSlot(i);
-            if (dense && !pool.touched(slot)) continue;
-            SupportRegion r = pool.get(slot);
+            SupportRegion r = pool.active(i);
             // only regions that changed since their last check: on a real recording most of the
             // hundreds of live regions are small and idle between two snapshots, and fitting all
             // of them every snapshot was most of the time spent
-            if (r.checkedVersion == r.version && r.checkedStamp == stamp) {
-                pool.setTouched(slot, false);
-                continue;
-            }
+            if (r.checkedVersion == r.version && r.checkedStamp == stamp) continue;
             // members the region's edge has left: older than memberAgeUs before its newest
             if (memberAgeUs != Long.MAX_VALUE && pruneStale(r, tUs)) {
                 // r died, and the last live region took its place: look at position i again
                 i--;
                 continue;
             }
-            if (r.size() < Math.max(3, minNeighbours + 1)) {
-                // not checked: visited again next time
-                pool.setTouched(r.index, true);
-                continue;
-            }
+            if (r.size() < Math.max(3, minNeighbours + 1)) continue;
             r.checkedVersion = r.version;
             r.checkedStamp = stamp;
-            // a split below moves members out and sets it again
-            pool.setTouched(r.index, false);
             // exact: a region whose pixels span less than the threshold in every direction cannot
             // be wider (the margin covers rounding)
             if (fitter.widthBoundPx(r) < widthToSplitPx * (1 - 1e-9)) continue;
@@ -451,8 +427,6 @@ public final class ElisedDetector {
             if (!fitFresh(r, tUs)) continue;
             if (fitter.widthPx > widthToSplitPx) widthSplit.apply(r, fitter, pool, tUs);
         }
-        denseStamp = stamp;
-        denseValid = true;
         if (mergeOn) {
             CollinearMerge c = collinearMerge;
             c.cos2Tolerance = cos2Tolerance;

@@ -31,13 +31,6 @@ public final class SupportPool {
      * every region object.
      */
     private int[] sizes = new int[64];
-    /**
-     * Per slot: its region changed (its version moved) since ElisedDetector.maintain last checked
-     * it, or must be visited again for another reason (see {@link #touched}). Set by every attach,
-     * detach and re-time and by create, so the maintenance's pass over the live regions reads a
-     * dense array and only the regions it must visit, in the same order as before.
-     */
-    private boolean[] touched = new boolean[64];
     private int activeCount;
     private long nextId = 1;
     private long born;
@@ -64,15 +57,6 @@ public final class SupportPool {
     /** The member count of the region in slot {@code index} (its {@link SupportRegion#size()}). */
     int sizeOf(int index) { return sizes[index]; }
 
-    /**
-     * Whether the region in slot {@code index} changed since {@link #setTouched} last cleared it:
-     * ElisedDetector.maintain visits a region only then (it clears the flag where it records the
-     * region's version as checked, and sets it again for a region it must visit next time).
-     */
-    boolean touched(int index) { return touched[index]; }
-
-    void setTouched(int index, boolean t) { touched[index] = t; }
-
     public long born() { return born; }
     public long died() { return died; }
 
@@ -90,14 +74,12 @@ public final class SupportPool {
                 activePos = Arrays.copyOf(activePos, cap);
                 free = Arrays.copyOf(free, cap);
                 sizes = Arrays.copyOf(sizes, cap);
-                touched = Arrays.copyOf(touched, cap);
             }
             regions[idx] = new SupportRegion(idx);
         }
         SupportRegion r = regions[idx];
         r.start(nextId++, tUs, x, y);
         sizes[idx] = 0;
-        touched[idx] = true;
         activePos[idx] = activeCount;
         active[activeCount++] = idx;
         born++;
@@ -152,16 +134,9 @@ public final class SupportPool {
         in.ints(pos, 0, n);
         long id = in.i64(), b = in.i64(), d = in.i64();
         int[] sz = new int[cap];
-        boolean[] tc = new boolean[cap];
-        for (int i = 0; i < n; i++) {
-            sz[i] = rs[i].size();
-            // every slot is visited at the first maintenance after a restore (ElisedDetector
-            // restarts its stamp), which sets these as it goes
-            tc[i] = true;
-        }
+        for (int i = 0; i < n; i++) sz[i] = rs[i].size();
         regions = rs;
         sizes = sz;
-        touched = tc;
         free = fr;
         active = ac;
         activePos = pos;
@@ -199,7 +174,6 @@ public final class SupportPool {
         m.accountedUs[p] = t;
         r.accumulate(x, y, t, m.c2(p), m.s2(p), m.weight(p), 1);
         sizes[r.index] = (int) r.count;
-        touched[r.index] = true;
         r.lastUs = Math.max(r.lastUs, t);
         r.minMemberUs = Math.min(r.minMemberUs, t);
         r.oldestBoundUs = Math.min(r.oldestBoundUs, t);
@@ -216,7 +190,6 @@ public final class SupportPool {
         SupportRegion r = regions[m.label(p)];
         r.accumulate(x, y, m.accountedUs[p], m.c2(p), m.s2(p), m.weight(p), -1);
         sizes[r.index] = (int) r.count;
-        touched[r.index] = true;
         settle(m.cell, p);
         int pr = m.prev(p), nx = m.next(p);
         if (pr != LevelLineMap.NONE) m.setNext(pr, nx); else r.head = nx;
