@@ -483,8 +483,10 @@ public final class ElisedDetector {
         int from = rel <= -TimestampSurface.RANGE ? Integer.MIN_VALUE + 1 : rel >= TimestampSurface.RANGE ? Integer.MAX_VALUE : (int) rel;
         long epoch = surface.epochUs();
         for (int i = 0; i < pool.activeCount(); i++) {
-            SupportRegion r = pool.active(i);
-            if (r.size() < minSupport) continue;
+            // the sizes from the pool's dense array: only the large regions are read
+            int slot = pool.activeSlot(i);
+            if (pool.sizeOf(slot) < minSupport) continue;
+            SupportRegion r = pool.get(slot);
             // unchanged since it was found supported, with every sample counted then holding an
             // event at or after supportedSinceUs: those cells only get newer, so it is again
             if (r.supportCheckedVersion == r.version && since <= r.supportedSinceUs) continue;
@@ -495,14 +497,30 @@ public final class ElisedDetector {
             // the samples until the outcome is certain: enough supported, or too few left to be
             double need = SUPPORTED_FRACTION * (n + 1);
             int ok = 0, least = Integer.MAX_VALUE;
+            // the last cell found recent (a witness) and its pixel: the samples are a pixel apart,
+            // so it usually lies within the next one's window too, which then holds a recent
+            // event without a search (any recent cell in the window decides the same; the cells
+            // do not change during the pass)
+            int wx = Integer.MIN_VALUE / 2, wy = 0, wt = 0;
             for (int k = 0; k <= n && ok < need && ok + (n + 1 - k) >= need; k++) {
                 double u = (double) k / n;
                 int px = Math.max(0, Math.min(width - 1, (int) Math.floor(f.x1 + u * dx)));
                 int py = Math.max(0, Math.min(height - 1, (int) Math.floor(f.y1 + u * dy)));
-                int hit = recentAround(s, stride, px, py, from);
-                if (hit != TimestampSurface.NEVER_REL) {
+                if (Math.abs(px - wx) <= 2 && Math.abs(py - wy) <= 2) {
                     ok++;
-                    least = Math.min(least, hit);
+                    least = Math.min(least, wt);
+                    continue;
+                }
+                int at = recentAround(s, stride, px, py, from);
+                if (at >= 0) {
+                    ok++;
+                    wt = s[at];
+                    least = Math.min(least, wt);
+                    // the witness's pixel: its row and column relative to the sample's
+                    int off = at - TimestampSurface.index(stride, px, py, false);
+                    int dr = Math.floorDiv(off + 5, 2 * stride);
+                    wy = py + dr;
+                    wx = px + ((off - dr * 2 * stride) >> 1);
                 }
             }
             if (ok < need) {
@@ -517,22 +535,22 @@ public final class ElisedDetector {
     }
 
     /**
-     * The time (relative, as the cells hold it) of the first cell found within 2 px of (x, y) (a
-     * 5×5 window, either polarity; the surfaces are padded by 2) that fired at or after relative
-     * time {@code from}, or {@link TimestampSurface#NEVER_REL} when none did.
+     * The index in {@code s} of the first cell found within 2 px of (x, y) (a 5×5 window, either
+     * polarity; the surfaces are padded by 2) that fired at or after relative time {@code from},
+     * or -1 when none did.
      */
     private static int recentAround(int[] s, int stride, int x, int y, int from) {
         // the middle row first, then outwards: on an edge the event is usually found sooner
         int c = TimestampSurface.index(stride, x - 2, y, false), row = 2 * stride;
-        for (int k = 0; k < 10; k++) if (s[c + k] >= from) return s[c + k];
+        for (int k = 0; k < 10; k++) if (s[c + k] >= from) return c + k;
         for (int d = 1; d <= 2; d++) {
             int up = c - d * row, down = c + d * row;
             for (int k = 0; k < 10; k++) {
-                if (s[up + k] >= from) return s[up + k];
-                if (s[down + k] >= from) return s[down + k];
+                if (s[up + k] >= from) return up + k;
+                if (s[down + k] >= from) return down + k;
             }
         }
-        return TimestampSurface.NEVER_REL;
+        return -1;
     }
 
     /**
@@ -609,7 +627,40 @@ public final class ElisedDetector {
         // memberAgeUs, so this is every region; the walk was a tenth of the time there)
         if (r.minMemberUs >= limit) return false;
         LevelLineMap m = map;
-        long least = Long.MAX_VALUE;
+        int[] old = r.oldest;
+        if (limit <= r.oldestBoundUs) {
+            // every member older than the limit is recorded, in list order (SupportRegion.oldest):
+            // the same detaches in the same order as the walk's, over at most OLDEST pixels
+            long bound = r.oldestBoundUs, least = bound;
+            int n = r.oldestCount, kept = 0;
+            for (int i = 0; i < n; i++) {
+                int p = old[i];
+                if (m.label(p) != r.index) continue;
+                long t = m.timeUs(p);
+                if (t < limit) {
+                    boolean last = r.count == 1;
+                    pool.detach(p, tUs);
+                    if (last) return true;
+                } else if (t < bound) {
+                    // still below the bound: still recorded (one that left and joined again
+                    // did so at or after the bound, and is not)
+                    old[kept++] = p;
+                    least = Math.min(least, t);
+                }
+            }
+            r.oldestCount = kept;
+            r.minMemberUs = least;
+            return false;
+        }
+        // the walk, recording in list order the members that stay but are older than a horizon
+        // ahead of the limit (four times the limit's advance since this region's last walk, at
+        // least PRUNE_HORIZON_US), as many as the record holds: every member not recorded is at
+        // least as new as the horizon or as the least of those that did not fit
+        long horizon = limit + Math.max(PRUNE_HORIZON_US, r.prunedLimitUs == Long.MIN_VALUE ? 0 : 4 * (limit - r.prunedLimitUs));
+        if (horizon < limit) horizon = Long.MAX_VALUE;
+        r.prunedLimitUs = limit;
+        long bound = horizon, least = Long.MAX_VALUE;
+        int no = 0;
         int p = r.head;
         while (p != LevelLineMap.NONE) {
             int nx = m.next(p);
@@ -618,14 +669,23 @@ public final class ElisedDetector {
                 boolean last = r.count == 1;
                 pool.detach(p, tUs);
                 if (last) return true;
-            } else if (t < least) {
-                least = t;
+            } else {
+                if (t < least) least = t;
+                if (t < horizon) {
+                    if (no < SupportRegion.OLDEST) old[no++] = p;
+                    else bound = Math.min(bound, t);
+                }
             }
             p = nx;
         }
         r.minMemberUs = least;
+        r.oldestBoundUs = bound;
+        r.oldestCount = no;
         return false;
     }
+
+    /** {@link #pruneStale}'s least horizon of the record of the oldest members, µs. */
+    static final long PRUNE_HORIZON_US = 2_000;
 
     /** Reports every region of at least minSupport pixels, fitted, in order of id. */
     private void emit(long tUs, SegmentSink sink) {
