@@ -52,6 +52,47 @@ public final class MotionSegmenter {
         public double footprintBonus = 0.2;
         /** The least share of the previous window's events a cluster must have had for its footprint to count. */
         public double footprintShare = 0.05;
+        /**
+         * The silhouette prior: the data bonus of a carried cluster's label for an event that falls,
+         * carried back along the cluster's motion, inside the cluster's filled silhouette of the
+         * previous window where no cluster in front of it covers the pixel (0: no silhouettes, no
+         * depth order).
+         */
+        public double silhouetteBonus = 0.4;
+        /** The least share of the previous window's events a cluster must have had for its silhouette to count. */
+        public double silhouetteShare = 0.02;
+        /** The closing's half-width (px, a square) that fills a cluster's silhouette between its texture's edges. */
+        public int silhouetteRadius = 5;
+        /** A cluster whose members' 5–95 % extents span more than this share of the sensor's area is a back layer: no silhouette. */
+        public double silhouetteMaxArea = 0.25;
+        /** A silhouette's components smaller than this share of its largest one's area are dropped. */
+        public double silhouetteMinComponent = 0.2;
+        /** A member is its silhouette's evidence when its data (without the bonuses) is at least this share of its cluster's mean. */
+        public double silhouetteEvidence = 0.35;
+        /** The least events in two silhouettes' overlap for it to set their depth order. */
+        public int depthMinEvents = 20;
+        /** The overlap must be at least this share of the smaller silhouette's area to set the order. */
+        public double depthMinOverlap = 0.1;
+        /** How many times the other's weight the front one's must be (see MotionSegmenter#depthOrder). */
+        public double depthRatio = 2;
+    }
+
+    /**
+     * The previous window, for the priors: its events (time order), their labels (the warm model
+     * l of each, −1 noise; −2 − l for a member that is not its silhouette's evidence, see
+     * {@link Output#evidence}), its middle time, each warm model's share of its events, and the
+     * depth order ({@link Output#order} of that window: {@code order[a·k + b]} 1 when warm model
+     * a's object is in front of b's, −1 behind, 0 unknown; k the number of warm models; null: none).
+     */
+    public static final class Previous {
+        public short[] xs;
+        public short[] ys;
+        public long[] ts;
+        public int[] labels;
+        public int n;
+        public long tMid;
+        public double[] share;
+        public byte[] order;
     }
 
     /** One window's outcome: per-event label (index into models, −1 noise), the models and their provenance. */
@@ -60,10 +101,12 @@ public final class MotionSegmenter {
         public final List<double[]> models = new ArrayList<>();
         /** For each model, the index of the warm-start model it continues, or −1 for a new one. */
         public final List<Integer> origin = new ArrayList<>();
-        /** Per pixel (y·width + x), the label of its latest labelled event (−1: none). */
-        public int[] footprint;
-        /** The window's middle time (µs), the time of {@link #footprint}. */
+        /** The window's middle time (µs). */
         public long tMid;
+        /** The depth order over this window's clusters (as {@link Previous#order}), for the next window. */
+        public byte[] order;
+        /** Per event, whether it is a member that is its cluster's silhouette's evidence (see {@link Config#silhouetteEvidence}). */
+        public boolean[] evidence;
     }
 
     private final int width;
@@ -92,18 +135,15 @@ public final class MotionSegmenter {
      * (the previous window's models, possibly empty).
      */
     public Output segment(short[] xs, short[] ys, long[] ts, int n, List<double[]> warm, Config c) {
-        return segment(xs, ys, ts, n, warm, null, null, 0, c);
+        return segment(xs, ys, ts, n, warm, null, c);
     }
 
     /**
-     * As {@link #segment(short[], short[], long[], int, List, Config)}, with the footprint prior:
-     * {@code warmShare[k]}, the share of the previous window's events that warm model k's cluster
-     * had, and {@code footprint}, per pixel (y·width + x) the warm model of the previous window's
-     * latest labelled event there (−1: none), at that window's middle time {@code footMid} (µs);
-     * {@link Output#footprint} and {@link Output#tMid} give them for the next window. Null: no prior.
+     * As {@link #segment(short[], short[], long[], int, List, Config)}, with the priors from the
+     * previous window {@code prev} (null: none); {@code warm} are its clusters' models, in the
+     * order of {@code prev.labels}.
      */
-    public Output segment(short[] xs, short[] ys, long[] ts, int n, List<double[]> warm, double[] warmShare,
-                          int[] footprint, long footMid, Config c) {
+    public Output segment(short[] xs, short[] ys, long[] ts, int n, List<double[]> warm, Previous prev, Config c) {
         Output out = new Output();
         out.labels = new int[n];
         if (n == 0) return out;
@@ -124,7 +164,7 @@ public final class MotionSegmenter {
         boolean[] free = {true, true, c.similarity, c.similarity};
         cm.setSigma(c.sigmaPx);
         out.tMid = tMid;
-        inFoot = footprints(xs, ys, ts, n, warm, warmShare, footprint, footMid, c);
+        priors(xs, ys, ts, n, warm, prev, c);
 
         // --- the model pool
         List<double[]> pool = new ArrayList<>();
@@ -251,62 +291,382 @@ public final class MotionSegmenter {
             out.models.add(pool.get(l));
             out.origin.add(origin.get(l));
         }
+        // the members that are a silhouette's evidence (see silhouettes): those the cluster's
+        // own motion explains well, without the priors' bonuses, so that what a bonus took does not
+        // widen the next window's silhouette
+        boolean[] evidence = new boolean[n];
+        double[] sum = new double[k];
+        int[] num = new int[k];
+        for (int e = 0; e < n; e++) {
+            int l = lab[e];
+            if (l < 0) continue;
+            sum[l] += data[l][e] - bonus(origin.get(l), e, c);
+            num[l]++;
+        }
+        for (int e = 0; e < n; e++) {
+            int l = lab[e];
+            if (l >= 0) evidence[e] = data[l][e] - bonus(origin.get(l), e, c) >= c.silhouetteEvidence * sum[l] / num[l];
+        }
         for (int e = 0; e < n; e++) if (lab[e] >= 0) lab[e] = remap[lab[e]];
-        int[] fp = new int[width * height];
-        Arrays.fill(fp, -1);
-        for (int e = 0; e < n; e++) if (lab[e] >= 0) fp[ys[e] * width + xs[e]] = lab[e];
-        out.footprint = fp;
+        out.evidence = evidence;
+        out.order = depthOrder(xs, ys, ts, n, tMid, lab, out, data, remap, c);
         return out;
     }
 
     /** Per warm model, which of the window's events fall in its footprint (null: no footprint prior, or the model's cluster too small). */
     private boolean[][] inFoot;
+    /** Per warm model, which of the window's events fall in its silhouette where no cluster in front of it covers them (null: none). */
+    private boolean[][] inSil;
+    /** The depth order over the warm models in this window (null: none; see {@link Previous#order}) and their number. */
+    private byte[] depth;
+    private int depthK;
 
     /**
-     * The footprint prior's events: for each warm model whose cluster had at least
-     * {@code footprintShare} of the previous window's events, the events that, carried back along
-     * that model's flow to the previous window's middle time {@code footMid}, land on a pixel whose
-     * latest labelled event in the previous window was that cluster's. An object's events in this
-     * window are where its events were, moved by its motion; the prior holds a tracked object to its
-     * cluster where the data alone cannot tell the models apart, such as a blob's last columns as it
-     * leaves the sensor (each texture point is seen for a few ms, and a model with no motion across
-     * the edge piles its events up as well as the true one does). The exact pixel only: a wider
-     * footprint (3×3) gave more to the wrong cluster where two blobs overlap (seed 7, window 8).
+     * The priors from the previous window {@code prev}: sets {@link #inFoot}, {@link #inSil} and
+     * {@link #depth}.
+     *
+     * <p>The footprint: for each warm model whose cluster had at least {@code footprintShare} of
+     * the previous window's events, the events that, carried back along that model's flow to the
+     * previous window's middle time, land on a pixel whose latest labelled event in the previous
+     * window was that cluster's. An object's events in this window are where its events were,
+     * moved by its motion; the prior holds a tracked object to its cluster where the data alone
+     * cannot tell the models apart, such as a blob's last columns as it leaves the sensor (each
+     * texture point is seen for a few ms, and a model with no motion across the edge piles its
+     * events up as well as the true one does). The exact pixel only: a wider footprint (3×3) gave
+     * more to the wrong cluster where two blobs overlap (seed 7, window 8).
+     *
+     * <p>The silhouette: for each warm model whose cluster had at least {@code silhouetteShare}
+     * of the previous window's events and is compact ({@link #silhouettes}), the events that,
+     * carried back along its flow, land inside its filled region, unless they also land (carried
+     * back along that cluster's flow) inside the region of a cluster in front of it
+     * ({@link #depth}). An object's events are those inside its outline, whichever motion they
+     * follow: where one object passes over another, the events of the front one's outline over
+     * the back one's texture follow neither's motion, and the front's region is what gives them
+     * to it.
      */
-    private boolean[][] footprints(short[] xs, short[] ys, long[] ts, int n, List<double[]> warm, double[] warmShare,
-                                   int[] footprint, long footMid, Config c) {
-        if (footprint == null || warmShare == null || c.footprintBonus <= 0 || footprint.length != width * height) return null;
-        boolean[][] in = new boolean[warm.size()][];
-        double[] f = new double[2];
-        for (int o = 0; o < warm.size(); o++) {
-            if (o >= warmShare.length || warmShare[o] < c.footprintShare) continue;
+    private void priors(short[] xs, short[] ys, long[] ts, int n, List<double[]> warm, Previous prev, Config c) {
+        inFoot = null;
+        inSil = null;
+        depth = null;
+        if (prev == null || prev.share == null || prev.labels == null) return;
+        int kw = warm.size();
+        double[][] models = new double[kw][];
+        for (int o = 0; o < kw; o++) {
             double[] m = warm.get(o).clone();
             if (!c.similarity) { m[2] = 0; m[3] = 0; }
+            models[o] = m;
+        }
+        double[] f = new double[2];
+        if (c.footprintBonus > 0) {
+            int[] footprint = new int[width * height];
+            Arrays.fill(footprint, -1);
+            for (int e = 0; e < prev.n; e++) {
+                int l = cluster(prev.labels[e]);
+                if (l >= 0) footprint[prev.ys[e] * width + prev.xs[e]] = l;
+            }
+            boolean[][] in = new boolean[kw][];
+            for (int o = 0; o < kw; o++) {
+                if (o >= prev.share.length || prev.share[o] < c.footprintShare) continue;
+                double[] m = models[o];
+                boolean[] b = new boolean[n];
+                for (int e = 0; e < n; e++) {
+                    double back = (ts[e] - prev.tMid) * 1e-6;
+                    cm.flow(m, xs[e], ys[e], f);
+                    int px = (int) Math.round(xs[e] - f[0] * back);
+                    int py = (int) Math.round(ys[e] - f[1] * back);
+                    b[e] = px >= 0 && py >= 0 && px < width && py < height && footprint[py * width + px] == o;
+                }
+                in[o] = b;
+            }
+            inFoot = in;
+        }
+        if (prev.order != null && prev.order.length == kw * kw) {
+            depth = prev.order;
+            depthK = kw;
+        }
+        if (c.silhouetteBonus <= 0) return;
+        boolean[] eligible = new boolean[kw];
+        for (int o = 0; o < kw && o < prev.share.length; o++) eligible[o] = prev.share[o] >= c.silhouetteShare;
+        // the silhouettes of the members that are their evidence (the others' labels are −2 − l)
+        Silhouette[] sil = silhouettes(prev.xs, prev.ys, prev.ts, prev.labels, prev.n, prev.tMid, models, eligible, c);
+        boolean[][] cover = new boolean[kw][];
+        for (int o = 0; o < kw; o++) {
+            if (sil[o] == null) continue;
             boolean[] b = new boolean[n];
             for (int e = 0; e < n; e++) {
-                double back = (ts[e] - footMid) * 1e-6;
-                cm.flow(m, xs[e], ys[e], f);
-                int px = (int) Math.round(xs[e] - f[0] * back);
-                int py = (int) Math.round(ys[e] - f[1] * back);
-                b[e] = px >= 0 && py >= 0 && px < width && py < height && footprint[py * width + px] == o;
+                double back = (ts[e] - prev.tMid) * 1e-6;
+                cm.flow(models[o], xs[e], ys[e], f);
+                b[e] = sil[o].covers((int) Math.round(xs[e] - f[0] * back), (int) Math.round(ys[e] - f[1] * back));
+            }
+            cover[o] = b;
+        }
+        boolean[][] in = new boolean[kw][];
+        for (int o = 0; o < kw; o++) {
+            if (cover[o] == null) continue;
+            boolean[] b = cover[o].clone();
+            for (int q = 0; q < kw; q++) {
+                if (q == o || cover[q] == null || depth == null || depth[q * kw + o] <= 0) continue;
+                boolean[] front = cover[q];
+                for (int e = 0; e < n; e++) if (front[e]) b[e] = false;
             }
             in[o] = b;
         }
-        return in;
+        inSil = in;
     }
 
-    /** Adds the footprint bonus to every label's data where the label continues a warm model whose footprint holds the event. */
+    /** The cluster of a previous window's label (one that is no silhouette's evidence is stored as −2 − cluster). */
+    private static int cluster(int label) {
+        return label <= -2 ? -2 - label : label;
+    }
+
+    /** A cluster's filled region at a window's middle time: a mask over a box of pixels (which may reach beyond the sensor). */
+    private static final class Silhouette {
+        final int x0;
+        final int y0;
+        final int w;
+        final int h;
+        final boolean[] mask;
+        int area;
+
+        Silhouette(int x0, int y0, int w, int h) {
+            this.x0 = x0;
+            this.y0 = y0;
+            this.w = w;
+            this.h = h;
+            mask = new boolean[w * h];
+        }
+
+        boolean covers(int x, int y) {
+            int u = x - x0;
+            int v = y - y0;
+            return u >= 0 && v >= 0 && u < w && v < h && mask[v * w + u];
+        }
+    }
+
+    /**
+     * Each eligible cluster's silhouette: the events labelled with it (exactly: labels −2 − l do
+     * not count) carried along its model to the window's middle time {@code tMid}, rasterised,
+     * closed (a dilation, then an erosion, by a square of half-width {@code silhouetteRadius}: it
+     * fills a textured object's region between its edges), and cut to its connected components of
+     * at least {@code silhouetteMinComponent} of the largest's area (stray members leave no
+     * specks). A cluster whose members' 5–95 % extents span more than {@code silhouetteMaxArea} of
+     * the sensor (the background's dots, spread over all of it) gets none: it is the back layer.
+     */
+    private Silhouette[] silhouettes(short[] xs, short[] ys, long[] ts, int[] labels, int n, long tMid,
+                                     double[][] models, boolean[] eligible, Config c) {
+        int kw = models.length;
+        Silhouette[] sil = new Silhouette[kw];
+        int r = Math.max(0, c.silhouetteRadius);
+        double[] f = new double[2];
+        int[] cx = new int[n];
+        int[] cy = new int[n];
+        for (int o = 0; o < kw; o++) {
+            if (!eligible[o]) continue;
+            int cnt = 0;
+            for (int e = 0; e < n; e++) {
+                if (labels[e] != o) continue;
+                double dtS = (ts[e] - tMid) * 1e-6;
+                cm.flow(models[o], xs[e], ys[e], f);
+                cx[cnt] = (int) Math.round(xs[e] - f[0] * dtS);
+                cy[cnt] = (int) Math.round(ys[e] - f[1] * dtS);
+                cnt++;
+            }
+            if (cnt < 3) continue;
+            int[] sx = Arrays.copyOf(cx, cnt);
+            int[] sy = Arrays.copyOf(cy, cnt);
+            Arrays.sort(sx);
+            Arrays.sort(sy);
+            double ext = (double) (sx[cnt * 95 / 100] - sx[cnt * 5 / 100] + 1) * (sy[cnt * 95 / 100] - sy[cnt * 5 / 100] + 1);
+            if (ext > c.silhouetteMaxArea * width * height) continue;
+            int pad = 2 * r + 1;
+            int x0 = sx[0] - pad;
+            int y0 = sy[0] - pad;
+            Silhouette s = new Silhouette(x0, y0, sx[cnt - 1] - x0 + pad + 1, sy[cnt - 1] - y0 + pad + 1);
+            for (int j = 0; j < cnt; j++) s.mask[(cy[j] - y0) * s.w + (cx[j] - x0)] = true;
+            close(s.mask, s.w, s.h, r);
+            if (c.silhouetteMinComponent > 0) keepLarge(s.mask, s.w, s.h, c.silhouetteMinComponent);
+            for (boolean b : s.mask) if (b) s.area++;
+            sil[o] = s;
+        }
+        return sil;
+    }
+
+    /** Keeps the 4-connected components of a w×h mask with at least {@code frac} of the largest one's area. */
+    private static void keepLarge(boolean[] m, int w, int h, double frac) {
+        int[] comp = new int[m.length];
+        Arrays.fill(comp, -1);
+        int[] areas = new int[16];
+        int ids = 0;
+        int[] stack = new int[m.length];
+        for (int p = 0; p < m.length; p++) {
+            if (!m[p] || comp[p] >= 0) continue;
+            if (ids == areas.length) areas = Arrays.copyOf(areas, 2 * ids);
+            int sp = 0;
+            stack[sp++] = p;
+            comp[p] = ids;
+            int area = 0;
+            while (sp > 0) {
+                int q = stack[--sp];
+                area++;
+                int x = q % w;
+                int y = q / w;
+                if (x > 0 && m[q - 1] && comp[q - 1] < 0) { comp[q - 1] = ids; stack[sp++] = q - 1; }
+                if (x < w - 1 && m[q + 1] && comp[q + 1] < 0) { comp[q + 1] = ids; stack[sp++] = q + 1; }
+                if (y > 0 && m[q - w] && comp[q - w] < 0) { comp[q - w] = ids; stack[sp++] = q - w; }
+                if (y < h - 1 && m[q + w] && comp[q + w] < 0) { comp[q + w] = ids; stack[sp++] = q + w; }
+            }
+            areas[ids++] = area;
+        }
+        int largest = 0;
+        for (int i = 0; i < ids; i++) largest = Math.max(largest, areas[i]);
+        for (int p = 0; p < m.length; p++) if (m[p] && areas[comp[p]] < frac * largest) m[p] = false;
+    }
+
+    /** Morphological closing of a w×h mask by a (2r+1)² square (separable: rows, then columns). */
+    private static void close(boolean[] m, int w, int h, int r) {
+        if (r <= 0) return;
+        boolean[] t = new boolean[m.length];
+        sweep(m, t, w, h, r, true, true);
+        sweep(t, m, w, h, r, false, true);
+        sweep(m, t, w, h, r, true, false);
+        sweep(t, m, w, h, r, false, false);
+    }
+
+    /**
+     * One pass of a square's dilation (or erosion) along the rows (or columns), from src into dst:
+     * a running count of the set pixels within ±r (the mask's border counts as set for the erosion,
+     * but the boxes have a margin wider than r, so it never matters).
+     */
+    private static void sweep(boolean[] src, boolean[] dst, int w, int h, int r, boolean rows, boolean dilate) {
+        int lines = rows ? h : w;
+        int len = rows ? w : h;
+        int step = rows ? 1 : w;
+        for (int a = 0; a < lines; a++) {
+            int base = rows ? a * w : a;
+            int set = 0;
+            for (int i = 0; i < Math.min(r, len); i++) if (src[base + i * step]) set++;
+            for (int i = 0; i < len; i++) {
+                int in = i + r;
+                if (in < len && src[base + in * step]) set++;
+                int out = i - r - 1;
+                if (out >= 0 && src[base + out * step]) set--;
+                int span = Math.min(len - 1, i + r) - Math.max(0, i - r) + 1;
+                dst[base + i * step] = dilate ? set > 0 : set == span;
+            }
+        }
+    }
+
+    /**
+     * The depth order over this window's output clusters (labels {@code lab}), for the next window:
+     * for each pair whose silhouettes (of all their members, carried to the window's middle time)
+     * overlap by at least {@code depthMinOverlap} of the smaller's area, the members of either in
+     * the overlap weigh the two models: each adds the amount by which the better of the two
+     * explains it (data without the priors' bonuses). In an occlusion only the front object's
+     * texture fires there, and its events follow the front's motion, whichever cluster took them.
+     * The one with at least {@code depthRatio} times the other's weight, over at least
+     * {@code depthMinEvents} events, is in front; otherwise the pair keeps the order carried over.
+     */
+    private byte[] depthOrder(short[] xs, short[] ys, long[] ts, int n, long tMid, int[] lab, Output out,
+                              float[][] data, int[] remap, Config c) {
+        int ko = out.models.size();
+        byte[] order = new byte[ko * ko];
+        int[] pool = new int[ko];
+        for (int l = 0; l < remap.length; l++) if (remap[l] >= 0) pool[remap[l]] = l;
+        if (depth != null) {
+            for (int a = 0; a < ko; a++) {
+                int oa = out.origin.get(a);
+                if (oa < 0 || oa >= depthK) continue;
+                for (int b = 0; b < ko; b++) {
+                    int ob = out.origin.get(b);
+                    if (b != a && ob >= 0 && ob < depthK) order[a * ko + b] = depth[oa * depthK + ob];
+                }
+            }
+        }
+        if (c.silhouetteBonus <= 0) return order;
+        double[][] models = new double[ko][];
+        boolean[] eligible = new boolean[ko];
+        int[] count = new int[ko];
+        for (int e = 0; e < n; e++) if (lab[e] >= 0) count[lab[e]]++;
+        for (int l = 0; l < ko; l++) {
+            double[] m = out.models.get(l).clone();
+            if (!c.similarity) { m[2] = 0; m[3] = 0; }
+            models[l] = m;
+            eligible[l] = count[l] >= c.silhouetteShare * n;
+        }
+        Silhouette[] sil = silhouettes(xs, ys, ts, lab, n, tMid, models, eligible, c);
+        double[] f = new double[2];
+        for (int a = 0; a < ko; a++) {
+            if (sil[a] == null) continue;
+            for (int b = a + 1; b < ko; b++) {
+                if (sil[b] == null) continue;
+                Silhouette sa = sil[a];
+                Silhouette sb = sil[b];
+                int overlap = 0;
+                for (int v = 0; v < sa.h; v++) {
+                    for (int u = 0; u < sa.w; u++) if (sa.mask[v * sa.w + u] && sb.covers(sa.x0 + u, sa.y0 + v)) overlap++;
+                }
+                if (overlap == 0 || overlap < c.depthMinOverlap * Math.min(sa.area, sb.area)) continue;
+                int pa = pool[a];
+                int pb = pool[b];
+                int oa = out.origin.get(a);
+                int ob = out.origin.get(b);
+                int events = 0;
+                double wa = 0;
+                double wb = 0;
+                for (int e = 0; e < n; e++) {
+                    int l = lab[e];
+                    if (l != a && l != b) continue;
+                    double dtS = (ts[e] - tMid) * 1e-6;
+                    cm.flow(models[l], xs[e], ys[e], f);
+                    int x = (int) Math.round(xs[e] - f[0] * dtS);
+                    int y = (int) Math.round(ys[e] - f[1] * dtS);
+                    if (!sa.covers(x, y) || !sb.covers(x, y)) continue;
+                    double d = (data[pa][e] - bonus(oa, e, c)) - (data[pb][e] - bonus(ob, e, c));
+                    if (d > 0) wa += d;
+                    else wb -= d;
+                    if (d != 0) events++;
+                }
+                if (events < c.depthMinEvents) continue;
+                if (wa >= c.depthRatio * wb) {
+                    order[a * ko + b] = 1;
+                    order[b * ko + a] = -1;
+                } else if (wb >= c.depthRatio * wa) {
+                    order[a * ko + b] = -1;
+                    order[b * ko + a] = 1;
+                }
+            }
+        }
+        return order;
+    }
+
+    /** Adds the priors' bonuses to every label's data where the label continues a warm model whose footprint or silhouette holds the event. */
     private void prior(float[][] data, List<Integer> origin, int k, int n, Config c) {
-        if (inFoot == null) return;
+        if (inFoot == null && inSil == null) return;
         for (int l = 0; l < k; l++) prior(data[l], origin.get(l), n, c);
     }
 
-    /** The footprint bonus added to one label's data d, the label continuing warm model o (−1: none). */
+    /** The priors' bonuses added to one label's data d, the label continuing warm model o (−1: none). */
     private void prior(float[] d, int o, int n, Config c) {
-        if (inFoot == null || o < 0 || o >= inFoot.length || inFoot[o] == null) return;
-        boolean[] b = inFoot[o];
-        float bonus = (float) c.footprintBonus;
-        for (int e = 0; e < n; e++) if (b[e]) d[e] += bonus;
+        if (o < 0) return;
+        if (inFoot != null && o < inFoot.length && inFoot[o] != null) {
+            boolean[] b = inFoot[o];
+            float bonus = (float) c.footprintBonus;
+            for (int e = 0; e < n; e++) if (b[e]) d[e] += bonus;
+        }
+        if (inSil != null && o < inSil.length && inSil[o] != null) {
+            boolean[] b = inSil[o];
+            float bonus = (float) c.silhouetteBonus;
+            for (int e = 0; e < n; e++) if (b[e]) d[e] += bonus;
+        }
+    }
+
+    /** The priors' bonus of warm model o (−1: none) for event e, as {@link #prior(float[], int, int, Config)} adds it. */
+    private double bonus(int o, int e, Config c) {
+        if (o < 0) return 0;
+        double v = 0;
+        if (inFoot != null && o < inFoot.length && inFoot[o] != null && inFoot[o][e]) v += c.footprintBonus;
+        if (inSil != null && o < inSil.length && inSil[o] != null && inSil[o][e]) v += c.silhouetteBonus;
+        return v;
     }
 
     /**
@@ -405,9 +765,7 @@ public final class MotionSegmenter {
             for (int e : sel) { if (lab[e] == a) na++; else nb++; }
             // the union continues the larger's identity, so its footprint prior counts in the test
             int oNew = nb > na ? origin.get(b) : origin.get(a);
-            if (inFoot != null && oNew >= 0 && oNew < inFoot.length && inFoot[oNew] != null) {
-                for (int e : sel) if (inFoot[oNew][e]) merged += c.footprintBonus;
-            }
+            for (int e : sel) merged += bonus(oNew, e, c);
             // energy change: −merged + now − cut − h
             if (now - merged - cutCost - c.labelCost * n >= 0) continue;
             // a keeps the larger's identity

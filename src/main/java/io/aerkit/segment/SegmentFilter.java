@@ -61,14 +61,22 @@ public final class SegmentFilter extends AbstractEventFilter {
     private long[] warmIds = new long[0];
     /** Each warm model's share of the previous window's events (its cluster's members / the window's events). */
     private double[] warmShare = new double[0];
-    /** Per pixel, the warm model (index) of the previous window's latest labelled event there; empty: none. */
-    private int[] footprint = new int[0];
+    /** The previous window's middle time (µs), the time of its events' silhouettes. */
     private long footMid;
-    /** The previous window's last events (at most windowEvents), the context of a partial last window. */
+    /** The depth order over the warm models (k·k; MotionSegmenter.Previous.order); empty: none. */
+    private byte[] order = new byte[0];
+    /**
+     * The previous window's events (at most windowEvents: all of a full window's), the context of a
+     * partial last window and the priors' evidence (the footprint, the silhouettes), with their
+     * labels (warm model l, −1 noise, −2 − l for a member that is not its silhouette's evidence).
+     */
     private long[] pt = new long[0];
     private short[] px = new short[0];
     private short[] py = new short[0];
+    private int[] pl = new int[0];
     private int prevCount;
+    /** Whether the previous window's labels are known (false before the first window). */
+    private boolean hasPrev;
 
     public SegmentFilter() {
         super("segment", "Motion segmentation of independently moving objects (EMSGC-style graph cuts over windows of events)");
@@ -95,9 +103,10 @@ public final class SegmentFilter extends AbstractEventFilter {
         warm.clear();
         warmIds = new long[0];
         warmShare = new double[0];
-        footprint = new int[0];
         footMid = 0;
+        order = new byte[0];
         prevCount = 0;
+        hasPrev = false;
     }
 
     @Override
@@ -165,6 +174,7 @@ public final class SegmentFilter extends AbstractEventFilter {
         pt = new long[n];
         px = new short[n];
         py = new short[n];
+        pl = new int[n];
     }
 
     private void grow() {
@@ -195,8 +205,19 @@ public final class SegmentFilter extends AbstractEventFilter {
      */
     private void segmentWindow(int ctx) {
         int n = count;
-        MotionSegmenter.Output o = segmenter.segment(bx, by, bt, n, warm, warmShare,
-                footprint.length == 0 ? null : footprint, footMid, config());
+        MotionSegmenter.Previous prev = null;
+        if (hasPrev) {
+            prev = new MotionSegmenter.Previous();
+            prev.xs = px;
+            prev.ys = py;
+            prev.ts = pt;
+            prev.labels = pl;
+            prev.n = prevCount;
+            prev.tMid = footMid;
+            prev.share = warmShare;
+            prev.order = order.length == warm.size() * warm.size() ? order : null;
+        }
+        MotionSegmenter.Output o = segmenter.segment(bx, by, bt, n, warm, prev, config());
         int k = o.models.size();
         // the clusters with members among the window's own events (all of them without context)
         int[] members = new int[k];
@@ -241,16 +262,9 @@ public final class SegmentFilter extends AbstractEventFilter {
             }
             results.publish(SegmentModels.KIND, new SegmentModels(window, tEnd, outIds, models, outMembers, centroids));
         }
-        // this window's latest events, the context of a last window that may follow
-        int keepN = Math.min(own, windowEvents.get());
-        ensureContext(keepN);
-        System.arraycopy(bt, n - keepN, pt, 0, keepN);
-        System.arraycopy(bx, n - keepN, px, 0, keepN);
-        System.arraycopy(by, n - keepN, py, 0, keepN);
-        prevCount = keepN;
         // what the next window starts from: the clusters with members among this window's own
-        // events (all of them without context), their shares of those events, and their footprint
-        // (only the last window has context, but a filter fed on after finish() continues from it
+        // events (all of them without context), their shares of those events, their depth order,
+        // and the window's labelled events (only the last window has context, but a filter fed on after finish() continues from it
         // as from any other window)
         warm.clear();
         long[] carriedIds = new long[kk];
@@ -264,16 +278,32 @@ public final class SegmentFilter extends AbstractEventFilter {
             carriedIds[s] = ids[l];
             share[s] = (double) members[l] / own;
         }
+        // the depth order over this window's clusters, for those carried to the next
+        byte[] next = new byte[kk * kk];
+        if (o.order != null && o.order.length == k * k) {
+            for (int a = 0; a < k; a++) {
+                if (slot[a] < 0) continue;
+                for (int b = 0; b < k; b++) if (b != a && slot[b] >= 0) next[slot[a] * kk + slot[b]] = o.order[a * k + b];
+            }
+        }
+        order = next;
         warmIds = carriedIds;
         warmShare = share;
-        if (o.footprint == null) footprint = new int[0];
-        else if (ctx == 0) footprint = o.footprint;
-        else {
-            int w = geometry().width();
-            footprint = new int[o.footprint.length];
-            Arrays.fill(footprint, -1);
-            for (int e = ctx; e < n; e++) if (o.labels[e] >= 0) footprint[by[e] * w + bx[e]] = remap[o.labels[e]];
+        // this window's latest events with their labels: the context of a last window that may
+        // follow, and the next window's priors
+        int keepN = Math.min(own, windowEvents.get());
+        ensureContext(keepN);
+        System.arraycopy(bt, n - keepN, pt, 0, keepN);
+        System.arraycopy(bx, n - keepN, px, 0, keepN);
+        System.arraycopy(by, n - keepN, py, 0, keepN);
+        // a member that is not its silhouette's evidence (its cluster's model explains it poorly,
+        // MotionSegmenter.Output.evidence) is kept as −2 − label
+        for (int e = n - keepN, j = 0; e < n; e++, j++) {
+            int l = o.labels[e] < 0 ? -1 : remap[o.labels[e]];
+            pl[j] = l < 0 || o.evidence == null || o.evidence[e] ? l : -2 - l;
         }
+        prevCount = keepN;
+        hasPrev = true;
         footMid = o.tMid;
         window++;
         count = 0;
@@ -281,19 +311,19 @@ public final class SegmentFilter extends AbstractEventFilter {
 
     @Override
     public void saveState(StateWriter out) {
-        writeStateHeader(out, 3);
+        writeStateHeader(out, 4);
         out.i32(count).longs(bt, 0, count).shorts(bx, 0, count).shorts(by, 0, count);
         out.i64(window).i64(nextId).i32(warm.size());
         for (double[] m : warm) out.doubles(m);
         out.longs(warmIds);
         out.doubles(warmShare);
-        out.ints(footprint).i64(footMid);
-        out.i32(prevCount).longs(pt, 0, prevCount).shorts(px, 0, prevCount).shorts(py, 0, prevCount);
+        out.i64(footMid).bytes(order).i32(hasPrev ? 1 : 0);
+        out.i32(prevCount).longs(pt, 0, prevCount).shorts(px, 0, prevCount).shorts(py, 0, prevCount).ints(pl, 0, prevCount);
     }
 
     @Override
     public void restoreState(StateReader in) {
-        readStateHeader(in, 3);
+        readStateHeader(in, 4);
         int n = in.i32();
         while (bt.length < n) grow();
         in.longs(bt, 0, n);
@@ -307,12 +337,14 @@ public final class SegmentFilter extends AbstractEventFilter {
         for (int l = 0; l < k; l++) warm.add(in.doubleArray());
         warmIds = in.longArray();
         warmShare = in.doubleArray();
-        footprint = in.intArray();
         footMid = in.i64();
+        order = in.byteArray();
+        hasPrev = in.i32() != 0;
         prevCount = in.i32();
         ensureContext(prevCount);
         in.longs(pt, 0, prevCount);
         in.shorts(px, 0, prevCount);
         in.shorts(py, 0, prevCount);
+        in.ints(pl, 0, prevCount);
     }
 }
