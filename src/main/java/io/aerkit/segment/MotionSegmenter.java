@@ -12,8 +12,9 @@ import java.util.List;
  * </pre>
  * where D(e, l) = −Ĩ_l(W_l(e)) is the negated image of all the window's events warped by model l
  * (Gaussian splat, leave one out) read at e's warped position, every model's values divided by one
- * normaliser (see {@link #dataTerms}), plus the footprint prior of a carried cluster (see
- * {@link #footprints}); the noise label costs −{@code noiseLevel}, the pairs are the
+ * normaliser (see {@link #dataTerms}), plus the priors of a carried cluster from the previous
+ * window, its footprint and its silhouette with the depth order (see {@link #priors} and
+ * {@link #depthOrder}); the noise label costs −{@code noiseLevel}, the pairs are the
  * edges of the {@link SpatioTemporalGraph} and h is the label cost. It is minimised by
  * α-expansion ({@link MaxFlow} per expansion), with the label cost applied after each sweep (a
  * cluster whose members gain less than h over their next best labels is dropped), alternating
