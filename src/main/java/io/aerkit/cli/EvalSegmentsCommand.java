@@ -25,6 +25,11 @@ final class EvalSegmentsCommand implements Callable<Integer> {
     @Option(names = "--truth", required = true, description = "Ground-truth JSON with labels (aerkit simulate independent-object|scattered-blobs --truth).")
     Path truthFile;
 
+    @Option(names = "--min-object-events", paramLabel = "N", defaultValue = "0",
+            description = {"Score only the (window, object) pairs with at least N of the object's events in the window;",
+                    "the smaller ones are counted (objects_below_min) and not scored. Default 0: every object."})
+    int minObjectEvents;
+
     @Option(names = "--json", description = "Print one JSON object (with the per-window scores).")
     boolean json;
 
@@ -38,7 +43,7 @@ final class EvalSegmentsCommand implements Callable<Integer> {
         SegmentsEvaluator.Labels labels = SegmentsEvaluator.Labels.read(labelsFile);
         SegmentsEvaluator ev;
         try {
-            ev = SegmentsEvaluator.score(labels, truth::label, truth.labelCount());
+            ev = SegmentsEvaluator.score(labels, truth::label, truth.labelCount(), minObjectEvents);
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException(labelsFile + " vs " + truthFile + ": " + e.getMessage(), e);
         }

@@ -22,6 +22,12 @@ import java.util.function.LongToIntFunction;
  * <p>The i-th row of labels.csv is the i-th event of the stream the truth labels (the segment
  * filter first in its chain, nothing dropped before it): a row count that differs from the truth's
  * is an error naming both files.
+ *
+ * <p>Every object with an event in a window is scored by default, however few events it has there
+ * (an object entering or leaving the sensor may have a handful). A least object size may be set,
+ * as detection benchmarks leave out objects too small or too hidden to be found (KITTI's least box
+ * height, MOT's least visibility): smaller (window, object) pairs are then not scored, but counted
+ * ({@link #objectsBelowMinimum}) and reported.
  */
 public final class SegmentsEvaluator {
     /** The IoU at which an object counts as detected. */
@@ -70,10 +76,14 @@ public final class SegmentsEvaluator {
 
     private final List<Score> scores;
     private final int windows;
+    private final int minObjectEvents;
+    private final int belowMinimum;
 
-    private SegmentsEvaluator(List<Score> scores, int windows) {
+    private SegmentsEvaluator(List<Score> scores, int windows, int minObjectEvents, int belowMinimum) {
         this.scores = scores;
         this.windows = windows;
+        this.minObjectEvents = minObjectEvents;
+        this.belowMinimum = belowMinimum;
     }
 
     /**
@@ -81,12 +91,23 @@ public final class SegmentsEvaluator {
      * {@code truthEvents} is how many events the truth labels.
      */
     public static SegmentsEvaluator score(Labels labels, LongToIntFunction truth, long truthEvents) {
+        return score(labels, truth, truthEvents, 0);
+    }
+
+    /**
+     * As {@link #score(Labels, LongToIntFunction, long)}, scoring only the (window, object) pairs
+     * with at least {@code minObjectEvents} of the object's events in the window; the others are
+     * counted in {@link #objectsBelowMinimum}.
+     */
+    public static SegmentsEvaluator score(Labels labels, LongToIntFunction truth, long truthEvents, int minObjectEvents) {
+        if (minObjectEvents < 0) throw new IllegalArgumentException("the least object size must be 0 or more events, got " + minObjectEvents);
         if (labels.size() != truthEvents) {
             throw new IllegalArgumentException(labels.file() + " has " + labels.size() + " labelled events, the truth "
                     + truthEvents + ": score labels of the segment filter run first on the truth's own recording");
         }
         List<Score> out = new ArrayList<>();
         int windows = 0;
+        int below = 0;
         int i = 0;
         int n = labels.size();
         while (i < n) {
@@ -107,6 +128,10 @@ public final class SegmentsEvaluator {
             }
             for (Map.Entry<Integer, Integer> ob : objCount.entrySet()) {
                 int o = ob.getKey();
+                if (ob.getValue() < minObjectEvents) {
+                    below++;
+                    continue;
+                }
                 double best = 0;
                 int bestC = -1;
                 for (Map.Entry<Integer, Integer> cl : clusterCount.entrySet()) {
@@ -119,12 +144,18 @@ public final class SegmentsEvaluator {
             }
             i = j;
         }
-        return new SegmentsEvaluator(out, windows);
+        return new SegmentsEvaluator(out, windows, minObjectEvents, below);
     }
 
     public List<Score> scores() { return scores; }
 
     public int windows() { return windows; }
+
+    /** The least object size scored (events of the object in the window; 0: every object). */
+    public int minObjectEvents() { return minObjectEvents; }
+
+    /** How many (window, object) pairs had fewer than {@link #minObjectEvents} events and were not scored. */
+    public int objectsBelowMinimum() { return belowMinimum; }
 
     /** Mean IoU over every (window, object) pair; NaN when no window has an object. */
     public double meanIou() {
@@ -141,6 +172,8 @@ public final class SegmentsEvaluator {
         Map<String, Object> r = new LinkedHashMap<>();
         r.put("windows", (long) windows);
         r.put("objects_scored", (long) scores.size());
+        r.put("min_object_events", (long) minObjectEvents);
+        r.put("objects_below_min", (long) belowMinimum);
         r.put("mean_iou", meanIou());
         r.put("detection_rate", detectionRate());
         r.put("detected_at_iou", DETECTED);
@@ -163,7 +196,11 @@ public final class SegmentsEvaluator {
 
     @Override
     public String toString() {
-        return String.format(Locale.ROOT, "%d windows, %d objects scored: mean IoU %.3f, detection rate %.1f %% (IoU >= %.1f; per-event measures)",
+        String s = String.format(Locale.ROOT, "%d windows, %d objects scored: mean IoU %.3f, detection rate %.1f %% (IoU >= %.1f; per-event measures)",
                 windows, scores.size(), meanIou(), 100 * detectionRate(), DETECTED);
+        if (minObjectEvents > 0) {
+            s += String.format(Locale.ROOT, "; %d (window, object) pairs of fewer than %d events not scored", belowMinimum, minObjectEvents);
+        }
+        return s;
     }
 }

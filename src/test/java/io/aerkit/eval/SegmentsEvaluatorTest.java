@@ -42,6 +42,24 @@ class SegmentsEvaluatorTest {
     }
 
     @Test
+    void objectsBelowTheLeastSizeAreCountedNotScored() throws IOException {
+        // as above; with at least 2 events per (window, object), window 1's object 2 (one event) is left out
+        Path f = write("0,1,0,0,7\n0,2,0,0,7\n0,3,0,0,7\n0,4,0,0,9\n0,5,0,0,7\n0,6,0,0,9\n"
+                + "1,7,0,0,3\n1,8,0,0,7\n1,9,0,0,7\n1,10,0,0,-1\n");
+        int[] truth = {1, 1, 1, 1, 0, 0, 0, 1, 1, 2};
+        SegmentsEvaluator ev = SegmentsEvaluator.score(SegmentsEvaluator.Labels.read(f), i -> truth[(int) i], truth.length, 2);
+        assertEquals(2, ev.scores().size());
+        assertEquals(1, ev.objectsBelowMinimum());
+        assertEquals((0.6 + 1) / 2, ev.meanIou(), 1e-12);
+        assertEquals(1.0, ev.detectionRate(), 1e-12);
+        assertEquals(1L, ev.report().get("objects_below_min"));
+        // 0 scores every object, as the three-argument form
+        assertEquals(0, SegmentsEvaluator.score(SegmentsEvaluator.Labels.read(f), i -> truth[(int) i], truth.length, 0).objectsBelowMinimum());
+        assertThrows(IllegalArgumentException.class,
+                () -> SegmentsEvaluator.score(SegmentsEvaluator.Labels.read(f), i -> truth[(int) i], truth.length, -1));
+    }
+
+    @Test
     void aCountThatDiffersFromTheTruthIsAnError() throws IOException {
         Path f = write("0,1,0,0,1\n");
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
