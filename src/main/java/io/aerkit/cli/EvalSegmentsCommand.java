@@ -38,6 +38,7 @@ final class EvalSegmentsCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
+        if (minObjectEvents < 0) throw new IllegalArgumentException("--min-object-events must be 0 or more, got " + minObjectEvents);
         GroundTruth truth = GroundTruth.read(truthFile);
         if (!truth.hasLabels()) throw new IllegalArgumentException(truthFile + ": the scene '" + truth.scene() + "' has no per-event labels");
         SegmentsEvaluator.Labels labels = SegmentsEvaluator.Labels.read(labelsFile);

@@ -314,6 +314,9 @@ public final class MotionSegmenter {
         return out;
     }
 
+    /** Data differences of at most this much are ties in the depth order's weighing (float rounding of the data with the bonuses). */
+    private static final double DEPTH_TIE = 1e-6;
+
     /** Per warm model, which of the window's events fall in its footprint (null: no footprint prior, or the model's cluster too small). */
     private boolean[][] inFoot;
     /** Per warm model, which of the window's events fall in its silhouette where no cluster in front of it covers them (null: none). */
@@ -358,6 +361,7 @@ public final class MotionSegmenter {
             models[o] = m;
         }
         double[] f = new double[2];
+        int[] p = new int[2];
         if (c.footprintBonus > 0) {
             int[] footprint = new int[width * height];
             Arrays.fill(footprint, -1);
@@ -371,11 +375,8 @@ public final class MotionSegmenter {
                 double[] m = models[o];
                 boolean[] b = new boolean[n];
                 for (int e = 0; e < n; e++) {
-                    double back = (ts[e] - prev.tMid) * 1e-6;
-                    cm.flow(m, xs[e], ys[e], f);
-                    int px = (int) Math.round(xs[e] - f[0] * back);
-                    int py = (int) Math.round(ys[e] - f[1] * back);
-                    b[e] = px >= 0 && py >= 0 && px < width && py < height && footprint[py * width + px] == o;
+                    carry(m, xs[e], ys[e], ts[e] - prev.tMid, f, p);
+                    b[e] = p[0] >= 0 && p[1] >= 0 && p[0] < width && p[1] < height && footprint[p[1] * width + p[0]] == o;
                 }
                 in[o] = b;
             }
@@ -395,9 +396,8 @@ public final class MotionSegmenter {
             if (sil[o] == null) continue;
             boolean[] b = new boolean[n];
             for (int e = 0; e < n; e++) {
-                double back = (ts[e] - prev.tMid) * 1e-6;
-                cm.flow(models[o], xs[e], ys[e], f);
-                b[e] = sil[o].covers((int) Math.round(xs[e] - f[0] * back), (int) Math.round(ys[e] - f[1] * back));
+                carry(models[o], xs[e], ys[e], ts[e] - prev.tMid, f, p);
+                b[e] = sil[o].covers(p[0], p[1]);
             }
             cover[o] = b;
         }
@@ -459,6 +459,7 @@ public final class MotionSegmenter {
         Silhouette[] sil = new Silhouette[kw];
         int r = Math.max(0, c.silhouetteRadius);
         double[] f = new double[2];
+        int[] p = new int[2];
         int[] cx = new int[n];
         int[] cy = new int[n];
         for (int o = 0; o < kw; o++) {
@@ -466,10 +467,9 @@ public final class MotionSegmenter {
             int cnt = 0;
             for (int e = 0; e < n; e++) {
                 if (labels[e] != o) continue;
-                double dtS = (ts[e] - tMid) * 1e-6;
-                cm.flow(models[o], xs[e], ys[e], f);
-                cx[cnt] = (int) Math.round(xs[e] - f[0] * dtS);
-                cy[cnt] = (int) Math.round(ys[e] - f[1] * dtS);
+                carry(models[o], xs[e], ys[e], ts[e] - tMid, f, p);
+                cx[cnt] = p[0];
+                cy[cnt] = p[1];
                 cnt++;
             }
             if (cnt < 3) continue;
@@ -479,17 +479,46 @@ public final class MotionSegmenter {
             Arrays.sort(sy);
             double ext = (double) (sx[cnt * 95 / 100] - sx[cnt * 5 / 100] + 1) * (sy[cnt * 95 / 100] - sy[cnt * 5 / 100] + 1);
             if (ext > c.silhouetteMaxArea * width * height) continue;
+            // the box holds the members within the images' margin only (ContrastMaximizer.PAD; beyond
+            // it an event has no value under any model): a few members carried far off by a long
+            // window's flow would otherwise make it as large as they are far
+            int bx0 = Integer.MAX_VALUE, by0 = Integer.MAX_VALUE, bx1 = Integer.MIN_VALUE, by1 = Integer.MIN_VALUE;
+            for (int j = 0; j < cnt; j++) {
+                if (!inMargin(cx[j], cy[j])) continue;
+                bx0 = Math.min(bx0, cx[j]);
+                by0 = Math.min(by0, cy[j]);
+                bx1 = Math.max(bx1, cx[j]);
+                by1 = Math.max(by1, cy[j]);
+            }
+            if (bx0 > bx1) continue;
             int pad = 2 * r + 1;
-            int x0 = sx[0] - pad;
-            int y0 = sy[0] - pad;
-            Silhouette s = new Silhouette(x0, y0, sx[cnt - 1] - x0 + pad + 1, sy[cnt - 1] - y0 + pad + 1);
-            for (int j = 0; j < cnt; j++) s.mask[(cy[j] - y0) * s.w + (cx[j] - x0)] = true;
+            int x0 = bx0 - pad;
+            int y0 = by0 - pad;
+            Silhouette s = new Silhouette(x0, y0, bx1 - x0 + pad + 1, by1 - y0 + pad + 1);
+            for (int j = 0; j < cnt; j++) if (inMargin(cx[j], cy[j])) s.mask[(cy[j] - y0) * s.w + (cx[j] - x0)] = true;
             close(s.mask, s.w, s.h, r);
             if (c.silhouetteMinComponent > 0) keepLarge(s.mask, s.w, s.h, c.silhouetteMinComponent);
             for (boolean b : s.mask) if (b) s.area++;
             sil[o] = s;
         }
         return sil;
+    }
+
+    /**
+     * The pixel of an event at (x, y), {@code dtUs} after a reference time, carried back along model
+     * m's flow to that time (f receives the flow), rounded: {@code p[0]}, {@code p[1]}.
+     */
+    private void carry(double[] m, int x, int y, long dtUs, double[] f, int[] p) {
+        double dtS = dtUs * 1e-6;
+        cm.flow(m, x, y, f);
+        p[0] = (int) Math.round(x - f[0] * dtS);
+        p[1] = (int) Math.round(y - f[1] * dtS);
+    }
+
+    /** Whether pixel (x, y) is on the sensor or within the images' margin ({@link ContrastMaximizer#PAD}) around it. */
+    private boolean inMargin(int x, int y) {
+        return x >= -ContrastMaximizer.PAD && y >= -ContrastMaximizer.PAD
+                && x < width + ContrastMaximizer.PAD && y < height + ContrastMaximizer.PAD;
     }
 
     /** Keeps the 4-connected components of a w×h mask with at least {@code frac} of the largest one's area. */
@@ -596,6 +625,7 @@ public final class MotionSegmenter {
         }
         Silhouette[] sil = silhouettes(xs, ys, ts, lab, n, tMid, models, eligible, c);
         double[] f = new double[2];
+        int[] p = new int[2];
         for (int a = 0; a < ko; a++) {
             if (sil[a] == null) continue;
             for (int b = a + 1; b < ko; b++) {
@@ -617,15 +647,15 @@ public final class MotionSegmenter {
                 for (int e = 0; e < n; e++) {
                     int l = lab[e];
                     if (l != a && l != b) continue;
-                    double dtS = (ts[e] - tMid) * 1e-6;
-                    cm.flow(models[l], xs[e], ys[e], f);
-                    int x = (int) Math.round(xs[e] - f[0] * dtS);
-                    int y = (int) Math.round(ys[e] - f[1] * dtS);
-                    if (!sa.covers(x, y) || !sb.covers(x, y)) continue;
+                    carry(models[l], xs[e], ys[e], ts[e] - tMid, f, p);
+                    if (!sa.covers(p[0], p[1]) || !sb.covers(p[0], p[1])) continue;
                     double d = (data[pa][e] - bonus(oa, e, c)) - (data[pb][e] - bonus(ob, e, c));
+                    // the data are floats with the bonus added, the bonus taken off in doubles: a tie
+                    // (an isolated event, 0 under both) leaves a residue of about 1e-7, no evidence
+                    if (Math.abs(d) <= DEPTH_TIE) continue;
                     if (d > 0) wa += d;
                     else wb -= d;
-                    if (d != 0) events++;
+                    events++;
                 }
                 if (events < c.depthMinEvents) continue;
                 if (wa >= c.depthRatio * wb) {

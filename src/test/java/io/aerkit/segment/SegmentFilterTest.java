@@ -38,8 +38,9 @@ class SegmentFilterTest {
         double[] b = last.model(order[1]);
         double[] bg = a[0] > 0 ? a : b;
         double[] obj = a[0] > 0 ? b : a;
-        // (this window's background vx comes out low: 75.2 px/s at 82c24fe, 74.8 with the
-        // silhouette prior, whose object cluster holds a few more of the events at its outline)
+        // (this window's background vx comes out about 5 px/s low: 75.2 px/s at 82c24fe, 74.8 with
+        // the silhouette prior; the tolerance was ±5 and is ±6 since; the cause of the bias is not
+        // investigated)
         assertEquals(80, bg[0], 6, "background vx");
         assertEquals(0, bg[1], 5, "background vy");
         assertEquals(-60, obj[0], 8, "object vx");
@@ -137,7 +138,9 @@ class SegmentFilterTest {
      * so no motion criterion gives them to blob 3. The silhouette prior (each carried cluster's
      * filled region, with the depth order where two overlap) does: 0.899 / 100 % (31 of 31). Without
      * it (main at 82c24fe, or {@code silhouetteBonus} 0) the run gives 0.863 / 93.5 % and blob 3's
-     * IoU is 0.40 and 0.27 there, so this test fails.
+     * IoU is 0.40 and 0.27 there, so this test fails. The pass is thin: blob 3's window 8 is
+     * detected at IoU 0.51, and only at the defaults chosen (at a bonus of 0.3 or 0.5 it is not;
+     * docs/segmentation.md), so a change elsewhere in the segmenter may tip it either way.
      */
     @Test
     void keepsTheFrontBlobWhereOnePassesOverAnother() {
