@@ -23,7 +23,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 class SegmentStateTest {
     /**
      * A filter restored, after every packet, into a fresh instance from the state the previous one
-     * saved goes on exactly as one never interrupted: the same labels and models in every window.
+     * saved goes on exactly as one never interrupted: the same labels in every window.
      * Scattered blobs seed 4 over 0.9 s: blob 3 is set in front of blob 2 at the end of window 5,
      * and the order and the silhouettes act in its windows 6–8 (docs/segmentation.md). With the
      * depth order left out of the state (a fresh instance's empty order after each restore) the
