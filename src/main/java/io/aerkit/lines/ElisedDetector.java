@@ -118,6 +118,12 @@ public final class ElisedDetector {
      * last bit).
      */
     boolean generalClustering;
+    /**
+     * Test switch: true makes {@link #pruneStale} walk the member list at every prune, the
+     * reference for its record of the oldest members (ElisedPathsTest compares the two to the last
+     * bit).
+     */
+    boolean walkEveryPrune;
 
     /** A detector with {@link ElisedConfig}'s defaults and a buffer of {@code bufferSize} events. */
     public ElisedDetector(int width, int height, int bufferSize) {
@@ -291,7 +297,9 @@ public final class ElisedDetector {
     /**
      * Processes one event through the surface's and the buffer's own methods ({@link ElisedEventPath#addOne});
      * (x, y) must be inside the sensor (an IllegalArgumentException names the event otherwise; a
-     * packet's events outside go to {@link #addRun}, which skips and counts them).
+     * packet's events outside go to {@link #addRun}, which skips and counts them). Events come in
+     * time order, as in a packet (the member-age bounds and the pruning's record rely on a
+     * member's time never going back).
      */
     public void addEvent(long tUs, int x, int y, boolean on) {
         if (x < 0 || y < 0 || x >= width || y >= height)
@@ -628,7 +636,7 @@ public final class ElisedDetector {
         if (r.minMemberUs >= limit) return false;
         LevelLineMap m = map;
         int[] old = r.oldest;
-        if (limit <= r.oldestBoundUs) {
+        if (!walkEveryPrune && limit <= r.oldestBoundUs) {
             // every member older than the limit is recorded, in list order (SupportRegion.oldest):
             // the same detaches in the same order as the walk's, over at most OLDEST pixels
             long bound = r.oldestBoundUs, least = bound;
@@ -642,8 +650,10 @@ public final class ElisedDetector {
                     pool.detach(p, tUs);
                     if (last) return true;
                 } else if (t < bound) {
-                    // still below the bound: still recorded (one that left and joined again
-                    // did so at or after the bound, and is not)
+                    // still below the bound: still recorded. A member that left and joined
+                    // again since the walk (a merge moves pixels with their old times) lowered
+                    // the bound to its time (SupportPool.attach), so this runs only while the
+                    // limit is at most that time: it never has to be detached here
                     old[kept++] = p;
                     least = Math.min(least, t);
                 }

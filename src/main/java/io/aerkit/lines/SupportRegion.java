@@ -46,15 +46,18 @@ public final class SupportRegion {
     long minMemberUs = Long.MIN_VALUE;
     /**
      * ElisedDetector.pruneStale's record of the oldest members: up to {@link #OLDEST} member
-     * pixels in list order ({@code oldest}, {@code oldestCount}: the last ones of the list at the
-     * last walk, which head insertion makes mostly the oldest) and a bound such that every other
-     * member's time is at least {@code oldestBoundUs} (the least time not recorded at the last
-     * walk, lowered by every join since, as {@link #minMemberUs} is; a power of two). A member list only
-     * grows at its head and loses pixels anywhere, so the recorded pixels that are still members
-     * keep their order; one that left and joined again did so with a time at least the bound. So
-     * while the pruning's limit is at most the bound, the members to detach are the recorded ones
-     * older than the limit, in the recorded order, and no walk is needed. Long.MIN_VALUE: no
-     * record (a fresh or restored region walks). Not part of the saved state.
+     * pixels in list order ({@code oldest}, {@code oldestCount}: the first ones from the list's
+     * head, at the last walk, older than its horizon) and a bound such that every member not
+     * recorded has a time of at least {@code oldestBoundUs} (the horizon, or the least time of
+     * those that did not fit, at the last walk; lowered to its time by every join since, as
+     * {@link #minMemberUs} is, in SupportPool.attach). A member list only grows at its head and
+     * loses pixels anywhere, so the recorded pixels that are still members keep their order; a
+     * pixel that left and joined again (a merge moves pixels with their old times) lowered the
+     * bound to its time, so while the pruning's limit is at most the bound no member outside the
+     * record is older than the limit: the members to detach are the recorded ones older than it,
+     * in the recorded order, and no walk is needed. This relies, as minMemberUs does, on a
+     * member's time never going back (events in time order). Long.MIN_VALUE: no record (a fresh
+     * or restored region walks). Not part of the saved state.
      */
     long oldestBoundUs = Long.MIN_VALUE;
     final int[] oldest = new int[OLDEST];

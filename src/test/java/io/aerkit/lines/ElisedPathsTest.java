@@ -25,7 +25,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
  * segment's coordinates and every region's sums are compared exactly, over {3×3, 5×5} Sobel ×
  * {aerkit, paper} clustering × {compensated, plain} fit. A third detector runs the loop with
  * {@link ElisedDetector#generalClustering} set, so that inner pixels go through the general
- * clustering loop instead of {@code clusterInside}: the same to the last bit too.
+ * clustering loop instead of {@code clusterInside}: the same to the last bit too; and a fourth
+ * with {@link ElisedDetector#walkEveryPrune} set, so that the member-age pruning walks the member
+ * list every time instead of using its record of the oldest members.
  *
  * <p>The Sobel itself is checked against a naive one written plainly here (kernel matrices, one
  * tap at a time) on random surfaces: random stamps at random pixels (borders included), ages on
@@ -86,10 +88,13 @@ class ElisedPathsTest {
         ElisedDetector one = new ElisedDetector(w, h, bufferSize);
         ElisedDetector general = new ElisedDetector(w, h, bufferSize);
         general.generalClustering = true;
+        ElisedDetector walking = new ElisedDetector(w, h, bufferSize);
+        walking.walkEveryPrune = true;
         s.applyTo(run);
         s.applyTo(one);
         s.applyTo(general);
-        List<String> a = byRuns(run, ev), c = byRuns(general, ev), b = new ArrayList<>();
+        s.applyTo(walking);
+        List<String> a = byRuns(run, ev), c = byRuns(general, ev), b = new ArrayList<>(), wk = byRuns(walking, ev);
         long next = (ev.t(0) / SNAPSHOT_US + 1) * SNAPSHOT_US;
         for (int k = 0; k < ev.size(); k++) {
             long tk = ev.t(k);
@@ -106,6 +111,9 @@ class ElisedPathsTest {
         for (int k = 0; k < Math.min(a.size(), c.size()); k++) assertEquals(a.get(k), c.get(k), what + ", general clustering: row " + k);
         assertEquals(a.size(), c.size(), what + ", general clustering: rows");
         assertEquals(state(run), state(general), what + ", general clustering: the regions after the stream");
+        for (int k = 0; k < Math.min(a.size(), wk.size()); k++) assertEquals(a.get(k), wk.get(k), what + ", a walk at every prune: row " + k);
+        assertEquals(a.size(), wk.size(), what + ", a walk at every prune: rows");
+        assertEquals(state(run), state(walking), what + ", a walk at every prune: the regions after the stream");
     }
 
     /** The stream through {@link ElisedDetector#addRun}, with a snapshot at every multiple of SNAPSHOT_US. */
