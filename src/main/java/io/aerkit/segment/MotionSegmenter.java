@@ -165,17 +165,16 @@ public final class MotionSegmenter {
         boolean[] free = {true, true, c.similarity, c.similarity};
         cm.setSigma(c.sigmaPx);
         out.tMid = tMid;
-        priors(xs, ys, ts, n, warm, prev, c);
 
         // --- the model pool
         List<double[]> pool = new ArrayList<>();
         List<Integer> origin = new ArrayList<>();
         for (int k = 0; k < warm.size(); k++) {
-            double[] m = warm.get(k).clone();
-            if (!c.similarity) { m[2] = 0; m[3] = 0; }
-            pool.add(m);
+            pool.add(motionModel(warm.get(k), c.similarity));
             origin.add(k);
         }
+        // the priors from the previous window, with its models as they start this window's pool
+        priors(xs, ys, ts, n, pool.subList(0, warm.size()), prev, c);
         if (warm.isEmpty()) {
             // no warm start: a fit to (a subsample of) all events, from a coarse search
             int stride = Math.max(1, n / 5000);
@@ -317,6 +316,19 @@ public final class MotionSegmenter {
     /** Data differences of at most this much are ties in the depth order's weighing (float rounding of the data with the bonuses). */
     private static final double DEPTH_TIE = 1e-6;
 
+    /**
+     * The footprint prior's map (width·height, made at the first use): per pixel, the warm model
+     * of the previous window's latest labelled event there, −1 for none; all −1 between windows.
+     */
+    private int[] footprint;
+
+    /** A copy of model m as this window's fits and flows use it: without rotation and scale unless {@code similarity}. */
+    private static double[] motionModel(double[] m, boolean similarity) {
+        double[] c = m.clone();
+        if (!similarity) { c[2] = 0; c[3] = 0; }
+        return c;
+    }
+
     /** Per warm model, which of the window's events fall in its footprint (null: no footprint prior, or the model's cluster too small). */
     private boolean[][] inFoot;
     /** Per warm model, which of the window's events fall in its silhouette where no cluster in front of it covers them (null: none). */
@@ -354,17 +366,15 @@ public final class MotionSegmenter {
         depth = null;
         if (prev == null || prev.share == null || prev.labels == null) return;
         int kw = warm.size();
-        double[][] models = new double[kw][];
-        for (int o = 0; o < kw; o++) {
-            double[] m = warm.get(o).clone();
-            if (!c.similarity) { m[2] = 0; m[3] = 0; }
-            models[o] = m;
-        }
+        double[][] models = warm.toArray(new double[0][]);
         double[] f = new double[2];
         int[] p = new int[2];
         if (c.footprintBonus > 0) {
-            int[] footprint = new int[width * height];
-            Arrays.fill(footprint, -1);
+            // all −1 between windows: only the previous window's pixels are written, and cleared after
+            if (footprint == null) {
+                footprint = new int[width * height];
+                Arrays.fill(footprint, -1);
+            }
             for (int e = 0; e < prev.n; e++) {
                 int l = cluster(prev.labels[e]);
                 if (l >= 0) footprint[prev.ys[e] * width + prev.xs[e]] = l;
@@ -380,6 +390,7 @@ public final class MotionSegmenter {
                 }
                 in[o] = b;
             }
+            for (int e = 0; e < prev.n; e++) footprint[prev.ys[e] * width + prev.xs[e]] = -1;
             inFoot = in;
         }
         if (prev.order != null && prev.order.length == kw * kw) {
@@ -618,9 +629,7 @@ public final class MotionSegmenter {
         int[] count = new int[ko];
         for (int e = 0; e < n; e++) if (lab[e] >= 0) count[lab[e]]++;
         for (int l = 0; l < ko; l++) {
-            double[] m = out.models.get(l).clone();
-            if (!c.similarity) { m[2] = 0; m[3] = 0; }
-            models[l] = m;
+            models[l] = motionModel(out.models.get(l), c.similarity);
             eligible[l] = count[l] >= c.silhouetteShare * n;
         }
         Silhouette[] sil = silhouettes(xs, ys, ts, lab, n, tMid, models, eligible, c);

@@ -62,7 +62,7 @@ public final class SegmentFilter extends AbstractEventFilter {
     /** Each warm model's share of the previous window's events (its cluster's members / the window's events). */
     private double[] warmShare = new double[0];
     /** The previous window's middle time (µs), the time of its events' silhouettes. */
-    private long footMid;
+    private long prevMid;
     /** The depth order over the warm models (k·k; MotionSegmenter.Previous.order); empty: none. */
     private byte[] order = new byte[0];
     /**
@@ -74,9 +74,8 @@ public final class SegmentFilter extends AbstractEventFilter {
     private short[] px = new short[0];
     private short[] py = new short[0];
     private int[] pl = new int[0];
+    /** How many of the previous window's events are kept (0 before the first window: no priors). */
     private int prevCount;
-    /** Whether the previous window's labels are known (false before the first window). */
-    private boolean hasPrev;
 
     public SegmentFilter() {
         super("segment", "Motion segmentation of independently moving objects (EMSGC-style graph cuts over windows of events)");
@@ -103,10 +102,9 @@ public final class SegmentFilter extends AbstractEventFilter {
         warm.clear();
         warmIds = new long[0];
         warmShare = new double[0];
-        footMid = 0;
+        prevMid = 0;
         order = new byte[0];
         prevCount = 0;
-        hasPrev = false;
     }
 
     @Override
@@ -206,14 +204,14 @@ public final class SegmentFilter extends AbstractEventFilter {
     private void segmentWindow(int ctx) {
         int n = count;
         MotionSegmenter.Previous prev = null;
-        if (hasPrev) {
+        if (prevCount > 0) {
             prev = new MotionSegmenter.Previous();
             prev.xs = px;
             prev.ys = py;
             prev.ts = pt;
             prev.labels = pl;
             prev.n = prevCount;
-            prev.tMid = footMid;
+            prev.tMid = prevMid;
             prev.share = warmShare;
             prev.order = order.length == warm.size() * warm.size() ? order : null;
         }
@@ -269,10 +267,8 @@ public final class SegmentFilter extends AbstractEventFilter {
         warm.clear();
         long[] carriedIds = new long[kk];
         double[] share = new double[kk];
-        int[] remap = new int[k];
         for (int l = 0; l < k; l++) {
             int s = slot[l];
-            remap[l] = s;
             if (s < 0) continue;
             warm.add(o.models.get(l).clone());
             carriedIds[s] = ids[l];
@@ -299,12 +295,11 @@ public final class SegmentFilter extends AbstractEventFilter {
         // a member that is not its silhouette's evidence (its cluster's model explains it poorly,
         // MotionSegmenter.Output.evidence) is kept as −2 − label
         for (int e = n - keepN, j = 0; e < n; e++, j++) {
-            int l = o.labels[e] < 0 ? -1 : remap[o.labels[e]];
+            int l = o.labels[e] < 0 ? -1 : slot[o.labels[e]];
             pl[j] = l < 0 || o.evidence == null || o.evidence[e] ? l : -2 - l;
         }
         prevCount = keepN;
-        hasPrev = true;
-        footMid = o.tMid;
+        prevMid = o.tMid;
         window++;
         count = 0;
     }
@@ -317,7 +312,7 @@ public final class SegmentFilter extends AbstractEventFilter {
         for (double[] m : warm) out.doubles(m);
         out.longs(warmIds);
         out.doubles(warmShare);
-        out.i64(footMid).bytes(order).i32(hasPrev ? 1 : 0);
+        out.i64(prevMid).bytes(order);
         out.i32(prevCount).longs(pt, 0, prevCount).shorts(px, 0, prevCount).shorts(py, 0, prevCount).ints(pl, 0, prevCount);
     }
 
@@ -337,9 +332,8 @@ public final class SegmentFilter extends AbstractEventFilter {
         for (int l = 0; l < k; l++) warm.add(in.doubleArray());
         warmIds = in.longArray();
         warmShare = in.doubleArray();
-        footMid = in.i64();
+        prevMid = in.i64();
         order = in.byteArray();
-        hasPrev = in.i32() != 0;
         prevCount = in.i32();
         ensureContext(prevCount);
         in.longs(pt, 0, prevCount);
