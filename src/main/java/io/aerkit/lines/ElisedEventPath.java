@@ -52,6 +52,8 @@ final class ElisedEventPath {
             int gone = (st - LevelLineMap.COUNT_ONE) >> 31;
             if ((gone & ~cell[ec + LevelLineMap.LABEL]) < 0) d.pool.detach(ev, tUs);
             cell[ec] = st & ~(gone & (LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY));
+            // its last event gone: no angle, no neighbour (else the open byte stays as it was)
+            d.map.open[ev] &= (byte) ~gone;
         }
         int c = LevelLineMap.CELL * idx;
         int pol = on ? LevelLineMap.POLARITY : 0;
@@ -94,6 +96,7 @@ final class ElisedEventPath {
         int c = LevelLineMap.CELL * idx;
         m.setTime(idx, tUs);
         m.cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY)) | pol;
+        m.open[idx] = 0;
         double r2 = gx * gx + gy * gy;
         if (flat(d, r2, scale) || !m.setAngleFromGradient(idx, gx, gy)) {
             m.cell[c] &= ~LevelLineMap.HAS_ANGLE;
@@ -241,8 +244,8 @@ final class ElisedEventPath {
      * {@link #cluster} for a pixel whose 8 neighbours are all inside the sensor (all but the
      * border): the same candidates in the same order and the same region, with fewer branches
      * (the neighbours without the border's bounds and the centre, and which of them are buffered
-     * with the wanted flags as a bit mask computed without a branch, before a loop over those
-     * only: these are data, which branches predict badly). It repeats the tests of {@link #cluster}'s loop, a change there belongs
+     * with the wanted flags as a bit mask computed without a branch from their open bytes, before
+     * a loop over those only: these are data, which branches predict badly). It repeats the tests of {@link #cluster}'s loop, a change there belongs
      * here too: one loop over a list of the neighbours inside the sensor, for both, cost 8
      * instructions per event more (docs/performance.md, ELiSeD, seventh look).
      */
@@ -251,21 +254,23 @@ final class ElisedEventPath {
         final int[] off = d.nOffset, cand = d.candidates, ck = d.candK;
         final int c = LevelLineMap.CELL * idx;
         final float c2 = Float.intBitsToFloat(cell[c + LevelLineMap.C2]), s2 = Float.intBitsToFloat(cell[c + LevelLineMap.S2]);
-        // a neighbour needs buffered events and an angle; aerkit: also the event's polarity
-        final int mask = d.guardedMerges ? LevelLineMap.HAS_ANGLE | LevelLineMap.POLARITY : LevelLineMap.HAS_ANGLE;
-        final int want = LevelLineMap.HAS_ANGLE | (cell[c] & mask & LevelLineMap.POLARITY);
+        // a neighbour needs buffered events and an angle; aerkit: also the event's polarity. Read
+        // from the neighbours' open bytes (LevelLineMap.open), which say exactly that of their
+        // states, so only the cells of the neighbours that pass are read: the event's polarity's
+        // byte (aerkit) or either (the paper)
+        final int wantOpen = !d.guardedMerges ? LevelLineMap.OPEN_ON | LevelLineMap.OPEN_OFF
+                : (cell[c] & LevelLineMap.POLARITY) != 0 ? LevelLineMap.OPEN_ON : LevelLineMap.OPEN_OFF;
+        final byte[] ob = d.map.open;
         final double thr = d.cos2Tolerance;
         int nc = 0;
         SupportRegion best = null;
         int lastLab = LevelLineMap.NONE;
         boolean lastOk = false;
         // first which neighbours are buffered with the wanted flags, a bit each and no branch:
-        // the sign of (COUNT_ONE − 1 − st) & (((st & mask) ^ want) − 1) is set when the count is
-        // at least 1 and the flags are the wanted ones
+        // the sign of −(byte & wantOpen) is set when the byte has a wanted bit
         int open = 0;
         for (int k = 0; k < 8; k++) {
-            int st = cell[LevelLineMap.CELL * (idx + off[k])];
-            open |= (((LevelLineMap.COUNT_ONE - 1 - st) & (((st & mask) ^ want) - 1)) >>> 31) << k;
+            open |= ((-(ob[idx + off[k]] & wantOpen)) >>> 31) << k;
         }
         // then those, in the same order
         for (; open != 0; open &= open - 1) {

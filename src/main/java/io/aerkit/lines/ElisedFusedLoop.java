@@ -29,6 +29,7 @@ final class ElisedFusedLoop {
         final int w = d.width, h = d.height;
         final LevelLineMap m = d.map;
         final int[] cell = m.cell;
+        final byte[] ob = m.open;
         final TimestampSurface sf = d.surface;
         final EventRingBuffer buf = d.buffer;
         final SupportPool pl = d.pool;
@@ -93,6 +94,7 @@ final class ElisedFusedLoop {
                 int gone = (st - LevelLineMap.COUNT_ONE) >> 31;
                 if ((gone & ~cell[ec + LevelLineMap.LABEL]) < 0) pl.detach(ev, tUs);
                 cell[ec] = st & ~(gone & (LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY));
+                ob[ev] &= (byte) ~gone;
             }
             // one cell holds all of the pixel's state the per-event path needs (LevelLineMap.cell)
             int c = LevelLineMap.CELL * idx;
@@ -143,6 +145,7 @@ final class ElisedFusedLoop {
             } else if (!gradient) {
                 m.setTime(idx, tUs);
                 cell[c] = (state & ~(LevelLineMap.POLARITY | LevelLineMap.HAS_ANGLE | LevelLineMap.DIRTY)) | pol;
+                ob[idx] = 0;
                 continue;
             }
             d.oneAxis = oneAxis;

@@ -41,6 +41,31 @@ public final class LevelLineMap {
      * valid while DIRTY), and the time of its latest event (µs, low and high int).
      */
     final int[] cell;
+    /**
+     * Per pixel, whether it can be a clustering neighbour, derived from its {@link #STATE}: bit 0
+     * ({@link #OPEN_ON}) when it has buffered events, an angle and an ON latest event, bit 1
+     * ({@link #OPEN_OFF}) the same with an OFF one, else 0. A byte per pixel beside the 32-byte
+     * cells: the clustering test reads the 8 neighbours' bytes (on a 1280×720 sensor, 0.9 MB
+     * instead of 29 MB of cells, most of them read at random) and only the cells of the
+     * neighbours it marks. Kept in step with every write of those three parts of the state
+     * ({@link #syncOpen}); {@link #openConsistent} checks it.
+     */
+    final byte[] open;
+    static final int OPEN_ON = 1, OPEN_OFF = 2;
+
+    /** open[p] from the state: the per-pixel rule of {@link #open}. */
+    static byte openOf(int state) {
+        return state >= COUNT_ONE && (state & HAS_ANGLE) != 0 ? (byte) ((state & POLARITY) != 0 ? OPEN_ON : OPEN_OFF) : 0;
+    }
+
+    void syncOpen(int p) { open[p] = openOf(cell[CELL * p + STATE]); }
+
+    /** True when every pixel's open byte agrees with its state (for tests). */
+    boolean openConsistent() {
+        for (int p = 0; p < open.length; p++) if (open[p] != openOf(cell[CELL * p + STATE])) return false;
+        return true;
+    }
+
     /** Per pixel, the next and the previous member of its support's list (only membership changes use them). */
     final int[] links;
 
@@ -68,6 +93,7 @@ public final class LevelLineMap {
         links = new int[2 * n];
         accountedUs = new long[n];
         cell = new int[CELL * n];
+        open = new byte[n];
         clear();
     }
 
@@ -77,6 +103,7 @@ public final class LevelLineMap {
             cell[i + LABEL] = NONE;
         }
         Arrays.fill(links, NONE);
+        Arrays.fill(open, (byte) 0);
     }
 
     /** Writes every pixel's cell, links and accounted time. */
@@ -91,6 +118,7 @@ public final class LevelLineMap {
         in.ints(cell);
         in.ints(links);
         in.longs(accountedUs);
+        for (int p = 0; p < open.length; p++) syncOpen(p);
     }
 
     int state(int p) { return cell[CELL * p + STATE]; }
@@ -150,11 +178,13 @@ public final class LevelLineMap {
         double r2 = gx * gx + gy * gy;
         if (!(r2 > 0)) {
             cell[CELL * pixel + STATE] &= ~HAS_ANGLE;
+            open[pixel] = 0;
             return false;
         }
         double inv = 1 / r2;
         setOrientation(pixel, (float) ((gy * gy - gx * gx) * inv), (float) (-2 * gx * gy * inv));
         cell[CELL * pixel + STATE] |= HAS_ANGLE;
+        syncOpen(pixel);
         return true;
     }
 }

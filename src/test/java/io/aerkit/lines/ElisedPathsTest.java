@@ -27,7 +27,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
  * {@link ElisedDetector#generalClustering} set, so that inner pixels go through the general
  * clustering loop instead of {@code clusterInside}: the same to the last bit too; and a fourth
  * with {@link ElisedDetector#walkEveryPrune} set, so that the member-age pruning walks the member
- * list every time instead of using its record of the oldest members.
+ * list every time instead of using its record of the oldest members. Before every snapshot, each
+ * detector's neighbour bytes ({@code LevelLineMap.open}, which {@code clusterInside} reads instead
+ * of the neighbours' states) must agree with every pixel's state.
  *
  * <p>The Sobel itself is checked against a naive one written plainly here (kernel matrices, one
  * tap at a time) on random surfaces: random stamps at random pixels (borders included), ages on
@@ -136,6 +138,8 @@ class ElisedPathsTest {
     }
 
     private static void snapshot(ElisedDetector d, long tUs, List<String> out) {
+        // the clustering's neighbour bytes agree with every pixel's state (LevelLineMap.open)
+        assertTrue(d.map.openConsistent(), "open bytes out of step with the pixel states before the snapshot at " + tUs);
         d.snapshot(tUs, (r, x1, y1, x2, y2) -> out.add(tUs + " " + r.id() + " " + Double.doubleToRawLongBits(x1) + " "
                 + Double.doubleToRawLongBits(y1) + " " + Double.doubleToRawLongBits(x2) + " " + Double.doubleToRawLongBits(y2)));
     }
