@@ -47,8 +47,9 @@ public final class LevelLineMap {
      * ({@link #OPEN_OFF}) the same with an OFF one, else 0. A byte per pixel beside the 32-byte
      * cells: the clustering test reads the 8 neighbours' bytes (on a 1280×720 sensor, 0.9 MB
      * instead of 29 MB of cells, most of them read at random) and only the cells of the
-     * neighbours it marks. Kept in step with every write of those three parts of the state
-     * ({@link #syncOpen}); {@link #openConsistent} checks it.
+     * neighbours it marks. Every write that can change those three parts of a state must set the
+     * byte too (the per-event paths write the value they know directly; {@link #syncOpen}
+     * derives it from the state); {@link #openConsistent} checks it.
      */
     final byte[] open;
     static final int OPEN_ON = 1, OPEN_OFF = 2;
@@ -178,6 +179,8 @@ public final class LevelLineMap {
         double r2 = gx * gx + gy * gy;
         if (!(r2 > 0)) {
             cell[CELL * pixel + STATE] &= ~HAS_ANGLE;
+            // the caller (ElisedEventPath.tail) has cleared it already; set here as well so that
+            // this method leaves the byte right on its own (no test can see this write)
             open[pixel] = 0;
             return false;
         }

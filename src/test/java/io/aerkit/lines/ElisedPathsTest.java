@@ -49,15 +49,22 @@ class ElisedPathsTest {
         slow = SimRun.simulate("stop-and-go-square", Map.of(), Map.of("thresholdSigma", "0.05", "noiseRateHz", "0.2"), 1_600_000);
     }
 
-    record Setting(int sobel, boolean guarded, boolean compensated) {
+    record Setting(int sobel, boolean guarded, boolean compensated, boolean bare) {
+        Setting(int sobel, boolean guarded, boolean compensated) { this(sobel, guarded, compensated, false); }
+
         void applyTo(ElisedDetector d) {
             d.setSobelSize(sobel);
             d.setGuardedMerges(guarded);
             d.setCompensated(compensated);
+            if (bare) {
+                d.setMinSlownessUsPerPx(0);
+                d.setMemberAgeUs(Long.MAX_VALUE);
+            }
         }
 
         @Override public String toString() {
-            return sobel + "x" + sobel + ", " + (guarded ? "aerkit" : "paper") + ", " + (compensated ? "compensated" : "plain");
+            return sobel + "x" + sobel + ", " + (guarded ? "aerkit" : "paper") + ", " + (compensated ? "compensated" : "plain")
+                    + (bare ? ", minSlownessUsPerPx 0, no member age" : "");
         }
     }
 
@@ -81,6 +88,11 @@ class ElisedPathsTest {
         compare(slow, slow.events(), 8000, s, "stop-and-go square");
         // the surfaces' epoch moves inside a run of events
         compare(bar, shifted(bar.events(), (1L << 30) - 60_000), 8000, s, "rotating bar across an epoch move");
+        // support-regions' settings: no flatness test (flat and zero gradients reach the angle's
+        // own test) and no member age
+        Setting bare = new Setting(s.sobel(), s.guarded(), s.compensated(), true);
+        compare(flicker, flicker.events(), 8000, bare, "flicker bars");
+        compare(bar, bar.events(), 300, bare, "rotating bar, buffer of 300");
     }
 
     private static void compare(SimRun.Simulated sim, EventPacket ev, int bufferSize, Setting s, String what) {
@@ -116,6 +128,8 @@ class ElisedPathsTest {
         for (int k = 0; k < Math.min(a.size(), wk.size()); k++) assertEquals(a.get(k), wk.get(k), what + ", a walk at every prune: row " + k);
         assertEquals(a.size(), wk.size(), what + ", a walk at every prune: rows");
         assertEquals(state(run), state(walking), what + ", a walk at every prune: the regions after the stream");
+        for (ElisedDetector d : List.of(run, one, general, walking))
+            assertTrue(d.map.openConsistent(), what + ": open bytes out of step with the pixel states after the stream");
     }
 
     /** The stream through {@link ElisedDetector#addRun}, with a snapshot at every multiple of SNAPSHOT_US. */
