@@ -27,9 +27,10 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
  * {@link ElisedDetector#generalClustering} set, so that inner pixels go through the general
  * clustering loop instead of {@code clusterInside}: the same to the last bit too; and a fourth
  * with {@link ElisedDetector#walkEveryPrune} set, so that the member-age pruning walks the member
- * list every time instead of using its record of the oldest members. Before every snapshot, each
- * detector's neighbour bytes ({@code LevelLineMap.open}, which {@code clusterInside} reads instead
- * of the neighbours' states) must agree with every pixel's state.
+ * list every time instead of using its record of the oldest members. Before every snapshot and
+ * after every stream, each detector's neighbour bytes ({@code LevelLineMap.open}, which
+ * {@code clusterInside} reads instead of the neighbours' states) must agree with every pixel's
+ * state; two streams run again with support-regions' settings (no flatness test, no member age).
  *
  * <p>The Sobel itself is checked against a naive one written plainly here (kernel matrices, one
  * tap at a time) on random surfaces: random stamps at random pixels (borders included), ages on
