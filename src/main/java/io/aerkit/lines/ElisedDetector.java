@@ -29,6 +29,18 @@ public final class ElisedDetector {
     /** Receives the segments of a snapshot. */
     public interface SegmentSink {
         void segment(SupportRegion region, double x1, double y1, double x2, double y2);
+
+        /**
+         * True when this sink can give again, unchanged, the segments of the last snapshot it
+         * received ({@link #repeat}); false (the default) to receive every segment every time.
+         */
+        default boolean canRepeat() { return false; }
+
+        /**
+         * Instead of the segment calls, when the segments are to the bit those of the last
+         * snapshot this sink received (only when {@link #canRepeat}).
+         */
+        default void repeat() { throw new UnsupportedOperationException("this sink does not repeat"); }
     }
 
     // ---- the state, all of it (the per-event steps, ElisedEventPath and ElisedFusedLoop, work on
@@ -93,6 +105,20 @@ public final class ElisedDetector {
     final int[] nOffset = new int[8];
     private int[] emitOrder = new int[64];
     private long[] emitIds = new long[64];
+    /**
+     * The last report ({@link #emit}): the pool's largeEpoch its list was built at, its length,
+     * each region's version and fit time when reported, the sink and the fit mode it went to.
+     * The pool's clear and restoreState change its largeEpoch, so after {@link #clear} or
+     * {@link #restoreState} the next report is built afresh.
+     */
+    private long reportEpoch = -1;
+    private int reportCount;
+    private long[] reportVersions = new long[64];
+    private long[] reportFitUs = new long[64];
+    private SegmentSink reportSink;
+    private boolean reportCompensated;
+    /** Reports given as {@link SegmentSink#repeat} so far (for tests). */
+    long reportsRepeated;
     private final WidthSplit widthSplit;
     private final CollinearMerge collinearMerge;
 
@@ -697,34 +723,66 @@ public final class ElisedDetector {
     /** {@link #pruneStale}'s least horizon of the record of the oldest members, µs. */
     static final long PRUNE_HORIZON_US = 2_000;
 
-    /** Reports every region of at least minSupport pixels, fitted, in order of id. */
+    /**
+     * Reports every region of at least minSupport pixels, fitted, in order of id. The cost follows
+     * what changed: the list of those regions is kept while the pool's {@link SupportPool#largeEpoch}
+     * stays (on a real recording a few of the hundreds alive), and when each of them still has
+     * the version and fit time it was last reported to this sink with, to a sink that can
+     * {@link SegmentSink#repeat}, the report is the last one again (the same segments to the
+     * bit: a fit depends on the region's version, its fit time and the mode alone).
+     */
     private void emit(long tUs, SegmentSink sink) {
-        int n = 0;
-        int[] order = emitOrder;
-        long[] ids = emitIds;
         SupportPool pl = pool;
-        int live = pl.activeCount(), min = minSupport;
-        for (int i = 0; i < live; i++) {
-            // the sizes from the pool's dense array: only the few large regions are read
-            int slot = pl.activeSlot(i);
-            if (pl.sizeOf(slot) < min) continue;
-            SupportRegion r = pl.get(slot);
-            if (n == order.length) {
-                emitOrder = order = java.util.Arrays.copyOf(order, 2 * n);
-                emitIds = ids = java.util.Arrays.copyOf(ids, 2 * n);
+        pl.setLargeMin(minSupport);
+        int[] order = emitOrder;
+        if (pl.largeEpoch() != reportEpoch) {
+            reportEpoch = pl.largeEpoch();
+            reportSink = null;
+            long[] ids = emitIds;
+            int n = 0, live = pl.activeCount(), min = minSupport;
+            for (int i = 0; i < live; i++) {
+                // the sizes from the pool's dense array: only the few large regions are read
+                int slot = pl.activeSlot(i);
+                if (pl.sizeOf(slot) < min) continue;
+                SupportRegion r = pl.get(slot);
+                if (n == order.length) {
+                    emitOrder = order = java.util.Arrays.copyOf(order, 2 * n);
+                    emitIds = ids = java.util.Arrays.copyOf(ids, 2 * n);
+                    reportVersions = java.util.Arrays.copyOf(reportVersions, 2 * n);
+                    reportFitUs = java.util.Arrays.copyOf(reportFitUs, 2 * n);
+                }
+                // insertion by id: a snapshot holds few segments, and this allocates nothing (the ids
+                // beside the slots, so the comparisons read no region)
+                long id = r.id;
+                int j = n++;
+                while (j > 0 && ids[j - 1] > id) { order[j] = order[j - 1]; ids[j] = ids[j - 1]; j--; }
+                order[j] = r.index;
+                ids[j] = id;
             }
-            // insertion by id: a snapshot holds few segments, and this allocates nothing (the ids
-            // beside the slots, so the comparisons read no region)
-            long id = r.id;
-            int j = n++;
-            while (j > 0 && ids[j - 1] > id) { order[j] = order[j - 1]; ids[j] = ids[j - 1]; j--; }
-            order[j] = r.index;
-            ids[j] = id;
+            reportCount = n;
+        }
+        int n = reportCount;
+        long[] ver = reportVersions, fitUs = reportFitUs;
+        if (sink == reportSink && compensated == reportCompensated && sink.canRepeat()) {
+            int i = 0;
+            for (; i < n; i++) {
+                SupportRegion r = pl.get(order[i]);
+                if (r.version != ver[i] || fitTimeUs(r, tUs) != fitUs[i]) break;
+            }
+            if (i == n) {
+                reportsRepeated++;
+                sink.repeat();
+                return;
+            }
         }
         for (int i = 0; i < n; i++) {
-            SupportRegion r = pool.get(emitOrder[i]);
+            SupportRegion r = pl.get(order[i]);
+            ver[i] = r.version;
+            fitUs[i] = fitTimeUs(r, tUs);
             if (fit(r, tUs)) sink.segment(r, fitter.x1, fitter.y1, fitter.x2, fitter.y2);
         }
+        reportSink = sink;
+        reportCompensated = compensated;
     }
 
     /**

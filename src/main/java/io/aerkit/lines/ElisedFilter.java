@@ -115,8 +115,19 @@ public final class ElisedFilter extends AbstractEventFilter {
         int[] support = new int[64];
         long[] birth = new long[64];
         int n;
+        /** The detector said this snapshot's segments are the last one's ({@link #repeat}). */
+        boolean repeated;
 
-        void clear() { n = 0; }
+        void clear() {
+            n = 0;
+            repeated = false;
+        }
+
+        @Override
+        public boolean canRepeat() { return last != null; }
+
+        @Override
+        public void repeat() { repeated = true; }
 
         @Override
         public void segment(SupportRegion r, double x1, double y1, double x2, double y2) {
@@ -136,6 +147,8 @@ public final class ElisedFilter extends AbstractEventFilter {
         /** The last snapshot built, whose unchanged arrays the next one shares. */
         SegmentSnapshot last;
 
-        SegmentSnapshot build(long tUs) { return last = SegmentSnapshot.sharing(last, tUs, n, ids, coords, support, birth); }
+        SegmentSnapshot build(long tUs) {
+            return last = repeated ? last.at(tUs) : SegmentSnapshot.sharing(last, tUs, n, ids, coords, support, birth);
+        }
     }
 }

@@ -57,6 +57,9 @@ public final class SegmentSnapshot implements Result {
                 Arrays.equals(prev.birthUs, 0, count, birthUs, 0, count) ? prev.birthUs : Arrays.copyOf(birthUs, count), true);
     }
 
+    /** The same segments at another time (every array shared). */
+    SegmentSnapshot at(long tUs) { return new SegmentSnapshot(tUs, count, ids, coords, support, birthUs, true); }
+
     @Override public long timeUs() { return timeUs; }
     public int size() { return count; }
     public long id(int i) { return ids[i]; }

@@ -32,6 +32,16 @@ public final class SupportPool {
      */
     private int[] sizes = new int[64];
     private int activeCount;
+    /**
+     * The member count from which a region is "large" (the snapshot report's minSupport), and a
+     * counter that changes whenever the set of large live regions, or the order of their ids,
+     * may have changed: a size reaching or leaving largeMin, a large region emptied, a merge into
+     * a large region (its id may become the other's), {@link #clear}, {@link #restoreState}. The
+     * report keeps its list of large regions while the counter stays (ElisedDetector.emit), so a
+     * snapshot reads only those, not the hundreds of small ones.
+     */
+    private int largeMin = Integer.MAX_VALUE;
+    private long largeEpoch;
     private long nextId = 1;
     private long born;
     private long died;
@@ -56,6 +66,17 @@ public final class SupportPool {
 
     /** The member count of the region in slot {@code index} (its {@link SupportRegion#size()}). */
     int sizeOf(int index) { return sizes[index]; }
+
+    /** Sets the count from which a region is large (see {@link #largeEpoch}). */
+    void setLargeMin(int n) {
+        if (n != largeMin) {
+            largeMin = n;
+            largeEpoch++;
+        }
+    }
+
+    /** Changes whenever the set of live regions of at least largeMin members, or their ids, may have changed. */
+    long largeEpoch() { return largeEpoch; }
 
     public long born() { return born; }
     public long died() { return died; }
@@ -82,6 +103,8 @@ public final class SupportPool {
         sizes[idx] = 0;
         activePos[idx] = activeCount;
         active[activeCount++] = idx;
+        // an empty region is large only for a threshold of 0 or below
+        if (largeMin <= 0) largeEpoch++;
         born++;
         return r;
     }
@@ -94,6 +117,7 @@ public final class SupportPool {
         active[pos] = last;
         activePos[last] = pos;
         free[freeCount++] = r.index;
+        if (largeMin <= 0) largeEpoch++;
         died++;
     }
 
@@ -101,6 +125,7 @@ public final class SupportPool {
     public void clear() {
         for (int i = 0; i < activeCount; i++) free[freeCount++] = active[i];
         activeCount = 0;
+        largeEpoch++;
         nextId = 1;
         born = 0;
         died = 0;
@@ -146,6 +171,7 @@ public final class SupportPool {
         nextId = id;
         born = b;
         died = d;
+        largeEpoch++;
     }
 
     /** An array of slot numbers, each below n, into dst; returns its length. */
@@ -174,6 +200,7 @@ public final class SupportPool {
         m.accountedUs[p] = t;
         r.accumulate(x, y, t, m.c2(p), m.s2(p), m.weight(p), 1);
         sizes[r.index] = (int) r.count;
+        if (r.count == largeMin) largeEpoch++;
         r.lastUs = Math.max(r.lastUs, t);
         r.minMemberUs = Math.min(r.minMemberUs, t);
         r.oldestBoundUs = Math.min(r.oldestBoundUs, t);
@@ -190,6 +217,7 @@ public final class SupportPool {
         SupportRegion r = regions[m.label(p)];
         r.accumulate(x, y, m.accountedUs[p], m.c2(p), m.s2(p), m.weight(p), -1);
         sizes[r.index] = (int) r.count;
+        if (r.count == largeMin - 1) largeEpoch++;
         settle(m.cell, p);
         int pr = m.prev(p), nx = m.next(p);
         if (pr != LevelLineMap.NONE) m.setNext(pr, nx); else r.head = nx;
@@ -247,6 +275,7 @@ public final class SupportPool {
             p = nx;
         }
         r.head = LevelLineMap.NONE;
+        if (r.count >= largeMin) largeEpoch++;
         r.count = 0;
         sizes[r.index] = 0;
         r.m00 = r.m10 = r.m01 = r.m20 = r.m11 = r.m02 = 0;
@@ -261,6 +290,7 @@ public final class SupportPool {
         long id = Math.min(a.id, b.id);
         long birth = Math.min(a.birthUs, b.birthUs);
         emptyInto(small, big, tUs);
+        if (big.count >= largeMin && big.id != id) largeEpoch++;
         big.id = id;
         big.birthUs = birth;
         return big;
