@@ -31,14 +31,15 @@ public final class ElisedDetector {
         void segment(SupportRegion region, double x1, double y1, double x2, double y2);
 
         /**
-         * True when this sink can give again, unchanged, the segments of the last snapshot it
+         * True when this sink can give again, unchanged, the segments of the last report it
          * received ({@link #repeat}); false (the default) to receive every segment every time.
+         * A sink that can repeat serves one detector: the detector knows only its own last report.
          */
         default boolean canRepeat() { return false; }
 
         /**
-         * Instead of the segment calls, when the segments are to the bit those of the last
-         * snapshot this sink received (only when {@link #canRepeat}).
+         * Instead of the segment calls, when the segments are to the bit those of the last report
+         * this detector gave this sink (only when {@link #canRepeat}).
          */
         default void repeat() { throw new UnsupportedOperationException("this sink does not repeat"); }
     }
@@ -775,6 +776,8 @@ public final class ElisedDetector {
                 return;
             }
         }
+        // no last report until this one is handed over whole (a sink that throws half-way has none)
+        reportSink = null;
         for (int i = 0; i < n; i++) {
             SupportRegion r = pl.get(order[i]);
             ver[i] = r.version;

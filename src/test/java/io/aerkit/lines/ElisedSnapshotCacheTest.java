@@ -29,8 +29,11 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
  * checked the same way: every published snapshot must hold exactly the live regions of at least
  * minSupport pixels that fit, in order of id, each with its region's size and birth time, and
  * some snapshots must have been repeats. A size crossing minSupport, a merge that gives a region
- * another id or a change of minSupport or of the fit mode mid-stream that did not reach the
- * report would fail here.
+ * another id or a change of minSupport mid-stream that did not reach the report would fail here.
+ * The repeat's own conditions are checked directly on a detector
+ * ({@link #aReportRepeatsOnlyWhatANewOneWouldGive}): the fit mode, the fit time (which only a
+ * caller taking snapshots for times before events it already gave can change without a new
+ * version; the filter never does) and the sink.
  */
 class ElisedSnapshotCacheTest {
 
@@ -102,8 +105,9 @@ class ElisedSnapshotCacheTest {
 
     /**
      * With no event between two snapshots, the report repeats; it does not when the fit mode
-     * changed between them, or when the first snapshot's time lay before the regions' latest
-     * events (their fits are evaluated at the snapshot time then, so a later one differs).
+     * changed between them, when the first snapshot's time lay before the regions' latest events
+     * (their fits are evaluated at the snapshot time then, so a later one differs), or when the
+     * last report went to another sink.
      */
     @Test
     void aReportRepeatsOnlyWhatANewOneWouldGive() {
@@ -141,6 +145,15 @@ class ElisedSnapshotCacheTest {
             }
             assertEquals(1, rec.repeats, "the same regions at the same versions were reported again");
             assertTrue(rec.got.isEmpty());
+            // another sink that can repeat gets the whole report, and rec then the whole again
+            Recorder other = new Recorder(true);
+            d.snapshot(t1 + 100, other);
+            assertEquals(0, other.repeats, "repeated to a sink that did not have the last report");
+            assertEquals(full(d, t1 + 100), other.got);
+            d.snapshot(t1 + 200, rec);
+            assertEquals(1, rec.repeats, "repeated to a sink after another sink's report");
+            assertEquals(full(d, t1 + 200), rec.got);
+            rec.got.clear();
             // the other fit mode: a new report, equal to the one a sink that cannot repeat gets
             d.setCompensated(false);
             d.snapshot(t1 + 1000, rec);
@@ -205,10 +218,5 @@ class ElisedSnapshotCacheTest {
         long repeated = f.detector().reportsRepeated;
         assertTrue(repeated > 0 && repeated < snapshots[0], repeated + " of " + snapshots[0] + " snapshots repeated");
         return compared[0];
-    }
-
-    private static SupportRegion find(SupportPool pool, long id) {
-        for (int i = 0; i < pool.activeCount(); i++) if (pool.active(i).id() == id) return pool.active(i);
-        throw new AssertionError("no live region with id " + id);
     }
 }
