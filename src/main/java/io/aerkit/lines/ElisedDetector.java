@@ -458,6 +458,9 @@ public final class ElisedDetector {
             // exact: a region whose pixels span less than the threshold in every direction cannot
             // be wider (the margin covers rounding)
             if (fitter.widthBoundPx(r) < widthToSplitPx * (1 - 1e-9)) continue;
+            // a fit of this version kept from the report (the region changed since its last check,
+            // but not since it was last reported) says the width already: no split, no fit
+            if (fitCached(r, tUs) && (!r.fitOk || r.fitWidthPx <= widthToSplitPx)) continue;
             // a fresh fit: the split needs the fitter's model, not only the cached endpoints
             if (!fitFresh(r, tUs)) continue;
             if (fitter.widthPx > widthToSplitPx) widthSplit.apply(r, fitter, pool, tUs);
@@ -803,13 +806,18 @@ public final class ElisedDetector {
      * from the region. {@link SegmentFitter#residual} is valid only after {@link #fitFresh}.
      */
     private boolean fit(SupportRegion r, long tUs) {
-        if (r.fitVersion != r.version || r.fitUs != fitTimeUs(r, tUs) || r.fitCompensated != compensated) return fitFresh(r, tUs);
+        if (!fitCached(r, tUs)) return fitFresh(r, tUs);
         if (r.fitOk) {
             SegmentFitter f = fitter;
             f.x1 = r.fitX1; f.y1 = r.fitY1; f.x2 = r.fitX2; f.y2 = r.fitY2;
             f.widthPx = r.fitWidthPx; f.lengthPx = r.fitLengthPx;
         }
         return r.fitOk;
+    }
+
+    /** True when r holds its fit for tUs: made for its version, at its fit time, in this mode. */
+    private boolean fitCached(SupportRegion r, long tUs) {
+        return r.fitVersion == r.version && r.fitUs == fitTimeUs(r, tUs) && r.fitCompensated == compensated;
     }
 
     private boolean fitFresh(SupportRegion r, long tUs) {
