@@ -37,30 +37,30 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
  */
 class ElisedSnapshotCacheTest {
 
+    /** A recording under ../shared/data, all of its events (a skipped test without the data). */
+    private record Recording(EventPacket events, SensorGeometry geometry) {
+        static Recording read(String relative) throws Exception {
+            try (RecordingReader r = Formats.open(TestData.file(relative))) {
+                SensorGeometry g = r.geometry();
+                return new Recording(TestData.readAll(r), g);
+            }
+        }
+    }
+
     @Test
     void reportedSegmentsEqualFreshFitsOnARealRecording() throws Exception {
-        EventPacket all;
-        SensorGeometry g;
-        try (RecordingReader r = Formats.open(TestData.file("real/aestream_davis.aedat4"))) {
-            g = r.geometry();
-            all = TestData.readAll(r);
-        }
+        Recording rec = Recording.read("real/aestream_davis.aedat4");
         for (String fit : new String[]{"compensated", "plain"}) {
-            int segments = check(all, g, fit, false);
+            int segments = check(rec.events(), rec.geometry(), fit, false);
             assertTrue(segments > 1000, fit + ": only " + segments + " segments compared");
         }
     }
 
     @Test
     void reportsOnASlowRecordingAreTheLargeRegionsAlsoWhenRepeated() throws Exception {
-        EventPacket all;
-        SensorGeometry g;
-        try (RecordingReader r = Formats.open(TestData.file("real/dvs128_tmpdiff_2007_aedat1.dat"))) {
-            g = r.geometry();
-            all = TestData.readAll(r);
-        }
+        Recording rec = Recording.read("real/dvs128_tmpdiff_2007_aedat1.dat");
         // the parameters changed mid-stream too: minSupport, then the fit mode
-        int segments = check(all, g, "compensated", true);
+        int segments = check(rec.events(), rec.geometry(), "compensated", true);
         assertTrue(segments > 10_000, "only " + segments + " segments compared");
     }
 
