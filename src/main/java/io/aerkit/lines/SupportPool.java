@@ -35,8 +35,8 @@ public final class SupportPool {
     /**
      * The member count from which a region is "large" (the snapshot report's minSupport), and a
      * counter that changes whenever the set of large live regions, or the order of their ids,
-     * may have changed: a size reaching or leaving largeMin, a large region emptied, a merge into
-     * a large region (its id may become the other's), {@link #clear}, {@link #restoreState}. The
+     * may have changed: a size reaching or leaving largeMin, a large region emptied, a merge that
+     * gives a large region the other's id, a new largeMin, {@link #clear}, {@link #restoreState}. The
      * report keeps its list of large regions while the counter stays (ElisedDetector.emit), so a
      * snapshot reads only those, not the hundreds of small ones.
      */

@@ -162,6 +162,9 @@ class ElisedSnapshotCacheTest {
         }
     }
 
+    /** A region the report must hold, and its endpoints from a fresh fit. */
+    private record Expected(SupportRegion region, double x1, double y1, double x2, double y2) { }
+
     /**
      * Feeds the events in packets of 4096, checks every snapshot, returns the segments compared;
      * with {@code changes}, minSupport goes to 12 after a third of the events and back to the
@@ -178,29 +181,29 @@ class ElisedSnapshotCacheTest {
         f.results().subscribe(SegmentSnapshot.KIND, s -> {
             ElisedDetector d = f.detector();
             snapshots[0]++;
-            // what the report must hold: every live region of at least minSupport pixels that fits, by id
-            List<SupportRegion> want = new ArrayList<>();
+            // what the report must hold: every live region of at least minSupport pixels that fits,
+            // by id, with its fresh fit
+            List<Expected> want = new ArrayList<>();
             SupportPool pool = d.regions();
             for (int i = 0; i < pool.activeCount(); i++) {
                 SupportRegion r = pool.active(i);
                 if (r.size() < d.minSupport) continue;
                 boolean ok = compensated[0] ? fresh.fitCompensated(r, ElisedDetector.fitTimeUs(r, s.timeUs())) : fresh.fitPlain(r);
-                if (ok) want.add(r);
+                if (ok) want.add(new Expected(r, fresh.x1, fresh.y1, fresh.x2, fresh.y2));
             }
-            want.sort(Comparator.comparingLong(SupportRegion::id));
+            want.sort(Comparator.comparingLong(e -> e.region().id()));
             assertEquals(want.size(), s.size(), "segments at " + s.timeUs());
             for (int i = 0; i < s.size(); i++) {
-                SupportRegion r = want.get(i);
+                Expected e = want.get(i);
+                SupportRegion r = e.region();
                 String at = "segment " + s.id(i) + " at " + s.timeUs();
                 assertEquals(r.id(), s.id(i), at);
                 assertEquals(r.size(), s.support(i), at);
                 assertEquals(r.birthUs(), s.birthUs(i), at);
-                boolean ok = compensated[0] ? fresh.fitCompensated(r, ElisedDetector.fitTimeUs(r, s.timeUs())) : fresh.fitPlain(r);
-                assertTrue(ok);
-                assertEquals(fresh.x1, s.x1(i), 0, at);
-                assertEquals(fresh.y1, s.y1(i), 0, at);
-                assertEquals(fresh.x2, s.x2(i), 0, at);
-                assertEquals(fresh.y2, s.y2(i), 0, at);
+                assertEquals(e.x1(), s.x1(i), 0, at);
+                assertEquals(e.y1(), s.y1(i), 0, at);
+                assertEquals(e.x2(), s.x2(i), 0, at);
+                assertEquals(e.y2(), s.y2(i), 0, at);
                 compared[0]++;
             }
         });
