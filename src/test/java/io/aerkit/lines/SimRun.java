@@ -20,6 +20,10 @@ public final class SimRun {
     /** The support measure over the whole run (every snapshot, the first ones included). */
     io.aerkit.eval.SegmentSupport support;
     long events;
+    /** The simulated sensor. */
+    SensorGeometry geometry;
+    /** The scene, set up by the run (its truth at any time). */
+    Scene scene;
 
     /**
      * @param sceneParams scene parameter settings
@@ -43,6 +47,8 @@ public final class SimRun {
         SimRun r = new SimRun();
         sim.start(null, durationUs);
         f.initialize(sim.geometry());
+        r.geometry = sim.geometry();
+        r.scene = scene;
         r.support = new io.aerkit.eval.SegmentSupport(sim.geometry().width(), sim.geometry().height());
         f.results().subscribe(SegmentSnapshot.KIND, r.support::addSnapshot);
         f.results().subscribe(SegmentSnapshot.KIND, s -> {
