@@ -48,7 +48,7 @@ class ElisedChallengeScenesTest {
         // 3: 0.961, 0.823, 0.63; 4: 0.969, 0.976, 0.60; 5: 0.964, 0.889, 0.60. Precision and offset
         // meet the goals on every seed, coverage on seeds 2 and 4 only (3 and 5: not met).
         // Of the edges moving across themselves at 5 px/s or more, or paused after they were seen
-        // so (CoverageBySpeed), 0.982-0.994 are covered on every seed (2026-12-25): what seeds 3
+        // so (CoverageBySpeed), 0.982-0.994 are covered on every seed (2026-12-24): what seeds 3
         // and 5 miss are sides never seen moving, and sides creeping below 2 px/s while the
         // square moves along them
         for (int seed = 1; seed <= 5; seed++) {
