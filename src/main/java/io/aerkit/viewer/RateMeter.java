@@ -41,7 +41,7 @@ final class RateMeter {
                 mark[1] = (st.eventsOut() - mark[0]) * 1e6 / deltaUs;
                 mark[0] = st.eventsOut();
             }
-            double speed = st.nanos() > 0 ? st.eventsIn() / (st.nanos() / 1e9) : 0;
+            double speed = speed(st.eventsIn(), st.nanos());
             stats.add(new Snapshot.StageStat(st.label(), st.enabled(), st.eventsIn(), st.eventsOut(), mark[1], speed));
         }
         if (deltaUs > 0) {
@@ -50,5 +50,18 @@ final class RateMeter {
             markUs = nowUs;
         }
         return List.copyOf(stats);
+    }
+
+    /**
+     * A stage's speed measured over less processing time than this is not shown (0): the
+     * counters restart at every seek, and the first events after one run before the JIT has
+     * compiled the filter (a screenshot of grasp at 0.3 s showed elised "runs at 193.4 k" ev/s,
+     * a recording `bench filter elised` runs at about 2 M events/s).
+     */
+    static final long MIN_MEASURED_NANOS = 200_000_000L;
+
+    /** Events per second of processing, or 0 when measured over less than MIN_MEASURED_NANOS. */
+    static double speed(long eventsIn, long nanos) {
+        return nanos >= MIN_MEASURED_NANOS ? eventsIn / (nanos / 1e9) : 0;
     }
 }

@@ -4,7 +4,10 @@ import javax.swing.BorderFactory;
 import javax.swing.JLabel;
 import java.util.Locale;
 
-/** One line under the view: playback time, input event rate, lag, and each filter's output rate and speed. */
+/**
+ * One line under the view: playback time, input event rate, lag, and each filter's output rate
+ * and speed (once measured over enough processing time: {@link RateMeter#MIN_MEASURED_NANOS}).
+ */
 final class StatusBar extends JLabel {
     private String error;
 
