@@ -2,6 +2,7 @@ package io.aerkit.cli;
 
 import io.aerkit.io.Json;
 import io.aerkit.eval.LinesEvaluator;
+import io.aerkit.eval.MotionCoverage;
 import io.aerkit.eval.SegmentSupport;
 import io.aerkit.eval.SegmentsCsv;
 import io.aerkit.eval.TruthEdges;
@@ -30,7 +31,8 @@ import java.util.concurrent.Callable;
 
 /** {@code aerkit eval lines}: line segments (segments.csv) against a generator's true edges. */
 @Command(name = "lines", mixinStandardHelpOptions = true,
-        description = {"Score line segments against true edges (--truth): offset, angle error, coverage, id changes, precision;",
+        description = {"Score line segments against true edges (--truth): offset, angle error, coverage, id changes, precision,",
+                "and the coverage by how fast each edge moves across itself (an edge sliding along itself fires no events);",
                 "and against the events of their recording (--events): support, its chance level, segments per snapshot.",
                 "Optionally render segments over events at one time to a PNG."})
 final class EvalLinesCommand implements Callable<Integer> {
@@ -112,6 +114,10 @@ final class EvalLinesCommand implements Callable<Integer> {
                     (Long) r.get("id_changes"), (Double) r.get("id_changes_per_edge"));
             o.printf(Locale.ROOT, "  precision %s of %d segments of at least %.0f px (gate %.1f px)%n", fmt(r.get("precision")),
                     (Long) r.get("precision_segments"), LinesEvaluator.PRECISION_MIN_LENGTH_PX, maxDistancePx);
+            @SuppressWarnings("unchecked")
+            Map<String, Object> mc = (Map<String, Object>) r.get("coverage_by_motion");
+            o.printf(Locale.ROOT, "  coverage of the edges moving across themselves at %.0f px/s or more, or paused after they did: %s of %d edge-snapshots%n",
+                    MotionCoverage.MOVING_PX_PER_S, fmt(mc.get("moving_or_seen_coverage")), (Long) mc.get("moving_or_seen_edges"));
         }
         if (events != null) {
             o.printf(Locale.ROOT, "%s vs the events of %s: support %s (chance %s), %.1f segments per snapshot, %d snapshots every %d ms or %d events%n",
@@ -159,11 +165,13 @@ final class EvalLinesCommand implements Callable<Integer> {
         Map<Long, SegmentSnapshot> byTime = new HashMap<>();
         for (SegmentSnapshot s : snaps) byTime.put(s.timeUs(), s);
         LinesEvaluator ev = new LinesEvaluator(maxAngleDeg, minEdgePx, maxDistancePx);
+        MotionCoverage motion = new MotionCoverage(truth, 0, truth.durationUs(), maxAngleDeg, minEdgePx, maxDistancePx);
         long first = Math.max(snapshotUs, Math.floorDiv(fromUs + snapshotUs - 1, snapshotUs) * snapshotUs);
         for (long t = first; t < truth.durationUs(); t += snapshotUs) {
             SegmentSnapshot s = byTime.get(t);
             if (s == null) s = new SegmentSnapshot(t, 0, new long[0], new double[0], new int[0], new long[0]);
             ev.add(s, truth, g);
+            motion.add(s, g);
         }
         Map<String, Object> r = new LinkedHashMap<>();
         r.put("truth", truthFile.toString());
@@ -171,6 +179,7 @@ final class EvalLinesCommand implements Callable<Integer> {
         r.put("scene", truth.scene());
         r.put("scene_parameters", truth.sceneParameters());
         r.putAll(ev.report());
+        r.put("coverage_by_motion", motion.report());
         return r;
     }
 

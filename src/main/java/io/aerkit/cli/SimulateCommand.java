@@ -31,7 +31,8 @@ import java.util.concurrent.Callable;
  */
 @Command(name = "simulate", mixinStandardHelpOptions = true,
         description = {"Generate a synthetic recording with exact ground truth (ESIM event model).",
-                "Scenes: rotating-bar, translating-bars, rotating-star, marker, independent-object, scattered-blobs, camera-rotation.",
+                "Scenes: rotating-bar, translating-bars, rotating-star, marker, independent-object, scattered-blobs, camera-rotation,",
+                "stop-and-go-square, flicker-bars.",
                 "--list shows every scene and simulator parameter."})
 final class SimulateCommand implements Callable<Integer> {
     @Parameters(index = "0", arity = "0..1", paramLabel = "SCENE", description = "Scene name.")

@@ -33,6 +33,16 @@ class EvalLinesCliTest {
         assertTrue(Files.size(png) > 1000, "PNG written");
 
         assertTrue(ev.out().contains("\"precision\": "), ev.out());
+        // the coverage by motion: its classes hold every scored edge once
+        @SuppressWarnings("unchecked")
+        java.util.Map<String, Object> scored = (java.util.Map<String, Object>) io.aerkit.io.Json.parse(ev.out());
+        @SuppressWarnings("unchecked")
+        java.util.Map<String, Object> motion = (java.util.Map<String, Object>) scored.get("coverage_by_motion");
+        long classEdges = 0;
+        for (Object v : motion.values()) {
+            if (v instanceof java.util.Map<?, ?> c) classEdges += ((Number) c.get("edges")).longValue();
+        }
+        assertEquals(((Number) scored.get("edges")).longValue(), classEdges, motion.toString());
 
         // support without truth: the same measure as summary.json's (segments rounded through the CSV)
         CliTest.Out sup = CliTest.cli("eval", "lines", "--segments", out.resolve("segments.csv").toString(), "--events", rec.toString(), "--json");

@@ -82,4 +82,13 @@ class SimulateCommandTest {
             assertTrue(out.toString().contains(s), s);
         }
     }
+
+    @Test
+    void helpNamesEveryScene() {
+        StringWriter out = new StringWriter();
+        assertEquals(0, run(out, new StringWriter(), "simulate", "--help"));
+        // the description is a constant string: a scene added to Scenes must be added there too
+        String help = out.toString().replaceAll("\\s+", " ");
+        for (String s : io.aerkit.sim.Scenes.names()) assertTrue(help.contains(" " + s + ",") || help.contains(" " + s + "."), s + " in: " + help);
+    }
 }

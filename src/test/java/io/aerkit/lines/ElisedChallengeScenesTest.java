@@ -48,13 +48,13 @@ class ElisedChallengeScenesTest {
         // 3: 0.961, 0.823, 0.63; 4: 0.969, 0.976, 0.60; 5: 0.964, 0.889, 0.60. Precision and offset
         // meet the goals on every seed, coverage on seeds 2 and 4 only (3 and 5: not met).
         // Of the edges moving across themselves at 5 px/s or more, or paused after they were seen
-        // so (CoverageBySpeed), 0.982-0.994 are covered on every seed (2026-12-24): what seeds 3
+        // so (MotionCoverage), 0.982-0.994 are covered on every seed (2026-12-24): what seeds 3
         // and 5 miss are mostly sides never seen moving, and sides creeping below 2 px/s while
         // the square moves along them
         for (int seed = 1; seed <= 5; seed++) {
             Map<String, String> sim = Map.of("thresholdSigma", "0.05", "noiseRateHz", "0.2", "seed", Integer.toString(seed));
             SimRun def = SimRun.run("stop-and-go-square", Map.of(), sim, Map.of(), 4_000_000, 500_000);
-            CoverageBySpeed.Classes c = CoverageBySpeed.score(def, 4_000_000);
+            io.aerkit.eval.MotionCoverage c = CoverageBySpeed.score(def, 4_000_000);
             String m = "seed " + seed + ": " + def.eval.report() + ", moving or seen: " + c.seenCoverage();
             System.out.println("stop-and-go-square " + m);
             assertTrue(c.seenCoverage() >= 0.95, m);
