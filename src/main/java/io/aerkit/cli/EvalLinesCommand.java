@@ -165,7 +165,7 @@ final class EvalLinesCommand implements Callable<Integer> {
         Map<Long, SegmentSnapshot> byTime = new HashMap<>();
         for (SegmentSnapshot s : snaps) byTime.put(s.timeUs(), s);
         LinesEvaluator ev = new LinesEvaluator(maxAngleDeg, minEdgePx, maxDistancePx);
-        MotionCoverage motion = new MotionCoverage(truth, 0, truth.durationUs(), maxAngleDeg, minEdgePx, maxDistancePx);
+        MotionCoverage motion = new MotionCoverage(truth, truth.sampleTimeUs(0), truth.durationUs(), maxAngleDeg, minEdgePx, maxDistancePx);
         long first = Math.max(snapshotUs, Math.floorDiv(fromUs + snapshotUs - 1, snapshotUs) * snapshotUs);
         for (long t = first; t < truth.durationUs(); t += snapshotUs) {
             SegmentSnapshot s = byTime.get(t);

@@ -6,6 +6,7 @@ import io.aerkit.sim.EdgeTruth;
 import io.aerkit.sim.TrueSegment;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -14,9 +15,12 @@ import java.util.Map;
 /**
  * The lines' coverage told apart by how fast each true edge moved across itself: an event camera
  * sees an edge by the pixels it crosses, so an edge sliding along itself fires (almost) nothing,
- * and a detector of events cannot be asked to find it unless it saw the edge move before. Each
- * true edge of each scored snapshot falls in one class, by its midpoint's speed along its normal
- * over the last {@link #WINDOW_US} (less at the start of the truth):
+ * and a detector of events cannot be asked to find it unless it saw the edge move before. An
+ * edge's speed is the mean, along its length, of its speed along its normal over the last
+ * {@link #WINDOW_US} (less at the start of the truth), from its endpoints' displacements: the
+ * speed of a translating edge, a quarter of ω·length for an edge turning about its middle (what
+ * it fires is the integral of that speed along it). Each true edge of each scored snapshot falls
+ * in one class:
  * <ul>
  * <li><b>paused</b>: every edge of the scene slower than {@link #MOVING_PX_PER_S}; split into the
  * edges seen moving at that speed before (at some time since the truth began, checked every
@@ -25,9 +29,7 @@ import java.util.Map;
  * <li><b>moving</b>: at {@link #MOVING_PX_PER_S} or more, in speed bins.
  * </ul>
  * Each class is scored by its own {@link LinesEvaluator} (the same gate and angle), of which only
- * the coverage is read; the classes' edge counts add up to the plain evaluator's. A rotation's
- * edges are classed by their midpoints' speed, so the sides of a bar turning about its centre are
- * "creeping" near it; the measure is for translating scenes.
+ * the coverage is read; the classes' edge counts add up to the plain evaluator's.
  */
 public final class MotionCoverage {
     /** The time over which an edge's speed across itself is measured, µs. */
@@ -44,7 +46,8 @@ public final class MotionCoverage {
     /** Per edge id, the first scan time at which it had moved at MOVING_PX_PER_S or more. */
     private final Map<Integer, Long> firstMoved = new HashMap<>();
     private final LinesEvaluator paused, unseen;
-    private final LinesEvaluator[] moving = new LinesEvaluator[BINS.length], creeping = new LinesEvaluator[BINS.length];
+    /** Per speed bin, while some edge moves: creeping below MOVING_PX_PER_S, moving from it. */
+    private final LinesEvaluator[] bins = new LinesEvaluator[BINS.length];
 
     /**
      * For snapshots against {@code truth} from {@code startUs} (its first time) up to
@@ -55,10 +58,7 @@ public final class MotionCoverage {
         this.startUs = startUs;
         paused = new LinesEvaluator(maxAngleDeg, minEdgePx, maxDistancePx);
         unseen = new LinesEvaluator(maxAngleDeg, minEdgePx, maxDistancePx);
-        for (int k = 0; k < BINS.length; k++) {
-            moving[k] = new LinesEvaluator(maxAngleDeg, minEdgePx, maxDistancePx);
-            creeping[k] = new LinesEvaluator(maxAngleDeg, minEdgePx, maxDistancePx);
-        }
+        for (int k = 0; k < BINS.length; k++) bins[k] = new LinesEvaluator(maxAngleDeg, minEdgePx, maxDistancePx);
         for (long t = startUs + SCAN_STEP_US; t <= durationUs; t += SCAN_STEP_US) {
             List<TrueSegment> now = truth.edgesAt(t);
             double[] v = speeds(now, t);
@@ -78,11 +78,8 @@ public final class MotionCoverage {
         double fastest = 0;
         for (double v : speed) fastest = Math.max(fastest, v);
         List<TrueSegment> still = new ArrayList<>(), never = new ArrayList<>();
-        List<List<TrueSegment>> mv = new ArrayList<>(), cr = new ArrayList<>();
-        for (int k = 0; k < BINS.length; k++) {
-            mv.add(new ArrayList<>());
-            cr.add(new ArrayList<>());
-        }
+        List<List<TrueSegment>> byBin = new ArrayList<>();
+        for (int k = 0; k < BINS.length; k++) byBin.add(new ArrayList<>());
         for (int i = 0; i < now.size(); i++) {
             TrueSegment e = now.get(i);
             if (fastest < MOVING_PX_PER_S) {
@@ -90,27 +87,27 @@ public final class MotionCoverage {
                 (moved != null && moved <= s.timeUs() ? still : never).add(e);
                 continue;
             }
+            // speeds are never NaN or negative (speeds()), so some bin holds every edge
             int k = BINS.length - 1;
             while (speed[i] < BINS[k]) k--;
-            (speed[i] >= MOVING_PX_PER_S ? mv : cr).get(k).add(e);
+            byBin.get(k).add(e);
         }
         paused.add(s, still, g);
         unseen.add(s, never, g);
-        for (int k = 0; k < BINS.length; k++) {
-            moving[k].add(s, mv.get(k), g);
-            creeping[k].add(s, cr.get(k), g);
-        }
+        for (int k = 0; k < BINS.length; k++) bins[k].add(s, byBin.get(k), g);
     }
 
     /**
-     * Each edge's speed across itself at tUs (px/s) from its place (same id) WINDOW_US earlier, or
-     * since the truth's start when that is sooner; infinite for an edge new in that time, or at the start.
+     * Each edge's speed across itself at tUs (px/s): the mean along it of its endpoints'
+     * displacements along its normal (interpolated linearly between them) since WINDOW_US earlier
+     * (same id), or since the truth's start when that is sooner; infinite for an edge new in that
+     * time, one without length, or at the start.
      */
     private double[] speeds(List<TrueSegment> now, double tUs) {
         double t0 = Math.max(startUs, tUs - WINDOW_US);
         double[] v = new double[now.size()];
         if (!(tUs > t0)) {
-            java.util.Arrays.fill(v, Double.POSITIVE_INFINITY);
+            Arrays.fill(v, Double.POSITIVE_INFINITY);
             return v;
         }
         Map<Integer, TrueSegment> before = new HashMap<>();
@@ -119,12 +116,18 @@ public final class MotionCoverage {
         for (int i = 0; i < now.size(); i++) {
             TrueSegment e = now.get(i), p = before.get(e.id());
             double len = e.length();
-            if (p == null || len == 0) {
+            if (p == null || !(len > 0)) {
                 v[i] = Double.POSITIVE_INFINITY;
                 continue;
             }
             double nx = -(e.y1() - e.y0()) / len, ny = (e.x1() - e.x0()) / len;
-            v[i] = Math.abs((e.midX() - p.midX()) * nx + (e.midY() - p.midY()) * ny) / dt;
+            double d0 = Math.abs((e.x0() - p.x0()) * nx + (e.y0() - p.y0()) * ny);
+            double d1 = Math.abs((e.x1() - p.x1()) * nx + (e.y1() - p.y1()) * ny);
+            boolean sameSide = ((e.x0() - p.x0()) * nx + (e.y0() - p.y0()) * ny) * ((e.x1() - p.x1()) * nx + (e.y1() - p.y1()) * ny) >= 0;
+            // the mean of |d(s)| for d linear from one end to the other: where the ends moved
+            // opposite ways, the line turned about a point between them
+            double mean = sameSide ? 0.5 * (d0 + d1) : d0 + d1 == 0 ? 0 : 0.5 * (d0 * d0 + d1 * d1) / (d0 + d1);
+            v[i] = Double.isNaN(mean) ? Double.POSITIVE_INFINITY : mean / dt;
         }
         return v;
     }
@@ -134,8 +137,8 @@ public final class MotionCoverage {
         long n = paused.edges(), m = paused.matched();
         for (int k = 0; k < BINS.length; k++) {
             if (BINS[k] < MOVING_PX_PER_S) continue;
-            n += moving[k].edges();
-            m += moving[k].matched();
+            n += bins[k].edges();
+            m += bins[k].matched();
         }
         return new long[] {m, n};
     }
@@ -153,7 +156,7 @@ public final class MotionCoverage {
         m.put("paused_never_seen", unseen);
         for (int k = 0; k < BINS.length; k++) {
             String range = bound(BINS[k]) + (k + 1 < BINS.length ? "_" + bound(BINS[k + 1]) : "_up") + "_px_per_s";
-            m.put((BINS[k] < MOVING_PX_PER_S ? "creeping_" : "moving_") + range, BINS[k] < MOVING_PX_PER_S ? creeping[k] : moving[k]);
+            m.put((BINS[k] < MOVING_PX_PER_S ? "creeping_" : "moving_") + range, bins[k]);
         }
         return m;
     }

@@ -90,4 +90,33 @@ class MotionCoverageTest {
         assertEquals(2L * 57 + 2 * 41, r.get("moving_or_seen_edges"));
         assertEquals(1.0, r.get("moving_or_seen_coverage"));
     }
+
+    @Test
+    void anEdgeTurningAboutItsMiddleMovesAcrossItself() {
+        // 100 px turning about its middle at 1 rad/s: its ends cross the line at 50 px/s, its
+        // middle not at all; the mean along it, 25 px/s, is what it fires by
+        EdgeTruth bar = tUs -> {
+            double a = 1.0 * tUs * 1e-6, c = Math.cos(a) * 50, s = Math.sin(a) * 50;
+            return List.of(new TrueSegment(0, 64 - c, 64 - s, 64 + c, 64 + s));
+        };
+        MotionCoverage mc = new MotionCoverage(bar, 500_000);
+        for (long t = 10_000; t < 500_000; t += 10_000) mc.add(new SegmentSnapshot(t, 0, new long[0], new double[0], new int[0], new long[0]), G);
+        assertEquals(49, mc.classes().get("moving_20_up_px_per_s").edges());
+        assertEquals(49, mc.seen()[1]);
+    }
+
+    @Test
+    void theWindowStartsWithTheTruth() {
+        // moving from time 0 at 30 px/s, the truth before it as at 0 (as GroundTruth's): at 10 ms
+        // the speed is over those 10 ms, 30 px/s, not 3 px/s over a window reaching before 0
+        EdgeTruth moving = tUs -> {
+            double x = 30 + 30 * Math.max(0, tUs) * 1e-6, y = 40, s = 40;
+            return List.of(new TrueSegment(0, x, y, x + s, y), new TrueSegment(1, x + s, y, x + s, y + s),
+                    new TrueSegment(2, x + s, y + s, x, y + s), new TrueSegment(3, x, y + s, x, y));
+        };
+        MotionCoverage mc = new MotionCoverage(moving, 0, 20_000, 10, 20, LinesEvaluator.GATE_PX);
+        mc.add(new SegmentSnapshot(10_000, 0, new long[0], new double[0], new int[0], new long[0]), G);
+        assertEquals(2, mc.classes().get("moving_20_up_px_per_s").edges());
+        assertEquals(2, mc.classes().get("creeping_0_2_px_per_s").edges());
+    }
 }

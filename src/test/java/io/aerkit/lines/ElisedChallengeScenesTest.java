@@ -1,5 +1,6 @@
 package io.aerkit.lines;
 
+import io.aerkit.eval.MotionCoverage;
 import org.junit.jupiter.api.Test;
 
 import java.util.Map;
@@ -54,7 +55,7 @@ class ElisedChallengeScenesTest {
         for (int seed = 1; seed <= 5; seed++) {
             Map<String, String> sim = Map.of("thresholdSigma", "0.05", "noiseRateHz", "0.2", "seed", Integer.toString(seed));
             SimRun def = SimRun.run("stop-and-go-square", Map.of(), sim, Map.of(), 4_000_000, 500_000);
-            io.aerkit.eval.MotionCoverage c = CoverageBySpeed.score(def, 4_000_000);
+            MotionCoverage c = CoverageBySpeed.score(def, 4_000_000);
             String m = "seed " + seed + ": " + def.eval.report() + ", moving or seen: " + c.seenCoverage();
             System.out.println("stop-and-go-square " + m);
             assertTrue(c.seenCoverage() >= 0.95, m);
