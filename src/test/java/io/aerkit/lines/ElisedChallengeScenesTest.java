@@ -41,6 +41,9 @@ class ElisedChallengeScenesTest {
         assertTrue(def.eval.precision() >= 0.95 && def.eval.precision() > off.eval.precision() + 0.05, m);
         assertTrue(def.eval.coverage() >= 0.95, m);
         assertTrue(def.support.support() > off.support.support(), m);
+        // of the edges moving across themselves, or paused after they did (MotionCoverage): 0.994
+        MotionCoverage c = CoverageBySpeed.score(def, 4_000_000);
+        assertTrue(c.seenCoverage() >= 0.95, "moving or seen: " + c.seenCoverage());
     }
 
     @Test
@@ -52,14 +55,14 @@ class ElisedChallengeScenesTest {
         // so (MotionCoverage), 0.982-0.994 are covered on every seed (2026-12-24): what seeds 3
         // and 5 miss are mostly sides never seen moving, and sides creeping below 2 px/s while
         // the square moves along them
-        for (int seed = 1; seed <= 5; seed++) {
+        // (seed 1, the default, is the test above)
+        for (int seed = 2; seed <= 5; seed++) {
             Map<String, String> sim = Map.of("thresholdSigma", "0.05", "noiseRateHz", "0.2", "seed", Integer.toString(seed));
             SimRun def = SimRun.run("stop-and-go-square", Map.of(), sim, Map.of(), 4_000_000, 500_000);
             MotionCoverage c = CoverageBySpeed.score(def, 4_000_000);
             String m = "seed " + seed + ": " + def.eval.report() + ", moving or seen: " + c.seenCoverage();
             System.out.println("stop-and-go-square " + m);
             assertTrue(c.seenCoverage() >= 0.95, m);
-            if (seed == 1) continue;
             assertTrue(def.eval.precision() >= 0.95, m);
             assertTrue(def.eval.meanOffsetPx() <= 0.8, m);
             assertTrue(def.eval.coverage() >= (seed == 2 || seed == 4 ? 0.95 : 0.80), m);
