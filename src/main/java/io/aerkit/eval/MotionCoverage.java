@@ -121,12 +121,12 @@ public final class MotionCoverage {
                 continue;
             }
             double nx = -(e.y1() - e.y0()) / len, ny = (e.x1() - e.x0()) / len;
-            double d0 = Math.abs((e.x0() - p.x0()) * nx + (e.y0() - p.y0()) * ny);
-            double d1 = Math.abs((e.x1() - p.x1()) * nx + (e.y1() - p.y1()) * ny);
-            boolean sameSide = ((e.x0() - p.x0()) * nx + (e.y0() - p.y0()) * ny) * ((e.x1() - p.x1()) * nx + (e.y1() - p.y1()) * ny) >= 0;
+            // each end's displacement along the normal
+            double a0 = (e.x0() - p.x0()) * nx + (e.y0() - p.y0()) * ny, a1 = (e.x1() - p.x1()) * nx + (e.y1() - p.y1()) * ny;
+            double d0 = Math.abs(a0), d1 = Math.abs(a1);
             // the mean of |d(s)| for d linear from one end to the other: where the ends moved
             // opposite ways, the line turned about a point between them
-            double mean = sameSide ? 0.5 * (d0 + d1) : d0 + d1 == 0 ? 0 : 0.5 * (d0 * d0 + d1 * d1) / (d0 + d1);
+            double mean = a0 * a1 >= 0 ? 0.5 * (d0 + d1) : 0.5 * (d0 * d0 + d1 * d1) / (d0 + d1);
             v[i] = Double.isNaN(mean) ? Double.POSITIVE_INFINITY : mean / dt;
         }
         return v;
